@@ -1,0 +1,6 @@
+/** Public surface of the shader AST. */
+export * from './nodes.ts';
+export * from './factory.ts';
+export * from './requirements.ts';
+export { printWgsl, printWgslExpr, printWgslType } from './printWgsl.ts';
+export { formatFloat } from './precedence.ts';

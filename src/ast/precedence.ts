@@ -1,0 +1,36 @@
+/**
+ * Operator precedence shared by the C-family targets (WGSL, GLSL, HLSL):
+ * higher binds tighter. Printers parenthesise from this table alone.
+ */
+import type { BinaryOp } from './nodes.ts';
+
+export const binaryPrecedence: Readonly<Record<BinaryOp, number>> = {
+  '||': 1,
+  '&&': 2,
+  '==': 3, '!=': 3,
+  '<': 4, '<=': 4, '>': 4, '>=': 4,
+  '+': 5, '-': 5,
+  '*': 6, '/': 6, '%': 6,
+};
+
+/** Precedence of unary operators and of postfix forms (calls, members, indexing). */
+export const unaryPrecedence = 7;
+export const postfixPrecedence = 8;
+
+/**
+ * WGSL (and good taste elsewhere) refuses to chain comparisons or mix `&&`
+ * with `||` without parentheses; such pairs are always parenthesised.
+ */
+export function needsParensAlways(parent: BinaryOp, child: BinaryOp): boolean {
+  const p = binaryPrecedence[parent];
+  const c = binaryPrecedence[child];
+  if (p <= 4 && c <= 4 && parent !== child) return true;
+  return (p === 3 || p === 4) && (c === 3 || c === 4);
+}
+
+/** Formats a finite number as a float literal that every target reads as float. */
+export function formatFloat(value: number): string {
+  if (Object.is(value, -0)) return '-0.0';
+  const s = String(value);
+  return /[.eE]/.test(s) ? s : `${s}.0`;
+}

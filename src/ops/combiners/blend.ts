@@ -1,0 +1,78 @@
+/**
+ * Shared combiner helpers. Each works on `Sample`s so colour and id follow the
+ * distance: the hard ones pick a whole sample, the smooth ones blend colours
+ * with the same weight as the distance.
+ */
+import {
+  construct, div, float, gt, ident, if_, intrinsic, let_, lt, member, mul, neg, param, ret, sub, types as t, vec2,
+} from '../../ast/index.ts';
+import { helperFn } from '../helper.ts';
+import { sampleStruct, sampleType } from '../sample.ts';
+import type { Aabb } from '../types.ts';
+
+const a = ident('a');
+const b = ident('b');
+const sampleParams = [param('a', sampleType), param('b', sampleType)];
+const d = (s: ReturnType<typeof ident>) => member(s, 'd');
+
+export const opUnion = helperFn('opUnion', [sampleStruct], sampleParams, sampleType, [
+  if_(lt(d(b), d(a)), [ret(b)]),
+  ret(a),
+], 'Union: the nearer of two samples (exact outside, bound inside).');
+
+export const opIntersection = helperFn('opIntersection', [sampleStruct], sampleParams, sampleType, [
+  if_(gt(d(b), d(a)), [ret(b)]),
+  ret(a),
+], 'Intersection: the farther of two samples (bound).');
+
+export const opSubtraction = helperFn('opSubtraction', [sampleStruct], sampleParams, sampleType, [
+  let_('cut', sampleType, construct(sampleType, neg(d(b)), member(b, 'color'), member(b, 'id'))),
+  if_(gt(d(ident('cut')), d(a)), [ret(ident('cut'))]),
+  ret(a),
+], 'Subtraction: a with b carved out; the cut takes b\'s colour (bound).');
+
+const dk = ident('dk');
+const kk = ident('kk');
+const h = ident('h');
+const w = ident('w');
+
+/**
+ * Quilez's normalised quadratic smooth minimum: k is the blend thickness in
+ * distance units (the most the result drops below min(a, b)). Returns the
+ * distance and the weight of b for blending materials.
+ */
+export const sminQuadratic = helperFn('sminQuadratic', [], [param('a', t.f32), param('b', t.f32), param('k', t.f32)], t.vec2f, [
+  let_('kk', t.f32, intrinsic('max', ident('k'), float(1e-6))),
+  let_('dk', t.f32, intrinsic('abs', sub(a, b))),
+  let_('h', t.f32, sub(float(1), intrinsic('min', div(dk, mul(float(4), kk)), float(1)))),
+  let_('w', t.f32, mul(h, h)),
+  if_(lt(a, b), [ret(vec2(sub(a, mul(w, kk)), mul(w, float(0.5))))]),
+  ret(vec2(sub(b, mul(w, kk)), sub(float(1), mul(w, float(0.5))))),
+], 'Quadratic smooth minimum normalised so k is the blend thickness; y is the weight of b.');
+
+/** Builds a sample from a blended distance and the weight of b. */
+export const blendSamples = helperFn('blendSamples', [sampleStruct], [...sampleParams, param('dw', t.vec2f)], sampleType, [
+  ret(construct(sampleType,
+    member(ident('dw'), 'x'),
+    intrinsic('mix', member(a, 'color'), member(b, 'color'), member(ident('dw'), 'y')),
+    intrinsic('select', gt(member(ident('dw'), 'y'), float(0.5)), member(b, 'id'), member(a, 'id')),
+  )),
+], 'Blended sample: colour mixed with the blend weight; the id of the heavier side.');
+
+/** Smallest box containing all boxes; unbounded if any is. */
+export function unionBounds(boxes: readonly (Aabb | null)[], grow = 0): Aabb | null {
+  if (boxes.length === 0 || boxes.some((x) => x === null)) return null;
+  const bs = boxes as readonly Aabb[];
+  const min = [0, 1, 2].map((i) => Math.min(...bs.map((x) => x.min[i]!)) - grow) as [number, number, number];
+  const max = [0, 1, 2].map((i) => Math.max(...bs.map((x) => x.max[i]!)) + grow) as [number, number, number];
+  return { min, max };
+}
+
+/** Overlap of the bounded boxes (unbounded children do not shrink it). */
+export function intersectionBounds(boxes: readonly (Aabb | null)[]): Aabb | null {
+  const bs = boxes.filter((x): x is Aabb => x !== null);
+  if (bs.length === 0) return null;
+  const min = [0, 1, 2].map((i) => Math.max(...bs.map((x) => x.min[i]!))) as [number, number, number];
+  const max = [0, 1, 2].map((i) => Math.min(...bs.map((x) => x.max[i]!))) as [number, number, number];
+  return { min, max };
+}

@@ -1,0 +1,19 @@
+import { call } from '../../ast/index.ts';
+import type { CombinerOp } from '../types.ts';
+import { intersectionBounds, opIntersection } from './blend.ts';
+
+export const intersection: CombinerOp = {
+  kind: 'intersection',
+  category: 'combiner',
+  label: 'Intersection',
+  description: 'Only where all children overlap.',
+  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
+  params: [],
+  exactness: 'bound',
+  citation: 'Inigo Quilez, "distance functions", opIntersection — https://iquilezles.org/articles/distfunctions/',
+  combine: (ctx, acc, next) => {
+    ctx.require(opIntersection);
+    return call('opIntersection', acc, next);
+  },
+  bounds: (_params, children) => intersectionBounds(children),
+};

@@ -1,0 +1,19 @@
+import { call } from '../../ast/index.ts';
+import type { CombinerOp } from '../types.ts';
+import { opUnion, unionBounds } from './blend.ts';
+
+export const union: CombinerOp = {
+  kind: 'union',
+  category: 'combiner',
+  label: 'Union',
+  description: 'All children together: the nearest surface wins.',
+  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
+  params: [],
+  exactness: 'bound',
+  citation: 'Inigo Quilez, "distance functions", opUnion — https://iquilezles.org/articles/distfunctions/',
+  combine: (ctx, acc, next) => {
+    ctx.require(opUnion);
+    return call('opUnion', acc, next);
+  },
+  bounds: (_params, children) => unionBounds(children),
+};

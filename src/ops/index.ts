@@ -1,0 +1,4 @@
+/** Public surface of the op library. */
+export * from './types.ts';
+export * from './registry.ts';
+export { sampleStruct, sampleType } from './sample.ts';

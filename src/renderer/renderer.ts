@@ -1,0 +1,267 @@
+/**
+ * The WebGPU raymarch renderer. Draws on demand, never in a busy loop.
+ *
+ * A `Program` is one compiled scene structure: its pipeline, its values buffer
+ * and bind group. A structural change builds a new program asynchronously
+ * while the current one keeps drawing; it is swapped in when ready. A build
+ * that fails leaves the current program in place and reports the error.
+ */
+import type { CompiledScene } from '../codegen/index.ts';
+import { FRAME_UNIFORM_BYTES, raymarchWgsl } from './raymarchShader.ts';
+
+export interface ShaderMessage {
+  readonly line: number;
+  readonly column: number;
+  readonly message: string;
+  /** True when the line is in the generated scene module (not the fixed raymarcher). */
+  readonly inScene: boolean;
+}
+
+export class ShaderCompileError extends Error {
+  override readonly name = 'ShaderCompileError';
+  constructor(message: string, readonly messages: readonly ShaderMessage[]) {
+    super(message);
+  }
+}
+
+export interface CameraUniforms {
+  /** Inverse of projection * view, column-major (three.js `elements`). */
+  readonly invViewProj: ArrayLike<number>;
+  readonly position: readonly [number, number, number];
+}
+
+export interface MarchSettings {
+  readonly maxSteps: number;
+  readonly maxDistance: number;
+  readonly hitEpsilon: number;
+  readonly lightDirection: readonly [number, number, number];
+  readonly background: readonly [number, number, number];
+  /** 0 shaded, 1 normals, 2 step count. */
+  readonly debugView: number;
+}
+
+export interface RendererStats {
+  pipelineBuilds: number;
+  failedBuilds: number;
+  frames: number;
+  valueWrites: number;
+  /** Milliseconds from the last structural `setScene` to its first frame. */
+  lastSwapMs: number;
+}
+
+interface Program {
+  readonly key: string;
+  readonly pipeline: GPURenderPipeline;
+  readonly values: GPUBuffer;
+  readonly bindGroup: GPUBindGroup;
+}
+
+export class Renderer {
+  readonly stats: RendererStats = { pipelineBuilds: 0, failedBuilds: 0, frames: 0, valueWrites: 0, lastSwapMs: 0 };
+  /** Called after each frame is submitted. */
+  onFrame: (() => void) | null = null;
+  /** Test hook: rewrites generated source before compiling (to simulate a broken shader). */
+  sourceTransform: ((wgsl: string) => string) | null = null;
+
+  private readonly context: GPUCanvasContext;
+  private readonly frameBuffer: GPUBuffer;
+  private readonly frameData = new Float32Array(FRAME_UNIFORM_BYTES / 4);
+  private readonly bindGroupLayout: GPUBindGroupLayout;
+  private readonly pipelineLayout: GPUPipelineLayout;
+  private current: Program | null = null;
+  private pendingKey: string | null = null;
+  private pendingValues: Float32Array | null = null;
+  private buildGeneration = 0;
+  private frameRequested = false;
+  private swapStartedAt = 0;
+  private building: Promise<void> = Promise.resolve();
+
+  constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat) {
+    const context = canvas.getContext('webgpu');
+    if (!context) throw new Error('could not get a WebGPU context from the canvas');
+    this.context = context;
+    context.configure({ device, format, alphaMode: 'opaque' });
+    this.frameBuffer = device.createBuffer({ size: FRAME_UNIFORM_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.bindGroupLayout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
+      ],
+    });
+    this.pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.bindGroupLayout] });
+  }
+
+  /** The structure key of the program on screen. */
+  get currentKey(): string | null {
+    return this.current?.key ?? null;
+  }
+
+  /** Resolves when every started build has finished (swapped or failed). */
+  whenBuilt(): Promise<void> {
+    return this.building;
+  }
+
+  /**
+   * Makes `scene` the scene to draw. Same structure as on screen (or being
+   * built): nothing happens. New structure: a pipeline is built; the old one
+   * draws until it is ready. Rejects with ShaderCompileError on bad WGSL.
+   */
+  setScene(scene: Pick<CompiledScene, 'structureKey' | 'wgsl' | 'layout'>, values: Float32Array): Promise<void> {
+    const key = scene.structureKey;
+    if (key === this.pendingKey) {
+      this.pendingValues = values;
+      return this.building;
+    }
+    if (key === this.current?.key) {
+      // Back to the structure on screen: drop any build in flight.
+      this.buildGeneration++;
+      this.pendingKey = null;
+      this.pendingValues = null;
+      this.writeValues(key, values);
+      return this.building;
+    }
+    this.pendingKey = key;
+    this.pendingValues = values;
+    const generation = ++this.buildGeneration;
+    const build = this.build(scene, generation);
+    this.building = build.catch(() => undefined);
+    return build;
+  }
+
+  private async build(scene: Pick<CompiledScene, 'structureKey' | 'wgsl' | 'layout'>, generation: number): Promise<void> {
+    const startedAt = performance.now();
+    const sceneSource = this.sourceTransform ? this.sourceTransform(scene.wgsl) : scene.wgsl;
+    const code = `${sceneSource}\n${raymarchWgsl}`;
+    const sceneLines = sceneSource.split('\n').length;
+    const module = this.device.createShaderModule({ code, label: `scene ${scene.structureKey.slice(0, 40)}` });
+    const info = await module.getCompilationInfo();
+    const errors = info.messages.filter((m) => m.type === 'error');
+    try {
+      if (errors.length > 0) {
+        const messages = errors.map((m) => ({
+          line: m.lineNum <= sceneLines ? m.lineNum : m.lineNum - sceneLines,
+          column: m.linePos,
+          message: m.message,
+          inScene: m.lineNum <= sceneLines,
+        }));
+        const where = (m: ShaderMessage) => `${m.inScene ? 'scene' : 'raymarcher'} ${m.line}:${m.column}`;
+        throw new ShaderCompileError(`WGSL compile error: ${messages.map((m) => `${where(m)} ${m.message}`).join('; ')}`, messages);
+      }
+      const pipeline = await this.device.createRenderPipelineAsync({
+        layout: this.pipelineLayout,
+        vertex: { module, entryPoint: 'vs_main' },
+        fragment: { module, entryPoint: 'fs_main', targets: [{ format: this.format }] },
+        primitive: { topology: 'triangle-list' },
+      });
+      if (generation !== this.buildGeneration) return; // a newer structure superseded this one
+      this.stats.pipelineBuilds++;
+      const values = this.device.createBuffer({
+        size: Math.max(16, scene.layout.slotCount * 16),
+        usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST,
+        label: 'scene values',
+      });
+      const bindGroup = this.device.createBindGroup({
+        layout: this.bindGroupLayout,
+        entries: [
+          { binding: 0, resource: { buffer: this.frameBuffer } },
+          { binding: 1, resource: { buffer: values } },
+        ],
+      });
+      const old = this.current;
+      this.current = { key: scene.structureKey, pipeline, values, bindGroup };
+      this.pendingKey = null;
+      if (this.pendingValues) this.writeValues(scene.structureKey, this.pendingValues);
+      this.pendingValues = null;
+      this.swapStartedAt = startedAt;
+      old?.values.destroy();
+      this.requestRender();
+    } catch (e) {
+      if (generation === this.buildGeneration) {
+        this.pendingKey = null;
+        this.pendingValues = null;
+        this.stats.failedBuilds++;
+      }
+      throw e;
+    }
+  }
+
+  /** Writes runtime values for the program with `key` (current or being built). */
+  writeValues(key: string, values: Float32Array): void {
+    if (key === this.pendingKey) {
+      this.pendingValues = values;
+      return;
+    }
+    if (!this.current || key !== this.current.key) return;
+    this.device.queue.writeBuffer(this.current.values, 0, values.buffer, values.byteOffset, Math.min(values.byteLength, this.current.values.size));
+    this.stats.valueWrites++;
+    this.requestRender();
+  }
+
+  setCamera(camera: CameraUniforms): void {
+    this.frameData.set(Array.from(camera.invViewProj).slice(0, 16), 0);
+    this.frameData.set([...camera.position, 1], 16);
+    this.requestRender();
+  }
+
+  setSettings(s: MarchSettings): void {
+    this.frameData.set([...s.lightDirection, 0], 20);
+    this.frameData.set([...s.background, 1], 24);
+    this.frameData.set([s.maxSteps, s.maxDistance, s.hitEpsilon, s.debugView], 32);
+    this.requestRender();
+  }
+
+  /** Matches the canvas's drawing buffer to its displayed size times devicePixelRatio. */
+  resize(cssWidth: number, cssHeight: number, pixelRatio: number): void {
+    const w = Math.max(1, Math.round(cssWidth * pixelRatio));
+    const h = Math.max(1, Math.round(cssHeight * pixelRatio));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    this.requestRender();
+  }
+
+  /** Schedules one frame on the next animation frame (several requests make one frame). */
+  requestRender(): void {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.draw();
+    });
+  }
+
+  /** Draws one frame now, if a program is ready. */
+  draw(): void {
+    if (!this.current) return;
+    const w = this.canvas.width;
+    const h = this.canvas.height;
+    this.frameData.set([w, h, 1 / w, 1 / h], 28);
+    this.device.queue.writeBuffer(this.frameBuffer, 0, this.frameData);
+    const encoder = this.device.createCommandEncoder();
+    const pass = encoder.beginRenderPass({
+      colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+    });
+    pass.setPipeline(this.current.pipeline);
+    pass.setBindGroup(0, this.current.bindGroup);
+    pass.draw(3);
+    pass.end();
+    this.device.queue.submit([encoder.finish()]);
+    if (this.swapStartedAt > 0) {
+      this.stats.lastSwapMs = performance.now() - this.swapStartedAt;
+      this.swapStartedAt = 0;
+    }
+    this.stats.frames++;
+    this.onFrame?.();
+  }
+
+  /** Resolves when the GPU has finished all submitted work. */
+  async finished(): Promise<void> {
+    await this.device.queue.onSubmittedWorkDone();
+  }
+
+  /** True while a frame is scheduled but not yet drawn. */
+  get framePending(): boolean {
+    return this.frameRequested;
+  }
+}

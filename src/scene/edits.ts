@@ -1,0 +1,117 @@
+/**
+ * Edits: pure functions from a document to a new document. Each checks its
+ * input and returns either the new document or a message saying what is
+ * wrong; the old document is never modified and is kept on failure.
+ */
+import { defaultParams, findParam, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
+import { checkParamValue } from './paramCheck.ts';
+import { findNode, findParent, mapNode, nextNodeId } from './tree.ts';
+import { identityTransform, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
+
+export type EditResult =
+  | { readonly ok: true; readonly doc: SceneDocument }
+  | { readonly ok: false; readonly error: string };
+
+const fail = (error: string): EditResult => ({ ok: false, error });
+
+function withNode(doc: SceneDocument, id: string, f: (n: SceneNode) => SceneNode | string): EditResult {
+  const node = findNode(doc.root, id);
+  if (!node) return fail(`no node with id "${id}"`);
+  const next = f(node);
+  if (typeof next === 'string') return fail(next);
+  if (next === node) return { ok: true, doc };
+  return { ok: true, doc: { ...doc, root: mapNode(doc.root, id, () => next) } };
+}
+
+/** Sets one parameter of a node. */
+export function setParam(doc: SceneDocument, id: string, name: string, value: ParamValue): EditResult {
+  return withNode(doc, id, (n) => {
+    const decl = findParam(getOp(n.kind), name);
+    if (!decl) return `${n.kind} has no parameter "${name}"`;
+    const problem = checkParamValue(decl, value);
+    if (problem) return `${decl.label}: ${problem}`;
+    return { ...n, params: { ...n.params, [name]: Array.isArray(value) ? Object.freeze([...value]) : value } };
+  });
+}
+
+function checkVec3(label: string, v: Vec3): string | null {
+  if (v.length !== 3 || !v.every((c) => Number.isFinite(c))) return `${label} must be 3 finite numbers`;
+  return null;
+}
+
+/** Replaces some fields of a node's transform. */
+export function setTransform(doc: SceneDocument, id: string, changes: Partial<Transform>): EditResult {
+  return withNode(doc, id, (n) => {
+    const t = { ...n.transform, ...changes };
+    const problem = checkVec3('Position', t.position) ?? checkVec3('Rotation', t.rotation)
+      ?? (Number.isFinite(t.scale) && t.scale >= 1e-4 && t.scale <= 1e4 ? null : `Scale must be a number from 0.0001 to 10000, got ${t.scale}`);
+    return problem ?? { ...n, transform: t };
+  });
+}
+
+export function setColor(doc: SceneDocument, id: string, color: Vec3): EditResult {
+  return withNode(doc, id, (n) => {
+    const problem = checkVec3('Colour', color);
+    if (problem) return problem;
+    if (!color.every((c) => c >= 0 && c <= 1)) return 'Colour components must be between 0 and 1';
+    return { ...n, material: { ...n.material, color } };
+  });
+}
+
+export function renameNode(doc: SceneDocument, id: string, name: string): EditResult {
+  return withNode(doc, id, (n) => (name.trim() === '' ? 'A name cannot be empty' : { ...n, name: name.trim() }));
+}
+
+/**
+ * Changes a node's kind (sphere -> box, union -> smooth union). Parameters the
+ * two kinds share by name and type are kept; others take the new defaults.
+ */
+export function changeKind(doc: SceneDocument, id: string, kind: string): EditResult {
+  if (!isOpKind(kind)) return fail(`unknown op kind "${kind}"`);
+  const op = getOp(kind);
+  return withNode(doc, id, (n) => {
+    if (n.kind === kind) return n;
+    if (op.category !== getOp(n.kind).category) return `a ${n.kind} cannot become a ${kind}: they are of different categories`;
+    const params = defaultParams(op);
+    for (const decl of op.params) {
+      const old = n.params[decl.name];
+      if (old !== undefined && checkParamValue(decl, old) === null) params[decl.name] = old;
+    }
+    return { ...n, kind, params };
+  });
+}
+
+/** Makes a new node of a kind with default parameters (not yet in any document). */
+export function makeNode(doc: SceneDocument, kind: OpKind, name?: string, transform: Transform = identityTransform): SceneNode {
+  const op = getOp(kind);
+  return {
+    id: nextNodeId(doc),
+    kind,
+    name: name ?? op.label,
+    transform,
+    material: { color: op.category === 'combiner' ? [1, 1, 1] : [0.8, 0.55, 0.35] },
+    params: defaultParams(op),
+    modifiers: [],
+    children: [],
+  };
+}
+
+/** Inserts a node as a child of a combiner, at `index` (default: last). */
+export function addNode(doc: SceneDocument, parentId: string, node: SceneNode, index?: number): EditResult {
+  if (findNode(doc.root, node.id)) return fail(`the id "${node.id}" is already in use`);
+  return withNode(doc, parentId, (parent) => {
+    if (getOp(parent.kind).category !== 'combiner') return `${parent.name} is a primitive and cannot hold children`;
+    const children = [...parent.children];
+    const at = index === undefined ? children.length : Math.max(0, Math.min(index, children.length));
+    children.splice(at, 0, node);
+    return { ...parent, children };
+  });
+}
+
+/** Removes a node and its subtree. The root cannot be deleted. */
+export function deleteNode(doc: SceneDocument, id: string): EditResult {
+  if (doc.root.id === id) return fail('the scene root cannot be deleted');
+  const parent = findParent(doc.root, id);
+  if (!parent) return fail(`no node with id "${id}"`);
+  return withNode(doc, parent.id, (p) => ({ ...p, children: p.children.filter((c) => c.id !== id) }));
+}

@@ -1,0 +1,8 @@
+/** Public surface of the scene document module. */
+export * from './types.ts';
+export * from './validate.ts';
+export * from './edits.ts';
+export * from './tree.ts';
+export * from './history.ts';
+export { createDefaultScene, defaultSceneJson } from './defaultScene.ts';
+export { checkParamValue } from './paramCheck.ts';

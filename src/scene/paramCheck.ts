@@ -1,0 +1,47 @@
+/** Checks one parameter value against its declaration; returns a reason or null. */
+import type { ParamDecl } from '../ops/index.ts';
+
+function isFiniteNumber(v: unknown): v is number {
+  return typeof v === 'number' && Number.isFinite(v);
+}
+
+function describe(v: unknown): string {
+  if (typeof v === 'number') return String(v);
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return 'an array';
+  return `a ${typeof v}`;
+}
+
+function rangeProblem(v: number, min: number | undefined, max: number | undefined): string | null {
+  if (min !== undefined && v < min) return `${v} is below the minimum ${min}`;
+  if (max !== undefined && v > max) return `${v} is above the maximum ${max}`;
+  return null;
+}
+
+export function checkParamValue(decl: ParamDecl, value: unknown): string | null {
+  switch (decl.type) {
+    case 'float':
+      if (!isFiniteNumber(value)) return `must be a finite number, got ${describe(value)}`;
+      return rangeProblem(value, decl.min, decl.max);
+    case 'vec3': {
+      if (!Array.isArray(value) || value.length !== 3) return `must be an array of 3 numbers, got ${describe(value)}`;
+      for (let i = 0; i < 3; i++) {
+        const c = value[i] as unknown;
+        if (!isFiniteNumber(c)) return `component ${i} must be a finite number, got ${describe(c)}`;
+        const r = rangeProblem(c, decl.min, decl.max);
+        if (r) return `component ${i}: ${r}`;
+      }
+      if (decl.nonZero && value.every((c: number) => c === 0)) return 'must not be the zero vector';
+      return null;
+    }
+    case 'enum':
+      if (typeof value !== 'string' || !decl.options.some((o) => o.value === value)) {
+        return `must be one of ${decl.options.map((o) => `"${o.value}"`).join(', ')}, got ${describe(value)}`;
+      }
+      return null;
+    case 'bool':
+      return typeof value === 'boolean' ? null : `must be true or false, got ${describe(value)}`;
+  }
+}
+
+export { isFiniteNumber, describe };

@@ -1,0 +1,75 @@
+/**
+ * The scene document, format "isoform-scene" version 1 (docs/scene-format.md).
+ * Documents are immutable values: edits build new ones and share what did not change.
+ */
+import type { OpKind, ParamValues } from '../ops/index.ts';
+
+export type Vec3 = readonly [number, number, number];
+
+export const FORMAT = 'isoform-scene';
+export const CURRENT_VERSION = 1;
+
+export interface Transform {
+  readonly position: Vec3;
+  /** Euler angles in degrees, applied in X, then Y, then Z order (three.js 'XYZ'). */
+  readonly rotation: Vec3;
+  /** Uniform scale; distances are multiplied back so the field stays a distance. */
+  readonly scale: number;
+}
+
+export interface Material {
+  /** Linear RGB in 0..1. On a combiner it tints its children's colours. */
+  readonly color: Vec3;
+}
+
+/** Modifier stacks are part of the format; v1 defines no modifier kinds yet. */
+export interface ModifierEntry {
+  readonly kind: string;
+  readonly params: ParamValues;
+}
+
+export interface SceneNode {
+  readonly id: string;
+  readonly kind: OpKind;
+  readonly name: string;
+  readonly transform: Transform;
+  readonly material: Material;
+  readonly params: ParamValues;
+  readonly modifiers: readonly ModifierEntry[];
+  readonly children: readonly SceneNode[];
+}
+
+export interface CameraState {
+  readonly position: Vec3;
+  readonly target: Vec3;
+  /** Vertical field of view in degrees. */
+  readonly fov: number;
+}
+
+export interface RenderSettings {
+  readonly maxSteps: number;
+  readonly maxDistance: number;
+  /** Hit threshold as a fraction of the distance travelled (scaled by distance). */
+  readonly hitEpsilon: number;
+  /** Direction towards the key light. */
+  readonly lightDirection: Vec3;
+  readonly background: Vec3;
+}
+
+export interface SceneDocument {
+  readonly format: typeof FORMAT;
+  readonly version: typeof CURRENT_VERSION;
+  readonly root: SceneNode;
+  readonly camera: CameraState;
+  readonly render: RenderSettings;
+}
+
+export const identityTransform: Transform = Object.freeze({
+  position: [0, 0, 0] as Vec3, rotation: [0, 0, 0] as Vec3, scale: 1,
+});
+
+export const defaultCamera: CameraState = { position: [3.2, 2.4, 4.2], target: [0, 0.4, 0], fov: 45 };
+
+export const defaultRender: RenderSettings = {
+  maxSteps: 128, maxDistance: 60, hitEpsilon: 0.0005, lightDirection: [0.5, 0.8, 0.3], background: [0.62, 0.7, 0.8],
+};

@@ -1,0 +1,243 @@
+/**
+ * Document validation. Every problem names its path in the JSON
+ * (`root.children[1].params.radius`) and the reason. A valid result is a
+ * fresh, frozen document; the input is never modified.
+ */
+import { defaultParams, findParam, getOp, isOpKind, opKinds } from '../ops/index.ts';
+import type { ParamValue } from '../ops/index.ts';
+import { migrate } from './migrate.ts';
+import { checkParamValue, describe, isFiniteNumber } from './paramCheck.ts';
+import {
+  CURRENT_VERSION, FORMAT, defaultCamera, defaultRender,
+  type CameraState, type Material, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3,
+} from './types.ts';
+
+export interface ValidationError {
+  readonly path: string;
+  readonly message: string;
+}
+
+export type ValidationResult =
+  | { readonly ok: true; readonly doc: SceneDocument }
+  | { readonly ok: false; readonly errors: readonly ValidationError[] };
+
+/** Longest node chain accepted; deeper trees would overflow the shader compiler anyway. */
+export const MAX_DEPTH = 64;
+
+class Checker {
+  readonly errors: ValidationError[] = [];
+  readonly ids = new Map<string, string>();
+
+  fail(path: string, message: string): void {
+    this.errors.push({ path, message });
+  }
+
+  object(v: unknown, path: string): Record<string, unknown> | null {
+    if (typeof v !== 'object' || v === null || Array.isArray(v)) {
+      this.fail(path, `must be an object, got ${describe(v)}`);
+      return null;
+    }
+    return v as Record<string, unknown>;
+  }
+
+  number(v: unknown, path: string, min?: number, max?: number): number | null {
+    if (!isFiniteNumber(v)) {
+      this.fail(path, `must be a finite number, got ${describe(v)}`);
+      return null;
+    }
+    if (min !== undefined && v < min) this.fail(path, `${v} is below the minimum ${min}`);
+    else if (max !== undefined && v > max) this.fail(path, `${v} is above the maximum ${max}`);
+    else return v;
+    return null;
+  }
+
+  vec3(v: unknown, path: string, min?: number, max?: number): Vec3 | null {
+    if (!Array.isArray(v) || v.length !== 3) {
+      this.fail(path, `must be an array of 3 numbers, got ${describe(v)}`);
+      return null;
+    }
+    const out = v.map((c, i) => this.number(c, `${path}[${i}]`, min, max));
+    return out.every((c) => c !== null) ? (Object.freeze(out) as unknown as Vec3) : null;
+  }
+
+  string(v: unknown, path: string): string | null {
+    if (typeof v !== 'string') {
+      this.fail(path, `must be a string, got ${describe(v)}`);
+      return null;
+    }
+    return v;
+  }
+
+  unknownKeys(o: Record<string, unknown>, allowed: readonly string[], path: string): void {
+    for (const k of Object.keys(o)) if (!allowed.includes(k)) this.fail(`${path}.${k}`, 'is not a known field');
+  }
+}
+
+function checkTransform(c: Checker, v: unknown, path: string): Transform | null {
+  const o = c.object(v, path);
+  if (!o) return null;
+  c.unknownKeys(o, ['position', 'rotation', 'scale'], path);
+  const position = c.vec3(o.position, `${path}.position`);
+  const rotation = c.vec3(o.rotation, `${path}.rotation`);
+  const scale = c.number(o.scale, `${path}.scale`, 1e-4, 1e4);
+  if (!position || !rotation || scale === null) return null;
+  return Object.freeze({ position, rotation, scale });
+}
+
+function checkMaterial(c: Checker, v: unknown, path: string): Material | null {
+  const o = c.object(v, path);
+  if (!o) return null;
+  c.unknownKeys(o, ['color'], path);
+  const color = c.vec3(o.color, `${path}.color`, 0, 1);
+  return color ? Object.freeze({ color }) : null;
+}
+
+const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children'];
+
+function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNode | null {
+  const o = c.object(v, path);
+  if (!o) return null;
+  if (depth > MAX_DEPTH) {
+    c.fail(path, `the tree is deeper than ${MAX_DEPTH} levels`);
+    return null;
+  }
+  c.unknownKeys(o, nodeFields, path);
+  const id = c.string(o.id, `${path}.id`);
+  if (id !== null) {
+    if (!/^[A-Za-z][A-Za-z0-9_]*$/.test(id)) c.fail(`${path}.id`, `"${id}" must start with a letter and use only letters, digits and _`);
+    const other = c.ids.get(id);
+    if (other) c.fail(`${path}.id`, `"${id}" is already used by ${other}`);
+    else c.ids.set(id, path);
+  }
+  const kind = c.string(o.kind, `${path}.kind`);
+  if (kind !== null && !isOpKind(kind)) {
+    c.fail(`${path}.kind`, `unknown op kind "${kind}" (known: ${opKinds.join(', ')})`);
+  }
+  const name = c.string(o.name, `${path}.name`);
+  const transform = checkTransform(c, o.transform, `${path}.transform`);
+  const material = checkMaterial(c, o.material, `${path}.material`);
+
+  let params: Record<string, ParamValue> | null = null;
+  const p = c.object(o.params, `${path}.params`);
+  if (p && kind !== null && isOpKind(kind)) {
+    const op = getOp(kind);
+    // Missing parameters take their defaults, so documents stay readable when ops gain parameters.
+    params = defaultParams(op);
+    for (const [pname, pvalue] of Object.entries(p)) {
+      const decl = findParam(op, pname);
+      if (!decl) {
+        c.fail(`${path}.params.${pname}`, `is not a parameter of ${kind} (it has: ${op.params.map((x) => x.name).join(', ') || 'none'})`);
+        continue;
+      }
+      const problem = checkParamValue(decl, pvalue);
+      if (problem) c.fail(`${path}.params.${pname}`, problem);
+      else params[pname] = Array.isArray(pvalue) ? Object.freeze([...pvalue]) : (pvalue as ParamValue);
+    }
+  }
+
+  if (!Array.isArray(o.modifiers)) c.fail(`${path}.modifiers`, `must be an array, got ${describe(o.modifiers)}`);
+  else o.modifiers.forEach((m, i) => {
+    const mo = c.object(m, `${path}.modifiers[${i}]`);
+    if (mo) c.fail(`${path}.modifiers[${i}].kind`, `unknown modifier kind ${JSON.stringify(mo.kind)} (format version 1 defines none yet)`);
+  });
+
+  const children: SceneNode[] = [];
+  if (!Array.isArray(o.children)) c.fail(`${path}.children`, `must be an array, got ${describe(o.children)}`);
+  else {
+    if (kind !== null && isOpKind(kind) && getOp(kind).category === 'primitive' && o.children.length > 0) {
+      c.fail(`${path}.children`, `a ${kind} is a primitive and cannot have children`);
+    }
+    o.children.forEach((child, i) => {
+      const n = checkNode(c, child, `${path}.children[${i}]`, depth + 1);
+      if (n) children.push(n);
+    });
+  }
+
+  if (id === null || kind === null || !isOpKind(kind) || name === null || !transform || !material || !params) return null;
+  return Object.freeze({
+    id, kind, name, transform, material, params: Object.freeze(params),
+    modifiers: Object.freeze([]), children: Object.freeze(children),
+  });
+}
+
+function checkCamera(c: Checker, v: unknown, path: string): CameraState | null {
+  if (v === undefined) return defaultCamera;
+  const o = c.object(v, path);
+  if (!o) return null;
+  c.unknownKeys(o, ['position', 'target', 'fov'], path);
+  const position = c.vec3(o.position, `${path}.position`);
+  const target = c.vec3(o.target, `${path}.target`);
+  const fov = c.number(o.fov, `${path}.fov`, 1, 170);
+  if (!position || !target || fov === null) return null;
+  return Object.freeze({ position, target, fov });
+}
+
+function checkRender(c: Checker, v: unknown, path: string): RenderSettings | null {
+  if (v === undefined) return defaultRender;
+  const o = c.object(v, path);
+  if (!o) return null;
+  const keys = Object.keys(defaultRender) as (keyof RenderSettings)[];
+  c.unknownKeys(o, keys, path);
+  const maxSteps = o.maxSteps === undefined ? defaultRender.maxSteps : c.number(o.maxSteps, `${path}.maxSteps`, 1, 2048);
+  const maxDistance = o.maxDistance === undefined ? defaultRender.maxDistance : c.number(o.maxDistance, `${path}.maxDistance`, 0.1, 1e5);
+  const hitEpsilon = o.hitEpsilon === undefined ? defaultRender.hitEpsilon : c.number(o.hitEpsilon, `${path}.hitEpsilon`, 1e-7, 0.1);
+  const lightDirection = o.lightDirection === undefined ? defaultRender.lightDirection : c.vec3(o.lightDirection, `${path}.lightDirection`);
+  const background = o.background === undefined ? defaultRender.background : c.vec3(o.background, `${path}.background`, 0, 1);
+  if (maxSteps === null || maxDistance === null || hitEpsilon === null || !lightDirection || !background) return null;
+  if (lightDirection.every((x) => x === 0)) {
+    c.fail(`${path}.lightDirection`, 'must not be the zero vector');
+    return null;
+  }
+  return Object.freeze({ maxSteps: Math.round(maxSteps), maxDistance, hitEpsilon, lightDirection, background });
+}
+
+/**
+ * Validates a parsed JSON value as a scene document, migrating older versions
+ * first. Never throws for bad input.
+ */
+export function validateDocument(input: unknown): ValidationResult {
+  const c = new Checker();
+  const top = c.object(input, '$');
+  if (!top) return { ok: false, errors: c.errors };
+  if (top.format !== FORMAT) {
+    return { ok: false, errors: [{ path: 'format', message: `must be "${FORMAT}", got ${JSON.stringify(top.format) ?? 'nothing'}: this is not an Isoform scene` }] };
+  }
+  const version = top.version;
+  if (!Number.isInteger(version) || (version as number) < 1) {
+    return { ok: false, errors: [{ path: 'version', message: `must be a positive integer, got ${describe(version)}` }] };
+  }
+  if ((version as number) > CURRENT_VERSION) {
+    return {
+      ok: false,
+      errors: [{ path: 'version', message: `this file is version ${version}, made by a newer Isoform; this one reads versions up to ${CURRENT_VERSION}` }],
+    };
+  }
+  const migrated = migrate(top, version as number);
+  c.unknownKeys(migrated, ['format', 'version', 'root', 'camera', 'render'], '$');
+  const root = checkNode(c, migrated.root, 'root', 0);
+  const camera = checkCamera(c, migrated.camera, 'camera');
+  const render = checkRender(c, migrated.render, 'render');
+  if (c.errors.length > 0 || !root || !camera || !render) return { ok: false, errors: c.errors };
+  return { ok: true, doc: Object.freeze({ format: FORMAT, version: CURRENT_VERSION, root, camera, render }) };
+}
+
+/** Parses JSON text and validates it; a syntax error is reported like any other problem. */
+export function parseDocument(text: string): ValidationResult {
+  let value: unknown;
+  try {
+    value = JSON.parse(text);
+  } catch (e) {
+    return { ok: false, errors: [{ path: '$', message: `is not valid JSON: ${(e as Error).message}` }] };
+  }
+  return validateDocument(value);
+}
+
+/** Serialises a document as stable, indented JSON. */
+export function serializeDocument(doc: SceneDocument): string {
+  return `${JSON.stringify(doc, null, 2)}\n`;
+}
+
+/** One line per error, for CLI and UI messages. */
+export function formatErrors(errors: readonly ValidationError[]): string {
+  return errors.map((e) => `${e.path}: ${e.message}`).join('\n');
+}

@@ -1,0 +1,167 @@
+/**
+ * The editor: wires the store, panels, camera and renderer together and
+ * carries out the flow of one edit (DESIGN.md): an edit changes the document;
+ * codegen checks its structure key; unchanged structure only repacks values,
+ * a new structure compiles and swaps the pipeline when ready.
+ */
+import { compileIfChanged, packValues, type CompiledScene } from '../codegen/index.ts';
+import { getOp, type OpKind } from '../ops/index.ts';
+import { addNode, deleteNode, findNode, findParent, makeNode, type SceneDocument } from '../scene/index.ts';
+import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
+import { DiagnosticsPanel } from './diagnosticsPanel.ts';
+import { Inspector } from './inspector.ts';
+import { Outliner } from './outliner.ts';
+import { Store } from './store.ts';
+import { Toolbar } from './toolbar.ts';
+import { ViewportCamera } from './viewport.ts';
+
+export interface AppElements {
+  readonly toolbar: HTMLElement;
+  readonly outliner: HTMLElement;
+  readonly inspector: HTMLElement;
+  readonly diagnostics: HTMLElement;
+  readonly viewport: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly message: HTMLElement;
+}
+
+export class App {
+  readonly store: Store;
+  readonly camera: ViewportCamera;
+  readonly diagnostics: DiagnosticsPanel;
+  renderer: Renderer | null = null;
+  compiled: CompiledScene | null = null;
+  private debugView = 0;
+  /** Test hook: the next structural build gets this appended to its WGSL. */
+  private breakNextBuild = false;
+
+  constructor(private readonly el: AppElements, doc: SceneDocument) {
+    this.store = new Store(doc);
+    this.diagnostics = new DiagnosticsPanel(el.diagnostics, this.store);
+    new Outliner(el.outliner, this.store, (id) => this.deleteNode(id));
+    new Inspector(el.inspector, this.store);
+    new Toolbar(el.toolbar, this.store, {
+      add: (kind) => this.addNode(kind),
+      deleteSelection: () => this.store.selection && this.deleteNode(this.store.selection),
+      setDebugView: (v) => {
+        this.debugView = v;
+        this.pushSettings();
+      },
+    });
+    this.camera = new ViewportCamera(el.canvas, doc.camera);
+    this.camera.onChange = () => this.renderer?.setCamera(this.camera.uniforms());
+    this.store.subscribe((e) => {
+      if (e === 'document') this.sync();
+    });
+    this.installShortcuts();
+  }
+
+  /** Acquires WebGPU and draws the first frame; without WebGPU the panels still work. */
+  async start(): Promise<void> {
+    try {
+      const gpu = await requestGpu();
+      this.renderer = new Renderer(gpu.device, this.el.canvas, gpu.format);
+      gpu.device.lost.then((info) => {
+        if (info.reason !== 'destroyed') this.showViewportMessage(`The GPU device was lost (${info.message}). Reload the page to continue; your document is kept in this tab.`);
+      });
+      this.diagnostics.setStatus(gpu.adapterInfo);
+    } catch (e) {
+      const text = e instanceof WebGpuUnavailableError ? e.message : `WebGPU failed to start: ${(e as Error).message}`;
+      this.showViewportMessage(text);
+      return;
+    }
+    this.renderer.sourceTransform = (wgsl) => {
+      if (!this.breakNextBuild) return wgsl;
+      this.breakNextBuild = false;
+      return `${wgsl}\nfn brokenOnPurpose( -> f32 { }\n`;
+    };
+    new ResizeObserver(() => this.resize()).observe(this.el.viewport);
+    this.resize();
+    this.pushSettings();
+    this.renderer.setCamera(this.camera.uniforms());
+    this.sync();
+    await this.renderer.whenBuilt();
+  }
+
+  private resize(): void {
+    const rect = this.el.viewport.getBoundingClientRect();
+    if (rect.width < 1 || rect.height < 1) return;
+    this.camera.setAspect(rect.width / rect.height);
+    this.renderer?.resize(rect.width, rect.height, window.devicePixelRatio || 1);
+  }
+
+  private pushSettings(): void {
+    const r = this.store.doc.render;
+    this.renderer?.setSettings({ ...r, debugView: this.debugView });
+  }
+
+  /** Compiles if the structure changed, then sends values; runs after every document change. */
+  private sync(): void {
+    const doc = this.store.doc;
+    const compiled = compileIfChanged(doc, this.compiled);
+    const structural = compiled !== this.compiled;
+    this.compiled = compiled;
+    if (structural) {
+      this.diagnostics.setSceneDiagnostics(compiled.diagnostics.map((d) => ({ ...d })));
+    }
+    this.pushSettings();
+    if (!this.renderer) return;
+    const values = packValues(doc, compiled.layout);
+    this.renderer.setScene(compiled, values).then(
+      () => structural && this.diagnostics.setCompileErrors([]),
+      (e: unknown) => {
+        const message = e instanceof ShaderCompileError ? e.message : `Pipeline build failed: ${(e as Error).message}`;
+        this.diagnostics.setCompileErrors([{
+          severity: 'error', nodeId: null,
+          message: `${message}. The last good picture is kept.`,
+        }]);
+      },
+    );
+  }
+
+  addNode(kind: OpKind): void {
+    const doc = this.store.doc;
+    const selected = this.store.selection ? findNode(doc.root, this.store.selection) : null;
+    let parent = doc.root;
+    if (selected && getOp(selected.kind).category === 'combiner') parent = selected;
+    else if (selected) parent = findParent(doc.root, selected.id) ?? doc.root;
+    const node = makeNode(doc, kind, undefined, {
+      position: getOp(kind).category === 'primitive' ? [0, 0.5, 0] : [0, 0, 0], rotation: [0, 0, 0], scale: 1,
+    });
+    if (this.store.apply(`Add ${getOp(kind).label}`, (d) => addNode(d, parent.id, node)) === null) this.store.select(node.id);
+  }
+
+  deleteNode(id: string): void {
+    const parent = findParent(this.store.doc.root, id);
+    if (this.store.apply('Delete', (d) => deleteNode(d, id)) === null) this.store.select(parent?.id ?? null);
+  }
+
+  private installShortcuts(): void {
+    window.addEventListener('keydown', (e) => {
+      const target = e.target as HTMLElement;
+      if (target.closest('input, select, textarea')) return;
+      const mod = e.ctrlKey || e.metaKey;
+      if (mod && e.key.toLowerCase() === 'z') {
+        e.preventDefault();
+        if (e.shiftKey) this.store.redo();
+        else this.store.undo();
+      } else if (mod && e.key.toLowerCase() === 'y') {
+        e.preventDefault();
+        this.store.redo();
+      } else if ((e.key === 'Delete' || e.key === 'Backspace') && this.store.selection) {
+        e.preventDefault();
+        this.deleteNode(this.store.selection);
+      }
+    });
+  }
+
+  private showViewportMessage(text: string): void {
+    this.el.message.textContent = text;
+    this.el.message.hidden = false;
+  }
+
+  /** Test hook: makes the next structural shader build fail to compile. */
+  breakNextCompile(): void {
+    this.breakNextBuild = true;
+  }
+}

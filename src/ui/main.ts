@@ -1,0 +1,47 @@
+/** Editor entry point. */
+import { createDefaultScene } from '../scene/index.ts';
+import { App } from './app.ts';
+import './styles.css';
+
+const q = <T extends Element>(sel: string) => {
+  const el = document.querySelector<T>(sel);
+  if (!el) throw new Error(`index.html lacks ${sel}`);
+  return el;
+};
+
+const app = new App({
+  toolbar: q('.toolbar'),
+  outliner: q('.outliner'),
+  inspector: q('.inspector'),
+  diagnostics: q('.diagnostics'),
+  viewport: q('.viewport'),
+  canvas: q<HTMLCanvasElement>('.viewport-canvas'),
+  message: q('.viewport-message'),
+}, createDefaultScene());
+
+const nextFrame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
+
+/** Hooks for tests and benchmarks; not an API for scene authors. */
+const hooks = {
+  app,
+  get doc() { return app.store.doc; },
+  get stats() { return app.renderer?.stats ?? null; },
+  get pipelineBuilds() { return app.renderer?.stats.pipelineBuilds ?? 0; },
+  get wgsl() { return app.compiled?.wgsl ?? ''; },
+  ready: app.start(),
+  select: (id: string | null) => app.store.select(id),
+  breakNextCompile: () => app.breakNextCompile(),
+  /** Resolves once every build has settled, the last frame is drawn and the GPU is done. */
+  async idle(): Promise<void> {
+    await hooks.ready;
+    const r = app.renderer;
+    if (!r) return;
+    for (let i = 0; i < 100; i++) {
+      await r.whenBuilt();
+      await nextFrame();
+      if (!r.framePending) break;
+    }
+    await r.finished();
+  },
+};
+(window as unknown as { __isoform: typeof hooks }).__isoform = hooks;

@@ -1,0 +1,92 @@
+/**
+ * The toolbar: the Add menu (generated from the op registry, by category),
+ * undo/redo, delete and the debug view.
+ */
+import { categoryLabels, opsInCategory, type OpCategory, type OpKind } from '../ops/index.ts';
+import { h } from './dom.ts';
+import type { Store } from './store.ts';
+
+export interface ToolbarActions {
+  add(kind: OpKind): void;
+  deleteSelection(): void;
+  setDebugView(view: number): void;
+}
+
+export const debugViews = [
+  { value: 0, label: 'Shaded' },
+  { value: 1, label: 'Normals' },
+  { value: 2, label: 'Step count' },
+] as const;
+
+export class Toolbar {
+  private readonly undoButton: HTMLButtonElement;
+  private readonly redoButton: HTMLButtonElement;
+  private readonly deleteButton: HTMLButtonElement;
+  private readonly menu: HTMLElement;
+  private readonly addButton: HTMLButtonElement;
+
+  constructor(root: HTMLElement, private readonly store: Store, actions: ToolbarActions) {
+    this.addButton = h('button', { class: 'button primary', 'aria-haspopup': 'menu', 'aria-expanded': 'false' }, 'Add ▾');
+    this.menu = h('div', { class: 'menu', role: 'menu', hidden: true });
+    for (const category of ['primitive', 'combiner'] as OpCategory[]) {
+      this.menu.append(h('div', { class: 'menu-heading', role: 'presentation' }, categoryLabels[category]));
+      for (const op of opsInCategory(category)) {
+        const item = h('button', { class: 'menu-item', role: 'menuitem', title: op.description }, op.label);
+        item.addEventListener('click', () => {
+          this.closeMenu();
+          actions.add(op.kind as OpKind);
+        });
+        this.menu.append(item);
+      }
+    }
+    this.addButton.addEventListener('click', (e) => {
+      e.stopPropagation();
+      if (this.menu.hidden) this.openMenu();
+      else this.closeMenu();
+    });
+    document.addEventListener('click', (e) => {
+      if (!this.menu.contains(e.target as Node)) this.closeMenu();
+    });
+    document.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape') this.closeMenu();
+    });
+
+    this.undoButton = h('button', { class: 'button', title: 'Undo (Ctrl+Z)' }, 'Undo');
+    this.redoButton = h('button', { class: 'button', title: 'Redo (Ctrl+Shift+Z)' }, 'Redo');
+    this.deleteButton = h('button', { class: 'button', title: 'Delete the selected node (Del)' }, 'Delete');
+    this.undoButton.addEventListener('click', () => store.undo());
+    this.redoButton.addEventListener('click', () => store.redo());
+    this.deleteButton.addEventListener('click', () => actions.deleteSelection());
+
+    const view = h('select', { 'aria-label': 'Debug view', class: 'select' },
+      ...debugViews.map((v) => h('option', { value: v.value }, v.label)));
+    view.addEventListener('change', () => actions.setDebugView(Number(view.value)));
+
+    root.replaceChildren(
+      h('span', { class: 'brand' }, 'Isoform'),
+      h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
+      this.deleteButton, this.undoButton, this.redoButton,
+      h('span', { class: 'spacer' }),
+      h('label', { class: 'inline-label' }, 'View ', view),
+    );
+    store.subscribe(() => this.sync());
+    this.sync();
+  }
+
+  private openMenu(): void {
+    this.menu.hidden = false;
+    this.addButton.setAttribute('aria-expanded', 'true');
+    (this.menu.querySelector('.menu-item') as HTMLElement | null)?.focus();
+  }
+
+  private closeMenu(): void {
+    this.menu.hidden = true;
+    this.addButton.setAttribute('aria-expanded', 'false');
+  }
+
+  private sync(): void {
+    this.undoButton.disabled = !this.store.canUndo;
+    this.redoButton.disabled = !this.store.canRedo;
+    this.deleteButton.disabled = this.store.selection === null || this.store.selection === this.store.doc.root.id;
+  }
+}
