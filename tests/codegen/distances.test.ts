@@ -1,0 +1,133 @@
+/**
+ * The generated code computes the right numbers: scenes run on SwiftShader
+ * (through Dawn) and are compared with the formulas written out in JS.
+ */
+import { describe, expect, it } from 'vitest';
+import { compileScene, packValues } from '../../src/codegen/index.ts';
+import type { SceneDocument } from '../../src/scene/index.ts';
+import { evaluateScene } from '../helpers/dawn.ts';
+import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
+
+type V = [number, number, number];
+const len = (v: readonly number[]) => Math.hypot(...v);
+const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+
+const points: V[] = [
+  [0, 0, 0], [1, 0, 0], [0.3, 0.9, -0.2], [-1.2, 0.4, 0.7], [2, -1, 0.5], [0.1, 0.1, 0.1], [0, 3, 0], [-0.5, -0.5, -0.5],
+];
+
+async function distances(doc: SceneDocument, inline = false) {
+  const c = compileScene(doc, { values: inline ? 'inline' : 'buffer' });
+  return evaluateScene(c.wgsl, packValues(doc, c.layout), points);
+}
+
+const single = (spec: Omit<NodeSpec, 'id'>) => makeDoc({ kind: 'union', id: 'n1', children: [{ ...spec, id: 'n2' }] });
+
+const references: [string, Omit<NodeSpec, 'id'>, (p: V) => number][] = [
+  ['sphere', { kind: 'sphere', params: { radius: 0.7 } }, (p) => len(p) - 0.7],
+  ['box', { kind: 'box', params: { halfExtents: [0.5, 0.3, 0.8] } }, (p) => {
+    const q = [Math.abs(p[0]) - 0.5, Math.abs(p[1]) - 0.3, Math.abs(p[2]) - 0.8];
+    return len(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(...q), 0);
+  }],
+  ['round box', { kind: 'roundBox', params: { halfExtents: [0.5, 0.5, 0.5], radius: 0.1 } }, (p) => {
+    const q = p.map((x) => Math.abs(x) - 0.4);
+    return len(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(...q), 0) - 0.1;
+  }],
+  ['torus', { kind: 'torus', params: { majorRadius: 0.6, minorRadius: 0.2 } }, (p) => Math.hypot(Math.hypot(p[0], p[2]) - 0.6, p[1]) - 0.2],
+  ['capsule', { kind: 'capsule', params: { a: [0, -0.5, 0], b: [0.5, 0.5, 0], radius: 0.2 } }, (p) => {
+    const a: V = [0, -0.5, 0], ba: V = [0.5, 1, 0], pa = sub(p, a);
+    const h = Math.min(1, Math.max(0, (pa[0] * ba[0] + pa[1] * ba[1]) / (ba[0] ** 2 + ba[1] ** 2)));
+    return len(sub(pa, [ba[0] * h, ba[1] * h, 0])) - 0.2;
+  }],
+  ['cylinder', { kind: 'cylinder', params: { radius: 0.4, halfHeight: 0.6 } }, (p) => {
+    const d = [Math.abs(Math.hypot(p[0], p[2])) - 0.4, Math.abs(p[1]) - 0.6];
+    return Math.min(Math.max(d[0]!, d[1]!), 0) + Math.hypot(Math.max(d[0]!, 0), Math.max(d[1]!, 0));
+  }],
+  ['plane', { kind: 'plane', params: { normal: [0, 2, 0], height: 0.25 } }, (p) => p[1] - 0.25],
+];
+
+describe('primitive distances on the GPU match the formulas', () => {
+  for (const [name, spec, f] of references) {
+    it(name, async () => {
+      const got = await distances(single(spec));
+      got.forEach((s, i) => expect(s.d, `at ${points[i]}`).toBeCloseTo(f(points[i]!), 4));
+    });
+  }
+});
+
+describe('transforms', () => {
+  it('moves, rotates and scales with the distance corrected for scale', async () => {
+    const doc = single({ kind: 'box', params: { halfExtents: [1, 0.2, 0.2] }, position: [0.5, 0, 0], rotation: [0, 0, 90], scale: 2 });
+    const got = await distances(doc);
+    // The long axis turns from X to Y; the box doubles in size.
+    const ref = (p: V) => {
+      const l = sub(p, [0.5, 0, 0]);
+      const q = [Math.abs(l[0]) - 0.4, Math.abs(l[1]) - 2, Math.abs(l[2]) - 0.4];
+      return len(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(...q), 0);
+    };
+    got.forEach((s, i) => expect(s.d, `at ${points[i]}`).toBeCloseTo(ref(points[i]!), 4));
+  });
+
+  it('gives the same numbers with values inlined as constants', async () => {
+    const doc = single({ kind: 'torus', position: [0.2, -0.1, 0.3], rotation: [30, 10, -20], scale: 1.3 });
+    const a = await distances(doc);
+    const b = await distances(doc, true);
+    a.forEach((s, i) => expect(b[i]!.d).toBeCloseTo(s.d, 5));
+  });
+});
+
+describe('combiners', () => {
+  const two = (kind: NodeSpec['kind'], k?: number) => makeDoc({
+    kind, id: 'n1', params: k === undefined ? {} : { k }, children: [
+      { kind: 'sphere', id: 'n2', params: { radius: 0.5 }, position: [-0.3, 0, 0], color: [1, 0, 0] },
+      { kind: 'sphere', id: 'n3', params: { radius: 0.5 }, position: [0.3, 0, 0], color: [0, 0, 1] },
+    ],
+  });
+  const da = (p: V) => len(sub(p, [-0.3, 0, 0])) - 0.5;
+  const db = (p: V) => len(sub(p, [0.3, 0, 0])) - 0.5;
+  const smin = (a: number, b: number, k: number) => {
+    const h = 1 - Math.min(Math.abs(a - b) / (4 * k), 1);
+    return Math.min(a, b) - h * h * k;
+  };
+
+  it('union, intersection and subtraction', async () => {
+    const u = await distances(two('union'));
+    const x = await distances(two('intersection'));
+    const s = await distances(two('subtraction'));
+    points.forEach((p, i) => {
+      expect(u[i]!.d).toBeCloseTo(Math.min(da(p), db(p)), 4);
+      expect(x[i]!.d).toBeCloseTo(Math.max(da(p), db(p)), 4);
+      expect(s[i]!.d).toBeCloseTo(Math.max(da(p), -db(p)), 4);
+    });
+  });
+
+  it('smooth union: k is the blend thickness, colours blend with the same weight', async () => {
+    const k = 0.3;
+    const got = await distances(two('smoothUnion', k));
+    points.forEach((p, i) => expect(got[i]!.d).toBeCloseTo(smin(da(p), db(p), k), 4));
+    // Midway between equal shapes the blend digs exactly k below both and mixes the colours half and half.
+    const [mid] = await evaluateScene(compileScene(two('smoothUnion', k)).wgsl, packValues(two('smoothUnion', k), compileScene(two('smoothUnion', k)).layout), [[0, 0, 0]]);
+    expect(mid!.d).toBeCloseTo(da([0, 0, 0]) - k, 4);
+    expect(mid!.color[0]).toBeCloseTo(0.5, 3);
+    expect(mid!.color[2]).toBeCloseTo(0.5, 3);
+  });
+
+  it('smooth intersection and subtraction', async () => {
+    const k = 0.2;
+    const x = await distances(two('smoothIntersection', k));
+    const s = await distances(two('smoothSubtraction', k));
+    points.forEach((p, i) => {
+      expect(x[i]!.d).toBeCloseTo(-smin(-da(p), -db(p), k), 4);
+      expect(s[i]!.d).toBeCloseTo(-smin(-da(p), db(p), k), 4);
+    });
+  });
+
+  it('hard union reports the nearer primitive\'s id and colour', async () => {
+    const doc = two('union');
+    const c = compileScene(doc);
+    const [left, right] = await evaluateScene(c.wgsl, packValues(doc, c.layout), [[-1, 0, 0], [1, 0, 0]]);
+    expect(c.pickIds[left!.id - 1]).toBe('n2');
+    expect(left!.color).toEqual([1, 0, 0]);
+    expect(c.pickIds[right!.id - 1]).toBe('n3');
+  });
+});
