@@ -1,0 +1,59 @@
+/** Shared steps for the editor's end-to-end tests. */
+import { expect, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+export async function openEditor(page: Page): Promise<void> {
+  await page.goto('/');
+  await page.waitForFunction(() => 'isoform' in window || '__isoform' in window);
+  await idle(page);
+}
+
+/** Waits until builds have settled and the last frame is on screen. */
+export async function idle(page: Page): Promise<void> {
+  await page.evaluate(() => (window as unknown as { __isoform: { idle(): Promise<void> } }).__isoform.idle());
+}
+
+export async function pipelineBuilds(page: Page): Promise<number> {
+  return page.evaluate(() => (window as unknown as { __isoform: { pipelineBuilds: number } }).__isoform.pipelineBuilds);
+}
+
+export async function canvasShot(page: Page): Promise<Buffer> {
+  await idle(page);
+  return page.locator('canvas.viewport-canvas').screenshot();
+}
+
+/** Fraction of pixels that differ by more than `tolerance` (0..255) in any channel. */
+export function pixelDifference(a: Buffer, b: Buffer, tolerance = 8): number {
+  const pa = PNG.sync.read(a);
+  const pb = PNG.sync.read(b);
+  expect(pa.width).toBe(pb.width);
+  expect(pa.height).toBe(pb.height);
+  let differing = 0;
+  for (let i = 0; i < pa.data.length; i += 4) {
+    for (let c = 0; c < 3; c++) {
+      if (Math.abs(pa.data[i + c]! - pb.data[i + c]!) > tolerance) {
+        differing++;
+        break;
+      }
+    }
+  }
+  return differing / (pa.width * pa.height);
+}
+
+/** Standard deviation of luminance: near zero for a blank or single-colour image. */
+export function luminanceSpread(png: Buffer): number {
+  const p = PNG.sync.read(png);
+  let sum = 0;
+  let sq = 0;
+  const n = p.width * p.height;
+  for (let i = 0; i < p.data.length; i += 4) {
+    const y = 0.2126 * p.data[i]! + 0.7152 * p.data[i + 1]! + 0.0722 * p.data[i + 2]!;
+    sum += y;
+    sq += y * y;
+  }
+  return Math.sqrt(sq / n - (sum / n) ** 2);
+}
+
+export async function selectInOutliner(page: Page, name: string): Promise<void> {
+  await page.getByRole('treeitem', { name: new RegExp(`^${name}`) }).locator('> .tree-row').click();
+}
