@@ -8,8 +8,9 @@ function isFiniteNumber(v: unknown): v is number {
 function describe(v: unknown): string {
   if (typeof v === 'number') return String(v);
   if (v === null) return 'null';
+  if (v === undefined) return 'nothing (the field is missing)';
   if (Array.isArray(v)) return 'an array';
-  return `a ${typeof v}`;
+  return typeof v === 'object' ? 'an object' : `a ${typeof v}`;
 }
 
 function rangeProblem(v: number, min: number | undefined, max: number | undefined): string | null {

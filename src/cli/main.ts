@@ -1,0 +1,88 @@
+/**
+ * The `isoform` command: validate and compile scenes without a browser.
+ *   isoform validate <scene.json>
+ *   isoform compile <scene.json> [--target wgsl] [--inline-values]
+ *   isoform ops [--json]
+ */
+import { readFileSync } from 'node:fs';
+import { compileScene } from '../codegen/index.ts';
+import { getOp, opKinds } from '../ops/index.ts';
+import { formatErrors, parseDocument, type SceneDocument } from '../scene/index.ts';
+
+const usage = `usage:
+  isoform validate <scene.json>
+  isoform compile <scene.json> [--target wgsl] [--inline-values]
+  isoform ops [--json]`;
+
+interface Io {
+  out(text: string): void;
+  err(text: string): void;
+}
+
+function load(path: string | undefined, io: Io): SceneDocument | null {
+  if (!path) {
+    io.err(`missing <scene.json>\n${usage}`);
+    return null;
+  }
+  let text: string;
+  try {
+    text = readFileSync(path, 'utf8');
+  } catch (e) {
+    io.err(`${path}: cannot read the file: ${(e as Error).message}`);
+    return null;
+  }
+  const r = parseDocument(text);
+  if (!r.ok) {
+    io.err(formatErrors(r.errors).split('\n').map((l) => `${path}: ${l}`).join('\n'));
+    return null;
+  }
+  return r.doc;
+}
+
+/** Runs the CLI; returns the exit code. */
+export function runCli(args: readonly string[], io: Io): number {
+  const [command, ...rest] = args;
+  const flags = new Set(rest.filter((a) => a.startsWith('--')));
+  const positional = rest.filter((a, i) => !a.startsWith('--') && rest[i - 1] !== '--target');
+  switch (command) {
+    case 'validate': {
+      const doc = load(positional[0], io);
+      if (!doc) return 1;
+      const diagnostics = compileScene(doc).diagnostics;
+      for (const d of diagnostics) io.err(`${positional[0]}: ${d.severity} at node ${d.nodeId}: ${d.message}`);
+      io.out(`${positional[0]}: valid isoform-scene v${doc.version}`);
+      return 0;
+    }
+    case 'compile': {
+      const ti = rest.indexOf('--target');
+      const target = ti >= 0 ? rest[ti + 1] : 'wgsl';
+      if (target !== 'wgsl') {
+        io.err(`unknown target "${target}": this version prints wgsl only`);
+        return 2;
+      }
+      const unknown = [...flags].filter((f) => f !== '--target' && f !== '--inline-values');
+      if (unknown.length > 0) {
+        io.err(`unknown option ${unknown.join(', ')}\n${usage}`);
+        return 2;
+      }
+      const doc = load(positional[0], io);
+      if (!doc) return 1;
+      io.out(compileScene(doc, { values: flags.has('--inline-values') ? 'inline' : 'buffer' }).wgsl.trimEnd());
+      return 0;
+    }
+    case 'ops': {
+      const list = opKinds.map((k) => {
+        const op = getOp(k);
+        return {
+          kind: op.kind, category: op.category, label: op.label, exactness: op.exactness, citation: op.citation,
+          params: op.params.map(({ name, type, default: def, structural }) => ({ name, type, default: def, structural })),
+        };
+      });
+      io.out(flags.has('--json') ? JSON.stringify(list, null, 2) : list.map((o) => `${o.kind.padEnd(20)} ${o.category.padEnd(10)} ${o.label}`).join('\n'));
+      return 0;
+    }
+    default:
+      io.err(command ? `unknown command "${command}"\n${usage}` : usage);
+      return 2;
+  }
+}
