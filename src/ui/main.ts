@@ -1,5 +1,5 @@
 /** Editor entry point. */
-import { createDefaultScene } from '../scene/index.ts';
+import { createDefaultScene, formatErrors, validateDocument } from '../scene/index.ts';
 import { App } from './app.ts';
 import './styles.css';
 
@@ -31,6 +31,25 @@ const hooks = {
   ready: app.start(),
   select: (id: string | null) => app.store.select(id),
   breakNextCompile: () => app.breakNextCompile(),
+  /** Replaces the document with a JSON value (benchmarks load their scenes this way). */
+  load(json: unknown): void {
+    const r = validateDocument(json);
+    if (!r.ok) throw new Error(formatErrors(r.errors));
+    app.store.load(r.doc);
+  },
+  /** Draws `count` frames one after another and returns each one's milliseconds until the GPU finished. */
+  async timeFrames(count: number): Promise<number[]> {
+    const r = app.renderer;
+    if (!r) return [];
+    const times: number[] = [];
+    for (let i = 0; i < count; i++) {
+      const t0 = performance.now();
+      r.draw();
+      await r.finished();
+      times.push(performance.now() - t0);
+    }
+    return times;
+  },
   /** Resolves once every build has settled, the last frame is drawn and the GPU is done. */
   async idle(): Promise<void> {
     await hooks.ready;

@@ -99,6 +99,13 @@ export class Store {
     this.emit('document');
   }
 
+  /** Opens another document: history and selection start afresh. */
+  load(doc: SceneDocument): void {
+    this.history = emptyHistory;
+    this._selection = null;
+    this.replace(doc);
+  }
+
   select(id: string | null): void {
     if (id === this._selection) return;
     this._selection = id !== null && findNode(this._doc.root, id) ? id : null;

@@ -1,0 +1,92 @@
+/**
+ * `npm run bench`: prints figures, asserts nothing.
+ *  - codegen (Node): lower + print time for scenes of 10, 100 and 1000 nodes, and packValues time;
+ *  - editor (Chromium): median frame time at a fixed size for standard scenes, and the time from
+ *    a structural edit to the first frame drawn with the new pipeline.
+ */
+import { spawn } from 'node:child_process';
+import { chromium } from 'playwright-core';
+import { compileScene, packValues } from '../src/codegen/index.ts';
+import { createDefaultScene, serializeDocument } from '../src/scene/index.ts';
+import { sceneOfSize } from '../tests/helpers/scenes.ts';
+import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
+
+const median = (xs: number[]) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)] ?? Number.NaN;
+};
+const ms = (x: number) => `${x.toFixed(x < 1 ? 3 : 1)} ms`;
+
+function benchCodegen(): void {
+  console.log('codegen (Node, median of repeated runs)');
+  for (const n of [10, 100, 1000]) {
+    const doc = sceneOfSize(n);
+    const runs = n >= 1000 ? 15 : 60;
+    const compile: number[] = [];
+    const pack: number[] = [];
+    let lines = 0;
+    for (let i = 0; i < runs; i++) {
+      const t0 = performance.now();
+      const c = compileScene(doc);
+      const t1 = performance.now();
+      packValues(doc, c.layout);
+      pack.push(performance.now() - t1);
+      compile.push(t1 - t0);
+      lines = c.wgsl.split('\n').length;
+    }
+    console.log(`  ${String(n).padStart(4)} nodes: compile ${ms(median(compile))}, packValues ${ms(median(pack))}, ${lines} WGSL lines`);
+  }
+}
+
+async function benchEditor(): Promise<void> {
+  assertChromium();
+  const server = spawn('npx', ['vite', 'preview', '--port', '4174', '--strictPort'], { stdio: 'ignore', detached: true });
+  try {
+    for (let i = 0; i < 50; i++) {
+      try {
+        if ((await fetch('http://localhost:4174/')).ok) break;
+      } catch { /* not up yet */ }
+      await new Promise((r) => setTimeout(r, 200));
+    }
+    const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
+    const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
+    await page.goto('http://localhost:4174/');
+    await page.waitForFunction(() => '__isoform' in window);
+    const size = await page.evaluate(async () => {
+      const h = (window as any).__isoform; // eslint-disable-line
+      await h.idle();
+      const c = h.app.renderer.canvas as HTMLCanvasElement;
+      return `${c.width}x${c.height}`;
+    });
+    const adapter = await page.locator('.diag-status').textContent();
+    console.log(`editor (Chromium, ${adapter}, canvas ${size}, median of 8 frames)`);
+    const scenes: [string, string][] = [
+      ['default scene (6 nodes)', serializeDocument(createDefaultScene())],
+      ['10 nodes', serializeDocument(sceneOfSize(10))],
+      ['25 nodes', serializeDocument(sceneOfSize(25))],
+    ];
+    for (const [name, json] of scenes) {
+      if (page.isClosed()) break;
+      const r = await page.evaluate(async (text) => {
+        const h = (window as any).__isoform; // eslint-disable-line
+        h.load(JSON.parse(text));
+        await h.idle();
+        const swap = h.stats.lastSwapMs as number;
+        const times = (await h.timeFrames(9)).slice(1) as number[];
+        times.sort((a, b) => a - b);
+        return { frame: times[Math.floor(times.length / 2)], swap };
+      }, json).catch((e: Error) => ({ error: e.message.split('\n')[0] }));
+      if ('error' in r) {
+        console.log(`  ${name.padEnd(24)} failed: ${r.error}`);
+        continue;
+      }
+      console.log(`  ${name.padEnd(24)} frame ${ms(r.frame!)}, structural edit to first new frame ${ms(r.swap)}`);
+    }
+    await browser.close();
+  } finally {
+    if (server.pid) process.kill(-server.pid);
+  }
+}
+
+benchCodegen();
+await benchEditor();
