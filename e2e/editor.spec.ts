@@ -96,3 +96,20 @@ test('without WebGPU the viewport says what works', async ({ page }) => {
   await selectInOutliner(page, 'Ball');
   await expect(page.getByLabel('Radius', { exact: true })).toHaveValue('0.55');
 });
+
+test('orbiting and zooming the camera redraws without a pipeline build', async ({ page }) => {
+  const canvas = page.locator('canvas.viewport-canvas');
+  const before = await canvasShot(page);
+  const builds = await pipelineBuilds(page);
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 + 10, { steps: 4 });
+  await page.mouse.up();
+  const orbited = await canvasShot(page);
+  expect(pixelDifference(before, orbited)).toBeGreaterThan(0.02);
+  await page.mouse.wheel(0, -300);
+  const zoomed = await canvasShot(page);
+  expect(pixelDifference(orbited, zoomed)).toBeGreaterThan(0.02);
+  expect(await pipelineBuilds(page)).toBe(builds);
+});
