@@ -4,7 +4,7 @@ import { PNG } from 'pngjs';
 
 export async function openEditor(page: Page): Promise<void> {
   await page.goto('/');
-  await page.waitForFunction(() => 'isoform' in window || '__isoform' in window);
+  await page.waitForFunction(() => '__isoform' in window);
   await idle(page);
 }
 
