@@ -3,7 +3,7 @@
  * Add menu inserts next to the selection; Delete removes it.
  */
 import { getOp } from '../ops/index.ts';
-import type { SceneNode } from '../scene/index.ts';
+import { walk, type SceneNode } from '../scene/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
 
@@ -19,7 +19,15 @@ export class Outliner {
     this.render();
   }
 
+  /** What the tree shows; value edits (every slider step) leave it alone, so the DOM is not rebuilt. */
+  private shown = '';
+
   private render(): void {
+    const parts: string[] = [this.store.selection ?? ''];
+    walk(this.store.doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${n.kind}:${n.name}`));
+    const shown = parts.join('\n');
+    if (shown === this.shown) return;
+    this.shown = shown;
     this.tree.replaceChildren(this.item(this.store.doc.root, 1));
   }
 
