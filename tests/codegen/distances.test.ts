@@ -103,10 +103,12 @@ describe('combiners', () => {
 
   it('smooth union: k is the blend thickness, colours blend with the same weight', async () => {
     const k = 0.3;
-    const got = await distances(two('smoothUnion', k));
+    const doc = two('smoothUnion', k);
+    const got = await distances(doc);
     points.forEach((p, i) => expect(got[i]!.d).toBeCloseTo(smin(da(p), db(p), k), 4));
     // Midway between equal shapes the blend digs exactly k below both and mixes the colours half and half.
-    const [mid] = await evaluateScene(compileScene(two('smoothUnion', k)).wgsl, packValues(two('smoothUnion', k), compileScene(two('smoothUnion', k)).layout), [[0, 0, 0]]);
+    const c = compileScene(doc);
+    const [mid] = await evaluateScene(c.wgsl, packValues(doc, c.layout), [[0, 0, 0]]);
     expect(mid!.d).toBeCloseTo(da([0, 0, 0]) - k, 4);
     expect(mid!.color[0]).toBeCloseTo(0.5, 3);
     expect(mid!.color[2]).toBeCloseTo(0.5, 3);

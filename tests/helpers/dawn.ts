@@ -19,14 +19,11 @@ export async function tintMessages(code: string): Promise<WgslMessage[]> {
   return messages!;
 }
 
-/** Tint errors for several modules, compiled in one helper process. */
-export async function tintErrorsMany(codes: readonly string[]): Promise<string[][]> {
-  const all = await runDawn<WgslMessage[]>(codes.map((code) => ({ op: 'validate', code })));
-  return all.map((ms) => ms.filter((m) => m.type === 'error').map((m) => `${m.line}:${m.column} ${m.message}`));
-}
+const errorLines = (ms: readonly WgslMessage[]): string[] =>
+  ms.filter((m) => m.type === 'error').map((m) => `${m.line}:${m.column} ${m.message}`);
 
 export async function tintErrors(code: string): Promise<string[]> {
-  return (await tintMessages(code)).filter((m) => m.type === 'error').map((m) => `${m.line}:${m.column} ${m.message}`);
+  return errorLines(await tintMessages(code));
 }
 
 export interface EvaluatedSample {

@@ -1,6 +1,7 @@
 // A plain Node process that runs Dawn (the `webgpu` package) for the tests.
 // Dawn aborts inside Vitest's workers, and a Dawn process left idle between
-// calls crashes, so each batch of work gets a fresh process: JSON requests,
+// calls or given several modules in a row crashes, so each call gets a fresh
+// process (one request per call in practice): JSON requests,
 // one per line, in a file; responses, one per line, in another; then it exits.
 import { appendFileSync, readFileSync } from 'node:fs';
 import { create, globals } from 'webgpu';
