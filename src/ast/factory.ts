@@ -20,6 +20,7 @@ export const types = {
   vec2f: freeze({ kind: 'vec', size: 2, elem: 'f32' }) as Type,
   vec3f: freeze({ kind: 'vec', size: 3, elem: 'f32' }) as Type,
   vec4f: freeze({ kind: 'vec', size: 4, elem: 'f32' }) as Type,
+  mat2: freeze({ kind: 'mat', cols: 2, rows: 2 }) as Type,
   mat3: freeze({ kind: 'mat', cols: 3, rows: 3 }) as Type,
   mat4: freeze({ kind: 'mat', cols: 4, rows: 4 }) as Type,
 } as const;

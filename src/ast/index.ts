@@ -4,3 +4,4 @@ export * from './factory.ts';
 export * from './requirements.ts';
 export { printWgsl, printWgslExpr, printWgslType } from './printWgsl.ts';
 export { formatFloat } from './precedence.ts';
+export { parseFunctions, WgslParseError } from './parse.ts';

@@ -29,11 +29,13 @@ export type UnaryOp = '-' | '!';
  * Built-in functions every target provides in some spelling. Printers map each
  * to their own name through a table; a target lacking one polyfills it.
  */
-export type Intrinsic =
-  | 'abs' | 'min' | 'max' | 'clamp' | 'mix' | 'step' | 'smoothstep'
-  | 'length' | 'dot' | 'cross' | 'normalize' | 'sqrt' | 'inverseSqrt'
-  | 'sin' | 'cos' | 'tan' | 'atan2' | 'acos' | 'asin' | 'exp' | 'log' | 'pow'
-  | 'floor' | 'ceil' | 'fract' | 'round' | 'sign' | 'select';
+export const intrinsicNames = [
+  'abs', 'min', 'max', 'clamp', 'mix', 'step', 'smoothstep',
+  'length', 'dot', 'cross', 'normalize', 'sqrt', 'inverseSqrt',
+  'sin', 'cos', 'tan', 'atan2', 'acos', 'asin', 'exp', 'log', 'pow',
+  'floor', 'ceil', 'fract', 'round', 'trunc', 'sign', 'select',
+] as const;
+export type Intrinsic = (typeof intrinsicNames)[number];
 
 export type Expr =
   | { readonly kind: 'float'; readonly value: number }

@@ -23,7 +23,7 @@ const intrinsics: Readonly<Record<Intrinsic, IntrinsicSpelling>> = {
   sin: { name: 'sin' }, cos: { name: 'cos' }, tan: { name: 'tan' }, atan2: { name: 'atan2' },
   acos: { name: 'acos' }, asin: { name: 'asin' }, exp: { name: 'exp' }, log: { name: 'log' },
   pow: { name: 'pow' }, floor: { name: 'floor' }, ceil: { name: 'ceil' }, fract: { name: 'fract' },
-  round: { name: 'round' }, sign: { name: 'sign' },
+  round: { name: 'round' }, trunc: { name: 'trunc' }, sign: { name: 'sign' },
   // Neutral order is (condition, ifTrue, ifFalse); WGSL wants (ifFalse, ifTrue, condition).
   select: { name: 'select', order: [2, 1, 0] },
 };

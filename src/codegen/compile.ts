@@ -8,18 +8,14 @@
  */
 import {
   arrayType, bindingDecl, call, constDecl, construct, declComment, div, fnDecl, float, ident, index, int, let_,
-  member, module, mul, param, ret, RequirementSet, sub, types as t, var_, assign,
+  member, module, mul, neg, param, parseFunctions, ret, RequirementSet, sub, types as t, var_, vec3, assign,
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
-import { getOp, sampleStruct, sampleType, type EmitContext, type ParamDecl } from '../ops/index.ts';
-import type { SceneDocument, SceneNode } from '../scene/index.ts';
-import { buildLayout, rotationRows, SLOT_COLOR, SLOT_PARAMS, SLOT_ROTATION, SLOT_TRANSFORM, type ValueLayout } from './layout.ts';
+import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
+import { typecheckScene, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
-export interface Diagnostic {
-  readonly nodeId: string | null;
-  readonly severity: 'error' | 'warning';
-  readonly message: string;
-}
+export type { Diagnostic };
+import { buildLayout, rotationRows, SLOT_COLOR, SLOT_PARAMS, SLOT_ROTATION, SLOT_TRANSFORM, type ValueLayout } from './layout.ts';
 
 export interface CompileOptions {
   /** `buffer` (default): values from the storage buffer; `inline`: named constants. */
@@ -67,94 +63,163 @@ function constLiteral(decl: ParamDecl | 'vec3' | 'float', v: unknown): Expr {
 export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): SceneModule {
   const inline = options.values === 'inline';
   const layout = buildLayout(doc.root);
+  const typing = typecheckScene(doc);
   const reqs = new RequirementSet();
   reqs.add(sampleStruct);
-  const diagnostics: Diagnostic[] = [];
+  const diagnostics: Diagnostic[] = [...typing.diagnostics];
   const consts: Decl[] = [];
   const fns: Decl[] = [];
   const pickIds = layout.nodes.map((n) => n.id);
   const functionNames = new Map<string, string>();
-  let nodeIndex = 0;
+  const layoutById = new Map(layout.nodes.map((nl, i) => [nl.id, { nl, pickId: i + 1 }]));
 
   const slot = (base: number, at: number, swizzle: string): Expr => member(index(valuesIdent, base + at), swizzle);
+  const vecOf = (t2: FieldType) => (t2 === 'sdf3' ? t.vec3f : t.vec2f);
 
   const lowerNode = (n: SceneNode): string => {
-    const nl = layout.nodes[nodeIndex++]!;
-    const pickId = nodeIndex;
+    const { nl, pickId } = layoutById.get(n.id)!;
+    const ty = typing.nodes.get(n.id)!;
     const op = getOp(n.kind);
     const name = functionName(n, inline);
     functionNames.set(n.id, name);
-    const body: Stmt[] = [];
-    const constName = (field: string) => `${n.id}_${field}`;
+    const constName = (field: string) => `${n.id}_${field.replace('.', '_')}`;
 
-    // The node frame: p = R^-1 (p_parent - position) / scale. Export mode drops identity parts.
+    /** `let` statements binding runtime parameters (keys from the layout) to locals named `local`. */
+    const paramLets = (keys: readonly string[], decls: readonly ParamDecl[], local: (key: string) => string): Stmt[] =>
+      keys.map((key) => {
+        const k = nl.params.indexOf(key);
+        const decl = decls.find((x) => x.name === key.replace(/^m\d+\./, ''))!;
+        const type = decl.type === 'vec3' ? t.vec3f : t.f32;
+        if (inline) {
+          const value = /^m\d+\./.test(key) ? n.modifiers[Number(key.slice(1, key.indexOf('.')))]!.params[decl.name] : n.params[key];
+          consts.push(constDecl(constName(key), type, constLiteral(decl, value), null));
+          return let_(local(key), type, ident(constName(key)));
+        }
+        return let_(local(key), type, slot(nl.base, SLOT_PARAMS + k, decl.type === 'vec3' ? 'xyz' : 'x'));
+      });
+
+    // --- the node's own field, at local point `p` (of the core type)
+    const core: Stmt[] = [];
+    const ownKeys = nl.params.filter((k) => !k.startsWith('m') || !/^m\d+\./.test(k));
+    core.push(...paramLets(ownKeys, op.params, (k) => k));
+    const color: Expr = inline ? ident(constName('color')) : slot(nl.base, SLOT_COLOR, 'xyz');
+    if (inline) consts.push(constDecl(constName('color'), t.vec3f, constLiteral('vec3', n.material.color), null));
+    const ctx: EmitContext = {
+      param: (pname) => {
+        if (!nl.params.includes(pname)) throw new Error(`${n.kind} has no runtime parameter "${pname}"`);
+        return ident(pname);
+      },
+      option: (oname) => n.params[oname] as string | boolean | number,
+      require: (r) => reqs.add(r),
+    };
+    let coreResult: Expr;
+    if (op.category !== 'combiner') {
+      coreResult = construct(sampleType, op.emit({ ...ctx, p: ident('p') }), color, int(pickId, true));
+    } else {
+      const childNames = ty.children.map(lowerNode);
+      // Children that do not fit still get functions (their ids stay pickable), but are not called.
+      for (const c of n.children) if (!ty.children.includes(c)) lowerNode(c);
+      if (childNames.length === 0) {
+        coreResult = construct(sampleType, float(FAR), color, int(0, true));
+      } else {
+        const s = ident('s');
+        const used = op.signature.minChildren > childNames.length ? childNames.slice(0, 1) : childNames;
+        core.push(var_('s', sampleType, call(used[0]!, ident('p'))));
+        for (const c of used.slice(1)) core.push(assign(s, op.combine(ctx, s, call(c, ident('p')))));
+        coreResult = construct(sampleType, member(s, 'd'), mul(member(s, 'color'), color), member(s, 'id'));
+      }
+    }
+
+    // --- the frame: p = R^-1 (p_parent - position) / scale, in the output dimension
+    const frame: Stmt[] = [];
+    const three = ty.output === 'sdf3';
     const { position, rotation, scale } = n.transform;
     let p: Expr = ident('p_parent');
     let scaleExpr: Expr | null;
     if (inline) {
-      if (position.some((c) => c !== 0)) {
-        consts.push(constDecl(constName('position'), t.vec3f, constLiteral('vec3', position), `${n.name} (${n.kind}, ${n.id})`));
+      if (three ? position.some((c) => c !== 0) : position[0] !== 0 || position[1] !== 0) {
+        const pos = three ? constLiteral('vec3', position) : construct(t.vec2f, float(position[0]), float(position[1]));
+        consts.push(constDecl(constName('position'), three ? t.vec3f : t.vec2f, pos, `${n.name} (${n.kind}, ${n.id})`));
         p = sub(p, ident(constName('position')));
       }
-      if (rotation.some((c) => c !== 0)) {
+      if (three && rotation.some((c) => c !== 0)) {
         const rows = rotationRows(rotation);
         consts.push(constDecl(constName('rotation'), t.mat3, construct(t.mat3, ...rows.map((r) => constLiteral('vec3', r))),
           `inverse rotation of ${n.name} (Euler XYZ ${rotation.join(', ')} degrees)`));
+        p = mul(ident(constName('rotation')), p);
+      } else if (!three && rotation[2] !== 0) {
+        const a = (rotation[2] * Math.PI) / 180;
+        consts.push(constDecl(constName('rotation'), t.mat2, construct(t.mat2,
+          float(Math.cos(a)), float(-Math.sin(a)), float(Math.sin(a)), float(Math.cos(a))),
+        `inverse rotation of ${n.name} (${rotation[2]} degrees about Z)`));
         p = mul(ident(constName('rotation')), p);
       }
       scaleExpr = scale !== 1 ? float(scale) : null;
       if (scaleExpr) p = div(p, scaleExpr);
     } else {
-      body.push(let_('frame', t.vec4f, index(valuesIdent, nl.base + SLOT_TRANSFORM)));
-      body.push(let_('rotation', t.mat3, construct(t.mat3,
-        slot(nl.base, SLOT_ROTATION, 'xyz'), slot(nl.base, SLOT_ROTATION + 1, 'xyz'), slot(nl.base, SLOT_ROTATION + 2, 'xyz'))));
+      frame.push(let_('frame', t.vec4f, index(valuesIdent, nl.base + SLOT_TRANSFORM)));
       scaleExpr = member(ident('frame'), 'w');
-      p = div(mul(ident('rotation'), sub(p, member(ident('frame'), 'xyz'))), scaleExpr);
-    }
-    body.push(let_('p', t.vec3f, p));
-
-    const paramExpr = (pname: string): Expr => {
-      const k = nl.params.indexOf(pname);
-      if (k < 0) throw new Error(`${n.kind} has no runtime parameter "${pname}"`);
-      return ident(inline ? constName(pname) : pname);
-    };
-    for (const [k, pname] of nl.params.entries()) {
-      const decl = op.params.find((x) => x.name === pname)!;
-      if (inline) consts.push(constDecl(constName(pname), decl.type === 'vec3' ? t.vec3f : t.f32, constLiteral(decl, n.params[pname]), null));
-      else body.push(let_(pname, decl.type === 'vec3' ? t.vec3f : t.f32, slot(nl.base, SLOT_PARAMS + k, decl.type === 'vec3' ? 'xyz' : 'x')));
-    }
-    const color: Expr = inline ? ident(constName('color')) : slot(nl.base, SLOT_COLOR, 'xyz');
-    if (inline) consts.push(constDecl(constName('color'), t.vec3f, constLiteral('vec3', n.material.color), null));
-
-    const ctx: EmitContext = {
-      param: paramExpr,
-      option: (oname) => n.params[oname] as string | boolean,
-      require: (r) => reqs.add(r),
-    };
-    const scaled = (d: Expr): Expr => (scaleExpr ? mul(d, scaleExpr) : d);
-
-    if (op.category === 'primitive') {
-      const d = op.emit({ ...ctx, p: ident('p') });
-      body.push(ret(construct(sampleType, scaled(d), color, int(pickId, true))));
-    } else {
-      const childNames = n.children.map(lowerNode);
-      if (childNames.length < op.signature.minChildren) {
-        diagnostics.push({ nodeId: n.id, severity: 'warning', message: `${n.name} (${op.label}) has no children, so it is empty` });
-        body.push(ret(construct(sampleType, float(FAR), color, int(0, true))));
+      if (three) {
+        frame.push(let_('rotation', t.mat3, construct(t.mat3,
+          slot(nl.base, SLOT_ROTATION, 'xyz'), slot(nl.base, SLOT_ROTATION + 1, 'xyz'), slot(nl.base, SLOT_ROTATION + 2, 'xyz'))));
+        p = div(mul(ident('rotation'), sub(p, member(ident('frame'), 'xyz'))), scaleExpr);
       } else {
-        const s = ident('s');
-        body.push(var_('s', sampleType, call(childNames[0]!, ident('p'))));
-        for (const c of childNames.slice(1)) body.push(assign(s, op.combine(ctx, s, call(c, ident('p')))));
-        body.push(ret(construct(sampleType, scaled(member(s, 'd')), mul(member(s, 'color'), color), member(s, 'id'))));
+        // cos and sin of the Z angle; the inverse rotation has columns (c, -s) and (s, c).
+        frame.push(let_('cs', t.vec2f, construct(t.vec2f, slot(nl.base, SLOT_ROTATION, 'w'), slot(nl.base, SLOT_ROTATION + 1, 'w'))));
+        const cs = ident('cs');
+        const rot2 = construct(t.mat2, member(cs, 'x'), neg(member(cs, 'y')), member(cs, 'y'), member(cs, 'x'));
+        p = div(mul(rot2, sub(p, member(ident('frame'), 'xy'))), scaleExpr);
       }
     }
-    fns.push(fnDecl(name, [param('p_parent', t.vec3f)], sampleType, body, `${op.label} "${inline ? n.name : n.id}"`));
+    frame.push(let_('p', vecOf(ty.output), p));
+    const scaledSample = (sample: Expr): Stmt[] => (scaleExpr
+      ? [let_('r', sampleType, sample),
+        ret(construct(sampleType, mul(member(ident('r'), 'd'), scaleExpr), member(ident('r'), 'color'), member(ident('r'), 'id')))]
+      : [ret(sample)]);
+    const doc = `${op.label} "${inline ? n.name : n.id}"`;
+
+    if (ty.modifiers.length === 0) {
+      const body = [...frame, ...core];
+      if (coreResult.kind === 'construct' && scaleExpr) {
+        // Scale the distance in place: Sample(d * scale, colour, id).
+        const [d, ...rest] = coreResult.args;
+        body.push(ret(construct(sampleType, mul(d!, scaleExpr), ...rest)));
+      } else body.push(...scaledSample(coreResult));
+      fns.push(fnDecl(name, [param('p_parent', vecOf(ty.output))], sampleType, body, doc));
+      return name;
+    }
+
+    const shapeName = `${name}_shape`;
+    fns.push(fnDecl(shapeName, [param('p', vecOf(ty.core))], sampleType, [...core, ret(coreResult)], `${doc}: its own field`));
+    let inner = shapeName;
+    for (const m of ty.modifiers) {
+      const entry = n.modifiers[m.index]!;
+      const mod = getModifier(entry.kind);
+      const keys = nl.params.filter((k) => k.startsWith(`m${m.index}.`));
+      const lets = paramLets(keys, mod.params, (k) => k.slice(k.indexOf('.') + 1));
+      const source = mod.emit({
+        dim: m.input === 'sdf3' ? 3 : 2,
+        inner,
+        option: (o) => entry.params[o] as string | boolean | number,
+        require: (r) => reqs.add(r),
+      });
+      const fnName = `${name}_m${m.index}`;
+      const vec = m.output === 'sdf3' ? 'vec3f' : 'vec2f';
+      const parsed = parseFunctions(`fn ${fnName}(p: ${vec}) -> Sample {\n${source}\n}`, ['Sample'])[0]!;
+      if (parsed.kind !== 'fn') throw new Error(`modifier ${mod.kind} did not produce a function`);
+      fns.push(fnDecl(fnName, [...parsed.params], sampleType, [...lets, ...parsed.body], `${mod.label} on ${doc}`));
+      inner = fnName;
+    }
+    fns.push(fnDecl(name, [param('p_parent', vecOf(ty.output))], sampleType,
+      [...frame, ...scaledSample(call(inner, ident('p')))], doc));
     return name;
   };
 
   const rootName = lowerNode(doc.root);
+  const rootTyping = typing.nodes.get(doc.root.id)!;
+  const rootCall = rootTyping.included ? call(rootName, ident('p')) : construct(sampleType, float(FAR), vec3(float(0)), int(0, true));
   const entry: Decl[] = [
-    fnDecl('sceneSample', [param('p', t.vec3f)], sampleType, [ret(call(rootName, ident('p')))],
+    fnDecl('sceneSample', [param('p', t.vec3f)], sampleType, [ret(rootCall)],
       'The whole scene at p: distance, colour and the picking id of the nearest primitive.'),
     fnDecl('sceneDistance', [param('p', t.vec3f)], t.f32, [ret(member(call('sceneSample', ident('p')), 'd'))],
       'Signed distance from p to the scene.'),

@@ -4,11 +4,13 @@
  *
  * Per node, in vec4 slots from `base`:
  *   base+0      position.xyz, scale
- *   base+1..3   inverse rotation as three matrix columns
+ *   base+1..3   inverse rotation as three matrix columns; base+1.w and
+ *               base+2.w hold cos and sin of the Z angle (2D nodes rotate in XY only)
  *   base+4      colour.rgb
- *   base+5...   one slot per runtime parameter (floats in .x, vec3 in .xyz)
+ *   base+5...   one slot per runtime parameter (floats in .x, vec3 in .xyz):
+ *               the node's own, then its modifiers' as `m<index>.<name>`
  */
-import { getOp } from '../ops/index.ts';
+import { getModifier, getOp, type ParamValue } from '../ops/index.ts';
 import type { SceneDocument, SceneNode, Vec3 } from '../scene/index.ts';
 
 export const SLOT_TRANSFORM = 0;
@@ -31,9 +33,22 @@ export interface ValueLayout {
   readonly slotCount: number;
 }
 
-/** Runtime parameter names of a node, in declaration order. */
+/** Runtime parameter keys of a node: its own in declaration order, then each modifier's (`m0.radius`). */
 export function runtimeParams(node: SceneNode): string[] {
-  return getOp(node.kind).params.filter((p) => !p.structural).map((p) => p.name);
+  const own = getOp(node.kind).params.filter((p) => !p.structural).map((p) => p.name);
+  const mods = node.modifiers.flatMap((m, i) =>
+    getModifier(m.kind).params.filter((p) => !p.structural).map((p) => modifierParamKey(i, p.name)));
+  return [...own, ...mods];
+}
+
+export function modifierParamKey(index: number, name: string): string {
+  return `m${index}.${name}`;
+}
+
+/** The value behind a runtime parameter key of `node`. */
+function paramValue(node: SceneNode, key: string): ParamValue | undefined {
+  const m = /^m(\d+)\.(.+)$/.exec(key);
+  return m ? node.modifiers[Number(m[1])]?.params[m[2]!] : node.params[key];
 }
 
 /** Lays out every node of the tree, depth first. Depends only on structure. */
@@ -89,11 +104,14 @@ export function packValues(doc: SceneDocument, layout: ValueLayout, out?: Float3
       const ro = o + (SLOT_ROTATION + r) * 4;
       data[ro] = rows[r]![0]; data[ro + 1] = rows[r]![1]; data[ro + 2] = rows[r]![2]; data[ro + 3] = 0;
     }
+    const rz = n.transform.rotation[2] * DEG;
+    data[o + SLOT_ROTATION * 4 + 3] = Math.cos(rz);
+    data[o + (SLOT_ROTATION + 1) * 4 + 3] = Math.sin(rz);
     const co = o + SLOT_COLOR * 4;
     data[co] = n.material.color[0]; data[co + 1] = n.material.color[1]; data[co + 2] = n.material.color[2]; data[co + 3] = 1;
     nl.params.forEach((name, k) => {
       const po = o + (SLOT_PARAMS + k) * 4;
-      const v = n.params[name];
+      const v = paramValue(n, name);
       if (typeof v === 'number') {
         data[po] = v; data[po + 1] = 0; data[po + 2] = 0; data[po + 3] = 0;
       } else if (Array.isArray(v)) {

@@ -1,5 +1,5 @@
 /** Builders for the parameter declarations ops share. */
-import type { FloatParam, Vec3Param } from './types.ts';
+import type { BoolParam, FloatParam, IntParam, Vec3Param } from './types.ts';
 
 /** A non-negative length in scene units. */
 export function lengthParam(
@@ -23,3 +23,38 @@ export const blendParam: FloatParam = {
   name: 'k', label: 'Blend', type: 'float', structural: false, default: 0.25, min: 0, range: [0, 1], step: 0.01,
   unit: 'length', help: 'Blend thickness in scene units: the most the blend adds to (or removes from) either shape.',
 };
+
+/** A strictly positive size (a divisor somewhere in the formula). */
+export function sizeParam(
+  name: string, label: string, def: number, help: string, range: readonly [number, number] = [0.01, 2],
+): FloatParam {
+  return { name, label, help, type: 'float', structural: false, default: def, min: 0.001, range, step: 0.01, unit: 'length' };
+}
+
+/** An angle in degrees (the shader converts to radians). */
+export function angleParam(
+  name: string, label: string, def: number, help: string, min = 0, max = 180,
+): FloatParam {
+  return { name, label, help, type: 'float', structural: false, default: def, min, max, range: [min, max], step: 1, unit: 'degrees' };
+}
+
+/** A plain number (a ratio, a count the shader reads at run time). */
+export function numberParam(
+  name: string, label: string, def: number, help: string, min: number | undefined, max: number | undefined,
+  range: readonly [number, number], step = 0.01,
+): FloatParam {
+  return { name, label, help, type: 'float', structural: false, default: def, min, max, range, step, unit: 'none' };
+}
+
+/** A signed offset along one axis, in scene units. */
+export function offsetParam(name: string, label: string, def: number, help: string, range: readonly [number, number] = [-2, 2]): FloatParam {
+  return { name, label, help, type: 'float', structural: false, default: def, range, step: 0.01, unit: 'length' };
+}
+
+export function intParam(name: string, label: string, def: number, min: number, max: number, help: string): IntParam {
+  return { name, label, help, type: 'int', structural: true, default: def, min, max };
+}
+
+export function boolParam(name: string, label: string, def: boolean, help: string): BoolParam {
+  return { name, label, help, type: 'bool', structural: true, default: def };
+}

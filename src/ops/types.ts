@@ -57,7 +57,19 @@ export interface BoolParam extends ParamBase {
   readonly default: boolean;
 }
 
-export type ParamDecl = FloatParam | Vec3Param | EnumParam | BoolParam;
+/** A whole number that changes the generated code (a layer or octave count). */
+export interface IntParam extends ParamBase {
+  readonly type: 'int';
+  readonly structural: true;
+  readonly default: number;
+  readonly min: number;
+  readonly max: number;
+}
+
+export type ParamDecl = FloatParam | Vec3Param | EnumParam | BoolParam | IntParam;
+
+/** The type of a field: a 3D or a 2D signed distance field. */
+export type FieldType = 'sdf3' | 'sdf2';
 
 /** An axis-aligned box in a node's local frame. */
 export interface Aabb {
@@ -73,14 +85,32 @@ export interface EmitContext {
   /** A runtime parameter's value, as an expression (a buffer read or a constant). */
   param(name: string): Expr;
   /** A structural parameter's value, known at code-generation time. */
-  option(name: string): string | boolean;
+  option(name: string): string | boolean | number;
   /** Declares a helper the emitted code calls; it is emitted once per module. */
   require(req: Requirement): void;
 }
 
 export interface PrimitiveEmitContext extends EmitContext {
-  /** The sample point in the node's local frame (type vec3f). */
+  /** The sample point in the node's local frame (vec3f, or vec2f for a 2D primitive). */
   readonly p: Expr;
+}
+
+/**
+ * What a modifier's emitter works with. It returns the body of a wrapper
+ * function in the WGSL subset of `ast/parse.ts`: the point `p` (at the
+ * modifier's output, vec3f or vec2f), its runtime parameters as locals named
+ * after them, and a call to `inner` (the wrapped field, taking the input
+ * dimension's point and giving a `Sample`).
+ */
+export interface ModifierEmitContext {
+  /** Dimension of the modifier's input field. */
+  readonly dim: 2 | 3;
+  /** Name of the wrapped field's function. */
+  readonly inner: string;
+  /** A structural parameter's value. */
+  option(name: string): string | boolean | number;
+  /** Declares a helper the body calls. */
+  require(req: Requirement): void;
 }
 
 interface OpBase {
@@ -91,27 +121,57 @@ interface OpBase {
   readonly exactness: Exactness;
   /** Where the formula comes from. */
   readonly citation: string;
+  /** When the declared exactness holds, if it needs conditions (shown in docs). */
+  readonly exactnessNote?: string;
 }
 
-/** A 3D primitive: parameters in, a distance field out. */
+/** A primitive: parameters in, a 3D or 2D distance field out. */
 export interface PrimitiveOp extends OpBase {
-  readonly category: 'primitive';
-  readonly signature: { readonly children: 'none'; readonly output: 'sdf3' };
+  readonly category: 'primitive' | 'primitive2d';
+  readonly signature: { readonly children: 'none'; readonly output: FieldType };
   /** Returns the distance expression (f32) at `ctx.p`. */
   readonly emit: (ctx: PrimitiveEmitContext) => Expr;
-  /** Local-frame bounds, or null when unbounded (a plane). */
+  /** Local-frame bounds (z = 0 for 2D), or null when unbounded (a plane). */
   readonly bounds: (params: ParamValues) => Aabb | null;
 }
 
 /** A combiner folds its children's samples left to right. */
 export interface CombinerOp extends OpBase {
   readonly category: 'combiner';
-  readonly signature: { readonly children: 'sdf3-list'; readonly minChildren: number; readonly output: 'sdf3' };
+  /** Children and result share one field type, 3D or 2D (`same`). */
+  readonly signature: {
+    readonly children: 'field-list'; readonly minChildren: number; readonly maxChildren: number | null; readonly output: 'same';
+  };
   /** Combines the accumulated sample with the next child's (both `Sample`). */
   readonly combine: (ctx: EmitContext, acc: Expr, next: Expr) => Expr;
   /** Bounds of the result from the children's bounds (null = unbounded). */
   readonly bounds: (params: ParamValues, children: readonly (Aabb | null)[]) => Aabb | null;
 }
 
+/**
+ * A modifier turns one field into another. Stacked on a node, modifiers apply
+ * in order to the node's own field (its primitive, or its combined children),
+ * so a modifier wraps a whole subtree.
+ */
+export interface ModifierOp {
+  readonly kind: string;
+  readonly category: 'modifier';
+  readonly label: string;
+  readonly description: string;
+  readonly params: readonly ParamDecl[];
+  readonly exactness: Exactness;
+  readonly exactnessNote?: string;
+  readonly citation: string;
+  /** Field types it accepts, and what it gives (`same` keeps the input type). */
+  readonly signature: { readonly input: readonly FieldType[]; readonly output: FieldType | 'same' };
+  /** The wrapper function's body (see `ModifierEmitContext`), ending in a return of a `Sample`. */
+  readonly emit: (ctx: ModifierEmitContext) => string;
+  /** Bounds of the result from the input's bounds (null = unbounded). */
+  readonly bounds: (params: ParamValues, inner: Aabb | null) => Aabb | null;
+  /** Problems with runtime values that make the result meaningless (a zero period). */
+  readonly check?: (params: ParamValues) => string | null;
+}
+
 export type OpDecl = PrimitiveOp | CombinerOp;
+export type AnyOpDecl = OpDecl | ModifierOp;
 export type OpCategory = OpDecl['category'];

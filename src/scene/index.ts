@@ -6,3 +6,4 @@ export * from './tree.ts';
 export * from './history.ts';
 export { createDefaultScene, defaultSceneJson } from './defaultScene.ts';
 export { checkParamValue } from './paramCheck.ts';
+export * from './typecheck.ts';

@@ -42,6 +42,9 @@ export function checkParamValue(decl: ParamDecl, value: unknown): string | null 
       return null;
     case 'bool':
       return typeof value === 'boolean' ? null : `must be true or false, got ${describe(value)}`;
+    case 'int':
+      if (!isFiniteNumber(value) || !Number.isInteger(value)) return `must be a whole number, got ${describe(value)}`;
+      return rangeProblem(value, decl.min, decl.max);
   }
 }
 

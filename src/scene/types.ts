@@ -2,7 +2,7 @@
  * The scene document, format "isoform-scene" version 1 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
  */
-import type { OpKind, ParamValues } from '../ops/index.ts';
+import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
 
 export type Vec3 = readonly [number, number, number];
 
@@ -22,9 +22,9 @@ export interface Material {
   readonly color: Vec3;
 }
 
-/** Modifier stacks are part of the format; v1 defines no modifier kinds yet. */
+/** One entry of a node's modifier stack; entries apply in order to the node's own field. */
 export interface ModifierEntry {
-  readonly kind: string;
+  readonly kind: ModifierKind;
   readonly params: ParamValues;
 }
 

@@ -3,13 +3,13 @@
  * (`root.children[1].params.radius`) and the reason. A valid result is a
  * fresh, frozen document; the input is never modified.
  */
-import { defaultParams, findParam, getOp, isOpKind, opKinds } from '../ops/index.ts';
-import type { ParamValue } from '../ops/index.ts';
+import { defaultParams, findParam, getModifier, getOp, isModifierKind, isOpKind, modifierKinds, opKinds } from '../ops/index.ts';
+import type { ParamDecl, ParamValue } from '../ops/index.ts';
 import { migrate } from './migrate.ts';
 import { checkParamValue, describe, isFiniteNumber } from './paramCheck.ts';
 import {
   CURRENT_VERSION, FORMAT, defaultCamera, defaultRender,
-  type CameraState, type Material, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3,
+  type CameraState, type Material, type ModifierEntry, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from './types.ts';
 
 export interface ValidationError {
@@ -118,33 +118,29 @@ function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNo
   const material = checkMaterial(c, o.material, `${path}.material`);
 
   let params: Record<string, ParamValue> | null = null;
-  const p = c.object(o.params, `${path}.params`);
-  if (p && kind !== null && isOpKind(kind)) {
-    const op = getOp(kind);
-    // Missing parameters take their defaults, so documents stay readable when ops gain parameters.
-    params = defaultParams(op);
-    for (const [pname, pvalue] of Object.entries(p)) {
-      const decl = findParam(op, pname);
-      if (!decl) {
-        c.fail(`${path}.params.${pname}`, `is not a parameter of ${kind} (it has: ${op.params.map((x) => x.name).join(', ') || 'none'})`);
-        continue;
-      }
-      const problem = checkParamValue(decl, pvalue);
-      if (problem) c.fail(`${path}.params.${pname}`, problem);
-      else params[pname] = Array.isArray(pvalue) ? Object.freeze([...pvalue]) : (pvalue as ParamValue);
-    }
-  }
+  if (kind !== null && isOpKind(kind)) params = checkParams(c, o.params, getOp(kind).params, `${path}.params`, kind);
 
+  const modifiers: ModifierEntry[] = [];
   if (!Array.isArray(o.modifiers)) c.fail(`${path}.modifiers`, `must be an array, got ${describe(o.modifiers)}`);
   else o.modifiers.forEach((m, i) => {
-    const mo = c.object(m, `${path}.modifiers[${i}]`);
-    if (mo) c.fail(`${path}.modifiers[${i}].kind`, `unknown modifier kind ${JSON.stringify(mo.kind)} (format version 1 defines none yet)`);
+    const mpath = `${path}.modifiers[${i}]`;
+    const mo = c.object(m, mpath);
+    if (!mo) return;
+    c.unknownKeys(mo, ['kind', 'params'], mpath);
+    const mkind = c.string(mo.kind, `${mpath}.kind`);
+    if (mkind === null) return;
+    if (!isModifierKind(mkind)) {
+      c.fail(`${mpath}.kind`, `unknown modifier kind "${mkind}" (known: ${modifierKinds.join(', ')})`);
+      return;
+    }
+    const mparams = checkParams(c, mo.params ?? {}, getModifier(mkind).params, `${mpath}.params`, mkind);
+    if (mparams) modifiers.push(Object.freeze({ kind: mkind, params: Object.freeze(mparams) }));
   });
 
   const children: SceneNode[] = [];
   if (!Array.isArray(o.children)) c.fail(`${path}.children`, `must be an array, got ${describe(o.children)}`);
   else {
-    if (kind !== null && isOpKind(kind) && getOp(kind).category === 'primitive' && o.children.length > 0) {
+    if (kind !== null && isOpKind(kind) && getOp(kind).category !== 'combiner' && o.children.length > 0) {
       c.fail(`${path}.children`, `a ${kind} is a primitive and cannot have children`);
     }
     o.children.forEach((child, i) => {
@@ -156,8 +152,29 @@ function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNo
   if (id === null || kind === null || !isOpKind(kind) || name === null || !transform || !material || !params) return null;
   return Object.freeze({
     id, kind, name, transform, material, params: Object.freeze(params),
-    modifiers: Object.freeze([]), children: Object.freeze(children),
+    modifiers: Object.freeze(modifiers), children: Object.freeze(children),
   });
+}
+
+/** Checks a params object against declarations; missing parameters take their defaults. */
+function checkParams(
+  c: Checker, v: unknown, decls: readonly ParamDecl[], path: string, kind: string,
+): Record<string, ParamValue> | null {
+  const p = c.object(v, path);
+  if (!p) return null;
+  // Missing parameters take their defaults, so documents stay readable when ops gain parameters.
+  const params = defaultParams({ params: decls });
+  for (const [pname, pvalue] of Object.entries(p)) {
+    const decl = findParam({ params: decls }, pname);
+    if (!decl) {
+      c.fail(`${path}.${pname}`, `is not a parameter of ${kind} (it has: ${decls.map((x) => x.name).join(', ') || 'none'})`);
+      continue;
+    }
+    const problem = checkParamValue(decl, pvalue);
+    if (problem) c.fail(`${path}.${pname}`, problem);
+    else params[pname] = Array.isArray(pvalue) ? Object.freeze([...pvalue]) : (pvalue as ParamValue);
+  }
+  return params;
 }
 
 function checkCamera(c: Checker, v: unknown, path: string): CameraState | null {

@@ -105,6 +105,12 @@ export class Inspector {
           options: [{ value: 'true', label: 'On' }, { value: 'false', label: 'Off' }],
           onChange: (v) => set(v === 'true'),
         }) as unknown as Field<never>;
+      case 'int':
+        return selectField({
+          label: decl.label, value: String(value), help: decl.help,
+          options: Array.from({ length: decl.max - decl.min + 1 }, (_, i) => ({ value: String(decl.min + i), label: String(decl.min + i) })),
+          onChange: (v) => set(Number(v)),
+        }) as unknown as Field<never>;
     }
   }
 }

@@ -50,7 +50,7 @@ describe('compileScene', () => {
   it('reports an empty combiner as a diagnostic on that node and still compiles', async () => {
     const d = makeDoc({ kind: 'union', id: 'n1', children: [{ kind: 'sphere', id: 'n2' }, { kind: 'smoothUnion', id: 'n3', name: 'Empty' }] });
     const c = compileScene(d);
-    expect(c.diagnostics).toEqual([{ nodeId: 'n3', severity: 'warning', message: 'Empty (Smooth union) has no children, so it is empty' }]);
+    expect(c.diagnostics).toEqual([{ nodeId: 'n3', severity: 'warning', message: 'Empty: Smooth union has no 3D children, so it is empty' }]);
     expect(await tintErrors(c.wgsl)).toEqual([]);
   });
 });

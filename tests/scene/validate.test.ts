@@ -31,7 +31,9 @@ describe('validateDocument', () => {
     ['a colour out of range', (d) => { d.root.children[2].material.color = [2, 0, 0]; }, 'root.children[2].material.color[0]', /above the maximum 1/],
     ['children on a primitive', (d) => { d.root.children[2].children = [clone(d.root.children[0])]; }, 'root.children[2].children', /primitive and cannot have children/],
     ['a zero plane normal', (d) => { d.root.children[0].params.normal = [0, 0, 0]; }, 'root.children[0].params.normal', /zero vector/],
-    ['a modifier of unknown kind', (d) => { d.root.children[2].modifiers = [{ kind: 'twist', params: {} }]; }, 'root.children[2].modifiers[0].kind', /unknown modifier kind "twist"/],
+    ['a modifier of unknown kind', (d) => { d.root.children[2].modifiers = [{ kind: 'wobble', params: {} }]; }, 'root.children[2].modifiers[0].kind', /unknown modifier kind "wobble"/],
+    ['a bad modifier parameter', (d) => { d.root.children[2].modifiers = [{ kind: 'round', params: { radius: -1 } }]; }, 'root.children[2].modifiers[0].params.radius', /below the minimum 0/],
+    ['a fractional layer count', (d) => { d.root.children[2].modifiers = [{ kind: 'onion', params: { layers: 1.5 } }]; }, 'root.children[2].modifiers[0].params.layers', /whole number/],
     ['an unknown top-level field', (d) => { d.extra = 1; }, '$.extra', /not a known field/],
   ];
   for (const [what, mutate, path, message] of cases) {

@@ -31,25 +31,6 @@ export const opSubtraction = helperFn('opSubtraction', [sampleStruct], samplePar
   ret(a),
 ], 'Subtraction: a with b carved out; the cut takes b\'s colour (bound).');
 
-const dk = ident('dk');
-const kk = ident('kk');
-const h = ident('h');
-const w = ident('w');
-
-/**
- * Quilez's normalised quadratic smooth minimum: k is the blend thickness in
- * distance units (the most the result drops below min(a, b)). Returns the
- * distance and the weight of b for blending materials.
- */
-export const sminQuadratic = helperFn('sminQuadratic', [], [param('a', t.f32), param('b', t.f32), param('k', t.f32)], t.vec2f, [
-  let_('kk', t.f32, intrinsic('max', ident('k'), float(1e-6))),
-  let_('dk', t.f32, intrinsic('abs', sub(a, b))),
-  let_('h', t.f32, sub(float(1), intrinsic('min', div(dk, mul(float(4), kk)), float(1)))),
-  let_('w', t.f32, mul(h, h)),
-  if_(lt(a, b), [ret(vec2(sub(a, mul(w, kk)), mul(w, float(0.5))))]),
-  ret(vec2(sub(b, mul(w, kk)), sub(float(1), mul(w, float(0.5))))),
-], 'Quadratic smooth minimum normalised so k is the blend thickness; y is the weight of b.');
-
 /** Builds a sample from a blended distance and the weight of b. */
 export const blendSamples = helperFn('blendSamples', [sampleStruct], [...sampleParams, param('dw', t.vec2f)], sampleType, [
   ret(construct(sampleType,

@@ -7,7 +7,7 @@ export const intersection: CombinerOp = {
   category: 'combiner',
   label: 'Intersection',
   description: 'Only where all children overlap.',
-  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
+  signature: { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' },
   params: [],
   exactness: 'bound',
   citation: 'Inigo Quilez, "distance functions", opIntersection — https://iquilezles.org/articles/distfunctions/',

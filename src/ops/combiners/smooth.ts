@@ -1,50 +1,57 @@
 /**
- * The smooth combiners: union, intersection and subtraction blended with
- * Quilez's normalised quadratic smooth minimum (k = blend thickness).
+ * The smooth combiners: union, intersection and subtraction blended with a
+ * selectable smooth-minimum kernel (k = blend thickness for every kernel).
  */
-import { call, ident, let_, member, neg, param, ret, types as t, vec2 } from '../../ast/index.ts';
-import { helperFn } from '../helper.ts';
+import { call, type Requirement } from '../../ast/index.ts';
+import { wgslHelper } from '../helper.ts';
 import { blendParam } from '../params.ts';
-import { sampleStruct, sampleType } from '../sample.ts';
-import type { CombinerOp } from '../types.ts';
-import { blendSamples, sminQuadratic, unionBounds } from './blend.ts';
+import { sampleStruct } from '../sample.ts';
+import type { CombinerOp, EmitContext } from '../types.ts';
+import { blendSamples, unionBounds } from './blend.ts';
+import { kernelFor, kernelParam } from './kernels.ts';
 
-const a = ident('a');
-const b = ident('b');
-const k = ident('k');
-const r = ident('r');
-const params = [param('a', sampleType), param('b', sampleType), param('k', t.f32)];
-const deps = [sampleStruct, sminQuadratic, blendSamples];
+type Mode = 'Union' | 'Intersection' | 'Subtraction';
 
-const opSmoothUnion = helperFn('opSmoothUnion', deps, params, sampleType, [
-  ret(call('blendSamples', a, b, call('sminQuadratic', member(a, 'd'), member(b, 'd'), k))),
-], 'Smooth union with blend thickness k.');
+// Sample-level helpers, one per (mode, kernel), built once so each name has one requirement.
+const cache = new Map<string, Requirement>();
+function sampleHelper(mode: Mode, kernel: Requirement): Requirement {
+  const suffix = kernel.name.replace(/^smin/, '');
+  const name = `opSmooth${mode}${suffix}`;
+  let req = cache.get(name);
+  if (req) return req;
+  const k = kernel.name;
+  const body = mode === 'Union'
+    ? `return blendSamples(a, b, ${k}(a.d, b.d, k));`
+    : `let r: vec2f = ${k}(-a.d, ${mode === 'Intersection' ? '-b.d' : 'b.d'}, k);\n  return blendSamples(a, b, vec2f(-r.x, r.y));`;
+  const doc = mode === 'Union' ? `Smooth union, ${suffix.toLowerCase()} kernel, blend thickness k.`
+    : mode === 'Intersection' ? `Smooth intersection, ${suffix.toLowerCase()} kernel: -smin(-a, -b).`
+      : `Smooth subtraction of b from a, ${suffix.toLowerCase()} kernel: -smin(-a, b).`;
+  req = wgslHelper(doc, `fn ${name}(a: Sample, b: Sample, k: f32) -> Sample {\n  ${body}\n}`, [sampleStruct, kernel, blendSamples]);
+  cache.set(name, req);
+  return req;
+}
 
-const opSmoothIntersection = helperFn('opSmoothIntersection', deps, params, sampleType, [
-  let_('r', t.vec2f, call('sminQuadratic', neg(member(a, 'd')), neg(member(b, 'd')), k)),
-  ret(call('blendSamples', a, b, vec2(neg(member(r, 'x')), member(r, 'y')))),
-], 'Smooth intersection with blend thickness k: -smin(-a, -b).');
+function smoothCombine(mode: Mode) {
+  return (ctx: EmitContext, acc: ReturnType<typeof call>, next: ReturnType<typeof call>) => {
+    const req = sampleHelper(mode, kernelFor(ctx.option('kernel')));
+    ctx.require(req);
+    return call(req.name, acc, next, ctx.param('k'));
+  };
+}
 
-const opSmoothSubtraction = helperFn('opSmoothSubtraction', deps, params, sampleType, [
-  let_('r', t.vec2f, call('sminQuadratic', neg(member(a, 'd')), member(b, 'd'), k)),
-  ret(call('blendSamples', a, b, vec2(neg(member(r, 'x')), member(r, 'y')))),
-], 'Smooth subtraction of b from a with blend thickness k: -smin(-a, b).');
-
-const citation = 'Inigo Quilez, "smooth minimum", quadratic polynomial, normalised — https://iquilezles.org/articles/smin/';
+const citation = 'Inigo Quilez, "smooth minimum", normalised kernels — https://iquilezles.org/articles/smin/';
+const signature = { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' } as const;
 
 export const smoothUnion: CombinerOp = {
   kind: 'smoothUnion',
   category: 'combiner',
   label: 'Smooth union',
   description: 'All children, blended where they meet; colours blend with the shapes.',
-  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
-  params: [blendParam],
+  signature,
+  params: [blendParam, kernelParam],
   exactness: 'bound',
   citation,
-  combine: (ctx, acc, next) => {
-    ctx.require(opSmoothUnion);
-    return call('opSmoothUnion', acc, next, ctx.param('k'));
-  },
+  combine: smoothCombine('Union'),
   bounds: (_params, children) => unionBounds(children),
 };
 
@@ -53,14 +60,11 @@ export const smoothIntersection: CombinerOp = {
   category: 'combiner',
   label: 'Smooth intersection',
   description: 'Where all children overlap, with rounded seams.',
-  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
-  params: [blendParam],
+  signature,
+  params: [blendParam, kernelParam],
   exactness: 'bound',
   citation,
-  combine: (ctx, acc, next) => {
-    ctx.require(opSmoothIntersection);
-    return call('opSmoothIntersection', acc, next, ctx.param('k'));
-  },
+  combine: smoothCombine('Intersection'),
   bounds: (_params, children) => unionBounds(children),
 };
 
@@ -69,13 +73,10 @@ export const smoothSubtraction: CombinerOp = {
   category: 'combiner',
   label: 'Smooth subtraction',
   description: 'The first child with later children carved out, with rounded edges.',
-  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
-  params: [blendParam],
+  signature,
+  params: [blendParam, kernelParam],
   exactness: 'bound',
   citation,
-  combine: (ctx, acc, next) => {
-    ctx.require(opSmoothSubtraction);
-    return call('opSmoothSubtraction', acc, next, ctx.param('k'));
-  },
+  combine: smoothCombine('Subtraction'),
   bounds: (params, children) => unionBounds(children.slice(0, 1), params.k as number),
 };

@@ -7,7 +7,7 @@ export const subtraction: CombinerOp = {
   category: 'combiner',
   label: 'Subtraction',
   description: 'The first child with every later child carved out of it.',
-  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
+  signature: { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' },
   params: [],
   exactness: 'bound',
   citation: 'Inigo Quilez, "distance functions", opSubtraction — https://iquilezles.org/articles/distfunctions/',

@@ -7,7 +7,7 @@ export const union: CombinerOp = {
   category: 'combiner',
   label: 'Union',
   description: 'All children together: the nearest surface wins.',
-  signature: { children: 'sdf3-list', minChildren: 1, output: 'sdf3' },
+  signature: { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' },
   params: [],
   exactness: 'bound',
   citation: 'Inigo Quilez, "distance functions", opUnion — https://iquilezles.org/articles/distfunctions/',

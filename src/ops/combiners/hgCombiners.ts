@@ -1,0 +1,121 @@
+/**
+ * Chamfer, stairs and columns combiners from Mercury's hg_sdf. Each shape
+ * comes as union, intersection and subtraction; intersection and subtraction
+ * are built from the union by negation, as hg_sdf does. Colours are taken
+ * whole from the child nearer to its own surface.
+ */
+import { call, type Requirement } from '../../ast/index.ts';
+import { wgslHelper } from '../helper.ts';
+import { blendParam, numberParam } from '../params.ts';
+import { sampleStruct } from '../sample.ts';
+import type { CombinerOp, EmitContext, Exactness, ParamDecl } from '../types.ts';
+import { unionBounds } from './blend.ts';
+
+const pickSample = wgslHelper('A sample with distance d and the colour and id of whichever of a, b is nearer to its own surface.', `
+fn pickSample(a: Sample, b: Sample, d: f32) -> Sample {
+  if (abs(a.d) <= abs(b.d)) {
+    return Sample(d, a.color, a.id);
+  }
+  return Sample(d, b.color, b.id);
+}`, [sampleStruct]);
+
+const fChamfer = wgslHelper('hg_sdf fOpUnionChamfer: union with a 45° chamfer of size r.', `
+fn fOpUnionChamfer(a: f32, b: f32, r: f32) -> f32 {
+  return min(min(a, b), (a - r + b) * 0.7071067812);
+}`);
+
+const fStairs = wgslHelper('hg_sdf fOpUnionStairs: union with n steps across a blend of size r.', `
+fn fOpUnionStairs(a: f32, b: f32, r: f32, n0: f32) -> f32 {
+  let n: f32 = max(n0, 1.0);
+  let s: f32 = r / n;
+  let u: f32 = b - r;
+  let x: f32 = u - a + s;
+  let m: f32 = x - 2.0 * s * floor(x / (2.0 * s));
+  return min(min(a, b), 0.5 * (u + a + abs(m - s)));
+}`);
+
+const fColumns = wgslHelper('hg_sdf fOpUnionColumns: union with n round columns across a blend of size r.', `
+fn fOpUnionColumns(a: f32, b: f32, r: f32, n0: f32) -> f32 {
+  let n: f32 = max(floor(n0), 1.0);
+  if (a < r && b < r) {
+    let cr: f32 = r * 1.414213562 / ((n - 1.0) * 2.0 + 1.414213562);
+    var p: vec2f = (vec2f(a, b) + vec2f(b, -a)) * 0.7071067812;
+    p.x = p.x - 0.7071067812 * r + cr * 1.414213562;
+    if (n - 2.0 * floor(n / 2.0) == 1.0) {
+      p.y = p.y + cr;
+    }
+    let size: f32 = cr * 2.0;
+    let y: f32 = p.y + cr;
+    p.y = y - size * floor(y / size) - cr;
+    var result: f32 = length(p) - cr;
+    result = min(result, p.x);
+    result = min(result, a);
+    return min(result, b);
+  }
+  return min(a, b);
+}`);
+
+type Mode = 'union' | 'intersection' | 'subtraction';
+type Family = 'chamfer' | 'stairs' | 'columns';
+const distanceHelpers: Record<Family, Requirement> = { chamfer: fChamfer, stairs: fStairs, columns: fColumns };
+
+const cache = new Map<string, Requirement>();
+function sampleHelper(family: Family, mode: Mode): Requirement {
+  const name = `op${family[0]!.toUpperCase()}${family.slice(1)}${mode[0]!.toUpperCase()}${mode.slice(1)}`;
+  const cached = cache.get(name);
+  if (cached) return cached;
+  const f = distanceHelpers[family].name;
+  const extra = family === 'chamfer' ? '' : ', n';
+  const params = family === 'chamfer' ? 'r: f32' : 'r: f32, n: f32';
+  const expr = mode === 'union' ? `${f}(a.d, b.d, r${extra})`
+    : mode === 'intersection' ? `-${f}(-a.d, -b.d, r${extra})` : `-${f}(-a.d, b.d, r${extra})`;
+  const req = wgslHelper(`${family} ${mode} of two samples (hg_sdf).`,
+    `fn ${name}(a: Sample, b: Sample, ${params}) -> Sample {\n  return pickSample(a, b, ${expr});\n}`,
+    [sampleStruct, pickSample, distanceHelpers[family]]);
+  cache.set(name, req);
+  return req;
+}
+
+const stepsParam = (label: string, def: number): ParamDecl =>
+  numberParam('steps', label, def, 'How many steps or columns fill the blend.', 1, 16, [1, 8], 1);
+const sizeParam: ParamDecl = { ...blendParam, name: 'r', label: 'Size', help: 'Size of the blend region in scene units.' };
+
+const labels: Record<Mode, string> = { union: 'union', intersection: 'intersection', subtraction: 'subtraction' };
+const descriptions: Record<Family, string> = {
+  chamfer: 'joined by a flat 45° bevel',
+  stairs: 'joined by a flight of steps',
+  columns: 'joined by a row of round columns',
+};
+
+function combiner(family: Family, mode: Mode, exactness: Exactness): CombinerOp {
+  const kind = `${family}${mode[0]!.toUpperCase()}${mode.slice(1)}`;
+  const params = family === 'chamfer' ? [sizeParam] : [sizeParam, stepsParam(family === 'stairs' ? 'Steps' : 'Columns', 4)];
+  return {
+    kind,
+    category: 'combiner',
+    label: `${family[0]!.toUpperCase()}${family.slice(1)} ${labels[mode]}`,
+    description: `${mode === 'union' ? 'All children' : mode === 'intersection' ? 'Where all children overlap' : 'The first child minus the others'}, ${descriptions[family]}.`,
+    signature: { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' },
+    params,
+    exactness,
+    citation: `Mercury, hg_sdf, fOp${mode === 'subtraction' ? 'Difference' : mode[0]!.toUpperCase() + mode.slice(1)}${family[0]!.toUpperCase()}${family.slice(1)} — https://mercury.sexy/hg_sdf/`,
+    combine: (ctx: EmitContext, acc, next) => {
+      const req = sampleHelper(family, mode);
+      ctx.require(req);
+      const args = [acc, next, ctx.param('r')];
+      if (family !== 'chamfer') args.push(ctx.param('steps'));
+      return call(req.name, ...args);
+    },
+    bounds: (p, children) => (mode === 'subtraction' ? children[0] ?? null : unionBounds(children, p.r as number)),
+  };
+}
+
+export const chamferUnion = combiner('chamfer', 'union', 'bound');
+export const chamferIntersection = combiner('chamfer', 'intersection', 'bound');
+export const chamferSubtraction = combiner('chamfer', 'subtraction', 'bound');
+export const stairsUnion = combiner('stairs', 'union', 'bound');
+export const stairsIntersection = combiner('stairs', 'intersection', 'bound');
+export const stairsSubtraction = combiner('stairs', 'subtraction', 'bound');
+export const columnsUnion = combiner('columns', 'union', 'bound');
+export const columnsIntersection = combiner('columns', 'intersection', 'bound');
+export const columnsSubtraction = combiner('columns', 'subtraction', 'bound');
