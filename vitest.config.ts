@@ -4,6 +4,8 @@ export default defineConfig({
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',
-    testTimeout: 30000,
+    setupFiles: ['tests/helpers/setup.ts'],
+    testTimeout: 60000,
+    hookTimeout: 60000,
   },
 });

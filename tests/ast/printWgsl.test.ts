@@ -4,7 +4,7 @@ import {
   param, printWgsl, printWgslExpr, requirement, ret, structDecl, sub, types as t, update, var_, vec3, constDecl,
   RequirementSet, orderRequirements,
 } from '../../src/ast/index.ts';
-import { tintErrors } from '../helpers/dawn.ts';
+import { tintErrors } from '../helpers/gpu.ts';
 
 const a = ident('a');
 const b = ident('b');

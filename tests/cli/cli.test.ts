@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { runCli } from '../../src/cli/main.ts';
 import { defaultSceneJson } from '../../src/scene/index.ts';
-import { tintErrors } from '../helpers/dawn.ts';
+import { tintErrors } from '../helpers/gpu.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'isoform-cli-'));
 const file = (name: string, content: unknown) => {

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { compileScene, packValues, structureKey } from '../../src/codegen/index.ts';
 import { createDefaultScene, changeKind, setColor, setParam, setTransform, addNode, deleteNode, makeNode, type EditResult, type SceneDocument } from '../../src/scene/index.ts';
 import { raymarchWgsl } from '../../src/renderer/raymarchShader.ts';
-import { tintErrors } from '../helpers/dawn.ts';
+import { tintErrors } from '../helpers/gpu.ts';
 import { makeDoc, sceneOfSize } from '../helpers/scenes.ts';
 
 const ok = (r: EditResult): SceneDocument => {

@@ -1,11 +1,11 @@
 /**
  * The generated code computes the right numbers: scenes run on SwiftShader
- * (through Dawn) and are compared with the formulas written out in JS.
+ * (in Chromium) and are compared with the formulas written out in JS.
  */
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
 import type { SceneDocument } from '../../src/scene/index.ts';
-import { evaluateScene } from '../helpers/dawn.ts';
+import { evaluateScene } from '../helpers/gpu.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
 
 type V = [number, number, number];

@@ -12,6 +12,7 @@ export interface NodeSpec {
   scale?: number;
   color?: [number, number, number];
   children?: NodeSpec[];
+  modifiers?: { kind: string; params?: Record<string, ParamValue> }[];
 }
 
 export function nodeJson(s: NodeSpec): Record<string, unknown> {
@@ -20,7 +21,7 @@ export function nodeJson(s: NodeSpec): Record<string, unknown> {
     transform: { position: s.position ?? [0, 0, 0], rotation: s.rotation ?? [0, 0, 0], scale: s.scale ?? 1 },
     material: { color: s.color ?? (getOp(s.kind).category === 'combiner' ? [1, 1, 1] : [0.5, 0.5, 0.5]) },
     params: { ...defaultParams(getOp(s.kind)), ...s.params },
-    modifiers: [],
+    modifiers: (s.modifiers ?? []).map((m) => ({ kind: m.kind, params: m.params ?? {} })),
     children: (s.children ?? []).map(nodeJson),
   };
 }

@@ -2,7 +2,7 @@ import { iq, num, primitive3d } from '../define.ts';
 import { wgslHelper } from '../helper.ts';
 import { lengthParam, offsetParam } from '../params.ts';
 
-const helper = wgslHelper('Sphere of radius r cut flat above height h (exact).', `
+const helper = wgslHelper('The part of a sphere of radius r above the plane y = h (exact).', `
 fn sdCutSphere(p: vec3f, r: f32, h0: f32) -> f32 {
   let h: f32 = clamp(h0, -r, r);
   let w: f32 = sqrt(max(r * r - h * h, 0.0));
@@ -20,14 +20,14 @@ fn sdCutSphere(p: vec3f, r: f32, h0: f32) -> f32 {
 export const cutSphere = primitive3d({
   kind: 'cutSphere',
   label: 'Cut sphere',
-  description: 'A ball with the part above a height cut off flat.',
+  description: 'The cap of a ball above a flat cut: everything below the cut height is removed.',
   params: [
     lengthParam('radius', 'Radius', 0.5, 'Radius of the ball.'),
-    offsetParam('cutHeight', 'Cut height', 0.2, 'Height of the cut plane (between -radius and radius).', [-1, 1]),
+    offsetParam('cutHeight', 'Cut height', -0.2, 'Height of the cut plane (between -radius and radius); the ball above it remains.', [-1, 1]),
   ],
   exactness: 'exact',
   citation: iq('sdCutSphere'),
   helper,
   args: (ctx) => [ctx.param('radius'), ctx.param('cutHeight')],
-  bounds: (p) => { const r = num(p, 'radius'); return { min: [-r, -r, -r], max: [r, Math.max(-r, Math.min(r, num(p, 'cutHeight'))), r] }; },
+  bounds: (p) => { const r = num(p, 'radius'); return { min: [-r, Math.max(-r, Math.min(r, num(p, 'cutHeight'))), -r], max: [r, r, r] }; },
 });

@@ -8,6 +8,10 @@ fn sdRoundConeSegment(p: vec3f, a: vec3f, b: vec3f, r1: f32, r2: f32) -> f32 {
   let ba: vec3f = b - a;
   let l2: f32 = max(dot(ba, ba), 1e-12);
   let rr: f32 = r1 - r2;
+  if (rr * rr >= l2) {
+    // One sphere holds the other: the shape is the larger sphere.
+    return min(length(p - a) - r1, length(p - b) - r2);
+  }
   let a2: f32 = l2 - rr * rr;
   let il2: f32 = 1.0 / l2;
   let pa: vec3f = p - a;

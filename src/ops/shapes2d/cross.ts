@@ -3,14 +3,23 @@ import { wgslHelper } from '../helper.ts';
 import { lengthParam } from '../params.ts';
 import { construct, types as t } from '../../ast/index.ts';
 
-const helper = wgslHelper('Cross with arm half span b.x and half width b.y, grown by r (exact).', `
-fn sdCross(p0: vec2f, b: vec2f, r: f32) -> f32 {
+// Quilez's sdCross measures the inside from the inner corners only, which is
+// wrong where an arm's end is nearer (short, wide arms); this version takes
+// the nearer of the two, and is exact inside and out.
+const helper = wgslHelper('Cross with arm half span b.x and half width b.y (at most b.x), grown by r (exact).', `
+fn sdCross(p0: vec2f, b0: vec2f, r: f32) -> f32 {
   let a: vec2f = abs(p0);
   let p: vec2f = select(a, a.yx, a.y > a.x);
+  let b: vec2f = vec2f(b0.x, min(b0.y, b0.x));
   let q: vec2f = p - b;
-  let k: f32 = max(q.y, q.x);
-  let w: vec2f = select(vec2f(b.y - p.x, -k), q, k > 0.0);
-  return sign(k) * length(max(w, vec2f(0.0))) - r;
+  if (max(q.x, q.y) > 0.0) {
+    return length(max(q, vec2f(0.0))) - r;
+  }
+  var side: f32 = b.y - p.y;
+  if (p.x < b.y) {
+    side = length(b.y - p);
+  }
+  return -min(b.x - p.x, side) - r;
 }`);
 
 export const cross = primitive2d({
@@ -23,7 +32,7 @@ export const cross = primitive2d({
     lengthParam('rounding', 'Rounding', 0, 'Radius added around the outline.', [0, 0.3]),
   ],
   exactness: 'exact',
-  citation: iq('sdCross', '2d'),
+  citation: `${iq('sdCross', '2d')}, with the inside measured to the arm ends as well`,
   helper,
   args: (ctx) => [construct(t.vec2f, ctx.param('armLength'), ctx.param('armWidth')), ctx.param('rounding')],
   bounds: (p) => { const s = num(p, 'armLength') + num(p, 'rounding'); return flatBox(s, s); },

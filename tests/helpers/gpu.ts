@@ -1,0 +1,169 @@
+/**
+ * WebGPU for the unit tests: the system Chromium on SwiftShader, driven by
+ * playwright-core, one browser per test worker, reused across calls and
+ * closed after the file (see setup.ts). Dawn in Node (the `webgpu` package)
+ * did the same job but crashed at random on these 2-core machines, more often
+ * the larger the module; Chromium's GPU process compiles the same Tint and
+ * runs the same SwiftShader without that.
+ */
+import { createServer, type Server } from 'node:http';
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { assertChromium, chromiumArgs, chromiumPath } from '../../e2e/chromium.ts';
+
+export interface WgslMessage {
+  readonly type: string;
+  readonly line: number;
+  readonly column: number;
+  readonly message: string;
+}
+
+interface Session { browser: Browser; page: Page; server: Server }
+let session: Promise<Session> | null = null;
+
+async function open(): Promise<Session> {
+  assertChromium();
+  // navigator.gpu needs a secure context: a page served from localhost.
+  const server = createServer((_req, res) => { res.setHeader('content-type', 'text/html'); res.end('<!doctype html><title>isoform tests</title>'); });
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const port = (server.address() as { port: number }).port;
+  const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs, headless: true });
+  const page = await browser.newPage();
+  await page.goto(`http://localhost:${port}/`);
+  const ok = await page.evaluate(async () => {
+    const adapter = await navigator.gpu?.requestAdapter();
+    if (!adapter) return false;
+    (globalThis as unknown as { device: GPUDevice }).device = await adapter.requestDevice();
+    return true;
+  });
+  if (!ok) throw new Error('Chromium gave no WebGPU adapter: check the SwiftShader flags in e2e/chromium.ts');
+  return { browser, page, server };
+}
+
+function page(): Promise<Page> {
+  session ??= open();
+  return session.then((s) => s.page);
+}
+
+/** Closes the browser (called after each test file). */
+export async function closeGpu(): Promise<void> {
+  if (!session) return;
+  const s = await session;
+  session = null;
+  await s.browser.close();
+  s.server.close();
+}
+
+/** Compiles WGSL with Chromium's Tint and returns its messages (errors and warnings). */
+export async function tintMessages(code: string): Promise<WgslMessage[]> {
+  return (await page()).evaluate(async (code) => {
+    const device = (globalThis as unknown as { device: GPUDevice }).device;
+    const info = await device.createShaderModule({ code }).getCompilationInfo();
+    return info.messages.map((m) => ({ type: m.type, line: m.lineNum, column: m.linePos, message: m.message }));
+  }, code);
+}
+
+export async function tintErrors(code: string): Promise<string[]> {
+  return (await tintMessages(code)).filter((m) => m.type === 'error').map((m) => `${m.line}:${m.column} ${m.message}`);
+}
+
+interface ComputeRequest {
+  code: string;
+  buffers: { binding: number; data: number[] }[];
+  workgroups: number;
+  resultBinding: number;
+  resultBytes: number;
+}
+
+/** Runs a compute shader (entry point `main`) and reads back the result buffer as floats. */
+async function compute(req: ComputeRequest): Promise<number[]> {
+  const out = await (await page()).evaluate(async (req) => {
+    const d = (globalThis as unknown as { device: GPUDevice }).device;
+    const module = d.createShaderModule({ code: req.code });
+    const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === 'error');
+    if (errors.length > 0) return `WGSL errors: ${errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('; ')}`;
+    d.pushErrorScope('validation');
+    const pipeline = await d.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'main' } });
+    const entries: GPUBindGroupEntry[] = req.buffers.map(({ binding, data }) => {
+      const f = new Float32Array(data);
+      const buffer = d.createBuffer({ size: Math.max(16, f.byteLength), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+      d.queue.writeBuffer(buffer, 0, f);
+      return { binding, resource: { buffer } };
+    });
+    const results = d.createBuffer({ size: req.resultBytes, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
+    const readback = d.createBuffer({ size: req.resultBytes, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+    entries.push({ binding: req.resultBinding, resource: { buffer: results } });
+    const enc = d.createCommandEncoder();
+    const pass = enc.beginComputePass();
+    pass.setPipeline(pipeline);
+    pass.setBindGroup(0, d.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries }));
+    pass.dispatchWorkgroups(req.workgroups);
+    pass.end();
+    enc.copyBufferToBuffer(results, 0, readback, 0, req.resultBytes);
+    d.queue.submit([enc.finish()]);
+    const error = await d.popErrorScope();
+    if (error) return `WebGPU error: ${error.message}`;
+    await readback.mapAsync(GPUMapMode.READ);
+    const floats = Array.from(new Float32Array(readback.getMappedRange()));
+    readback.unmap();
+    for (const b of [results, readback]) b.destroy();
+    return floats;
+  }, req);
+  if (typeof out === 'string') throw new Error(out);
+  return out;
+}
+
+export interface EvaluatedSample {
+  d: number;
+  color: [number, number, number];
+  id: number;
+}
+
+/** A node function to evaluate: its name and whether it takes a 2D point (p.xy). */
+export interface NodeCall {
+  readonly fn: string;
+  readonly dim: 2 | 3;
+}
+
+/**
+ * Evaluates node functions of one scene module, each at its own points, in
+ * one dispatch: results[c][i] is call c at points[c][i].
+ */
+export async function evaluateNodes(
+  sceneWgsl: string, values: Float32Array, calls: readonly NodeCall[], points: readonly (readonly (readonly number[])[])[],
+): Promise<EvaluatedSample[][]> {
+  const perCase = points[0]!.length;
+  if (points.some((p) => p.length !== perCase)) throw new Error('every call needs the same number of points');
+  const branches = calls.map((c, i) => `  if (c == ${i}u) { return ${c.fn}(${c.dim === 2 ? 'p.xy' : 'p'}); }`).join('\n');
+  const total = calls.length * perCase;
+  const code = `${sceneWgsl}
+@group(0) @binding(2) var<storage, read> points: array<vec4f>;
+@group(0) @binding(3) var<storage, read_write> results: array<vec4f>;
+fn evalCase(c: u32, p: vec3f) -> Sample {
+${branches}
+  return Sample(0.0, vec3f(0.0), 0u);
+}
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3u) {
+  let i = gid.x;
+  if (i >= ${total}u) { return; }
+  let s = evalCase(i / ${perCase}u, points[i].xyz);
+  results[i * 2u] = vec4f(s.d, s.color);
+  results[i * 2u + 1u] = vec4f(f32(s.id), 0.0, 0.0, 0.0);
+}
+`;
+  const buffers = [{ binding: 2, data: points.flatMap((ps) => ps.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0])) }];
+  if (sceneWgsl.includes('> values:')) buffers.push({ binding: 1, data: Array.from(values) });
+  const out = await compute({ code, buffers, workgroups: Math.ceil(total / 64), resultBinding: 3, resultBytes: total * 32 });
+  return calls.map((_, c) => points[c]!.map((_, i) => {
+    const o = (c * perCase + i) * 8;
+    return { d: out[o]!, color: [out[o + 1]!, out[o + 2]!, out[o + 3]!] as [number, number, number], id: out[o + 4]! };
+  }));
+}
+
+/** Runs `sceneSample` of a scene module at each point and returns distance, colour and picking id. */
+export async function evaluateScene(
+  sceneWgsl: string, values: Float32Array, points: readonly (readonly [number, number, number])[],
+): Promise<EvaluatedSample[]> {
+  const [out] = await evaluateNodes(sceneWgsl, values, [{ fn: 'sceneSample', dim: 3 }], [points]);
+  return out!;
+}

@@ -1,0 +1,201 @@
+/**
+ * Test cases for every op: parameter sets (the defaults and seeded random
+ * valid values), the scene node that exercises the op, sample points around
+ * it, and the CPU reference of the whole node.
+ */
+import {
+  defaultParams, getModifier, getOp, modifierKinds, opKinds, type Aabb, type ParamDecl, type ParamValue, type ParamValues,
+} from '../../src/ops/index.ts';
+import type { NodeSpec } from '../helpers/scenes.ts';
+import { combiners } from '../reference/combiners.ts';
+import { modifiers, type Field } from '../reference/modifiers.ts';
+import { primitives3d } from '../reference/primitives3d.ts';
+import { shapes2d } from '../reference/shapes2d.ts';
+import { boxDist, type V2, type V3 } from '../reference/vec.ts';
+
+/** A small deterministic PRNG (mulberry32), so failures reproduce. */
+export function rng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/** A random valid value for a parameter: within its slider range and hard limits. */
+export function randomValue(decl: ParamDecl, r: () => number): ParamValue {
+  const within = (lo: number, hi: number) => lo + (hi - lo) * r();
+  switch (decl.type) {
+    case 'float': {
+      const [lo, hi] = decl.range ?? [decl.min ?? -1, decl.max ?? 1];
+      let x = within(Math.max(lo, decl.min ?? -Infinity), Math.min(hi, decl.max ?? Infinity));
+      if ((decl.step ?? 0) >= 1) x = Math.round(x);
+      return decl.min !== undefined && x < decl.min ? decl.min : x;
+    }
+    case 'vec3': {
+      const lo = decl.min ?? -0.7;
+      const v = [0, 1, 2].map(() => within(Math.max(lo, decl.min === 0 ? 0.05 : lo), 0.7));
+      return decl.unit === 'none' && decl.min === 0 ? v.map((x) => Math.round(x * 3)) : v;
+    }
+    case 'int':
+      return Math.min(decl.min + Math.floor(r() * 3), decl.max);
+    case 'enum':
+      return decl.options[Math.floor(r() * decl.options.length)]!.value;
+    case 'bool':
+      return r() < 0.5;
+  }
+}
+
+export function randomParams(decls: readonly ParamDecl[], r: () => number): Record<string, ParamValue> {
+  const out: Record<string, ParamValue> = {};
+  for (const d of decls) out[d.name] = randomValue(d, r);
+  return out;
+}
+
+/**
+ * Random values that honour what an op's declaration cannot say: a quad is
+ * exact only when planar and convex, so its fourth corner completes a
+ * parallelogram.
+ */
+const fixups: Record<string, (p: Record<string, ParamValue>) => Record<string, ParamValue>> = {
+  quad: (p) => {
+    const [a, b, c] = [p.a, p.b, p.c] as number[][];
+    return { ...p, d: a!.map((x, i) => x + c![i]! - b![i]!) };
+  },
+};
+
+export interface OpCase {
+  /** For messages: `box #1`. */
+  readonly label: string;
+  readonly kind: string;
+  readonly params: ParamValues;
+  /** The node under test (its function is evaluated in the node's parent frame). */
+  readonly node: NodeSpec;
+  /** Dimension of the node's field. */
+  readonly dim: 2 | 3;
+  /** The CPU reference of the node (distance), and of the colour weight for combiners. */
+  readonly reference: (p: readonly number[]) => number;
+  readonly weight?: (p: readonly number[]) => number;
+  /** Where to sample: the op's bounds, or a default box for unbounded ops. */
+  readonly region: Aabb;
+}
+
+const SETS = 3;
+const paramSets = (decls: readonly ParamDecl[], seed: number): Record<string, ParamValue>[] => {
+  const r = rng(seed);
+  return [defaultParams({ params: decls }), ...Array.from({ length: SETS - 1 }, () => randomParams(decls, r))];
+};
+const setsFor = (kind: string, decls: readonly ParamDecl[]) => paramSets(decls, hash(kind)).map((p) => fixups[kind]?.(p) ?? p);
+const hash = (s: string) => [...s].reduce((h, c) => (h * 31 + c.charCodeAt(0)) >>> 0, 7);
+const around = (b: Aabb | null, dim: 2 | 3): Aabb => {
+  if (!b) return { min: [-1.5, -1.5, dim === 3 ? -1.5 : 0], max: [1.5, 1.5, dim === 3 ? 1.5 : 0] };
+  const pad = b.max.map((x, i) => Math.max(0.3, 0.5 * (x - b.min[i]!)));
+  return {
+    min: [b.min[0] - pad[0]!, b.min[1] - pad[1]!, dim === 3 ? b.min[2] - pad[2]! : 0],
+    max: [b.max[0] + pad[0]!, b.max[1] + pad[1]!, dim === 3 ? b.max[2] + pad[2]! : 0],
+  };
+};
+
+let nextId = 2;
+const id = () => `n${nextId++}`;
+
+export function primitiveCases(category: 'primitive' | 'primitive2d'): OpCase[] {
+  return opKinds.filter((k) => getOp(k).category === category).flatMap((kind) => {
+    const op = getOp(kind);
+    const dim = category === 'primitive' ? 3 : 2;
+    return setsFor(kind, op.params).map((params, i) => {
+      const ref = dim === 3 ? primitives3d[kind] : shapes2d[kind];
+      if (!ref) throw new Error(`no CPU reference for ${kind}`);
+      return {
+        label: `${kind} #${i}`, kind, params, dim, node: { kind, id: id(), params },
+        reference: (p: readonly number[]) => (dim === 3 ? (ref as (p: V3, q: ParamValues) => number)(p as V3, params)
+          : (ref as (p: V2, q: ParamValues) => number)([p[0]!, p[1]!], params)),
+        region: around(op.bounds(params), dim),
+      } satisfies OpCase;
+    });
+  });
+}
+
+// The two children every combiner case combines.
+const ballAt: V3 = [-0.25, 0, 0];
+const brickAt: V3 = [0.3, 0.1, 0];
+const brick: V3 = [0.4, 0.3, 0.35];
+const ball = (p: readonly number[]) => Math.hypot(p[0]! - ballAt[0], p[1]! - ballAt[1], p[2]! - ballAt[2]) - 0.5;
+const brickRef = (p: readonly number[]) => boxDist([p[0]! - brickAt[0], p[1]! - brickAt[1], p[2]! - brickAt[2]], brick);
+
+export function combinerCases(): OpCase[] {
+  return opKinds.filter((k) => getOp(k).category === 'combiner').flatMap((kind) => {
+    const op = getOp(kind);
+    return paramSets(op.params, hash(kind)).map((params, i) => {
+      const ref = combiners[kind];
+      if (!ref) throw new Error(`no CPU reference for ${kind}`);
+      return {
+        label: `${kind} #${i}`, kind, params, dim: 3,
+        node: {
+          kind, id: id(), params, color: [1, 1, 1], children: [
+            { kind: 'sphere', id: id(), params: { radius: 0.5 }, position: ballAt, color: [1, 0, 0] },
+            { kind: 'box', id: id(), params: { halfExtents: brick }, position: brickAt, color: [0, 0, 1] },
+          ],
+        },
+        reference: (p: readonly number[]) => ref(ball(p), brickRef(p), params).d,
+        weight: (p: readonly number[]) => ref(ball(p), brickRef(p), params).w,
+        region: { min: [-1.3, -1, -1], max: [1.3, 1, 1] },
+      } satisfies OpCase;
+    });
+  });
+}
+
+// The field each modifier case wraps: a box off the origin in 3D (a sphere off the
+// axis for the polar one), a rectangle in 2D.
+const inner3: V3 = [0.15, 0.05, -0.05];
+const inner3Size: V3 = [0.3, 0.25, 0.2];
+const inner2: V2 = [0.1, 0.05];
+const inner2Size: V2 = [0.3, 0.2];
+const field3: Field = (p) => boxDist([p[0]! - inner3[0], p[1]! - inner3[1], p[2]! - inner3[2]], inner3Size);
+const field2: Field = (p) => boxDist([p[0]! - inner2[0], p[1]! - inner2[1]], inner2Size);
+const polarAt: V3 = [0.6, 0, 0];
+const polarField: Field = (p) => Math.hypot(p[0]! - polarAt[0], p[1]!, p[2]!) - 0.2;
+
+/**
+ * One case per modifier and parameter set, in 3D where it takes 3D fields and
+ * in 2D (then extruded) where it takes 2D ones.
+ */
+export function modifierCases(): OpCase[] {
+  return modifierKinds.flatMap((kind) => {
+    const mod = getModifier(kind);
+    const ref = modifiers[kind];
+    if (!ref) throw new Error(`no CPU reference for ${kind}`);
+    return paramSets(mod.params, hash(kind)).flatMap((params, i): OpCase[] => {
+      const out: OpCase[] = [];
+      if (mod.signature.input.includes('sdf3')) {
+        const polar = kind === 'polarRepeat';
+        const inner = polar ? polarField : field3;
+        const child: NodeSpec = polar
+          ? { kind: 'sphere', id: id(), params: { radius: 0.2 }, position: polarAt }
+          : { kind: 'box', id: id(), params: { halfExtents: inner3Size }, position: inner3 };
+        out.push({
+          label: `${kind} #${i}`, kind, params, dim: 3,
+          node: { kind: 'union', id: id(), modifiers: [{ kind, params }], children: [child] },
+          reference: (p) => ref(inner, [...p], params),
+          region: around(mod.bounds(params, { min: [-0.6, -0.6, -0.6], max: [0.8, 0.6, 0.6] }), 3),
+        });
+      }
+      if (mod.signature.input.includes('sdf2')) {
+        const toThree = mod.signature.output === 'sdf3';
+        const child: NodeSpec = { kind: 'rectangle', id: id(), params: { halfWidth: inner2Size[0], halfHeight: inner2Size[1] }, position: [...inner2, 0] };
+        const extrude = { kind: 'extrude', params: { halfHeight: 0.2 } };
+        out.push({
+          label: `${kind} (2D) #${i}`, kind, params, dim: 3,
+          node: { kind: 'union', id: id(), modifiers: toThree ? [{ kind, params }] : [{ kind, params }, extrude], children: [child] },
+          reference: (p) => (toThree ? ref(field2, [...p], params)
+            : modifiers.extrude!((q) => ref(field2, q, params), [...p], extrude.params)),
+          region: around(toThree ? mod.bounds(params, { min: [-0.3, -0.3, 0], max: [0.5, 0.3, 0] }) : null, 3),
+        });
+      }
+      return out;
+    });
+  });
+}

@@ -1,0 +1,75 @@
+/** CPU references for the modifiers: each wraps an inner field (a function of a 2D or 3D point). */
+import type { ParamValues } from '../../src/ops/index.ts';
+import { DEG, type Vn } from './vec.ts';
+import { fbm } from './noise.ts';
+
+export type Field = (p: Vn) => number;
+type Ref = (inner: Field, p: Vn, q: ParamValues) => number;
+const n = (q: ParamValues, k: string) => q[k] as number;
+const v = (q: ParamValues, k: string) => q[k] as unknown as number[];
+
+export const modifiers: Record<string, Ref> = {
+  round: (f, p, q) => f(p) - n(q, 'radius'),
+  onion: (f, p, q) => {
+    let d = f(p);
+    for (let i = 0; i < n(q, 'layers'); i++) d = Math.abs(d) - n(q, 'thickness') / 2 ** i;
+    return d;
+  },
+  elongate: (f, p, q) => {
+    // Move each half out by h: the point is pulled back towards the node origin by up to h per axis.
+    const h = v(q, 'extent');
+    const inner = p.map((x, i) => x - Math.max(-h[i]!, Math.min(h[i]!, x)));
+    const depth = Math.min(Math.max(...p.map((x, i) => Math.abs(x) - h[i]!)), 0);
+    return f(inner) + depth;
+  },
+  twist: (f, p, q) => {
+    const a = n(q, 'amount') * DEG * p[1]!;
+    const c = Math.cos(a), s = Math.sin(a);
+    return f([c * p[0]! - s * p[2]!, p[1]!, s * p[0]! + c * p[2]!]);
+  },
+  bend: (f, p, q) => {
+    const a = n(q, 'amount') * DEG * p[0]!;
+    const c = Math.cos(a), s = Math.sin(a);
+    return f([c * p[0]! - s * p[1]!, s * p[0]! + c * p[1]!, p[2]!]);
+  },
+  repeat: (f, p, q) => {
+    const s = v(q, 'period');
+    return f(p.map((x, i) => (s[i]! > 0 ? x - s[i]! * Math.round(x / s[i]!) : x)));
+  },
+  limitedRepeat: (f, p, q) => {
+    // The nearest of every copy: brute force over the whole block.
+    const s = v(q, 'period'), l = v(q, 'count').map((c) => Math.floor(c + 0.5));
+    if (!q.neighbours) {
+      // Without neighbour checking only the copy whose cell holds the point counts.
+      return f(p.map((x, i) => x - s[i]! * Math.max(-l[i]!, Math.min(l[i]!, Math.floor(x / s[i]! + 0.5)))));
+    }
+    const ranges = p.map((_, i) => Array.from({ length: 2 * l[i]! + 1 }, (_, k) => k - l[i]!));
+    let best = Infinity;
+    const visit = (i: number, offset: number[]) => {
+      if (i === p.length) { best = Math.min(best, f(p.map((x, j) => x - s[j]! * offset[j]!))); return; }
+      for (const k of ranges[i]!) visit(i + 1, [...offset, k]);
+    };
+    visit(0, []);
+    return best;
+  },
+  polarRepeat: (f, p, q) => {
+    const count = Math.max(Math.floor(n(q, 'count') + 0.5), 1);
+    const an = (2 * Math.PI) / count;
+    const a = Math.atan2(p[2]!, p[0]!);
+    const b = a - an * Math.round(a / an);
+    const r = Math.hypot(p[0]!, p[2]!);
+    return f([r * Math.cos(b), p[1]!, r * Math.sin(b)]);
+  },
+  mirror: (f, p, q) => {
+    const k = n(q, 'smoothness');
+    return f(p.map((x, i) => (q[['x', 'y', 'z'][i]!] ? Math.sqrt(x * x + k * k) : x)));
+  },
+  scale: (f, p, q) => f(p.map((x) => x / n(q, 'factor'))) * n(q, 'factor'),
+  invert: (f, p) => -f(p),
+  displace: (f, p, q) => f(p) + n(q, 'amplitude') * fbm(p as [number, number, number], n(q, 'frequency'), n(q, 'octaves'), q.noise as string),
+  extrude: (f, p, q) => {
+    const w = [f([p[0]!, p[1]!]), Math.abs(p[2]!) - n(q, 'halfHeight')];
+    return Math.min(Math.max(w[0]!, w[1]!), 0) + Math.hypot(Math.max(w[0]!, 0), Math.max(w[1]!, 0));
+  },
+  revolve: (f, p, q) => f([Math.hypot(p[0]!, p[2]!) - n(q, 'offset'), p[1]!]),
+};
