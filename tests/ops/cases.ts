@@ -5,6 +5,7 @@
  */
 import {
   defaultParams, getModifier, getOp, modifierKinds, opKinds, type Aabb, type ParamDecl, type ParamValue, type ParamValues,
+  type PrimitiveOp,
 } from '../../src/ops/index.ts';
 import type { NodeSpec } from '../helpers/scenes.ts';
 import { combiners } from '../reference/combiners.ts';
@@ -81,6 +82,8 @@ export interface OpCase {
   readonly weight?: (p: readonly number[]) => number;
   /** Where to sample: the op's bounds, or a default box for unbounded ops. */
   readonly region: Aabb;
+  /** For modifier cases: the bounds of the field it wraps. */
+  readonly innerBounds?: Aabb;
 }
 
 const SETS = 3;
@@ -113,17 +116,22 @@ export function primitiveCases(category: 'primitive' | 'primitive2d'): OpCase[] 
         label: `${kind} #${i}`, kind, params, dim, node: { kind, id: id(), params },
         reference: (p: readonly number[]) => (dim === 3 ? (ref as (p: V3, q: ParamValues) => number)(p as V3, params)
           : (ref as (p: V2, q: ParamValues) => number)([p[0]!, p[1]!], params)),
-        region: around(op.bounds(params), dim),
+        region: around((op as PrimitiveOp).bounds(params), dim),
       } satisfies OpCase;
     });
   });
 }
 
 // The two children every combiner case combines.
-const ballAt: V3 = [-0.25, 0, 0];
-const brickAt: V3 = [0.3, 0.1, 0];
+const ballAt: V3 = [-0.15, 0, 0];
+const brickAt: V3 = [0.15, 0.05, 0];
 const brick: V3 = [0.4, 0.3, 0.35];
 const ball = (p: readonly number[]) => Math.hypot(p[0]! - ballAt[0], p[1]! - ballAt[1], p[2]! - ballAt[2]) - 0.5;
+/** Bounds of the two children every combiner case combines. */
+export const combinerChildBounds: Aabb[] = [
+  { min: [ballAt[0] - 0.5, ballAt[1] - 0.5, ballAt[2] - 0.5], max: [ballAt[0] + 0.5, ballAt[1] + 0.5, ballAt[2] + 0.5] },
+  { min: [brickAt[0] - brick[0], brickAt[1] - brick[1], brickAt[2] - brick[2]], max: [brickAt[0] + brick[0], brickAt[1] + brick[1], brickAt[2] + brick[2]] },
+];
 const brickRef = (p: readonly number[]) => boxDist([p[0]! - brickAt[0], p[1]! - brickAt[1], p[2]! - brickAt[2]], brick);
 
 export function combinerCases(): OpCase[] {
@@ -135,7 +143,7 @@ export function combinerCases(): OpCase[] {
       return {
         label: `${kind} #${i}`, kind, params, dim: 3,
         node: {
-          kind, id: id(), params, color: [1, 1, 1], children: [
+          kind, id: id(), params, color: [1, 1, 1], children: <NodeSpec[]>[
             { kind: 'sphere', id: id(), params: { radius: 0.5 }, position: ballAt, color: [1, 0, 0] },
             { kind: 'box', id: id(), params: { halfExtents: brick }, position: brickAt, color: [0, 0, 1] },
           ],
@@ -197,5 +205,31 @@ export function modifierCases(): OpCase[] {
       }
       return out;
     });
+  });
+}
+
+/**
+ * Cases for checking what modifiers claim (exactness, bounds), with children
+ * that meet each claim's condition: symmetric about the node origin, on the
+ * positive side of mirror planes, a 2D disc off the axis for revolve.
+ */
+export function modifierClaimCases(): OpCase[] {
+  return modifierKinds.map((kind) => {
+    const mod = getModifier(kind);
+    const ref = modifiers[kind]!;
+    const params = defaultParams(mod);
+    const twoD = mod.signature.output === 'sdf3' && !mod.signature.input.includes('sdf3');
+    const at: V3 = kind === 'mirror' ? [0.4, 0.3, 0.3] : kind === 'polarRepeat' ? [0.6, 0, 0] : twoD ? [0.1, 0.05, 0] : [0, 0, 0];
+    const r = 0.25;
+    const inner: Field = twoD ? (p) => Math.hypot(p[0]! - at[0], p[1]! - at[1]) - r : (p) => Math.hypot(p[0]! - at[0], p[1]! - at[1], p[2]! - at[2]) - r;
+    const innerBox: Aabb = { min: [at[0] - r, at[1] - r, twoD ? 0 : at[2] - r], max: [at[0] + r, at[1] + r, twoD ? 0 : at[2] + r] };
+    const child: NodeSpec = { kind: twoD ? 'circle' : 'sphere', id: id(), params: { radius: r }, position: at };
+    return {
+      label: `${kind} (defaults)`, kind, params, dim: 3,
+      node: { kind: 'union', id: id(), modifiers: [{ kind, params }], children: [child] },
+      reference: (p) => ref(inner, [...p], params),
+      region: around(mod.bounds(params, innerBox), 3),
+      innerBounds: innerBox,
+    };
   });
 }

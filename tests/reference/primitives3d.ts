@@ -27,7 +27,7 @@ export const primitives3d: Record<string, Ref> = {
     return boxDist(p, v(q, 'halfExtents').map((x) => x - r)) - r;
   },
   boxFrame: (p0, q) => {
-    const b = v(q, 'halfExtents'), e = n(q, 'thickness');
+    const b = v(q, 'halfExtents'), e = Math.min(n(q, 'thickness'), 0.5 * Math.min(...b));
     const p = sub(vabs(p0), b);
     const w = p.map((x) => Math.abs(x + e) - e) as V3;
     const part = (a: V3) => len(a.map((x) => Math.max(x, 0))) + Math.min(Math.max(...a), 0);
@@ -199,20 +199,17 @@ export const primitives3d: Record<string, Ref> = {
     const k = clamp(0.5 * (r[2] - r[1] + s), 0, s);
     return len([r[0], r[1] - s + k, r[2] - k]);
   },
-  pyramid: (p0, q) => {
-    const w = n(q, 'base');
-    const p = scale(p0, 1 / w), h = n(q, 'height') / w;
-    const m2 = h * h + 0.25;
-    const a = [Math.abs(p[0]), Math.abs(p[2])];
-    const s0 = a[1]! > a[0]! ? [a[1]!, a[0]!] : a;
-    const xz = [s0[0]! - 0.5, s0[1]! - 0.5];
-    const qq: V3 = [xz[1]!, h * p[1] - 0.5 * xz[0]!, h * xz[0]! + 0.5 * p[1]];
-    const s = Math.max(-qq[0], 0);
-    const t = clamp((qq[1] - 0.5 * xz[1]!) / (m2 + 0.25), 0, 1);
-    const da = m2 * (qq[0] + s) ** 2 + qq[1] ** 2;
-    const db = m2 * (qq[0] + 0.5 * t) ** 2 + (qq[1] - m2 * t) ** 2;
-    const d2 = Math.min(qq[1], -qq[0] * m2 - qq[1] * 0.5) > 0 ? 0 : Math.min(da, db);
-    return Math.sqrt((d2 + qq[2] ** 2) / m2) * sign(Math.max(qq[2], -p[1])) * w;
+  pyramid: (p, q) => {
+    // Four side triangles and the base square (two triangles); inside is above the base and under every side.
+    const w = n(q, 'base') / 2, h = n(q, 'height');
+    const apex: V3 = [0, h, 0];
+    const c: V3[] = [[w, 0, w], [-w, 0, w], [-w, 0, -w], [w, 0, -w]];
+    const d = Math.min(
+      ...c.map((x, i) => triangleDist(p, x, c[(i + 1) % 4]!, apex)),
+      triangleDist(p, c[0]!, c[1]!, c[2]!), triangleDist(p, c[0]!, c[2]!, c[3]!),
+    );
+    const inside = p[1] > 0 && Math.max(Math.abs(p[0]), Math.abs(p[2])) < w * (1 - p[1] / h);
+    return inside ? -d : d;
   },
   triangle: (p, q) => triangleDist(p, v(q, 'a'), v(q, 'b'), v(q, 'c')) - n(q, 'thickness'),
   quad: (p, q) => Math.min(

@@ -75,7 +75,6 @@ export const shapes2d: Record<string, Ref> = {
   },
   cross: (p, q) => {
     const a = n(q, 'armLength'), w = Math.min(n(q, 'armWidth'), a);
-    const poly: V2[] = [[w, w], [w, a], [-w, a], [-w, w], [-a, w], [-a, -w], [-w, -w], [-w, -a], [w, -a], [w, -w], [a, -w], [a, w]];
-    return polygonSd(p, poly) - n(q, 'rounding');
+    return polygonSd(p, [[w, w], [w, a], [-w, a], [-w, w], [-a, w], [-a, -w], [-w, -w], [-w, -a], [w, -a], [w, -w], [a, -w], [a, w]]);
   },
 };

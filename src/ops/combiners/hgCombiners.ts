@@ -98,6 +98,7 @@ function combiner(family: Family, mode: Mode, exactness: Exactness): CombinerOp 
     signature: { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' },
     params,
     exactness,
+    ...(exactness === 'approximate' ? { exactnessNote: '1-Lipschitz only where the two surfaces meet at about a right angle' } : {}),
     citation: `Mercury, hg_sdf, fOp${mode === 'subtraction' ? 'Difference' : mode[0]!.toUpperCase() + mode.slice(1)}${family[0]!.toUpperCase()}${family.slice(1)} — https://mercury.sexy/hg_sdf/`,
     combine: (ctx: EmitContext, acc, next) => {
       const req = sampleHelper(family, mode);
@@ -110,12 +111,15 @@ function combiner(family: Family, mode: Mode, exactness: Exactness): CombinerOp 
   };
 }
 
-export const chamferUnion = combiner('chamfer', 'union', 'bound');
-export const chamferIntersection = combiner('chamfer', 'intersection', 'bound');
-export const chamferSubtraction = combiner('chamfer', 'subtraction', 'bound');
+// Measured (tests/ops/claims.test.ts): the chamfer and columns terms have gradients
+// up to √2 where the two surfaces face the same way, so they are approximate;
+// the stairs stay within the distance.
+export const chamferUnion = combiner('chamfer', 'union', 'approximate');
+export const chamferIntersection = combiner('chamfer', 'intersection', 'approximate');
+export const chamferSubtraction = combiner('chamfer', 'subtraction', 'approximate');
 export const stairsUnion = combiner('stairs', 'union', 'bound');
 export const stairsIntersection = combiner('stairs', 'intersection', 'bound');
 export const stairsSubtraction = combiner('stairs', 'subtraction', 'bound');
-export const columnsUnion = combiner('columns', 'union', 'bound');
-export const columnsIntersection = combiner('columns', 'intersection', 'bound');
-export const columnsSubtraction = combiner('columns', 'subtraction', 'bound');
+export const columnsUnion = combiner('columns', 'union', 'approximate');
+export const columnsIntersection = combiner('columns', 'intersection', 'approximate');
+export const columnsSubtraction = combiner('columns', 'subtraction', 'approximate');

@@ -52,7 +52,8 @@ export const smoothUnion: CombinerOp = {
   exactness: 'bound',
   citation,
   combine: smoothCombine('Union'),
-  bounds: (_params, children) => unionBounds(children),
+  // The blend adds up to k where the children meet.
+  bounds: (params, children) => unionBounds(children, params.k as number),
 };
 
 export const smoothIntersection: CombinerOp = {

@@ -2,7 +2,7 @@ import { iq, primitive3d, symmetricBox, v3 } from '../define.ts';
 import { wgslHelper } from '../helper.ts';
 import { extentsParam } from '../params.ts';
 
-const helper = wgslHelper('Ellipsoid with radii r: the k0 (k0 - 1) / k1 estimate (bound).', `
+const helper = wgslHelper('Ellipsoid with radii r: the k0 (k0 - 1) / k1 estimate (approximate).', `
 fn sdEllipsoid(p: vec3f, r: vec3f) -> f32 {
   let k0: f32 = length(p / r);
   let k1: f32 = length(p / (r * r));
@@ -19,7 +19,8 @@ export const ellipsoid = primitive3d({
   params: [
     { ...extentsParam('radii', 'Radii', [0.6, 0.35, 0.4], 'Radius along each local axis.'), min: 0.001 },
   ],
-  exactness: 'bound',
+  exactness: 'approximate',
+  exactnessNote: 'Quilez calls it a bound; measured, it overestimates the depth inside and is not 1-Lipschitz there',
   citation: iq('sdEllipsoid (bound)'),
   helper,
   args: (ctx) => [ctx.param('radii')],

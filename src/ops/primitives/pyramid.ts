@@ -15,7 +15,10 @@ fn sdPyramid(p0: vec3f, w: f32, h0: f32) -> f32 {
   let da: f32 = m2 * (q.x + s) * (q.x + s) + q.y * q.y;
   let db: f32 = m2 * (q.x + 0.5 * t) * (q.x + 0.5 * t) + (q.y - m2 * t) * (q.y - m2 * t);
   let d2: f32 = select(min(da, db), 0.0, min(q.y, -q.x * m2 - q.y * 0.5) > 0.0);
-  return sqrt((d2 + q.z * q.z) / m2) * sign(max(q.z, -p.y)) * w;
+  // Quilez's form measures the four sides only; the base square is nearer below it and just inside it.
+  let sides: f32 = sqrt((d2 + q.z * q.z) / m2);
+  let base: f32 = length(vec3f(max(a.x - 0.5, 0.0), p.y, max(a.y - 0.5, 0.0)));
+  return min(sides, base) * sign(max(q.z, -p.y)) * w;
 }`);
 
 export const pyramid = primitive3d({
@@ -27,7 +30,7 @@ export const pyramid = primitive3d({
     sizeParam('height', 'Height', 0.8, 'From the base to the apex.'),
   ],
   exactness: 'exact',
-  citation: iq('sdPyramid') + ', scaled to a base of any width',
+  citation: iq('sdPyramid') + ', scaled to a base of any width, with the base counted inside',
   helper,
   args: (ctx) => [ctx.param('base'), ctx.param('height')],
   bounds: (p) => { const w = num(p, 'base') / 2; return { min: [-w, 0, -w], max: [w, num(p, 'height'), w] }; },

@@ -30,5 +30,5 @@ export const roundCone = primitive3d({
   citation: iq('sdRoundCone (vertical)'),
   helper,
   args: (ctx) => [ctx.param('bottomRadius'), ctx.param('topRadius'), ctx.param('height')],
-  bounds: (p) => { const r1 = num(p, 'bottomRadius'), r2 = num(p, 'topRadius'), r = Math.max(r1, r2); return { min: [-r, -r1, -r], max: [r, num(p, 'height') + r2, r] }; },
+  bounds: (p) => { const r1 = num(p, 'bottomRadius'), r2 = num(p, 'topRadius'), r = Math.max(r1, r2); const h = num(p, 'height'); return { min: [-r, Math.min(-r1, h - r2), -r], max: [r, Math.max(r1, h + r2), r] }; },
 });
