@@ -6,8 +6,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { compileScene } from '../codegen/index.ts';
-import { getOp, opKinds } from '../ops/index.ts';
-import { formatErrors, parseDocument, type SceneDocument } from '../scene/index.ts';
+import { allDeclarations, categoryLabels } from '../ops/index.ts';
+import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
 
 const usage = `usage:
   isoform validate <scene.json>
@@ -48,10 +48,12 @@ export function runCli(args: readonly string[], io: Io): number {
     case 'validate': {
       const doc = load(positional[0], io);
       if (!doc) return 1;
-      const diagnostics = compileScene(doc).diagnostics;
+      // Type and value problems do not stop a document loading, but errors among them fail the check.
+      const diagnostics = sceneDiagnostics(doc);
       for (const d of diagnostics) io.err(`${positional[0]}: ${d.severity} at node ${d.nodeId}: ${d.message}`);
-      io.out(`${positional[0]}: valid isoform-scene v${doc.version}`);
-      return 0;
+      const errors = diagnostics.filter((d) => d.severity === 'error').length;
+      io.out(`${positional[0]}: valid isoform-scene v${doc.version}${errors > 0 ? `, with ${errors} error${errors > 1 ? 's' : ''} in its types or values` : ''}`);
+      return errors > 0 ? 1 : 0;
     }
     case 'compile': {
       const ti = rest.indexOf('--target');
@@ -71,14 +73,17 @@ export function runCli(args: readonly string[], io: Io): number {
       return 0;
     }
     case 'ops': {
-      const list = opKinds.map((k) => {
-        const op = getOp(k);
-        return {
-          kind: op.kind, category: op.category, label: op.label, exactness: op.exactness, citation: op.citation,
-          params: op.params.map(({ name, type, default: def, structural }) => ({ name, type, default: def, structural })),
-        };
-      });
-      io.out(flags.has('--json') ? JSON.stringify(list, null, 2) : list.map((o) => `${o.kind.padEnd(20)} ${o.category.padEnd(10)} ${o.label}`).join('\n'));
+      const list = allDeclarations().map((op) => ({
+        kind: op.kind, category: op.category, label: op.label, description: op.description,
+        signature: op.signature, exactness: op.exactness, exactnessNote: op.exactnessNote ?? null, citation: op.citation,
+        params: op.params,
+      }));
+      if (flags.has('--json')) io.out(JSON.stringify(list, null, 2));
+      else {
+        const groups = Object.keys(categoryLabels) as (keyof typeof categoryLabels)[];
+        io.out(groups.map((g) => [`${categoryLabels[g]}:`, ...list.filter((o) => o.category === g)
+          .map((o) => `  ${o.kind.padEnd(22)} ${o.exactness.padEnd(12)} ${o.label}`)].join('\n')).join('\n\n'));
+      }
       return 0;
     }
     default:

@@ -35,6 +35,28 @@ describe('isoform validate', () => {
     expect(r.err).toContain('root.children[2].params.minorRadius: -3 is below the minimum 0');
   });
 
+  it('reports type errors on nodes and fails, but only warns about empty combiners', () => {
+    const doc = JSON.parse(JSON.stringify(defaultSceneJson));
+    doc.root.children[2].modifiers = [{ kind: 'extrude', params: {} }];
+    const r = run('validate', file('typed.json', doc));
+    expect(r.code).toBe(1);
+    expect(r.err).toContain('error at node n6: Ring: Extrude needs a 2D field, but Torus gives a 3D one here; the modifier is skipped');
+    expect(r.out).toMatch(/with 1 error in its types or values/);
+    const empty = JSON.parse(JSON.stringify(defaultSceneJson));
+    empty.root.children[1].children = [];
+    const w = run('validate', file('empty.json', empty));
+    expect(w.code).toBe(0);
+    expect(w.err).toMatch(/warning at node n3: .*has no 3D children/);
+  });
+
+  it('reports a limited repetition with a zero period', () => {
+    const doc = JSON.parse(JSON.stringify(defaultSceneJson));
+    doc.root.children[2].modifiers = [{ kind: 'limitedRepeat', params: { period: [0, 1, 1], count: [2, 0, 0] } }];
+    const r = run('validate', file('zero.json', doc));
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(/Repeat \(limited\): the period along X is 0/);
+  });
+
   it('reports unreadable and malformed files', () => {
     expect(run('validate', join(dir, 'missing.json')).err).toMatch(/cannot read the file/);
     const r = run('validate', file('broken.json', '{ nope'));
@@ -63,8 +85,22 @@ describe('isoform compile', () => {
     expect(run('frobnicate').code).toBe(2);
   });
 
-  it('lists the ops as JSON', () => {
-    const list = JSON.parse(run('ops', '--json').out) as { kind: string }[];
-    expect(list.map((o) => o.kind)).toContain('smoothUnion');
+  it('lists the whole catalogue as JSON: kinds, categories, signatures, params, exactness', () => {
+    const list = JSON.parse(run('ops', '--json').out) as {
+      kind: string; category: string; exactness: string; signature: unknown; params: { name: string; type: string }[];
+    }[];
+    const count = (c: string) => list.filter((o) => o.category === c).length;
+    expect([count('primitive'), count('primitive2d'), count('combiner'), count('modifier')]).toEqual([37, 17, 17, 14]);
+    const smooth = list.find((o) => o.kind === 'smoothUnion')!;
+    expect(smooth.signature).toEqual({ children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' });
+    expect(smooth.params.map((p) => `${p.name}:${p.type}`)).toEqual(['k:float', 'kernel:enum']);
+    expect(list.find((o) => o.kind === 'extrude')!.signature).toEqual({ input: ['sdf2'], output: 'sdf3' });
+    expect(new Set(list.map((o) => o.exactness))).toEqual(new Set(['exact', 'bound', 'approximate']));
+  });
+
+  it('lists the catalogue as text, by category', () => {
+    const out = run('ops').out;
+    expect(out).toMatch(/^Primitives:\n {2}sphere +exact +Sphere$/m);
+    expect(out).toMatch(/^Modifiers:$/m);
   });
 });
