@@ -1,19 +1,22 @@
 /**
  * The structure/values split. `structureKey` captures exactly what the
  * generated code depends on in buffer mode: node ids, kinds, structural
- * parameters and the tree's shape. Every runtime value is left out, so two
+ * parameters, modifier stacks (kinds and structural parameters) and the
+ * tree's shape. Every runtime value is left out, so two
  * documents with one key share one shader and one pipeline.
  */
-import { getOp } from '../ops/index.ts';
+import { getModifier, getOp, type ParamDecl, type ParamValues } from '../ops/index.ts';
 import type { SceneDocument, SceneNode } from '../scene/index.ts';
 
+function optionsKey(decls: readonly ParamDecl[], params: ParamValues): string {
+  const options = decls.filter((p) => p.structural).map((p) => `${p.name}=${JSON.stringify(params[p.name])}`).join(',');
+  return options ? `{${options}}` : '';
+}
+
 function nodeKey(n: SceneNode): string {
-  const options = getOp(n.kind).params
-    .filter((p) => p.structural)
-    .map((p) => `${p.name}=${JSON.stringify(n.params[p.name])}`)
-    .join(',');
+  const mods = n.modifiers.map((m) => `${m.kind}${optionsKey(getModifier(m.kind).params, m.params)}`).join('|');
   const children = n.children.length > 0 ? `[${n.children.map(nodeKey).join(';')}]` : '';
-  return `${n.id}:${n.kind}${options ? `{${options}}` : ''}${children}`;
+  return `${n.id}:${n.kind}${optionsKey(getOp(n.kind).params, n.params)}${mods ? `<${mods}>` : ''}${children}`;
 }
 
 export function structureKey(doc: SceneDocument): string {

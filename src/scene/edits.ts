@@ -12,9 +12,9 @@ export type EditResult =
   | { readonly ok: true; readonly doc: SceneDocument }
   | { readonly ok: false; readonly error: string };
 
-const fail = (error: string): EditResult => ({ ok: false, error });
+export const fail = (error: string): EditResult => ({ ok: false, error });
 
-function withNode(doc: SceneDocument, id: string, f: (n: SceneNode) => SceneNode | string): EditResult {
+export function withNode(doc: SceneDocument, id: string, f: (n: SceneNode) => SceneNode | string): EditResult {
   const node = findNode(doc.root, id);
   if (!node) return fail(`no node with id "${id}"`);
   const next = f(node);

@@ -7,3 +7,4 @@ export * from './history.ts';
 export { createDefaultScene, defaultSceneJson } from './defaultScene.ts';
 export { checkParamValue } from './paramCheck.ts';
 export * from './typecheck.ts';
+export * from './modifierEdits.ts';

@@ -5,8 +5,10 @@
  * a new structure compiles and swaps the pipeline when ready.
  */
 import { compileIfChanged, packValues, type CompiledScene } from '../codegen/index.ts';
-import { getOp, type OpKind } from '../ops/index.ts';
-import { addNode, deleteNode, findNode, findParent, makeNode, type SceneDocument } from '../scene/index.ts';
+import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
+import {
+  addNode, deleteNode, findNode, findParent, makeNode, typecheckScene, valueDiagnostics, type SceneDocument,
+} from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { Inspector } from './inspector.ts';
@@ -33,6 +35,7 @@ export class App {
   compiled: CompiledScene | null = null;
   private debugView = 0;
   /** Test hook: the next structural build gets this appended to its WGSL. */
+  private diagnosticsKey = '';
   private breakNextBuild = false;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
@@ -101,8 +104,12 @@ export class App {
     const compiled = compileIfChanged(doc, this.compiled);
     const structural = compiled !== this.compiled;
     this.compiled = compiled;
-    if (structural) {
-      this.diagnostics.setSceneDiagnostics(compiled.diagnostics.map((d) => ({ ...d })));
+    // Type problems come with the compile; value problems (a zero period) can appear on any edit.
+    const diagnostics = [...compiled.diagnostics, ...valueDiagnostics(doc)];
+    const key = JSON.stringify(diagnostics);
+    if (key !== this.diagnosticsKey) {
+      this.diagnosticsKey = key;
+      this.diagnostics.setSceneDiagnostics(diagnostics.map((d) => ({ ...d })));
     }
     this.pushSettings();
     if (!this.renderer) return;
@@ -125,9 +132,15 @@ export class App {
     let parent = doc.root;
     if (selected && getOp(selected.kind).category === 'combiner') parent = selected;
     else if (selected) parent = findParent(doc.root, selected.id) ?? doc.root;
-    const node = makeNode(doc, kind, undefined, {
-      position: getOp(kind).category === 'primitive' ? [0, 0.5, 0] : [0, 0, 0], rotation: [0, 0, 0], scale: 1,
+    const category = getOp(kind).category;
+    const made = makeNode(doc, kind, undefined, {
+      position: category === 'combiner' ? [0, 0, 0] : [0, 0.5, 0], rotation: [0, 0, 0], scale: 1,
     });
+    // A 2D shape added where a 3D field goes comes extruded, so it shows at once.
+    const wants3d = typecheckScene(doc).nodes.get(parent.id)?.core !== 'sdf2';
+    const node = category === 'primitive2d' && wants3d
+      ? { ...made, modifiers: [{ kind: 'extrude' as const, params: defaultParams(getModifier('extrude')) }] }
+      : made;
     if (this.store.apply(`Add ${getOp(kind).label}`, (d) => addNode(d, parent.id, node)) === null) this.store.select(node.id);
   }
 

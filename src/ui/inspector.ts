@@ -5,10 +5,10 @@
  * selection or the node's kind changes; otherwise fields update in place so
  * typing and dragging keep focus.
  */
-import { getOp, opsInCategory, type ParamDecl, type ParamValue } from '../ops/index.ts';
+import { getModifier, getOp, modifierKinds, opsInCategory, type ParamDecl, type ParamValue } from '../ops/index.ts';
 import {
-  changeKind, findNode, renameNode, setColor, setParam, setTransform,
-  type SceneDocument, type SceneNode, type Transform, type Vec3,
+  addModifier, changeKind, findNode, moveModifier, removeModifier, renameNode, setColor, setModifierParam, setParam, setTransform,
+  typecheckScene, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from '../scene/index.ts';
 import { h } from './dom.ts';
 import { colorField, numberField, selectField, textField, vec3Field, type Field } from './fields.ts';
@@ -30,7 +30,8 @@ export class Inspector {
   private refresh(): void {
     const id = this.store.selection;
     const node = id ? findNode(this.store.doc.root, id) : null;
-    const key = node ? `${node.id}:${node.kind}` : '';
+    // Adding, removing or reordering modifiers changes the panel's layout, so it rebuilds too.
+    const key = node ? `${node.id}:${node.kind}:${node.modifiers.map((m) => m.kind).join(',')}` : '';
     if (key !== this.renderedFor) {
       this.renderedFor = key;
       this.build(node);
@@ -49,7 +50,7 @@ export class Inspector {
     const op = getOp(node.kind);
     const store = this.store;
     const id = node.id;
-    const edit = (label: string, f: (d: SceneDocument) => ReturnType<typeof setParam>, key: string | null) =>
+    const edit = (label: string, f: (d: SceneDocument) => EditResult, key: string | null) =>
       store.apply(label, f, key);
     const commit = () => store.commit();
     const add = <T>(field: Field<T>, read: (n: SceneNode) => T) => {
@@ -67,7 +68,12 @@ export class Inspector {
     }), (n) => n.kind);
 
     if (op.params.length > 0) this.root.append(h('h3', { class: 'section' }, 'Parameters'));
-    for (const decl of op.params) add(this.paramField(node, decl, commit), (n) => n.params[decl.name] as never);
+    for (const decl of op.params) {
+      const set = (v: ParamValue) => edit(`Set ${decl.label}`, (d) => setParam(d, id, decl.name, v), `${id}:${decl.name}`);
+      add(this.paramField(decl, node.params[decl.name]!, set, commit), (n) => n.params[decl.name] as never);
+    }
+
+    this.buildModifiers(node, edit, commit, add);
 
     this.root.append(h('h3', { class: 'section' }, 'Transform'));
     const tf = <V>(label: string, changes: (v: V) => Partial<Transform>, key: string) =>
@@ -86,10 +92,52 @@ export class Inspector {
     }), (n) => n.material.color);
   }
 
-  private paramField(node: SceneNode, decl: ParamDecl, commit: () => void): Field<never> {
+  /** The modifier stack: each entry with its parameters, move and remove buttons, then an Add menu. */
+  private buildModifiers(
+    node: SceneNode,
+    edit: (label: string, f: (d: SceneDocument) => EditResult, key: string | null) => string | null,
+    commit: () => void,
+    add: <T>(field: Field<T>, read: (n: SceneNode) => T) => void,
+  ): void {
     const id = node.id;
-    const set = (v: ParamValue) => this.store.apply(`Set ${decl.label}`, (d) => setParam(d, id, decl.name, v), `${id}:${decl.name}`);
-    const value = node.params[decl.name];
+    this.root.append(h('h3', { class: 'section' }, 'Modifiers'));
+    const applied = new Set(typecheckScene(this.store.doc).nodes.get(id)?.modifiers.map((m) => m.index));
+    node.modifiers.forEach((m, i) => {
+      const mod = getModifier(m.kind);
+      const button = (label: string, title: string, run: () => void, disabled = false) => {
+        const b = h('button', { class: 'icon-button', title, 'aria-label': title }, label);
+        b.disabled = disabled;
+        b.addEventListener('click', run);
+        return b;
+      };
+      const box = h('div', { class: `modifier${applied.has(i) ? '' : ' skipped'}`, 'data-modifier': m.kind },
+        h('div', { class: 'modifier-heading' },
+          h('span', { class: 'modifier-label', title: mod.description }, `${i + 1}. ${mod.label}`),
+          button('↑', 'Move up', () => edit('Move modifier', (d) => moveModifier(d, id, i, -1), null), i === 0),
+          button('↓', 'Move down', () => edit('Move modifier', (d) => moveModifier(d, id, i, 1), null), i === node.modifiers.length - 1),
+          button('✕', `Remove ${mod.label}`, () => edit(`Remove ${mod.label}`, (d) => removeModifier(d, id, i), null))));
+      if (!applied.has(i)) box.append(h('p', { class: 'modifier-note' }, 'Skipped: it does not fit the field here (see Diagnostics).'));
+      this.root.append(box);
+      for (const decl of mod.params) {
+        const set = (v: ParamValue) => edit(`Set ${mod.label} ${decl.label}`, (d) => setModifierParam(d, id, i, decl.name, v), `${id}:m${i}:${decl.name}`);
+        const field = this.paramField(decl, m.params[decl.name]!, set, commit);
+        box.append(field.element);
+        this.updaters.push((n) => { const v = n.modifiers[i]?.params[decl.name]; if (v !== undefined) field.update(v as never); });
+      }
+    });
+    const typeLabel = (k: string) => {
+      const sig = getModifier(k).signature;
+      const from = sig.input.map((t) => (t === 'sdf3' ? '3D' : '2D')).join('/');
+      return sig.output === 'same' ? from : `${from} → ${sig.output === 'sdf3' ? '3D' : '2D'}`;
+    };
+    add(selectField({
+      label: 'Add', value: '', structural: true, help: 'Adds a modifier at the end of the stack; it applies after the ones above.',
+      options: [{ value: '', label: 'Add a modifier…' }, ...modifierKinds.map((k) => ({ value: k, label: `${getModifier(k).label} (${typeLabel(k)})` }))],
+      onChange: (v) => (v ? edit(`Add ${getModifier(v).label}`, (d) => addModifier(d, id, v), null) : null),
+    }), () => '');
+  }
+
+  private paramField(decl: ParamDecl, value: ParamValue, set: (v: ParamValue) => string | null, commit: () => void): Field<never> {
     switch (decl.type) {
       case 'float':
         return numberField({

@@ -28,15 +28,17 @@ export class Toolbar {
   constructor(root: HTMLElement, private readonly store: Store, actions: ToolbarActions) {
     this.addButton = h('button', { class: 'button primary', 'aria-haspopup': 'menu', 'aria-expanded': 'false' }, 'Add ▾');
     this.menu = h('div', { class: 'menu', role: 'menu', hidden: true });
-    for (const category of ['primitive', 'combiner'] as OpCategory[]) {
-      this.menu.append(h('div', { class: 'menu-heading', role: 'presentation' }, categoryLabels[category]));
+    for (const category of ['primitive', 'primitive2d', 'combiner'] as OpCategory[]) {
+      const column = h('div', { class: 'menu-column', role: 'group', 'aria-label': categoryLabels[category] },
+        h('div', { class: 'menu-heading', role: 'presentation' }, categoryLabels[category]));
+      this.menu.append(column);
       for (const op of opsInCategory(category)) {
         const item = h('button', { class: 'menu-item', role: 'menuitem', title: op.description }, op.label);
         item.addEventListener('click', () => {
           this.closeMenu();
           actions.add(op.kind as OpKind);
         });
-        this.menu.append(item);
+        column.append(item);
       }
     }
     this.addButton.addEventListener('click', (e) => {

@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues, structureKey } from '../../src/codegen/index.ts';
-import { createDefaultScene, changeKind, setColor, setParam, setTransform, addNode, deleteNode, makeNode, type EditResult, type SceneDocument } from '../../src/scene/index.ts';
+import {
+  createDefaultScene, changeKind, setColor, setParam, setTransform, addNode, deleteNode, makeNode, addModifier, removeModifier,
+  moveModifier, setModifierParam, type EditResult, type SceneDocument,
+} from '../../src/scene/index.ts';
 import { raymarchWgsl } from '../../src/renderer/raymarchShader.ts';
 import { tintErrors } from '../helpers/gpu.ts';
 import { makeDoc, sceneOfSize } from '../helpers/scenes.ts';
@@ -56,7 +59,8 @@ describe('compileScene', () => {
 });
 
 describe('structure and values', () => {
-  const doc = createDefaultScene();
+  // The default scene with a modifier stack on the ring: round, then onion.
+  const doc = ok(addModifier(ok(addModifier(createDefaultScene(), 'n6', 'round')), 'n6', 'onion'));
   const base = compileScene(doc);
 
   const runtimeEdits: [string, SceneDocument][] = [
@@ -67,6 +71,7 @@ describe('structure and values', () => {
     ['a rotation', ok(setTransform(doc, 'n5', { rotation: [10, 20, 30] }))],
     ['a scale', ok(setTransform(doc, 'n3', { scale: 1.5 }))],
     ['a colour', ok(setColor(doc, 'n4', [0, 1, 0]))],
+    ['a modifier parameter', ok(setModifierParam(doc, 'n6', 0, 'radius', 0.2))],
   ];
 
   for (const [what, edited] of runtimeEdits) {
@@ -84,6 +89,11 @@ describe('structure and values', () => {
     ['a combiner (smooth union -> union)', ok(changeKind(doc, 'n3', 'union'))],
     ['an added node', ok(addNode(doc, 'n1', makeNode(doc, 'capsule')))],
     ['a deleted node', ok(deleteNode(doc, 'n6'))],
+    ['an added modifier', ok(addModifier(doc, 'n4', 'twist'))],
+    ['a removed modifier', ok(removeModifier(doc, 'n6', 0))],
+    ['the order of modifiers', ok(moveModifier(doc, 'n6', 0, 1))],
+    ['a smooth kernel', ok(setParam(doc, 'n3', 'kernel', 'cubic'))],
+    ['a modifier\'s structural parameter (onion layers)', ok(setModifierParam(doc, 'n6', 1, 'layers', 3))],
   ];
   for (const [what, edited] of structuralEdits) {
     it(`changing ${what} changes the key and the WGSL`, () => {
