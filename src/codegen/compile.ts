@@ -7,19 +7,27 @@
  * `inline` writes them as named constants (export: the module stands alone).
  */
 import {
-  arrayType, bindingDecl, call, constDecl, construct, declComment, div, fnDecl, float, ident, index, int, let_,
-  member, module, mul, neg, param, parseFunctions, ret, RequirementSet, sub, types as t, var_, vec3, assign,
+  arrayType, bindingDecl, call, constDecl, construct, declComment, div, fnDecl, float, ident, if_, index, int, intrinsic, let_,
+  lt, member, module, mul, neg, param, parseFunctions, ret, RequirementSet, sub, types as t, var_, vec3, assign,
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
 import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
 import { typecheckScene, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 export type { Diagnostic };
-import { buildLayout, rotationRows, SLOT_COLOR, SLOT_PARAMS, SLOT_ROTATION, SLOT_TRANSFORM, type ValueLayout } from './layout.ts';
+import {
+  buildLayout, rotationRows, SLOT_BOUNDS, SLOT_COLOR, SLOT_PARAMS, SLOT_ROTATION, SLOT_TRANSFORM, type ValueLayout,
+} from './layout.ts';
 
 export interface CompileOptions {
   /** `buffer` (default): values from the storage buffer; `inline`: named constants. */
   readonly values?: 'buffer' | 'inline';
+  /**
+   * Bounding-sphere culling in combiners that allow it (buffer mode only).
+   * Off by default: on SwiftShader, which runs every branch its SIMD lanes
+   * reach, the tests make frames 2-3 times slower; real GPUs are untested.
+   */
+  readonly cull?: boolean;
   /** Where the values buffer is bound (buffer mode). */
   readonly valuesGroup?: number;
   readonly valuesBinding?: number;
@@ -125,7 +133,17 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
         const s = ident('s');
         const used = op.signature.minChildren > childNames.length ? childNames.slice(0, 1) : childNames;
         core.push(var_('s', sampleType, call(used[0]!, ident('p'))));
-        for (const c of used.slice(1)) core.push(assign(s, op.combine(ctx, s, call(c, ident('p')))));
+        used.slice(1).forEach((c, k) => {
+          const step = assign(s, op.combine(ctx, s, call(c, ident('p'))));
+          const beyond = inline || !options.cull ? null : op.cullBeyond?.(ctx, s) ?? null;
+          if (!beyond) { core.push(step); return; }
+          // Skip a child whose bounding sphere (in this frame) is beyond what could change the result.
+          const child = layoutById.get(ty.children[k + 1]!.id)!.nl;
+          const sphere = index(valuesIdent, child.base + SLOT_BOUNDS);
+          const centre = member(sphere, ty.core === 'sdf3' ? 'xyz' : 'xy');
+          const gap = sub(intrinsic('length', sub(ident('p'), centre)), member(sphere, 'w'));
+          core.push(if_(lt(gap, beyond), [step]));
+        });
         coreResult = construct(sampleType, member(s, 'd'), mul(member(s, 'color'), color), member(s, 'id'));
       }
     }

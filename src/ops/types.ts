@@ -144,6 +144,12 @@ export interface CombinerOp extends OpBase {
   };
   /** Combines the accumulated sample with the next child's (both `Sample`). */
   readonly combine: (ctx: EmitContext, acc: Expr, next: Expr) => Expr;
+  /**
+   * Culling: a child whose bounding sphere is at least this far away (given the
+   * accumulated sample `acc`) cannot change the result, so its evaluation is
+   * skipped. Absent or null: every child is always evaluated.
+   */
+  readonly cullBeyond?: (ctx: EmitContext, acc: Expr) => Expr | null;
   /** Bounds of the result from the children's bounds (null = unbounded). */
   readonly bounds: (params: ParamValues, children: readonly (Aabb | null)[]) => Aabb | null;
 }

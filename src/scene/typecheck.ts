@@ -48,7 +48,7 @@ function coreTypeFor(node: SceneNode, expected: FieldType): FieldType {
 }
 
 /** Types every node of the document (structure only: no runtime values are read). */
-export function typecheckScene(doc: SceneDocument): SceneTyping {
+export function typecheckScene(doc: Pick<SceneDocument, 'root'>): SceneTyping {
   const nodes = new Map<string, NodeTyping>();
   const diagnostics: Diagnostic[] = [];
   const say = (n: SceneNode, message: string, severity: Diagnostic['severity'] = 'error') =>

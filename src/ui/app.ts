@@ -55,6 +55,7 @@ export class App {
     this.camera.onChange = () => this.renderer?.setCamera(this.camera.uniforms());
     this.store.subscribe((e) => {
       if (e === 'document') this.sync();
+      if (e === 'opened') this.camera.setState(this.store.doc.camera);
     });
     this.installShortcuts();
   }

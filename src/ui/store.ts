@@ -8,7 +8,8 @@ import {
   type EditResult, type History, type SceneDocument,
 } from '../scene/index.ts';
 
-export type StoreEvent = 'document' | 'selection' | 'message';
+/** `opened`: another document replaced this one (its camera applies); `document`: any change. */
+export type StoreEvent = 'document' | 'opened' | 'selection' | 'message';
 
 export interface StoreMessage {
   readonly kind: 'error' | 'info';
@@ -104,6 +105,7 @@ export class Store {
     this.history = emptyHistory;
     this._selection = null;
     this.replace(doc);
+    this.emit('opened');
   }
 
   select(id: string | null): void {

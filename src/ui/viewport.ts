@@ -22,6 +22,16 @@ export class ViewportCamera {
     this.controls.addEventListener('change', () => this.onChange?.());
   }
 
+  /** Moves the camera to a document's saved view. */
+  setState(state: CameraState): void {
+    this.camera.position.set(...state.position);
+    this.camera.fov = state.fov;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.set(...state.target);
+    this.controls.update();
+    this.onChange?.();
+  }
+
   setAspect(aspect: number): void {
     this.camera.aspect = aspect;
     this.camera.updateProjectionMatrix();

@@ -7,6 +7,7 @@ import { compileScene, packValues } from '../../src/codegen/index.ts';
 import type { SceneDocument } from '../../src/scene/index.ts';
 import { evaluateScene } from '../helpers/gpu.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
+import { rng } from '../ops/cases.ts';
 
 type V = [number, number, number];
 const len = (v: readonly number[]) => Math.hypot(...v);
@@ -131,5 +132,26 @@ describe('combiners', () => {
     expect(c.pickIds[left!.id - 1]).toBe('n2');
     expect(left!.color).toEqual([1, 0, 0]);
     expect(c.pickIds[right!.id - 1]).toBe('n3');
+  });
+});
+
+describe('bounding-sphere culling', () => {
+  it('(an option) skips far children of a union without changing any distance, colour or id', async () => {
+    const spots: [string, V][] = [['sphere', [-2, 0, 0]], ['box', [2, 0, 0]], ['torus', [0, 0, 2]], ['cylinder', [0, 0, -2]], ['octahedron', [0, 2, 0]], ['cone', [0, -2, 0]]];
+    const children = spots.map(([kind, at], i) => ({ kind: kind as NodeSpec['kind'], id: `n${i + 2}`, position: at, rotation: [10 * i, 20, 0] as V, scale: 0.8 + 0.1 * i }));
+    const doc = makeDoc({ kind: 'union', id: 'n1', children });
+    const c = compileScene(doc, { cull: true });
+    expect(compileScene(doc).wgsl).not.toMatch(/if \(length/);
+    expect(c.wgsl).toMatch(/if \(length\(p - values\[\d+\]\.xyz\) - values\[\d+\]\.w < s\.d\) \{/);
+    const u = compileScene(doc);
+    const r = rng(7);
+    const pts = Array.from({ length: 256 }, () => [r() * 6 - 3, r() * 6 - 3, r() * 6 - 3] as V);
+    const values = packValues(doc, c.layout);
+    const [a, b] = [await evaluateScene(c.wgsl, values, pts), await evaluateScene(u.wgsl, values, pts)];
+    a.forEach((s, i) => {
+      expect(s.d, `at ${pts[i]}`).toBeCloseTo(b[i]!.d, 5);
+      expect(s.color).toEqual(b[i]!.color);
+      expect(s.id).toBe(b[i]!.id);
+    });
   });
 });

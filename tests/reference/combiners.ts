@@ -41,7 +41,9 @@ const pick = (a: number, b: number, d: number): Combined => ({ d, w: Math.abs(a)
 const mod = (x: number, y: number) => x - y * Math.floor(x / y);
 
 function chamfer(a: number, b: number, r: number): number {
-  return Math.min(a, b, (a - r + b) * Math.SQRT1_2);
+  const m = Math.min(a, b);
+  const reach = m - Math.SQRT1_2 * r * Math.max(0, 1 + m / Math.max(r, 1e-6));
+  return Math.min(m, Math.max((a - r + b) * Math.SQRT1_2, reach));
 }
 function stairs(a: number, b: number, r: number, n: number): number {
   const s = r / n, u = b - r;
@@ -55,7 +57,8 @@ function columns(a: number, b: number, r: number, n0: number): number {
   px += -Math.SQRT1_2 * r + cr * Math.SQRT2;
   if (n % 2 === 1) py += cr;
   py = mod(py + cr, 2 * cr) - cr;
-  return Math.min(Math.hypot(px, py) - cr, px, a, b);
+  const m = Math.min(a, b);
+  return Math.max(Math.min(Math.hypot(px, py) - cr, px, a, b), m - Math.SQRT1_2 * r * Math.max(0, 1 + m / Math.max(r, 1e-6)));
 }
 
 const k = (q: ParamValues) => q.k as number;

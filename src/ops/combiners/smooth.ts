@@ -2,7 +2,7 @@
  * The smooth combiners: union, intersection and subtraction blended with a
  * selectable smooth-minimum kernel (k = blend thickness for every kernel).
  */
-import { call, type Requirement } from '../../ast/index.ts';
+import { add, call, float, intrinsic, member, mul, type Expr, type Requirement } from '../../ast/index.ts';
 import { wgslHelper } from '../helper.ts';
 import { blendParam } from '../params.ts';
 import { sampleStruct } from '../sample.ts';
@@ -39,6 +39,23 @@ function smoothCombine(mode: Mode) {
   };
 }
 
+/**
+ * How far a smooth union's blend reaches: a child whose distance exceeds the
+ * current one by more than this leaves the result unchanged (polynomial
+ * kernels have h = 0 there). Exponential and root kernels reach everywhere.
+ */
+const reach: Record<string, number | null> = {
+  quadratic: 4, cubic: 6, quartic: 16 / 3, circular: 1 / (1 - Math.SQRT1_2), exponential: null, root: null,
+};
+function smoothUnionCull(ctx: EmitContext, acc: Expr): Expr | null {
+  const kernel = ctx.option('kernel') as string;
+  const d = member(acc, 'd');
+  // Circular-geometric: b matters only below max(a, k') with k' = k / (√2 - 1).
+  if (kernel === 'circularGeometric') return intrinsic('max', d, mul(ctx.param('k'), float(1 / (Math.SQRT2 - 1))));
+  const r = reach[kernel];
+  return r == null ? null : add(d, mul(ctx.param('k'), float(r)));
+}
+
 const citation = 'Inigo Quilez, "smooth minimum", normalised kernels — https://iquilezles.org/articles/smin/';
 const signature = { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' } as const;
 
@@ -52,6 +69,7 @@ export const smoothUnion: CombinerOp = {
   exactness: 'bound',
   citation,
   combine: smoothCombine('Union'),
+  cullBeyond: smoothUnionCull,
   // The blend adds up to k where the children meet.
   bounds: (params, children) => unionBounds(children, params.k as number),
 };

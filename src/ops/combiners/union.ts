@@ -1,4 +1,4 @@
-import { call } from '../../ast/index.ts';
+import { call, member } from '../../ast/index.ts';
 import type { CombinerOp } from '../types.ts';
 import { opUnion, unionBounds } from './blend.ts';
 
@@ -16,4 +16,6 @@ export const union: CombinerOp = {
     return call('opUnion', acc, next);
   },
   bounds: (_params, children) => unionBounds(children),
+  // A child farther than the nearest surface so far cannot be the nearest.
+  cullBeyond: (_ctx, acc) => member(acc, 'd'),
 };

@@ -1,0 +1,217 @@
+/**
+ * docs/ops.md, generated from the op declarations, and the small scene each
+ * op's thumbnail is rendered from (scripts/docsOps.ts renders them in the
+ * editor). A unit test keeps the committed page equal to `opsMarkdown()`.
+ */
+import {
+  allDeclarations, categoryLabels, defaultParams, getModifier, getOp, isOpKind, type AnyOpDecl, type ParamDecl,
+} from '../ops/index.ts';
+
+const categories = Object.keys(categoryLabels) as (keyof typeof categoryLabels)[];
+
+function range(p: ParamDecl): string {
+  switch (p.type) {
+    case 'float': case 'vec3': {
+      const lo = p.min ?? '−∞', hi = p.max ?? '∞';
+      return p.min === undefined && p.max === undefined ? 'any' : `${lo} … ${hi}`;
+    }
+    case 'int': return `${p.min} … ${p.max}`;
+    case 'enum': return p.options.map((o) => `\`${o.value}\``).join(', ');
+    case 'bool': return 'on / off';
+  }
+}
+
+const unit = (p: ParamDecl) => ('unit' in p ? ({ length: 'scene units', degrees: 'degrees', none: '' } as const)[p.unit] : '');
+const cell = (s: string) => s.replace(/\|/g, '\\|');
+
+function signature(op: AnyOpDecl): string {
+  const word = (t: string) => (t === 'sdf3' ? '3D field' : t === 'sdf2' ? '2D field' : t);
+  if (op.category === 'modifier') {
+    const s = op.signature;
+    return `${s.input.map(word).join(' or ')} → ${s.output === 'same' ? 'the same' : word(s.output)}`;
+  }
+  if (op.category === 'combiner') {
+    const s = op.signature;
+    const n = s.maxChildren === null ? `${s.minChildren} or more` : s.minChildren === s.maxChildren ? `${s.minChildren}` : `${s.minChildren}–${s.maxChildren}`;
+    return `${n} children, all 3D or all 2D → a field of the same type`;
+  }
+  return `parameters → ${word(op.signature.output)}`;
+}
+
+function entry(op: AnyOpDecl): string {
+  const lines = [
+    `### ${op.label} (\`${op.kind}\`)`,
+    '',
+    `<img src="ops/${op.kind}.png" width="200" height="160" alt="${op.label}">`,
+    '',
+    op.description,
+    '',
+    `- **Signature:** ${signature(op)}`,
+    `- **Exactness:** ${op.exactness}${op.exactnessNote ? ` (${op.exactnessNote})` : ''}`,
+    `- **Source:** ${op.citation}`,
+  ];
+  if (op.params.length > 0) {
+    lines.push('', '| Parameter | Type | Default | Valid | Unit | Changes | Help |', '|---|---|---|---|---|---|---|');
+    for (const p of op.params) {
+      lines.push(`| \`${p.name}\` ${cell(p.label)} | ${p.type} | \`${JSON.stringify(p.default)}\` | ${cell(range(p))} | ${unit(p)} | ${p.structural ? 'shader' : 'values'} | ${cell(p.help)} |`);
+    }
+  }
+  return lines.join('\n');
+}
+
+/** The whole catalogue page. */
+export function opsMarkdown(): string {
+  const all = allDeclarations();
+  const count = (c: string) => all.filter((o) => o.category === c).length;
+  const parts = [
+    '# Op catalogue',
+    '',
+    '<!-- Generated from src/ops by `npm run docs:ops`; edit the declarations, not this page. -->',
+    '',
+    `${all.length} ops: ${categories.map((c) => `${count(c)} ${categoryLabels[c].toLowerCase()}`).join(', ')}.`,
+    'Exactness follows Quilez: *exact* is the Euclidean distance, *bound* never overestimates it and',
+    'is 1-Lipschitz, *approximate* is neither everywhere. Every claim here is checked numerically by',
+    '`tests/ops/claims.test.ts`, and every formula against a CPU reference on the GPU by `tests/ops/gpu.test.ts`.',
+    'Parameters marked *values* change without rebuilding the shader; *shader* ones rebuild it.',
+  ];
+  for (const c of categories) {
+    parts.push('', `## ${categoryLabels[c]}`, '');
+    parts.push(all.filter((o) => o.category === c).map(entry).join('\n\n'));
+  }
+  return `${parts.join('\n')}\n`;
+}
+
+// ---------------------------------------------------------------- thumbnails
+
+type Json = Record<string, unknown>;
+let serial = 0;
+function node(kind: string, extra: Json = {}): Json {
+  const op = isOpKind(kind) ? getOp(kind) : null;
+  return {
+    id: `n${++serial}`, kind, name: kind,
+    transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 },
+    material: { color: op?.category === 'combiner' ? [1, 1, 1] : [0.85, 0.5, 0.25] },
+    params: op ? defaultParams(op) : {}, modifiers: [], children: [], ...extra,
+  };
+}
+const at = (position: number[]) => ({ position, rotation: [0, 0, 0], scale: 1 });
+
+/** A scene showing one op on its own, with a camera framing it. */
+export function thumbnailDocument(kind: string): Json {
+  serial = 0;
+  let subject: Json;
+  let front = false;
+  let target = [0, 0, 0];
+  if (isOpKind(kind)) {
+    const op = getOp(kind);
+    if (op.category === 'primitive') {
+      subject = node(kind);
+      if (op.bounds(defaultParams(op)) === null) {
+        // Unbounded fields are shown cut to a box.
+        subject = node('intersection', { children: [subject, node('box', { params: { halfExtents: [0.8, 0.8, 0.8] }, material: { color: [1, 1, 1] } })] });
+      }
+    } else if (op.category === 'primitive2d') {
+      subject = node(kind, { modifiers: [{ kind: 'extrude', params: { halfHeight: 0.08 } }] });
+      front = true;
+    } else {
+      // Carving and overlapping read best with a small box biting into a corner of a larger ball.
+      const carve = /Subtraction|Intersection/.test(kind) || kind === 'subtraction' || kind === 'intersection';
+      // A thinner blend than the default shows the shapes as well as the blend.
+      const params = { ...defaultParams(op), ...('k' in defaultParams(op) ? { k: 0.12 } : {}), ...('r' in defaultParams(op) ? { r: 0.15 } : {}) };
+      subject = node(kind, {
+        params,
+        children: carve ? [
+          node('sphere', { params: { radius: 0.6 }, material: { color: [0.85, 0.25, 0.2] } }),
+          node('box', { params: { halfExtents: [0.35, 0.35, 0.35] }, transform: at([0.4, 0.3, 0.3]), material: { color: [0.2, 0.4, 0.85] } }),
+        ] : [
+          node('sphere', { params: { radius: 0.5 }, transform: at([-0.15, 0, 0]), material: { color: [0.85, 0.25, 0.2] } }),
+          node('box', { params: { halfExtents: [0.4, 0.3, 0.35] }, transform: at([0.15, 0.05, 0]), material: { color: [0.2, 0.4, 0.85] } }),
+        ],
+      });
+      if (kind.includes('ntersection')) {
+        subject = node(kind, { params, children: [
+          node('sphere', { params: { radius: 0.6 }, material: { color: [0.85, 0.25, 0.2] } }),
+          node('box', { params: { halfExtents: [0.45, 0.45, 0.45] }, transform: at([0.1, 0.1, 0.1]), material: { color: [0.2, 0.4, 0.85] } }),
+        ] });
+      }
+    }
+    const b = op.category === 'primitive' ? op.bounds(defaultParams(op)) : null;
+    if (b) target = b.min.map((x, i) => (x + b.max[i]!) / 2);
+  } else {
+    const mod = getModifier(kind);
+    const twoD = !mod.signature.input.includes('sdf3');
+    const child = twoD
+      ? node('rectangle', { params: { halfWidth: 0.15, halfHeight: 0.3 }, transform: at([0.1, 0, 0]) })
+      : kind === 'polarRepeat' ? node('sphere', { params: { radius: 0.15 }, transform: at([0.6, 0, 0]) })
+        : kind === 'mirror' ? node('box', { params: { halfExtents: [0.2, 0.3, 0.2] }, transform: at([0.35, 0, 0]) })
+          : kind === 'repeat' || kind === 'limitedRepeat' ? node('sphere', { params: { radius: 0.2 } })
+            : node('box', { params: { halfExtents: [0.3, 0.3, 0.3] } });
+    subject = node('union', {
+      modifiers: [{ kind, params: kind === 'repeat' ? { period: [0.6, 0, 0.6] } : {} }],
+      children: [child],
+    });
+    if (kind === 'repeat') subject = node('intersection', { children: [subject, node('box', { params: { halfExtents: [1, 0.3, 1] }, material: { color: [1, 1, 1] } })] });
+    // The complement fills all space: show it as a hole cut in a block.
+    if (kind === 'invert') {
+      subject = node('intersection', { children: [
+        node('union', { modifiers: [{ kind, params: {} }], children: [node('sphere', { params: { radius: 0.55 }, transform: at([0.3, 0.3, 0.3]) })] }),
+        node('box', { params: { halfExtents: [0.5, 0.5, 0.5] } }),
+      ] });
+    }
+  }
+  const eye = front ? [0.4, 0.5, 2.4] : [1.7, 1.4, 2.3];
+  const camera = { position: eye.map((x, i) => x + target[i]!), target, fov: 40 };
+  return {
+    format: 'isoform-scene', version: 1,
+    root: node('union', { children: [subject] }),
+    camera,
+    render: { background: [0.16, 0.18, 0.22] },
+  };
+}
+
+/**
+ * Every primitive and 2D shape (extruded) in one scene, on a grid, each scaled
+ * to about one unit: public/examples/gallery.json, and the e2e gallery test.
+ */
+export function galleryDocument(): Json {
+  serial = 0;
+  const kinds = allDeclarations().filter((o) => o.category === 'primitive' || o.category === 'primitive2d');
+  const cols = 9, spacing = 1.25;
+  const rows = Math.ceil(kinds.length / cols);
+  const children = kinds.map((op, i) => {
+    const x = (i % cols - (cols - 1) / 2) * spacing;
+    const z = (Math.floor(i / cols) - (rows - 1) / 2) * spacing;
+    const hue = i / kinds.length;
+    const color = [0.5 + 0.4 * Math.cos(6.283 * hue), 0.5 + 0.4 * Math.cos(6.283 * (hue - 0.33)), 0.5 + 0.4 * Math.cos(6.283 * (hue - 0.67))];
+    if (op.category === 'primitive2d') {
+      const b = (op as { bounds: (p: unknown) => { min: number[]; max: number[] } | null }).bounds(defaultParams(op));
+      const size = b ? Math.max(b.max[0]! - b.min[0]!, b.max[1]! - b.min[1]!) : 1;
+      return node(op.kind, {
+        name: op.label, material: { color },
+        transform: { position: [x, 0.45, z], rotation: [0, 0, 0], scale: Math.min(2, 0.9 / size) },
+        modifiers: [{ kind: 'extrude', params: { halfHeight: 0.1 } }],
+      });
+    }
+    const b = (op as { bounds: (p: unknown) => { min: number[]; max: number[] } | null }).bounds(defaultParams(op));
+    const size = b ? Math.max(...b.max.map((v, k) => v - b.min[k]!)) : 1;
+    const center = b ? b.min.map((v, k) => (v + b.max[k]!) / 2) : [0, 0, 0];
+    const s = Math.min(2, 0.9 / size);
+    const shape = node(op.kind, {
+      name: op.label, material: { color },
+      transform: { position: [x - center[0]! * s, 0.45 - center[1]! * s, z - center[2]! * s], rotation: [0, 0, 0], scale: s },
+    });
+    // Unbounded fields are cut to a cube.
+    return b ? shape : node('intersection', {
+      name: `${op.label} (cut)`, children: [shape, node('box', {
+        name: 'Cut', params: { halfExtents: [0.45, 0.45, 0.45] }, material: { color: [1, 1, 1] },
+        transform: { position: [x, 0.45, z], rotation: [0, 0, 0], scale: 1 },
+      })],
+    });
+  });
+  return {
+    format: 'isoform-scene', version: 1,
+    root: node('union', { name: 'Gallery', children }),
+    camera: { position: [0, 9.5, 9], target: [0, 0, 0.3], fov: 45 },
+    render: { maxSteps: 160 },
+  };
+}
