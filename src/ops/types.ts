@@ -123,6 +123,8 @@ interface OpBase {
   readonly citation: string;
   /** When the declared exactness holds, if it needs conditions (shown in docs). */
   readonly exactnessNote?: string;
+  /** Exactness for particular structural options, where it depends on them (a smooth kernel). */
+  readonly exactnessFor?: (params: ParamValues) => Exactness;
 }
 
 /** A primitive: parameters in, a 3D or 2D distance field out. */

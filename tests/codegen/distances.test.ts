@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
 import type { SceneDocument } from '../../src/scene/index.ts';
-import { evaluateScene } from '../helpers/gpu.ts';
+import { evaluateNodes, evaluateScene } from '../helpers/gpu.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
 import { rng } from '../ops/cases.ts';
 
@@ -153,5 +153,31 @@ describe('bounding-sphere culling', () => {
       expect(s.color).toEqual(b[i]!.color);
       expect(s.id).toBe(b[i]!.id);
     });
+  });
+});
+
+describe('smooth kernels are normalised', () => {
+  it('every kernel drops by exactly k where two shapes coincide', async () => {
+    const kernels = ['quadratic', 'cubic', 'quartic', 'exponential', 'root', 'circular', 'circularGeometric'];
+    const k = 0.2;
+    // Where a = b the smooth minimum drops by k, so the blend of a sphere with itself is the sphere grown by k.
+    const doc = makeDoc({ kind: 'union', id: 'n1', children: kernels.map((kernel, i) => ({
+      kind: 'smoothUnion', id: `s${i}`, params: { k, kernel }, position: [i * 3, 0, 0],
+      children: [{ kind: 'sphere', id: `a${i}`, params: { radius: 0.5 } }, { kind: 'sphere', id: `b${i}`, params: { radius: 0.5 } }],
+    })) });
+    const c = compileScene(doc);
+    const r = rng(3);
+    const pts = kernels.map(() => Array.from({ length: 64 }, () => [r() * 2 - 1, r() * 2 - 1, r() * 2 - 1]));
+    const calls = kernels.map((_, i) => ({ fn: c.functionNames.get(`s${i}`)!, dim: 3 as const }));
+    const shifted = pts.map((ps, i) => ps.map((p) => [p[0]! + i * 3, p[1]!, p[2]!]));
+    const got = await evaluateNodes(c.wgsl, packValues(doc, c.layout), calls, shifted);
+    kernels.forEach((kernel, i) => got[i]!.forEach((s, j) => {
+      const d = Math.hypot(...pts[i]![j]!) - 0.5;
+      if (kernel !== 'circularGeometric') expect(s.d, `${kernel} at ${pts[i]![j]}`).toBeCloseTo(d - k, 4);
+    }));
+    // The circular-geometric kernel is not a function of a - b alone: it drops by exactly k only where a = b = 0.
+    const onSurface = [[0.5, 0, 0], [0, 0.5, 0], [0, 0, -0.5], [0.3, 0.4, 0]].map((p) => [p[0]! + 18, p[1]!, p[2]!]);
+    const [geo] = await evaluateNodes(c.wgsl, packValues(doc, c.layout), [calls[6]!], [onSurface]);
+    geo!.forEach((s) => expect(s.d).toBeCloseTo(-k, 4));
   });
 });

@@ -2,7 +2,7 @@
  * A property test: random scene trees (depth at least 4, every op and
  * modifier used somewhere, random valid parameters and transforms, now and
  * then a modifier that does not type-check) always give a module that Tint
- * accepts, and never a NaN at sample points.
+ * accepts, in both value modes, and never a NaN at sample points.
  */
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
@@ -87,7 +87,8 @@ describe('random scene trees', () => {
       };
       expect(walk(doc.root, 0)).toBeGreaterThanOrEqual(4);
       const c = compileScene(doc);
-      const errors = await tintErrors(c.wgsl);
+      // The export form (values as named constants) must compile too.
+      const errors = [...await tintErrors(c.wgsl), ...(await tintErrors(compileScene(doc, { values: 'inline' }).wgsl)).map((e) => `inline: ${e}`)];
       if (errors.length > 0) { problems.push(`scene ${s}: ${errors.slice(0, 3).join('; ')}`); continue; }
       const pr = rng(s);
       const points = Array.from({ length: 64 }, () => [0, 1, 2].map(() => pr() * 4 - 2) as [number, number, number]);

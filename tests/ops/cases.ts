@@ -156,6 +156,17 @@ export function combinerCases(): OpCase[] {
   });
 }
 
+/** Each smooth combiner with each kernel, at the default blend. */
+export function kernelCases(): OpCase[] {
+  const kernels = ['quadratic', 'cubic', 'quartic', 'exponential', 'root', 'circular', 'circularGeometric'];
+  return ['smoothUnion', 'smoothIntersection', 'smoothSubtraction'].flatMap((kind) => kernels.map((kernel) => {
+    const params = { ...defaultParams(getOp(kind)), kernel };
+    const ref = combiners[kind]!;
+    const base = combinerCases().find((c) => c.kind === kind)!;
+    return { ...base, label: `${kind} (${kernel})`, params, reference: (p: readonly number[]) => ref(ball(p), brickRef(p), params).d };
+  }));
+}
+
 // The field each modifier case wraps: a box off the origin in 3D (a sphere off the
 // axis for the polar one), a rectangle in 2D.
 const inner3: V3 = [0.15, 0.05, -0.05];

@@ -9,7 +9,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { getModifier, getOp, isOpKind, type Aabb, type Exactness } from '../../src/ops/index.ts';
-import { combinerCases, combinerChildBounds, modifierClaimCases, primitiveCases, rng, type OpCase } from './cases.ts';
+import { combinerCases, combinerChildBounds, kernelCases, modifierClaimCases, primitiveCases, rng, type OpCase } from './cases.ts';
 import {
   checkBound, checkContains, checkDistance, checkGradients, checkLipschitz, randomIn, surfaceSamples, type F,
 } from './fieldChecks.ts';
@@ -22,7 +22,7 @@ function declared(c: OpCase): { exactness: Exactness; bounds: Aabb | null } {
   if (isOpKind(c.kind)) {
     const op = getOp(c.kind);
     if (op.category === 'combiner') {
-      return { exactness: op.exactness, bounds: op.bounds(c.params, combinerChildBounds) };
+      return { exactness: op.exactnessFor?.(c.params) ?? op.exactness, bounds: op.bounds(c.params, combinerChildBounds) };
     }
     return { exactness: op.exactness, bounds: op.bounds(c.params) };
   }
@@ -66,8 +66,9 @@ describe('declared exactness and bounds hold', () => {
   it('2D shapes', () => {
     expect(runAll(primitiveCases('primitive2d'))).toEqual([]);
   }, 120_000);
-  it('combiners', () => {
+  it('combiners, and the smooth ones with every kernel', () => {
     expect(runAll(combinerCases())).toEqual([]);
+    expect(runAll(kernelCases())).toEqual([]);
   }, 120_000);
   it('modifiers', () => {
     expect(runAll(modifierClaimCases())).toEqual([]);

@@ -6,7 +6,7 @@ import { add, call, float, intrinsic, member, mul, type Expr, type Requirement }
 import { wgslHelper } from '../helper.ts';
 import { blendParam } from '../params.ts';
 import { sampleStruct } from '../sample.ts';
-import type { CombinerOp, EmitContext } from '../types.ts';
+import type { CombinerOp, EmitContext, Exactness, ParamValues } from '../types.ts';
 import { blendSamples, unionBounds } from './blend.ts';
 import { kernelFor, kernelParam } from './kernels.ts';
 
@@ -56,6 +56,12 @@ function smoothUnionCull(ctx: EmitContext, acc: Expr): Expr | null {
   return r == null ? null : add(d, mul(ctx.param('k'), float(r)));
 }
 
+// Measured (tests/ops/claims.test.ts): every kernel keeps the field 1-Lipschitz
+// except the circular-geometric one, whose gradient reaches √2 where the two
+// surfaces face the same way (it is exact only where they meet at right angles).
+const kernelExactness = (p: ParamValues): Exactness => (p.kernel === 'circularGeometric' ? 'approximate' : 'bound');
+const kernelNote = 'approximate with the circular-geometric kernel, whose gradient reaches √2 where the surfaces are parallel';
+
 const citation = 'Inigo Quilez, "smooth minimum", normalised kernels — https://iquilezles.org/articles/smin/';
 const signature = { children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' } as const;
 
@@ -67,6 +73,8 @@ export const smoothUnion: CombinerOp = {
   signature,
   params: [blendParam, kernelParam],
   exactness: 'bound',
+  exactnessNote: kernelNote,
+  exactnessFor: kernelExactness,
   citation,
   combine: smoothCombine('Union'),
   cullBeyond: smoothUnionCull,
@@ -82,6 +90,8 @@ export const smoothIntersection: CombinerOp = {
   signature,
   params: [blendParam, kernelParam],
   exactness: 'bound',
+  exactnessNote: kernelNote,
+  exactnessFor: kernelExactness,
   citation,
   combine: smoothCombine('Intersection'),
   bounds: (_params, children) => unionBounds(children),
@@ -95,6 +105,8 @@ export const smoothSubtraction: CombinerOp = {
   signature,
   params: [blendParam, kernelParam],
   exactness: 'bound',
+  exactnessNote: kernelNote,
+  exactnessFor: kernelExactness,
   citation,
   combine: smoothCombine('Subtraction'),
   bounds: (params, children) => unionBounds(children.slice(0, 1), params.k as number),
