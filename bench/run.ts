@@ -49,8 +49,18 @@ async function benchEditor(): Promise<void> {
       await new Promise((r) => setTimeout(r, 200));
     }
     const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
+    for (const cull of [false, true]) await benchScenes(browser, cull);
+    await browser.close();
+  } finally {
+    if (server.pid) process.kill(-server.pid);
+  }
+}
+
+/** Frame times of the bench scenes, with the shader's bounding-sphere culling off or on (`?cull`). */
+async function benchScenes(browser: Awaited<ReturnType<typeof chromium.launch>>, cull: boolean): Promise<void> {
+  {
     const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
-    await page.goto('http://localhost:4174/');
+    await page.goto(`http://localhost:4174/${cull ? '?cull' : ''}`);
     await page.waitForFunction(() => '__isoform' in window);
     const size = await page.evaluate(async () => {
       const h = (window as any).__isoform; // eslint-disable-line
@@ -59,7 +69,7 @@ async function benchEditor(): Promise<void> {
       return `${c.width}x${c.height}`;
     });
     const adapter = await page.locator('.diag-status').textContent();
-    console.log(`editor (Chromium, ${adapter}, canvas ${size}, median of 8 frames)`);
+    console.log(`editor (Chromium, ${adapter}, canvas ${size}, median of 8 frames, culling ${cull ? 'on' : 'off'})`);
     const scenes: [string, string][] = [
       ['default scene (6 nodes)', serializeDocument(createDefaultScene())],
       ['10 nodes', serializeDocument(sceneOfSize(10))],
@@ -82,9 +92,7 @@ async function benchEditor(): Promise<void> {
       }
       console.log(`  ${name.padEnd(24)} frame ${ms(r.frame!)}, structural edit to first new frame ${ms(r.swap)}`);
     }
-    await browser.close();
-  } finally {
-    if (server.pid) process.kill(-server.pid);
+    await page.close();
   }
 }
 

@@ -45,7 +45,7 @@ test('adding and deleting a node', async ({ page }) => {
   const before = await canvasShot(page);
   await selectInOutliner(page, 'Scene');
   await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: 'Capsule' }).click();
+  await page.getByRole('menuitem', { name: 'Capsule', exact: true }).click();
   await expect(page.getByRole('treeitem', { name: /^Capsule/ })).toBeVisible();
   await page.getByLabel('Position x').fill('-1.2');
   const added = await canvasShot(page);

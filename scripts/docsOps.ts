@@ -16,7 +16,8 @@ mkdirSync('docs/ops', { recursive: true });
 writeFileSync('docs/ops.md', opsMarkdown());
 writeFileSync('public/examples/gallery.json', `${JSON.stringify(galleryDocument(), null, 2)}\n`);
 
-const server = spawn('npx', ['vite', 'preview', '--port', String(port), '--strictPort'], { stdio: 'ignore' });
+// Its own process group, so that stopping it stops vite too (npx would leave vite running).
+const server = spawn('npx', ['vite', 'preview', '--port', String(port), '--strictPort'], { stdio: 'ignore', detached: true });
 try {
   await new Promise((r) => setTimeout(r, 1500));
   const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs, headless: true });
@@ -34,5 +35,5 @@ try {
   process.stdout.write('\n');
   await browser.close();
 } finally {
-  server.kill();
+  process.kill(-server.pid!, 'SIGTERM');
 }

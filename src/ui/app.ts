@@ -36,6 +36,8 @@ export class App {
   private debugView = 0;
   /** Test hook: the next structural build gets this appended to its WGSL. */
   private diagnosticsKey = '';
+  /** Bounding-sphere culling in the generated shader (`?cull` in the URL; off by default, see codegen). */
+  readonly cull = new URLSearchParams(location.search).has('cull');
   private breakNextBuild = false;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
@@ -102,7 +104,7 @@ export class App {
   /** Compiles if the structure changed, then sends values; runs after every document change. */
   private sync(): void {
     const doc = this.store.doc;
-    const compiled = compileIfChanged(doc, this.compiled);
+    const compiled = compileIfChanged(doc, this.compiled, { cull: this.cull });
     const structural = compiled !== this.compiled;
     this.compiled = compiled;
     // Type problems come with the compile; value problems (a zero period) can appear on any edit.
