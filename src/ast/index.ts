@@ -5,3 +5,5 @@ export * from './requirements.ts';
 export { printWgsl, printWgslExpr, printWgslType } from './printWgsl.ts';
 export { formatFloat } from './precedence.ts';
 export { parseFunctions, WgslParseError } from './parse.ts';
+export { printGlsl, printGlslExpr, printGlslType } from './printGlsl.ts';
+export { printHlsl, printHlslExpr, printHlslType } from './printHlsl.ts';

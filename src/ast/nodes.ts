@@ -34,6 +34,8 @@ export const intrinsicNames = [
   'length', 'dot', 'cross', 'normalize', 'sqrt', 'inverseSqrt',
   'sin', 'cos', 'tan', 'atan2', 'acos', 'asin', 'exp', 'log', 'pow',
   'floor', 'ceil', 'fract', 'round', 'trunc', 'sign', 'select',
+  // matrix * vector: an operator in WGSL and GLSL, mul() in HLSL (matrices are built from columns).
+  'mulMatVec',
 ] as const;
 export type Intrinsic = (typeof intrinsicNames)[number];
 

@@ -4,12 +4,15 @@
  */
 import type { Decl, Expr, Intrinsic, Module, ScalarName, Stmt, Type } from './nodes.ts';
 import { assertNever } from './nodes.ts';
+import { binary } from './factory.ts';
 import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, unaryPrecedence } from './precedence.ts';
 
 /** How a target spells an intrinsic; `order` permutes the neutral argument order. */
 interface IntrinsicSpelling {
   readonly name: string;
   readonly order?: readonly number[];
+  /** Printed as this binary operator between its two arguments. */
+  readonly infix?: '*';
 }
 
 const scalarNames: Readonly<Record<ScalarName, string>> = { f32: 'f32', i32: 'i32', u32: 'u32', bool: 'bool' };
@@ -26,6 +29,7 @@ const intrinsics: Readonly<Record<Intrinsic, IntrinsicSpelling>> = {
   round: { name: 'round' }, trunc: { name: 'trunc' }, sign: { name: 'sign' },
   // Neutral order is (condition, ifTrue, ifFalse); WGSL wants (ifFalse, ifTrue, condition).
   select: { name: 'select', order: [2, 1, 0] },
+  mulMatVec: { name: '*', infix: '*' },
 };
 
 const indentUnit = '  ';
@@ -54,6 +58,8 @@ function precedenceOf(e: Expr): number {
   switch (e.kind) {
     case 'binary':
       return binaryPrecedence[e.op];
+    case 'intrinsic':
+      return intrinsics[e.fn].infix ? binaryPrecedence[intrinsics[e.fn].infix!] : postfixPrecedence;
     case 'unary':
       return unaryPrecedence;
     case 'float':
@@ -93,6 +99,7 @@ export function printWgslExpr(e: Expr): string {
     }
     case 'intrinsic': {
       const spelling = intrinsics[e.fn];
+      if (spelling.infix) return printWgslExpr(binary(spelling.infix, e.args[0]!, e.args[1]!));
       const args = spelling.order ? spelling.order.map((i) => e.args[i]!) : e.args;
       return `${spelling.name}(${args.map(printWgslExpr).join(', ')})`;
     }

@@ -1,17 +1,18 @@
 /**
  * The `isoform` command: validate and compile scenes without a browser.
  *   isoform validate <scene.json>
- *   isoform compile <scene.json> [--target wgsl] [--inline-values]
+ *   isoform compile <scene.json> [--target wgsl|glsl|hlsl] [--inline-values]
  *   isoform ops [--json]
  */
 import { readFileSync } from 'node:fs';
-import { compileScene } from '../codegen/index.ts';
+import { printGlsl, printHlsl } from '../ast/index.ts';
+import { compileScene, lowerScene } from '../codegen/index.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
 
 const usage = `usage:
   isoform validate <scene.json>
-  isoform compile <scene.json> [--target wgsl] [--inline-values]
+  isoform compile <scene.json> [--target wgsl|glsl|hlsl] [--inline-values]
   isoform ops [--json]`;
 
 interface Io {
@@ -58,8 +59,8 @@ export function runCli(args: readonly string[], io: Io): number {
     case 'compile': {
       const ti = rest.indexOf('--target');
       const target = ti >= 0 ? rest[ti + 1] : 'wgsl';
-      if (target !== 'wgsl') {
-        io.err(`unknown target "${target}": this version prints wgsl only`);
+      if (target !== 'wgsl' && target !== 'glsl' && target !== 'hlsl') {
+        io.err(`unknown target "${target}": choose wgsl, glsl or hlsl`);
         return 2;
       }
       const unknown = [...flags].filter((f) => f !== '--target' && f !== '--inline-values');
@@ -69,7 +70,13 @@ export function runCli(args: readonly string[], io: Io): number {
       }
       const doc = load(positional[0], io);
       if (!doc) return 1;
-      io.out(compileScene(doc, { values: flags.has('--inline-values') ? 'inline' : 'buffer' }).wgsl.trimEnd());
+      if (target === 'wgsl') {
+        io.out(compileScene(doc, { values: flags.has('--inline-values') ? 'inline' : 'buffer' }).wgsl.trimEnd());
+      } else {
+        // GLSL and HLSL modules stand alone: their values are always named constants.
+        const ast = lowerScene(doc, { values: 'inline' }).ast;
+        io.out((target === 'glsl' ? printGlsl(ast) : printHlsl(ast)).trimEnd());
+      }
       return 0;
     }
     case 'ops': {

@@ -164,13 +164,13 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
         const rows = rotationRows(rotation);
         consts.push(constDecl(constName('rotation'), t.mat3, construct(t.mat3, ...rows.map((r) => constLiteral('vec3', r))),
           `inverse rotation of ${n.name} (Euler XYZ ${rotation.join(', ')} degrees)`));
-        p = mul(ident(constName('rotation')), p);
+        p = intrinsic('mulMatVec', ident(constName('rotation')), p);
       } else if (!three && rotation[2] !== 0) {
         const a = (rotation[2] * Math.PI) / 180;
         consts.push(constDecl(constName('rotation'), t.mat2, construct(t.mat2,
           float(Math.cos(a)), float(-Math.sin(a)), float(Math.sin(a)), float(Math.cos(a))),
         `inverse rotation of ${n.name} (${rotation[2]} degrees about Z)`));
-        p = mul(ident(constName('rotation')), p);
+        p = intrinsic('mulMatVec', ident(constName('rotation')), p);
       }
       scaleExpr = scale !== 1 ? float(scale) : null;
       if (scaleExpr) p = div(p, scaleExpr);
@@ -180,13 +180,13 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
       if (three) {
         frame.push(let_('rotation', t.mat3, construct(t.mat3,
           slot(nl.base, SLOT_ROTATION, 'xyz'), slot(nl.base, SLOT_ROTATION + 1, 'xyz'), slot(nl.base, SLOT_ROTATION + 2, 'xyz'))));
-        p = div(mul(ident('rotation'), sub(p, member(ident('frame'), 'xyz'))), scaleExpr);
+        p = div(intrinsic('mulMatVec', ident('rotation'), sub(p, member(ident('frame'), 'xyz'))), scaleExpr);
       } else {
         // cos and sin of the Z angle; the inverse rotation has columns (c, -s) and (s, c).
         frame.push(let_('cs', t.vec2f, construct(t.vec2f, slot(nl.base, SLOT_ROTATION, 'w'), slot(nl.base, SLOT_ROTATION + 1, 'w'))));
         const cs = ident('cs');
         const rot2 = construct(t.mat2, member(cs, 'x'), neg(member(cs, 'y')), member(cs, 'y'), member(cs, 'x'));
-        p = div(mul(rot2, sub(p, member(ident('frame'), 'xy'))), scaleExpr);
+        p = div(intrinsic('mulMatVec', rot2, sub(p, member(ident('frame'), 'xy'))), scaleExpr);
       }
     }
     frame.push(let_('p', vecOf(ty.output), p));

@@ -4,6 +4,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { runCli } from '../../src/cli/main.ts';
 import { defaultSceneJson } from '../../src/scene/index.ts';
+import { glslErrors, hlslErrors } from '../helpers/glslang.ts';
 import { tintErrors } from '../helpers/gpu.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'isoform-cli-'));
@@ -78,9 +79,20 @@ describe('isoform compile', () => {
     expect(await tintErrors(inline.out)).toEqual([]);
   });
 
+  it('prints GLSL and HLSL modules that glslangValidator accepts', () => {
+    const p = file('scene3.json', defaultSceneJson);
+    const g = run('compile', p, '--target', 'glsl');
+    const h = run('compile', p, '--target', 'hlsl');
+    expect([g.code, h.code]).toEqual([0, 0]);
+    expect(g.out).toContain('float sceneDistance(vec3 p) {');
+    expect(h.out).toContain('float sceneDistance(float3 p) {');
+    expect(glslErrors(`#version 300 es\nprecision highp float;\n${g.out}\nout vec4 o;\nvoid main() { o = vec4(sceneDistance(vec3(0.0))); }\n`)).toEqual([]);
+    expect(hlslErrors(`${h.out}\nfloat4 main() : SV_Target { return sceneDistance(float3(0.0, 0.0, 0.0)).xxxx; }\n`)).toEqual([]);
+  });
+
   it('refuses unknown targets and options', () => {
     const p = file('scene2.json', defaultSceneJson);
-    expect(run('compile', p, '--target', 'hlsl').code).toBe(2);
+    expect(run('compile', p, '--target', 'msl').code).toBe(2);
     expect(run('compile', p, '--fast').code).toBe(2);
     expect(run('frobnicate').code).toBe(2);
   });

@@ -18,39 +18,55 @@ export interface WgslMessage {
 }
 
 interface Session { browser: Browser; page: Page; server: Server }
-let session: Promise<Session> | null = null;
+type Api = 'webgpu' | 'webgl';
+const sessions = new Map<Api, Promise<Session>>();
 
-async function open(): Promise<Session> {
+/**
+ * Chromium's flags for each API: WebGPU on SwiftShader needs ANGLE on Vulkan
+ * (e2e/chromium.ts), while WebGL 2 on SwiftShader needs ANGLE's own
+ * SwiftShader backend, so each gets its own browser.
+ */
+const argsFor: Record<Api, string[]> = {
+  webgpu: chromiumArgs,
+  webgl: [...chromiumArgs.filter((a) => a !== '--use-angle=vulkan'), '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
+};
+
+async function open(api: Api): Promise<Session> {
   assertChromium();
   // navigator.gpu needs a secure context: a page served from localhost.
   const server = createServer((_req, res) => { res.setHeader('content-type', 'text/html'); res.end('<!doctype html><title>isoform tests</title>'); });
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const port = (server.address() as { port: number }).port;
-  const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs, headless: true });
+  const browser = await chromium.launch({ executablePath: chromiumPath, args: argsFor[api], headless: true });
   const page = await browser.newPage();
   await page.goto(`http://localhost:${port}/`);
-  const ok = await page.evaluate(async () => {
-    const adapter = await navigator.gpu?.requestAdapter();
-    if (!adapter) return false;
-    (globalThis as unknown as { device: GPUDevice }).device = await adapter.requestDevice();
-    return true;
-  });
-  if (!ok) throw new Error('Chromium gave no WebGPU adapter: check the SwiftShader flags in e2e/chromium.ts');
+  if (api === 'webgpu') {
+    const ok = await page.evaluate(async () => {
+      const adapter = await navigator.gpu?.requestAdapter();
+      if (!adapter) return false;
+      (globalThis as unknown as { device: GPUDevice }).device = await adapter.requestDevice();
+      return true;
+    });
+    if (!ok) throw new Error('Chromium gave no WebGPU adapter: check the SwiftShader flags in e2e/chromium.ts');
+  }
   return { browser, page, server };
 }
 
-function page(): Promise<Page> {
-  session ??= open();
-  return session.then((s) => s.page);
+function page(api: Api = 'webgpu'): Promise<Page> {
+  let s = sessions.get(api);
+  if (!s) { s = open(api); sessions.set(api, s); }
+  return s.then((x) => x.page);
 }
 
-/** Closes the browser (called after each test file). */
+/** Closes the browsers (called after each test file). */
 export async function closeGpu(): Promise<void> {
-  if (!session) return;
-  const s = await session;
-  session = null;
-  await s.browser.close();
-  s.server.close();
+  const all = [...sessions.values()];
+  sessions.clear();
+  for (const s of all) {
+    const { browser, server } = await s;
+    await browser.close();
+    server.close();
+  }
 }
 
 /** Compiles WGSL with Chromium's Tint and returns its messages (errors and warnings). */
@@ -166,4 +182,72 @@ export async function evaluateScene(
 ): Promise<EvaluatedSample[]> {
   const [out] = await evaluateNodes(sceneWgsl, values, [{ fn: 'sceneSample', dim: 3 }], [points]);
   return out!;
+}
+
+/**
+ * Runs a GLSL ES 3.00 module's `sceneSample` at each point in WebGL 2 (the
+ * same Chromium, ANGLE on SwiftShader), one fragment per point into a float
+ * target: the check that exported GLSL computes what the WGSL does.
+ */
+export async function evaluateGlsl(glslModule: string, points: readonly (readonly number[])[]): Promise<EvaluatedSample[]> {
+  const fragment = `#version 300 es
+precision highp float;
+precision highp int;
+${glslModule}
+uniform highp sampler2D points;
+out vec4 result;
+void main() {
+  ivec2 at = ivec2(gl_FragCoord.xy);
+  Sample s = sceneSample(texelFetch(points, ivec2(at.x, 0), 0).xyz);
+  result = at.y == 0 ? vec4(s.d, s.color) : vec4(float(s.id), 0.0, 0.0, 0.0);
+}`;
+  const out = await (await page('webgl')).evaluate(({ fragment, data, n }) => {
+    const canvas = document.createElement('canvas');
+    const gl = canvas.getContext('webgl2');
+    if (!gl) return 'no WebGL 2';
+    if (!gl.getExtension('EXT_color_buffer_float')) return 'no float render targets';
+    // (No named inner functions: the test runners' transforms would wrap them in helpers the page lacks.)
+    const shaders = ([
+      [gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'],
+      [gl.FRAGMENT_SHADER, fragment],
+    ] as [number, string][]).map(([type, src]) => {
+      const sh = gl.createShader(type)!;
+      gl.shaderSource(sh, src);
+      gl.compileShader(sh);
+      return gl.getShaderParameter(sh, gl.COMPILE_STATUS) ? sh : `GLSL errors: ${gl.getShaderInfoLog(sh)}`;
+    });
+    const [vs, fs] = shaders as [WebGLShader | string, WebGLShader | string];
+    if (typeof vs === 'string') return vs;
+    if (typeof fs === 'string') return fs;
+    const prog = gl.createProgram()!;
+    gl.attachShader(prog, vs);
+    gl.attachShader(prog, fs);
+    gl.linkProgram(prog);
+    if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) return `link: ${gl.getProgramInfoLog(prog)}`;
+    const tex = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, n, 1, 0, gl.RGBA, gl.FLOAT, new Float32Array(data));
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const target = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, target);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, n, 2, 0, gl.RGBA, gl.FLOAT, null);
+    const fb = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
+    gl.viewport(0, 0, n, 2);
+    gl.useProgram(prog);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.uniform1i(gl.getUniformLocation(prog, 'points'), 0);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    const pixels = new Float32Array(n * 2 * 4);
+    gl.readPixels(0, 0, n, 2, gl.RGBA, gl.FLOAT, pixels);
+    return Array.from(pixels);
+  }, { fragment, data: points.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0]), n: points.length });
+  if (typeof out === 'string') throw new Error(out);
+  const n = points.length;
+  return points.map((_, i) => ({
+    d: out[i * 4]!, color: [out[i * 4 + 1]!, out[i * 4 + 2]!, out[i * 4 + 3]!] as [number, number, number], id: out[(n + i) * 4]!,
+  }));
 }

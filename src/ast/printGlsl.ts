@@ -1,0 +1,44 @@
+/**
+ * The GLSL printer (GLSL ES 3.00 / WebGL 2 / Shadertoy): the C-family printer
+ * with GLSL's spellings.
+ */
+import { printCExpr, printCModule, printCType, type CTarget } from './printC.ts';
+import type { Expr, Module, Type } from './nodes.ts';
+
+const vectorPrefix = { f32: '', i32: 'i', u32: 'u', bool: 'b' } as const;
+
+// Keywords of GLSL ES 3.00 (current and reserved) that are plausible identifiers.
+const reserved = new Set([
+  'input', 'output', 'sample', 'smooth', 'flat', 'filter', 'active', 'common', 'partition', 'half', 'fixed', 'long', 'short',
+  'double', 'unsigned', 'namespace', 'using', 'class', 'union', 'enum', 'typedef', 'template', 'this', 'resource', 'goto',
+  'inline', 'noinline', 'volatile', 'public', 'static', 'extern', 'external', 'interface', 'sizeof', 'cast', 'lowp', 'mediump',
+  'highp', 'precision', 'invariant', 'layout', 'centroid', 'in', 'out', 'inout', 'uniform', 'attribute', 'varying', 'texture',
+  'patch', 'subroutine', 'buffer', 'shared', 'coherent', 'restrict', 'readonly', 'writeonly', 'sampler', 'image', 'discard',
+]);
+
+export const glsl: CTarget = {
+  name: 'GLSL',
+  scalar: { f32: 'float', i32: 'int', u32: 'uint', bool: 'bool' },
+  vector: (elem, size) => `${vectorPrefix[elem]}vec${size}`,
+  matrix: (cols, rows) => (cols === rows ? `mat${cols}` : `mat${cols}x${rows}`),
+  intrinsics: {
+    abs: { name: 'abs' }, min: { name: 'min' }, max: { name: 'max' }, clamp: { name: 'clamp' },
+    mix: { name: 'mix' }, step: { name: 'step' }, smoothstep: { name: 'smoothstep' },
+    length: { name: 'length' }, dot: { name: 'dot' }, cross: { name: 'cross' },
+    normalize: { name: 'normalize' }, sqrt: { name: 'sqrt' }, inverseSqrt: { name: 'inversesqrt' },
+    sin: { name: 'sin' }, cos: { name: 'cos' }, tan: { name: 'tan' }, atan2: { name: 'atan' },
+    acos: { name: 'acos' }, asin: { name: 'asin' }, exp: { name: 'exp' }, log: { name: 'log' },
+    pow: { name: 'pow' }, floor: { name: 'floor' }, ceil: { name: 'ceil' }, fract: { name: 'fract' },
+    round: { name: 'round' }, trunc: { name: 'trunc' }, sign: { name: 'sign' },
+    select: { name: '?:', ternary: true },
+    mulMatVec: { name: '*', infix: '*' },
+  },
+  structConstructor: (name) => name,
+  constKeyword: 'const',
+  bindingError: 'GLSL output needs the values inlined (compile with values: "inline")',
+  reserved,
+};
+
+export const printGlsl = (m: Module): string => printCModule(glsl, m);
+export const printGlslExpr = (e: Expr): string => printCExpr(glsl, e);
+export const printGlslType = (t: Type): string => printCType(glsl, t);
