@@ -68,3 +68,14 @@ test('a limited repetition with a zero period is a diagnostic until the period i
   await idle(page);
   await expect(page.locator('.diagnostics')).toContainText('No problems');
 });
+
+test('the Export menu downloads the scene as a Shadertoy shader', async ({ page }) => {
+  const download = page.waitForEvent('download');
+  await page.getByLabel('Export shader').selectOption('shadertoy');
+  const file = await download;
+  expect(file.suggestedFilename()).toBe('scene.shadertoy.glsl');
+  const text = await (await file.createReadStream()).toArray().then((chunks) => Buffer.concat(chunks).toString('utf8'));
+  expect(text).toContain('void mainImage(out vec4 fragColor, in vec2 fragCoord)');
+  expect(text).toContain('const float n4_radius = 0.55;');
+  await expect(page.locator('.diagnostics')).toContainText('Exported scene.shadertoy.glsl');
+});

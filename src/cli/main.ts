@@ -2,17 +2,19 @@
  * The `isoform` command: validate and compile scenes without a browser.
  *   isoform validate <scene.json>
  *   isoform compile <scene.json> [--target wgsl|glsl|hlsl] [--inline-values]
+ *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
  *   isoform ops [--json]
  */
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { printGlsl, printHlsl } from '../ast/index.ts';
-import { compileScene, lowerScene } from '../codegen/index.ts';
+import { compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
 
 const usage = `usage:
   isoform validate <scene.json>
   isoform compile <scene.json> [--target wgsl|glsl|hlsl] [--inline-values]
+  isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
   isoform ops [--json]`;
 
 interface Io {
@@ -44,7 +46,9 @@ function load(path: string | undefined, io: Io): SceneDocument | null {
 export function runCli(args: readonly string[], io: Io): number {
   const [command, ...rest] = args;
   const flags = new Set(rest.filter((a) => a.startsWith('--')));
-  const positional = rest.filter((a, i) => !a.startsWith('--') && rest[i - 1] !== '--target');
+  const valued = new Set(['--target', '--to', '--out']);
+  const positional = rest.filter((a, i) => !a.startsWith('--') && !valued.has(rest[i - 1]!));
+  const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
   switch (command) {
     case 'validate': {
       const doc = load(positional[0], io);
@@ -77,6 +81,32 @@ export function runCli(args: readonly string[], io: Io): number {
         const ast = lowerScene(doc, { values: 'inline' }).ast;
         io.out((target === 'glsl' ? printGlsl(ast) : printHlsl(ast)).trimEnd());
       }
+      return 0;
+    }
+    case 'export': {
+      const to = option('--to');
+      if (!to || !(exportTargets as readonly string[]).includes(to)) {
+        io.err(`${to ? `unknown export target "${to}"` : 'missing --to <target>'}: choose ${exportTargets.join(', ')}`);
+        return 2;
+      }
+      const unknown = [...flags].filter((f) => !valued.has(f));
+      if (unknown.length > 0) {
+        io.err(`unknown option ${unknown.join(', ')}\n${usage}`);
+        return 2;
+      }
+      const doc = load(positional[0], io);
+      if (!doc) return 1;
+      const e = exportShader(doc, to as ExportTarget);
+      const out = option('--out');
+      if (out) {
+        try {
+          writeFileSync(out, e.text);
+        } catch (err) {
+          io.err(`${out}: cannot write the file: ${(err as Error).message}`);
+          return 1;
+        }
+        io.out(`${out}: ${to} export of ${positional[0]}`);
+      } else io.out(e.text.trimEnd());
       return 0;
     }
     case 'ops': {

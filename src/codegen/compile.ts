@@ -58,13 +58,19 @@ function functionName(n: SceneNode, inline: boolean): string {
   return inline ? `${identifierPart(n.name)}_${n.id}` : `${n.kind}_${n.id}`;
 }
 
+/**
+ * A constant as it reads best: eight significant digits (beyond f32's seven)
+ * and no negative zero, so 0.49999999999999994 prints as 0.5.
+ */
+const tidy = (x: number): Expr => float(Number(x.toPrecision(8)) + 0);
+
 function constLiteral(decl: ParamDecl | 'vec3' | 'float', v: unknown): Expr {
   const type = typeof decl === 'string' ? decl : decl.type;
   if (type === 'vec3') {
     const a = v as readonly number[];
-    return construct(t.vec3f, float(a[0]!), float(a[1]!), float(a[2]!));
+    return construct(t.vec3f, tidy(a[0]!), tidy(a[1]!), tidy(a[2]!));
   }
-  return float(v as number);
+  return tidy(v as number);
 }
 
 /** Lowers a validated document to a WGSL-ready AST module. */
@@ -168,7 +174,7 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
       } else if (!three && rotation[2] !== 0) {
         const a = (rotation[2] * Math.PI) / 180;
         consts.push(constDecl(constName('rotation'), t.mat2, construct(t.mat2,
-          float(Math.cos(a)), float(-Math.sin(a)), float(Math.sin(a)), float(Math.cos(a))),
+          tidy(Math.cos(a)), tidy(-Math.sin(a)), tidy(Math.sin(a)), tidy(Math.cos(a))),
         `inverse rotation of ${n.name} (${rotation[2]} degrees about Z)`));
         p = intrinsic('mulMatVec', ident(constName('rotation')), p);
       }

@@ -30,3 +30,4 @@ export function compileIfChanged(doc: SceneDocument, previous: CompiledScene | n
   if (previous && previous.structureKey === structureKey(doc)) return previous;
   return compileScene(doc, options);
 }
+export { exportShader, exportTargets, type ExportedShader, type ExportTarget } from './export.ts';

@@ -4,7 +4,7 @@
  * codegen checks its structure key; unchanged structure only repacks values,
  * a new structure compiles and swaps the pipeline when ready.
  */
-import { compileIfChanged, packValues, type CompiledScene } from '../codegen/index.ts';
+import { compileIfChanged, exportShader, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
   addNode, deleteNode, findNode, findParent, makeNode, typecheckScene, valueDiagnostics, type SceneDocument,
@@ -47,6 +47,7 @@ export class App {
     new Inspector(el.inspector, this.store);
     new Toolbar(el.toolbar, this.store, {
       add: (kind) => this.addNode(kind),
+      exportShader: (target) => this.exportShader(target),
       deleteSelection: () => this.store.selection && this.deleteNode(this.store.selection),
       setDebugView: (v) => {
         this.debugView = v;
@@ -145,6 +146,18 @@ export class App {
       ? { ...made, modifiers: [{ kind: 'extrude' as const, params: defaultParams(getModifier('extrude')) }] }
       : made;
     if (this.store.apply(`Add ${getOp(kind).label}`, (d) => addNode(d, parent.id, node)) === null) this.store.select(node.id);
+  }
+
+  /** Downloads the scene as shader code for another tool. */
+  exportShader(target: ExportTarget): void {
+    const e = exportShader(this.store.doc, target);
+    const url = URL.createObjectURL(new Blob([e.text], { type: 'text/plain' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = e.fileName;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    this.store.say({ kind: 'info', text: `Exported ${e.fileName}` });
   }
 
   deleteNode(id: string): void {

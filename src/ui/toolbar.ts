@@ -2,12 +2,14 @@
  * The toolbar: the Add menu (generated from the op registry, by category),
  * undo/redo, delete and the debug view.
  */
+import type { ExportTarget } from '../codegen/index.ts';
 import { categoryLabels, opsInCategory, type OpCategory, type OpKind } from '../ops/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
 
 export interface ToolbarActions {
   add(kind: OpKind): void;
+  exportShader(target: ExportTarget): void;
   deleteSelection(): void;
   setDebugView(view: number): void;
 }
@@ -17,6 +19,14 @@ export const debugViews = [
   { value: 1, label: 'Normals' },
   { value: 2, label: 'Step count' },
 ] as const;
+
+const exportChoices: readonly { value: ExportTarget; label: string }[] = [
+  { value: 'shadertoy', label: 'Shadertoy (GLSL)' },
+  { value: 'glsl', label: 'GLSL module' },
+  { value: 'hlsl', label: 'HLSL include' },
+  { value: 'unity', label: 'Unity Shader Graph (HLSL)' },
+  { value: 'wgsl', label: 'WGSL module' },
+];
 
 export class Toolbar {
   private readonly undoButton: HTMLButtonElement;
@@ -60,6 +70,14 @@ export class Toolbar {
     this.redoButton.addEventListener('click', () => store.redo());
     this.deleteButton.addEventListener('click', () => actions.deleteSelection());
 
+    const exportTo = h('select', { 'aria-label': 'Export shader', class: 'select', title: 'Download the scene as shader code' },
+      h('option', { value: '' }, 'Export…'),
+      ...exportChoices.map((c) => h('option', { value: c.value }, c.label)));
+    exportTo.addEventListener('change', () => {
+      if (exportTo.value) actions.exportShader(exportTo.value as ExportTarget);
+      exportTo.value = '';
+    });
+
     const view = h('select', { 'aria-label': 'Debug view', class: 'select' },
       ...debugViews.map((v) => h('option', { value: v.value }, v.label)));
     view.addEventListener('change', () => actions.setDebugView(Number(view.value)));
@@ -69,6 +87,7 @@ export class Toolbar {
       h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
       this.deleteButton, this.undoButton, this.redoButton,
       h('span', { class: 'spacer' }),
+      exportTo,
       h('label', { class: 'inline-label' }, 'View ', view),
     );
     store.subscribe(() => this.sync());

@@ -1,4 +1,4 @@
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -88,6 +88,17 @@ describe('isoform compile', () => {
     expect(h.out).toContain('float sceneDistance(float3 p) {');
     expect(glslErrors(`#version 300 es\nprecision highp float;\n${g.out}\nout vec4 o;\nvoid main() { o = vec4(sceneDistance(vec3(0.0))); }\n`)).toEqual([]);
     expect(hlslErrors(`${h.out}\nfloat4 main() : SV_Target { return sceneDistance(float3(0.0, 0.0, 0.0)).xxxx; }\n`)).toEqual([]);
+  });
+
+  it('exports for Shadertoy, Unity and the rest, to standard output or a file', () => {
+    const p = file('scene4.json', defaultSceneJson);
+    expect(run('export', p, '--to', 'shadertoy').out).toContain('void mainImage(out vec4 fragColor, in vec2 fragCoord)');
+    const out = join(dir, 'scene.hlsl');
+    const r = run('export', p, '--to', 'unity', '--out', out);
+    expect(r.code).toBe(0);
+    expect(readFileSync(out, 'utf8')).toContain('void SceneSdf_float(float3 p, out float Distance, out float3 Color)');
+    expect(run('export', p, '--to', 'msl').code).toBe(2);
+    expect(run('export', p).err).toMatch(/missing --to <target>: choose shadertoy, glsl, hlsl, unity, wgsl/);
   });
 
   it('refuses unknown targets and options', () => {

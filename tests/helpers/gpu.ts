@@ -251,3 +251,53 @@ void main() {
     d: out[i * 4]!, color: [out[i * 4 + 1]!, out[i * 4 + 2]!, out[i * 4 + 3]!] as [number, number, number], id: out[(n + i) * 4]!,
   }));
 }
+
+/**
+ * Renders a Shadertoy image shader (`mainImage`) at width x height in WebGL 2
+ * and returns RGBA bytes, bottom row first, as Shadertoy would show it.
+ */
+export async function renderShadertoy(shader: string, width: number, height: number): Promise<Uint8Array> {
+  const fragment = `#version 300 es
+precision highp float;
+precision highp int;
+uniform vec3 iResolution;
+uniform vec4 iMouse;
+uniform float iTime;
+${shader}
+out vec4 shadertoyColor;
+void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
+  const out = await (await page('webgl')).evaluate(({ fragment, width, height }) => {
+    const canvas = document.createElement('canvas');
+    canvas.width = width;
+    canvas.height = height;
+    const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true });
+    if (!gl) return 'no WebGL 2';
+    const shaders = ([
+      [gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'],
+      [gl.FRAGMENT_SHADER, fragment],
+    ] as [number, string][]).map(([type, src]) => {
+      const sh = gl.createShader(type)!;
+      gl.shaderSource(sh, src);
+      gl.compileShader(sh);
+      return gl.getShaderParameter(sh, gl.COMPILE_STATUS) ? sh : `GLSL errors: ${gl.getShaderInfoLog(sh)}`;
+    });
+    const [vs, fs] = shaders as [WebGLShader | string, WebGLShader | string];
+    if (typeof vs === 'string') return vs;
+    if (typeof fs === 'string') return fs;
+    const prog = gl.createProgram()!;
+    gl.attachShader(prog, vs);
+    gl.attachShader(prog, fs);
+    gl.linkProgram(prog);
+    if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) return `link: ${gl.getProgramInfoLog(prog)}`;
+    gl.useProgram(prog);
+    gl.uniform3f(gl.getUniformLocation(prog, 'iResolution'), width, height, 1);
+    gl.uniform4f(gl.getUniformLocation(prog, 'iMouse'), 0, 0, 0, 0);
+    gl.viewport(0, 0, width, height);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    const pixels = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    return Array.from(pixels);
+  }, { fragment, width, height });
+  if (typeof out === 'string') throw new Error(out);
+  return new Uint8Array(out);
+}
