@@ -1,6 +1,7 @@
 /** Editor entry point. */
 import { createDefaultScene, formatErrors, validateDocument } from '../scene/index.ts';
 import { App } from './app.ts';
+import { Autosave } from './autosave.ts';
 import './styles.css';
 
 const q = <T extends Element>(sel: string) => {
@@ -21,6 +22,23 @@ const app = new App({
 
 const nextFrame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
 
+/** Brings back the autosaved document (if any), then keeps saving every change. */
+async function startAutosave(): Promise<Autosave | null> {
+  const autosave = await Autosave.open();
+  if (!autosave) {
+    app.store.say({ kind: 'info', text: 'This browser keeps no storage here, so work is not autosaved.' });
+    return null;
+  }
+  const r = await autosave.restore();
+  if (r.kind === 'restored') app.store.load(r.doc);
+  else if (r.kind === 'unreadable') {
+    app.store.say({ kind: 'error', text: `The autosaved scene could not be read (kept aside as "${r.keptAs}"): ${r.message}. Starting from the default scene.` });
+  }
+  app.store.subscribe((e) => { if (e === 'document') autosave.schedule(app.store.doc); });
+  return autosave;
+}
+const autosaving = startAutosave();
+
 /** Hooks for tests and benchmarks; not an API for scene authors. */
 const hooks = {
   app,
@@ -28,7 +46,9 @@ const hooks = {
   get stats() { return app.renderer?.stats ?? null; },
   get pipelineBuilds() { return app.renderer?.stats.pipelineBuilds ?? 0; },
   get wgsl() { return app.compiled?.wgsl ?? ''; },
-  ready: app.start(),
+  ready: autosaving.then(() => app.start()),
+  /** Writes any pending autosave now and resolves when it is stored. */
+  flushAutosave: async () => { await (await autosaving)?.flush(); },
   select: (id: string | null) => app.store.select(id),
   breakNextCompile: () => app.breakNextCompile(),
   /** Replaces the document with a JSON value (benchmarks load their scenes this way). */
