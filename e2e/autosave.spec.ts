@@ -7,13 +7,26 @@ const ballRadius = (page: import('@playwright/test').Page) => page.evaluate(() =
   return blob.children.find((c) => c.name === 'Ball')!.params.radius;
 });
 
+/** The ball's radius in the autosaved document, straight from IndexedDB. */
+const storedRadius = (page: import('@playwright/test').Page) => page.evaluate(() => new Promise<unknown>((resolve) => {
+  const open = indexedDB.open('isoform', 1);
+  open.onsuccess = () => {
+    const get = open.result.transaction('documents').objectStore('documents').get('current');
+    get.onsuccess = () => {
+      const doc = get.result ? JSON.parse(get.result.json) : null;
+      resolve(doc?.root.children.find((c: { name: string }) => c.name === 'Blob')?.children.find((c: { name: string }) => c.name === 'Ball')?.params.radius);
+    };
+  };
+}));
+
 test('an edit survives closing the tab without saving: reopening brings it back', async ({ context }) => {
   const page = await context.newPage();
   await openEditor(page);
   await selectInOutliner(page, 'Ball');
   await page.getByLabel('Radius', { exact: true }).fill('0.31');
   expect(await ballRadius(page)).toBe(0.31);
-  // Closing fires pagehide, which writes the pending autosave at once (no waiting for the debounce).
+  // No save command: the autosave lands in IndexedDB by itself, half a second after the edit.
+  await expect.poll(() => storedRadius(page), { timeout: 5000 }).toBe(0.31);
   await page.close({ runBeforeUnload: true });
 
   const again = await context.newPage();
@@ -41,4 +54,41 @@ test('an unreadable autosave is kept aside and reported; the editor starts from 
   await expect(again.locator('.diagnostics')).toContainText('made by a newer Isoform');
   expect(await ballRadius(again)).toBe(0.55);
   await idle(again);
+});
+
+test('a share link opens its scene in a fresh editor, keeping the work it replaces', async ({ context, browser }) => {
+  const page = await context.newPage();
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openEditor(page);
+  await selectInOutliner(page, 'Ball');
+  await page.getByLabel('Radius', { exact: true }).fill('0.42');
+  await page.getByRole('button', { name: 'Share link' }).click();
+  await expect(page.locator('.diagnostics')).toContainText(/Link copied \([\d,]+ characters\)/);
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(link).toMatch(/^http:\/\/localhost:4173\/#scene=[A-Za-z0-9_-]+$/);
+
+  // Someone else, with nothing stored: the link opens the scene, and the fragment is dropped from the address.
+  const other = await (await browser.newContext()).newPage();
+  await other.goto(link);
+  await other.waitForFunction(() => '__isoform' in window);
+  await idle(other);
+  expect(await ballRadius(other)).toBe(0.42);
+  expect(new URL(other.url()).hash).toBe('');
+  await expect(other.locator('.diagnostics')).toContainText('Opened the scene from the link');
+
+  // In the first person's own browser, the link replaces the open work, which is kept in storage.
+  await expect.poll(() => storedRadius(page), { timeout: 5000 }).toBe(0.42);
+  const mine = await context.newPage();
+  await mine.goto(link);
+  await mine.waitForFunction(() => '__isoform' in window);
+  await idle(mine);
+  await expect(mine.locator('.diagnostics')).toContainText(/your previous work is kept as "before-link-\d{4}-/);
+
+  // A link cut short changes nothing and says so.
+  const cut = await (await browser.newContext()).newPage();
+  await cut.goto(link.slice(0, link.length - 40));
+  await cut.waitForFunction(() => '__isoform' in window);
+  await idle(cut);
+  await expect(cut.locator('.diagnostics')).toContainText('damaged');
+  expect(await ballRadius(cut)).toBe(0.55);
 });

@@ -8,3 +8,4 @@ export { createDefaultScene, defaultSceneJson } from './defaultScene.ts';
 export { checkParamValue } from './paramCheck.ts';
 export * from './typecheck.ts';
 export * from './modifierEdits.ts';
+export * from './shareLink.ts';

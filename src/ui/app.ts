@@ -7,7 +7,7 @@
 import { compileIfChanged, exportShader, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
-  addNode, deleteNode, findNode, findParent, makeNode, typecheckScene, valueDiagnostics, type SceneDocument,
+  addNode, deleteNode, findNode, findParent, makeNode, shareFragment, typecheckScene, valueDiagnostics, type SceneDocument,
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
@@ -48,6 +48,7 @@ export class App {
     new Toolbar(el.toolbar, this.store, {
       add: (kind) => this.addNode(kind),
       exportShader: (target) => this.exportShader(target),
+      shareLink: () => void this.shareLink(),
       deleteSelection: () => this.store.selection && this.deleteNode(this.store.selection),
       setDebugView: (v) => {
         this.debugView = v;
@@ -159,6 +160,27 @@ export class App {
     setTimeout(() => URL.revokeObjectURL(url), 1000);
     this.store.say({ kind: 'info', text: `Exported ${e.fileName}` });
   }
+
+  /** Puts a link that opens this scene on the clipboard (and in `lastShareLink`). */
+  async shareLink(): Promise<void> {
+    const r = shareFragment(this.store.doc);
+    if (!r.ok) {
+      this.store.say({ kind: 'error', text: r.error });
+      return;
+    }
+    const url = `${location.origin}${location.pathname}${r.fragment}`;
+    this.lastShareLink = url;
+    try {
+      await navigator.clipboard.writeText(url);
+      this.store.say({ kind: 'info', text: `Link copied (${url.length.toLocaleString('en')} characters)` });
+    } catch {
+      // No clipboard permission (an embed, an insecure origin): offer the link to copy by hand.
+      window.prompt('Copy this link to share the scene:', url);
+    }
+  }
+
+  /** The last link `shareLink` made. */
+  lastShareLink: string | null = null;
 
   deleteNode(id: string): void {
     const parent = findParent(this.store.doc.root, id);

@@ -65,6 +65,19 @@ export class Autosave {
     return { kind: 'unreadable', message: formatErrors(r.errors), keptAs };
   }
 
+  /**
+   * Copies the autosaved document to another key before something else
+   * replaces it (opening a shared link); returns that key, or null when there
+   * was nothing to keep.
+   */
+  async keepAside(prefix: string): Promise<string | null> {
+    const stored = (await this.db.get(STORE, CURRENT)) as StoredDocument | undefined;
+    if (!stored) return null;
+    const key = `${prefix}-${new Date(stored.savedAt).toISOString()}`;
+    await this.db.put(STORE, { ...stored, key });
+    return key;
+  }
+
   /** Schedules a save of `doc` (debounced). */
   schedule(doc: SceneDocument): void {
     this.pending = doc;

@@ -1,5 +1,5 @@
 /** Editor entry point. */
-import { createDefaultScene, formatErrors, validateDocument } from '../scene/index.ts';
+import { createDefaultScene, formatErrors, openShareFragment, SHARE_PREFIX, validateDocument } from '../scene/index.ts';
 import { App } from './app.ts';
 import { Autosave } from './autosave.ts';
 import './styles.css';
@@ -27,6 +27,7 @@ async function startAutosave(): Promise<Autosave | null> {
   const autosave = await Autosave.open();
   if (!autosave) {
     app.store.say({ kind: 'info', text: 'This browser keeps no storage here, so work is not autosaved.' });
+    await openSharedLink(null);
     return null;
   }
   const r = await autosave.restore();
@@ -34,9 +35,25 @@ async function startAutosave(): Promise<Autosave | null> {
   else if (r.kind === 'unreadable') {
     app.store.say({ kind: 'error', text: `The autosaved scene could not be read (kept aside as "${r.keptAs}"): ${r.message}. Starting from the default scene.` });
   }
+  await openSharedLink(autosave);
   app.store.subscribe((e) => { if (e === 'document') autosave.schedule(app.store.doc); });
   return autosave;
 }
+/** A `#scene=...` link opens its scene; the work it replaces stays in storage, and a bad link changes nothing. */
+async function openSharedLink(autosave: Autosave | null): Promise<void> {
+  if (!location.hash.startsWith(SHARE_PREFIX)) return;
+  const r = openShareFragment(location.hash);
+  // The fragment has done its job; edits from here on are the person's own document.
+  history.replaceState(null, '', location.pathname + location.search);
+  if (!r.ok) {
+    app.store.say({ kind: 'error', text: `${r.error}. The open document is unchanged.` });
+    return;
+  }
+  const kept = await autosave?.keepAside('before-link');
+  app.store.load(r.doc);
+  app.store.say({ kind: 'info', text: `Opened the scene from the link${kept ? `; your previous work is kept as "${kept}"` : ''}` });
+}
+
 const autosaving = startAutosave();
 
 /** Hooks for tests and benchmarks; not an API for scene authors. */

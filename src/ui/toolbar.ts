@@ -10,6 +10,7 @@ import type { Store } from './store.ts';
 export interface ToolbarActions {
   add(kind: OpKind): void;
   exportShader(target: ExportTarget): void;
+  shareLink(): void;
   deleteSelection(): void;
   setDebugView(view: number): void;
 }
@@ -78,6 +79,9 @@ export class Toolbar {
       exportTo.value = '';
     });
 
+    const shareButton = h('button', { class: 'button', title: 'Copy a link that opens this scene (no server involved)' }, 'Share link');
+    shareButton.addEventListener('click', () => actions.shareLink());
+
     const view = h('select', { 'aria-label': 'Debug view', class: 'select' },
       ...debugViews.map((v) => h('option', { value: v.value }, v.label)));
     view.addEventListener('change', () => actions.setDebugView(Number(view.value)));
@@ -87,6 +91,7 @@ export class Toolbar {
       h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
       this.deleteButton, this.undoButton, this.redoButton,
       h('span', { class: 'spacer' }),
+      shareButton,
       exportTo,
       h('label', { class: 'inline-label' }, 'View ', view),
     );
