@@ -2,6 +2,7 @@
 import { createDefaultScene, formatErrors, openShareFragment, SHARE_PREFIX, validateDocument } from '../scene/index.ts';
 import { App } from './app.ts';
 import { Autosave } from './autosave.ts';
+import { startOffline } from './offline.ts';
 import './styles.css';
 
 const q = <T extends Element>(sel: string) => {
@@ -55,6 +56,7 @@ async function openSharedLink(autosave: Autosave | null): Promise<void> {
 }
 
 const autosaving = startAutosave();
+startOffline();
 
 /** Hooks for tests and benchmarks; not an API for scene authors. */
 const hooks = {
