@@ -22,11 +22,11 @@ export const debugViews = [
 ] as const;
 
 const exportChoices: readonly { value: ExportTarget; label: string }[] = [
-  { value: 'shadertoy', label: 'Shadertoy (GLSL)' },
-  { value: 'glsl', label: 'GLSL module' },
-  { value: 'hlsl', label: 'HLSL include' },
-  { value: 'unity', label: 'Unity Shader Graph (HLSL)' },
-  { value: 'wgsl', label: 'WGSL module' },
+  { value: 'shadertoy', label: 'Shadertoy' },
+  { value: 'glsl', label: 'GLSL' },
+  { value: 'hlsl', label: 'HLSL' },
+  { value: 'unity', label: 'Unity' },
+  { value: 'wgsl', label: 'WGSL' },
 ];
 
 export class Toolbar {
@@ -71,7 +71,10 @@ export class Toolbar {
     this.redoButton.addEventListener('click', () => store.redo());
     this.deleteButton.addEventListener('click', () => actions.deleteSelection());
 
-    const exportTo = h('select', { 'aria-label': 'Export shader', class: 'select', title: 'Download the scene as shader code' },
+    const exportTo = h('select', {
+      'aria-label': 'Export shader', class: 'select',
+      title: 'Download the scene as shader code: a Shadertoy image shader, a GLSL or HLSL module, a Unity Shader Graph Custom Function, WGSL',
+    },
       h('option', { value: '' }, 'Export…'),
       ...exportChoices.map((c) => h('option', { value: c.value }, c.label)));
     exportTo.addEventListener('change', () => {
