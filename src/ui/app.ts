@@ -11,6 +11,7 @@ import {
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
+import { SceneFiles } from './files.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
 import { Store } from './store.ts';
@@ -39,22 +40,28 @@ export class App {
   /** Bounding-sphere culling in the generated shader (`?cull` in the URL; off by default, see codegen). */
   readonly cull = new URLSearchParams(location.search).has('cull');
   private breakNextBuild = false;
+  readonly files: SceneFiles;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
     this.store = new Store(doc);
     this.diagnostics = new DiagnosticsPanel(el.diagnostics, this.store);
     new Outliner(el.outliner, this.store, (id) => this.deleteNode(id));
     new Inspector(el.inspector, this.store);
-    new Toolbar(el.toolbar, this.store, {
+    this.files = new SceneFiles(this.store);
+    const toolbar = new Toolbar(el.toolbar, this.store, {
       add: (kind) => this.addNode(kind),
       exportShader: (target) => this.exportShader(target),
       shareLink: () => void this.shareLink(),
+      open: () => void this.files.open(),
+      save: (as) => void (as ? this.files.saveAs() : this.files.save()),
       deleteSelection: () => this.store.selection && this.deleteNode(this.store.selection),
       setDebugView: (v) => {
         this.debugView = v;
         this.pushSettings();
       },
     });
+    this.files.onChange = () => toolbar.showFile(this.files.name, this.files.dirty);
+    this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
     this.camera.onChange = () => this.renderer?.setCamera(this.camera.uniforms());
     this.store.subscribe((e) => {
@@ -190,8 +197,15 @@ export class App {
   private installShortcuts(): void {
     window.addEventListener('keydown', (e) => {
       const target = e.target as HTMLElement;
-      if (target.closest('input, select, textarea')) return;
       const mod = e.ctrlKey || e.metaKey;
+      // Saving and opening work from anywhere, fields included.
+      if (mod && (e.key.toLowerCase() === 's' || e.key.toLowerCase() === 'o')) {
+        e.preventDefault();
+        if (e.key.toLowerCase() === 'o') void this.files.open();
+        else void (e.shiftKey ? this.files.saveAs() : this.files.save());
+        return;
+      }
+      if (target.closest('input, select, textarea')) return;
       if (mod && e.key.toLowerCase() === 'z') {
         e.preventDefault();
         if (e.shiftKey) this.store.redo();

@@ -32,7 +32,10 @@ async function startAutosave(): Promise<Autosave | null> {
     return null;
   }
   const r = await autosave.restore();
-  if (r.kind === 'restored') app.store.load(r.doc);
+  if (r.kind === 'restored') {
+    app.store.load(r.doc);
+    app.files.markSaved();
+  }
   else if (r.kind === 'unreadable') {
     app.store.say({ kind: 'error', text: `The autosaved scene could not be read (kept aside as "${r.keptAs}"): ${r.message}. Starting from the default scene.` });
   }
@@ -52,6 +55,7 @@ async function openSharedLink(autosave: Autosave | null): Promise<void> {
   }
   const kept = await autosave?.keepAside('before-link');
   app.store.load(r.doc);
+  app.files.markSaved();
   app.store.say({ kind: 'info', text: `Opened the scene from the link${kept ? `; your previous work is kept as "${kept}"` : ''}` });
 }
 

@@ -11,6 +11,8 @@ export interface ToolbarActions {
   add(kind: OpKind): void;
   exportShader(target: ExportTarget): void;
   shareLink(): void;
+  open(): void;
+  save(as: boolean): void;
   deleteSelection(): void;
   setDebugView(view: number): void;
 }
@@ -35,8 +37,11 @@ export class Toolbar {
   private readonly deleteButton: HTMLButtonElement;
   private readonly menu: HTMLElement;
   private readonly addButton: HTMLButtonElement;
+  private readonly saveButton: HTMLButtonElement;
+  private readonly brand: HTMLElement;
 
   constructor(root: HTMLElement, private readonly store: Store, actions: ToolbarActions) {
+    this.brand = h('span', { class: 'brand' }, 'Isoform');
     this.addButton = h('button', { class: 'button primary', 'aria-haspopup': 'menu', 'aria-expanded': 'false' }, 'Add ▾');
     this.menu = h('div', { class: 'menu', role: 'menu', hidden: true });
     for (const category of ['primitive', 'primitive2d', 'combiner'] as OpCategory[]) {
@@ -82,6 +87,10 @@ export class Toolbar {
       exportTo.value = '';
     });
 
+    const openButton = h('button', { class: 'button', title: 'Open a scene file (Ctrl+O); you can also drop one on the window' }, 'Open');
+    openButton.addEventListener('click', () => actions.open());
+    this.saveButton = h('button', { class: 'button', title: 'Save to the file (Ctrl+S); Shift-click or Ctrl+Shift+S: save as' }, 'Save');
+    this.saveButton.addEventListener('click', (e) => actions.save(e.shiftKey));
     const shareButton = h('button', { class: 'button', title: 'Copy a link that opens this scene (no server involved)' }, 'Share link');
     shareButton.addEventListener('click', () => actions.shareLink());
 
@@ -90,11 +99,11 @@ export class Toolbar {
     view.addEventListener('change', () => actions.setDebugView(Number(view.value)));
 
     root.replaceChildren(
-      h('span', { class: 'brand' }, 'Isoform'),
+      this.brand,
       h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
       this.deleteButton, this.undoButton, this.redoButton,
       h('span', { class: 'spacer' }),
-      shareButton,
+      openButton, this.saveButton, shareButton,
       exportTo,
       h('label', { class: 'inline-label' }, 'View ', view),
     );
@@ -111,6 +120,14 @@ export class Toolbar {
   private closeMenu(): void {
     this.menu.hidden = true;
     this.addButton.setAttribute('aria-expanded', 'false');
+  }
+
+  /** Shows the file name, with a dot while there are unsaved changes. */
+  showFile(name: string, dirty: boolean): void {
+    this.brand.textContent = 'Isoform';
+    this.brand.append(h('span', { class: `file-name${dirty ? ' dirty' : ''}`, title: dirty ? 'Unsaved changes' : 'Saved' }, ` ${name}${dirty ? ' •' : ''}`));
+    this.saveButton.classList.toggle('primary', dirty);
+    document.title = `${dirty ? '• ' : ''}${name} — Isoform`;
   }
 
   private sync(): void {

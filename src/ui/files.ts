@@ -1,0 +1,143 @@
+/**
+ * Opening and saving scene files. Where the browser has the File System
+ * Access API, Save writes back to the file that was opened (or last saved),
+ * Save As asks; elsewhere Save downloads and Open uses a file input. A .json
+ * dropped on the window opens too. A file that does not load leaves the open
+ * document as it was and says why. The document is "dirty" from its first
+ * edit after opening or saving until the next save; leaving then asks first.
+ */
+import { formatErrors, parseDocument, serializeDocument, type SceneDocument } from '../scene/index.ts';
+import type { Store } from './store.ts';
+
+interface FileHandle {
+  readonly name: string;
+  getFile(): Promise<File>;
+  createWritable(): Promise<{ write(data: string): Promise<void>; close(): Promise<void> }>;
+}
+interface PickerWindow {
+  showOpenFilePicker?(o: unknown): Promise<FileHandle[]>;
+  showSaveFilePicker?(o: unknown): Promise<FileHandle>;
+}
+const picker = window as unknown as PickerWindow;
+const types = [{ description: 'Isoform scene', accept: { 'application/json': ['.json'] } }];
+
+export class SceneFiles {
+  private handle: FileHandle | null = null;
+  private savedJson: string;
+  private fileName = 'scene.isoform.json';
+  /** Called when the dirty state or file name changes. */
+  onChange: (() => void) | null = null;
+
+  constructor(private readonly store: Store) {
+    this.savedJson = serializeDocument(store.doc);
+    store.subscribe((e) => { if (e === 'document') this.onChange?.(); });
+    window.addEventListener('beforeunload', (e) => {
+      if (this.dirty) e.preventDefault();
+    });
+    window.addEventListener('dragover', (e) => e.preventDefault());
+    window.addEventListener('drop', (e) => {
+      const file = e.dataTransfer?.files[0];
+      if (!file) return;
+      e.preventDefault();
+      void this.openFile(file, null);
+    });
+  }
+
+  /** Unsaved changes since the document was opened or saved. */
+  get dirty(): boolean {
+    return serializeDocument(this.store.doc) !== this.savedJson;
+  }
+
+  get name(): string {
+    return this.fileName;
+  }
+
+  /** Marks the current document as the saved state (after loading something that is not a file: a link, the autosave). */
+  markSaved(): void {
+    this.savedJson = serializeDocument(this.store.doc);
+    this.onChange?.();
+  }
+
+  async open(): Promise<void> {
+    if (picker.showOpenFilePicker) {
+      let handles: FileHandle[];
+      try {
+        handles = await picker.showOpenFilePicker({ types, multiple: false });
+      } catch {
+        return; // cancelled
+      }
+      const h = handles[0];
+      if (h) await this.openFile(await h.getFile(), h);
+      return;
+    }
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = '.json,application/json';
+    input.addEventListener('change', () => { const f = input.files?.[0]; if (f) void this.openFile(f, null); });
+    input.click();
+  }
+
+  /** Loads a file's text as the document, or reports why it cannot and keeps the open one. */
+  async openFile(file: File, handle: FileHandle | null): Promise<boolean> {
+    const r = parseDocument(await file.text());
+    if (!r.ok) {
+      this.store.say({ kind: 'error', text: `${file.name} was not opened: ${formatErrors(r.errors)}` });
+      return false;
+    }
+    this.store.load(r.doc);
+    this.handle = handle;
+    this.fileName = file.name;
+    this.markSaved();
+    this.store.say({ kind: 'info', text: `Opened ${file.name}` });
+    return true;
+  }
+
+  async save(): Promise<void> {
+    if (this.handle) await this.writeTo(this.handle);
+    else await this.saveAs();
+  }
+
+  async saveAs(): Promise<void> {
+    if (picker.showSaveFilePicker) {
+      let h: FileHandle;
+      try {
+        h = await picker.showSaveFilePicker({ types, suggestedName: this.fileName });
+      } catch {
+        return; // cancelled
+      }
+      await this.writeTo(h);
+      return;
+    }
+    this.download(this.store.doc);
+  }
+
+  private async writeTo(h: FileHandle): Promise<void> {
+    const json = serializeDocument(this.store.doc);
+    try {
+      const w = await h.createWritable();
+      await w.write(json);
+      await w.close();
+    } catch (e) {
+      this.store.say({ kind: 'error', text: `${h.name} could not be written: ${(e as Error).message}. Your work is still autosaved here.` });
+      return;
+    }
+    this.handle = h;
+    this.fileName = h.name;
+    this.savedJson = json;
+    this.onChange?.();
+    this.store.say({ kind: 'info', text: `Saved ${h.name}` });
+  }
+
+  private download(doc: SceneDocument): void {
+    const json = serializeDocument(doc);
+    const url = URL.createObjectURL(new Blob([json], { type: 'application/json' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = this.fileName;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    this.savedJson = json;
+    this.onChange?.();
+    this.store.say({ kind: 'info', text: `Saved ${this.fileName} to your downloads` });
+  }
+}
