@@ -1,5 +1,5 @@
 /**
- * Writes docs/ops.md and public/examples/gallery.json, and renders
+ * Writes docs/ops.md, docs/scene.schema.json and public/examples/gallery.json, and renders
  * docs/ops/<kind>.png for every op, in the
  * built editor on the system Chromium (SwiftShader). Run: npm run docs:ops.
  */
@@ -9,11 +9,13 @@ import { chromium } from 'playwright-core';
 import { chromiumArgs, chromiumPath, assertChromium } from '../e2e/chromium.ts';
 import { galleryDocument, opsMarkdown, thumbnailDocument } from '../src/cli/opsDoc.ts';
 import { allDeclarations } from '../src/ops/index.ts';
+import { sceneSchema } from '../src/scene/index.ts';
 
 const port = 4175;
 assertChromium();
 mkdirSync('docs/ops', { recursive: true });
 writeFileSync('docs/ops.md', opsMarkdown());
+writeFileSync('docs/scene.schema.json', `${JSON.stringify(sceneSchema(), null, 2)}\n`);
 writeFileSync('public/examples/gallery.json', `${JSON.stringify(galleryDocument(), null, 2)}\n`);
 
 // Its own process group, so that stopping it stops vite too (npx would leave vite running).

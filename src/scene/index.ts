@@ -9,3 +9,4 @@ export { checkParamValue } from './paramCheck.ts';
 export * from './typecheck.ts';
 export * from './modifierEdits.ts';
 export * from './shareLink.ts';
+export { sceneSchema } from './schema.ts';

@@ -1,0 +1,94 @@
+/**
+ * The JSON Schema (draft 2020-12) of the current scene format, generated from
+ * the op and modifier declarations, published as docs/scene.schema.json.
+ * It states everything about a document's shape and values that a schema
+ * can; `validate.ts` checks the same and what a schema cannot (unique ids,
+ * tree depth, non-zero directions) and names the JSON path of each problem.
+ */
+import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../ops/index.ts';
+import { CURRENT_VERSION, FORMAT } from './types.ts';
+
+type Schema = Record<string, unknown>;
+const num = (min?: number, max?: number): Schema => ({ type: 'number', ...(min !== undefined && { minimum: min }), ...(max !== undefined && { maximum: max }) });
+const vec3 = (min?: number, max?: number): Schema => ({ type: 'array', items: num(min, max), minItems: 3, maxItems: 3 });
+
+function paramSchema(p: ParamDecl): Schema {
+  const described = { description: `${p.label}: ${p.help}` };
+  switch (p.type) {
+    case 'float': return { ...num(p.min, p.max), ...described };
+    case 'vec3': return { ...vec3(p.min, p.max), ...described };
+    case 'int': return { type: 'integer', minimum: p.min, maximum: p.max, ...described };
+    case 'enum': return { enum: p.options.map((o) => o.value), ...described };
+    case 'bool': return { type: 'boolean', ...described };
+  }
+}
+
+const paramsOf = (op: AnyOpDecl): Schema => ({
+  type: 'object',
+  properties: Object.fromEntries(op.params.map((p) => [p.name, paramSchema(p)])),
+  additionalProperties: false,
+});
+
+/** The schema document. */
+export function sceneSchema(): Schema {
+  const all = allDeclarations();
+  const nodes = all.filter((o) => o.category !== 'modifier');
+  const mods = all.filter((o) => o.category === 'modifier');
+  const leafKinds = nodes.filter((o) => o.category !== 'combiner').map((o) => o.kind);
+  return {
+    $schema: 'https://json-schema.org/draft/2020-12/schema',
+    $id: 'https://isoform.app/scene.schema.json',
+    title: `Isoform scene, format version ${CURRENT_VERSION}`,
+    description: 'Generated from the op declarations (src/scene/schema.ts); docs/scene-format.md explains it.',
+    type: 'object',
+    required: ['format', 'version', 'root'],
+    additionalProperties: false,
+    properties: {
+      format: { const: FORMAT },
+      version: { const: CURRENT_VERSION },
+      root: { $ref: '#/$defs/node' },
+      camera: {
+        type: 'object', additionalProperties: false, required: ['position', 'target', 'fov'],
+        properties: { position: vec3(), target: vec3(), fov: num(1, 170) },
+      },
+      render: {
+        type: 'object', additionalProperties: false,
+        properties: {
+          maxSteps: num(1, 2048), maxDistance: num(0.1, 1e5), hitEpsilon: num(1e-7, 0.1),
+          lightDirection: vec3(), background: vec3(0, 1),
+        },
+      },
+    },
+    $defs: {
+      node: {
+        type: 'object',
+        additionalProperties: false,
+        required: ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children'],
+        properties: {
+          id: { type: 'string', pattern: '^[A-Za-z][A-Za-z0-9_]*$', description: 'Unique in the document; never changes.' },
+          kind: { enum: nodes.map((o) => o.kind) },
+          name: { type: 'string' },
+          transform: {
+            type: 'object', additionalProperties: false, required: ['position', 'rotation', 'scale'],
+            properties: { position: vec3(), rotation: vec3(), scale: num(1e-4, 1e4) },
+          },
+          material: { type: 'object', additionalProperties: false, required: ['color'], properties: { color: vec3(0, 1) } },
+          params: { type: 'object' },
+          modifiers: { type: 'array', items: { $ref: '#/$defs/modifier' } },
+          children: { type: 'array', items: { $ref: '#/$defs/node' } },
+        },
+        allOf: [
+          ...nodes.map((op) => ({ if: { properties: { kind: { const: op.kind } } }, then: { properties: { params: paramsOf(op) } } })),
+          { if: { properties: { kind: { enum: leafKinds } } }, then: { properties: { children: { maxItems: 0 } } } },
+        ],
+      },
+      modifier: {
+        type: 'object',
+        additionalProperties: false,
+        required: ['kind'],
+        properties: { kind: { enum: mods.map((o) => o.kind) }, params: { type: 'object' } },
+        allOf: mods.map((op) => ({ if: { properties: { kind: { const: op.kind } } }, then: { properties: { params: paramsOf(op) } } })),
+      },
+    },
+  };
+}
