@@ -76,8 +76,8 @@ function constLiteral(decl: ParamDecl | 'vec3' | 'float', v: unknown): Expr {
 /** Lowers a validated document to a WGSL-ready AST module. */
 export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): SceneModule {
   const inline = options.values === 'inline';
-  const layout = buildLayout(doc.root);
   const typing = typecheckScene(doc);
+  const layout = buildLayout(doc.root, { typing, bounds: !inline && !!options.cull });
   const reqs = new RequirementSet();
   reqs.add(sampleStruct);
   const diagnostics: Diagnostic[] = [...typing.diagnostics];
@@ -114,7 +114,7 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
 
     // --- the node's own field, at local point `p` (of the core type)
     const core: Stmt[] = [];
-    const ownKeys = nl.params.filter((k) => !k.startsWith('m') || !/^m\d+\./.test(k));
+    const ownKeys = nl.params.filter((k) => !/^m\d+\./.test(k));
     core.push(...paramLets(ownKeys, op.params, (k) => k));
     const color: Expr = inline ? ident(constName('color')) : slot(nl.base, SLOT_COLOR, 'xyz');
     if (inline) consts.push(constDecl(constName('color'), t.vec3f, constLiteral('vec3', n.material.color), null));

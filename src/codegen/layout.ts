@@ -12,7 +12,7 @@
  *               the node's own, then its modifiers' as `m<index>.<name>`
  */
 import { getModifier, getOp, type Aabb, type ParamValue } from '../ops/index.ts';
-import { typecheckScene, type SceneDocument, type SceneNode, type Vec3 } from '../scene/index.ts';
+import { typecheckScene, type SceneDocument, type SceneNode, type SceneTyping, type Vec3 } from '../scene/index.ts';
 
 export const SLOT_TRANSFORM = 0;
 export const SLOT_ROTATION = 1;
@@ -42,6 +42,11 @@ export interface ValueLayout {
   readonly nodes: readonly NodeLayout[];
   /** Total vec4 slots (at least 1: an empty storage buffer is not allowed). */
   readonly slotCount: number;
+  /**
+   * Whether packing fills the bounding-sphere slots. Only culling reads them,
+   * and they are most of packing's cost, so without culling they stay zero.
+   */
+  readonly bounds: boolean;
 }
 
 /** Runtime parameter keys of a node: its own in declaration order, then each modifier's (`m0.radius`). */
@@ -62,9 +67,12 @@ function paramValue(node: SceneNode, key: string): ParamValue | undefined {
   return m ? node.modifiers[Number(m[1])]?.params[m[2]!] : node.params[key];
 }
 
-/** Lays out every node of the tree, depth first. Depends only on structure. */
-export function buildLayout(root: SceneNode): ValueLayout {
-  const typing = typecheckScene({ root });
+/**
+ * Lays out every node of the tree, depth first. Depends only on structure.
+ * `typing` is the tree's type check when the caller has it already.
+ */
+export function buildLayout(root: SceneNode, options: { bounds?: boolean; typing?: SceneTyping } = {}): ValueLayout {
+  const typing = options.typing ?? typecheckScene({ root });
   const nodes: NodeLayout[] = [];
   let next = 0;
   const visit = (n: SceneNode): void => {
@@ -78,7 +86,7 @@ export function buildLayout(root: SceneNode): ValueLayout {
     n.children.forEach(visit);
   };
   visit(root);
-  return { nodes, slotCount: Math.max(1, next) };
+  return { nodes, slotCount: Math.max(1, next), bounds: options.bounds ?? false };
 }
 
 const DEG = Math.PI / 180;
@@ -128,10 +136,12 @@ export function packValues(doc: SceneDocument, layout: ValueLayout, out?: Float3
     data[o + (SLOT_ROTATION + 1) * 4 + 3] = Math.sin(rz);
     const co = o + SLOT_COLOR * 4;
     data[co] = n.material.color[0]; data[co + 1] = n.material.color[1]; data[co + 2] = n.material.color[2]; data[co + 3] = 1;
-    const own = localBounds(n, nl, childBounds);
-    const sphere = boundingSphere(n, nl, own);
-    const bo = o + SLOT_BOUNDS * 4;
-    data[bo] = sphere[0]; data[bo + 1] = sphere[1]; data[bo + 2] = sphere[2]; data[bo + 3] = sphere[3];
+    const own = layout.bounds ? localBounds(n, nl, childBounds) : null;
+    if (layout.bounds) {
+      const sphere = boundingSphere(n, nl, own);
+      const bo = o + SLOT_BOUNDS * 4;
+      data[bo] = sphere[0]; data[bo + 1] = sphere[1]; data[bo + 2] = sphere[2]; data[bo + 3] = sphere[3];
+    }
     nl.params.forEach((name, k) => {
       const po = o + (SLOT_PARAMS + k) * 4;
       const v = paramValue(n, name);
@@ -141,7 +151,7 @@ export function packValues(doc: SceneDocument, layout: ValueLayout, out?: Float3
         data[po] = v[0] ?? 0; data[po + 1] = v[1] ?? 0; data[po + 2] = v[2] ?? 0; data[po + 3] = 0;
       }
     });
-    childBounds.set(n.id, own && toParent(n, nl, own));
+    if (layout.bounds) childBounds.set(n.id, own && toParent(n, nl, own));
   };
   visit(doc.root);
   if (i !== layout.nodes.length) throw new Error('layout does not match the document: node count differs');

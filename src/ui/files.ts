@@ -23,14 +23,20 @@ const types = [{ description: 'Isoform scene', accept: { 'application/json': ['.
 
 export class SceneFiles {
   private handle: FileHandle | null = null;
-  private savedJson: string;
+  /** The document as last opened or saved. Documents are immutable, so identity says whether it changed
+   * (undoing back to it gives the same object), and no edit pays for serialising the scene. */
+  private savedDoc: SceneDocument;
   private fileName = 'scene.isoform.json';
+  private shownDirty = false;
   /** Called when the dirty state or file name changes. */
   onChange: (() => void) | null = null;
 
   constructor(private readonly store: Store) {
-    this.savedJson = serializeDocument(store.doc);
-    store.subscribe((e) => { if (e === 'document') this.onChange?.(); });
+    this.savedDoc = store.doc;
+    store.subscribe((e) => {
+      if (e !== 'document' || this.dirty === this.shownDirty) return;
+      this.changed();
+    });
     window.addEventListener('beforeunload', (e) => {
       if (this.dirty) e.preventDefault();
     });
@@ -45,7 +51,12 @@ export class SceneFiles {
 
   /** Unsaved changes since the document was opened or saved. */
   get dirty(): boolean {
-    return serializeDocument(this.store.doc) !== this.savedJson;
+    return this.store.doc !== this.savedDoc;
+  }
+
+  private changed(): void {
+    this.shownDirty = this.dirty;
+    this.onChange?.();
   }
 
   get name(): string {
@@ -54,8 +65,8 @@ export class SceneFiles {
 
   /** Marks the current document as the saved state (after loading something that is not a file: a link, the autosave). */
   markSaved(): void {
-    this.savedJson = serializeDocument(this.store.doc);
-    this.onChange?.();
+    this.savedDoc = this.store.doc;
+    this.changed();
   }
 
   async open(): Promise<void> {
@@ -112,7 +123,8 @@ export class SceneFiles {
   }
 
   private async writeTo(h: FileHandle): Promise<void> {
-    const json = serializeDocument(this.store.doc);
+    const doc = this.store.doc;
+    const json = serializeDocument(doc);
     try {
       const w = await h.createWritable();
       await w.write(json);
@@ -123,8 +135,8 @@ export class SceneFiles {
     }
     this.handle = h;
     this.fileName = h.name;
-    this.savedJson = json;
-    this.onChange?.();
+    this.savedDoc = doc;
+    this.changed();
     this.store.say({ kind: 'info', text: `Saved ${h.name}` });
   }
 
@@ -136,8 +148,8 @@ export class SceneFiles {
     a.download = this.fileName;
     a.click();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
-    this.savedJson = json;
-    this.onChange?.();
+    this.savedDoc = doc;
+    this.changed();
     this.store.say({ kind: 'info', text: `Saved ${this.fileName} to your downloads` });
   }
 }

@@ -185,27 +185,21 @@ export async function evaluateScene(
 }
 
 /**
- * Runs a GLSL ES 3.00 module's `sceneSample` at each point in WebGL 2 (the
- * same Chromium, ANGLE on SwiftShader), one fragment per point into a float
- * target: the check that exported GLSL computes what the WGSL does.
+ * Draws a GLSL ES 3.00 fragment shader over a width x height target in WebGL 2
+ * (ANGLE on SwiftShader) and reads it back, bottom row first. `points`, when
+ * given, is bound as a one-row RGBA32F texture `points`; `float` renders to
+ * RGBA32F instead of bytes. `uniforms` sets float uniforms by name.
  */
-export async function evaluateGlsl(glslModule: string, points: readonly (readonly number[])[]): Promise<EvaluatedSample[]> {
-  const fragment = `#version 300 es
-precision highp float;
-precision highp int;
-${glslModule}
-uniform highp sampler2D points;
-out vec4 result;
-void main() {
-  ivec2 at = ivec2(gl_FragCoord.xy);
-  Sample s = sceneSample(texelFetch(points, ivec2(at.x, 0), 0).xyz);
-  result = at.y == 0 ? vec4(s.d, s.color) : vec4(float(s.id), 0.0, 0.0, 0.0);
-}`;
-  const out = await (await page('webgl')).evaluate(({ fragment, data, n }) => {
+async function drawFragment(fragment: string, width: number, height: number, o: {
+  points?: readonly (readonly number[])[]; float?: boolean; uniforms?: Record<string, number[]>;
+} = {}): Promise<number[]> {
+  const out = await (await page('webgl')).evaluate(({ fragment, width, height, data, float, uniforms }) => {
     const canvas = document.createElement('canvas');
-    const gl = canvas.getContext('webgl2');
+    canvas.width = width;
+    canvas.height = height;
+    const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true });
     if (!gl) return 'no WebGL 2';
-    if (!gl.getExtension('EXT_color_buffer_float')) return 'no float render targets';
+    if (float && !gl.getExtension('EXT_color_buffer_float')) return 'no float render targets';
     // (No named inner functions: the test runners' transforms would wrap them in helpers the page lacks.)
     const shaders = ([
       [gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'],
@@ -224,29 +218,62 @@ void main() {
     gl.attachShader(prog, fs);
     gl.linkProgram(prog);
     if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) return `link: ${gl.getProgramInfoLog(prog)}`;
-    const tex = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, n, 1, 0, gl.RGBA, gl.FLOAT, new Float32Array(data));
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    const target = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, target);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, n, 2, 0, gl.RGBA, gl.FLOAT, null);
-    const fb = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
-    gl.viewport(0, 0, n, 2);
     gl.useProgram(prog);
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.uniform1i(gl.getUniformLocation(prog, 'points'), 0);
+    // The render target first: binding it uses texture unit 0, where the points then go.
+    if (float) {
+      const target = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, target);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, gl.createFramebuffer());
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
+    }
+    if (data) {
+      const tex = gl.createTexture();
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, data.length / 4, 1, 0, gl.RGBA, gl.FLOAT, new Float32Array(data));
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      gl.uniform1i(gl.getUniformLocation(prog, 'points'), 0);
+    }
+    for (const [name, v] of Object.entries(uniforms)) {
+      const at = gl.getUniformLocation(prog, name);
+      if (v.length === 1) gl.uniform1fv(at, v);
+      else if (v.length === 3) gl.uniform3fv(at, v);
+      else gl.uniform4fv(at, v);
+    }
+    gl.viewport(0, 0, width, height);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const pixels = new Float32Array(n * 2 * 4);
-    gl.readPixels(0, 0, n, 2, gl.RGBA, gl.FLOAT, pixels);
+    const pixels = float ? new Float32Array(width * height * 4) : new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, float ? gl.FLOAT : gl.UNSIGNED_BYTE, pixels);
     return Array.from(pixels);
-  }, { fragment, data: points.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0]), n: points.length });
+  }, {
+    fragment, width, height, float: !!o.float, uniforms: o.uniforms ?? {},
+    data: o.points ? o.points.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0]) : null,
+  });
   if (typeof out === 'string') throw new Error(out);
+  return out;
+}
+
+/**
+ * Runs a GLSL ES 3.00 module's `sceneSample` at each point in WebGL 2, one
+ * fragment per point into a float target: the check that exported GLSL
+ * computes what the WGSL does.
+ */
+export async function evaluateGlsl(glslModule: string, points: readonly (readonly number[])[]): Promise<EvaluatedSample[]> {
+  const fragment = `#version 300 es
+precision highp float;
+precision highp int;
+${glslModule}
+uniform highp sampler2D points;
+out vec4 result;
+void main() {
+  ivec2 at = ivec2(gl_FragCoord.xy);
+  Sample s = sceneSample(texelFetch(points, ivec2(at.x, 0), 0).xyz);
+  result = at.y == 0 ? vec4(s.d, s.color) : vec4(float(s.id), 0.0, 0.0, 0.0);
+}`;
   const n = points.length;
+  const out = await drawFragment(fragment, n, 2, { points, float: true });
   return points.map((_, i) => ({
     d: out[i * 4]!, color: [out[i * 4 + 1]!, out[i * 4 + 2]!, out[i * 4 + 3]!] as [number, number, number], id: out[(n + i) * 4]!,
   }));
@@ -266,38 +293,5 @@ uniform float iTime;
 ${shader}
 out vec4 shadertoyColor;
 void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
-  const out = await (await page('webgl')).evaluate(({ fragment, width, height }) => {
-    const canvas = document.createElement('canvas');
-    canvas.width = width;
-    canvas.height = height;
-    const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true });
-    if (!gl) return 'no WebGL 2';
-    const shaders = ([
-      [gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'],
-      [gl.FRAGMENT_SHADER, fragment],
-    ] as [number, string][]).map(([type, src]) => {
-      const sh = gl.createShader(type)!;
-      gl.shaderSource(sh, src);
-      gl.compileShader(sh);
-      return gl.getShaderParameter(sh, gl.COMPILE_STATUS) ? sh : `GLSL errors: ${gl.getShaderInfoLog(sh)}`;
-    });
-    const [vs, fs] = shaders as [WebGLShader | string, WebGLShader | string];
-    if (typeof vs === 'string') return vs;
-    if (typeof fs === 'string') return fs;
-    const prog = gl.createProgram()!;
-    gl.attachShader(prog, vs);
-    gl.attachShader(prog, fs);
-    gl.linkProgram(prog);
-    if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) return `link: ${gl.getProgramInfoLog(prog)}`;
-    gl.useProgram(prog);
-    gl.uniform3f(gl.getUniformLocation(prog, 'iResolution'), width, height, 1);
-    gl.uniform4f(gl.getUniformLocation(prog, 'iMouse'), 0, 0, 0, 0);
-    gl.viewport(0, 0, width, height);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const pixels = new Uint8Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    return Array.from(pixels);
-  }, { fragment, width, height });
-  if (typeof out === 'string') throw new Error(out);
-  return new Uint8Array(out);
+  return new Uint8Array(await drawFragment(fragment, width, height, { uniforms: { iResolution: [width, height, 1], iMouse: [0, 0, 0, 0] } }));
 }

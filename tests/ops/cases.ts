@@ -159,10 +159,11 @@ export function combinerCases(): OpCase[] {
 /** Each smooth combiner with each kernel, at the default blend. */
 export function kernelCases(): OpCase[] {
   const kernels = ['quadratic', 'cubic', 'quartic', 'exponential', 'root', 'circular', 'circularGeometric'];
+  const all = combinerCases();
   return ['smoothUnion', 'smoothIntersection', 'smoothSubtraction'].flatMap((kind) => kernels.map((kernel) => {
     const params = { ...defaultParams(getOp(kind)), kernel };
     const ref = combiners[kind]!;
-    const base = combinerCases().find((c) => c.kind === kind)!;
+    const base = all.find((c) => c.kind === kind)!;
     return { ...base, label: `${kind} (${kernel})`, params, reference: (p: readonly number[]) => ref(ball(p), brickRef(p), params).d };
   }));
 }

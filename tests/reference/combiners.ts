@@ -40,10 +40,12 @@ function poly(a: number, b: number, k: number, s: (h: number) => number, m: (h: 
 const pick = (a: number, b: number, d: number): Combined => ({ d, w: Math.abs(a) <= Math.abs(b) ? 0 : 1 });
 const mod = (x: number, y: number) => x - y * Math.floor(x / y);
 
+/** A union blend term kept within reach of m = min(a, b) (see hgCombiners.ts). */
+const withinReach = (d: number, m: number, r: number) => Math.max(d, m - Math.SQRT1_2 * r * Math.max(0, 1 + m / Math.max(r, 1e-6)));
+
 function chamfer(a: number, b: number, r: number): number {
   const m = Math.min(a, b);
-  const reach = m - Math.SQRT1_2 * r * Math.max(0, 1 + m / Math.max(r, 1e-6));
-  return Math.min(m, Math.max((a - r + b) * Math.SQRT1_2, reach));
+  return Math.min(m, withinReach((a - r + b) * Math.SQRT1_2, m, r));
 }
 function stairs(a: number, b: number, r: number, n: number): number {
   const s = r / n, u = b - r;
@@ -57,8 +59,7 @@ function columns(a: number, b: number, r: number, n0: number): number {
   px += -Math.SQRT1_2 * r + cr * Math.SQRT2;
   if (n % 2 === 1) py += cr;
   py = mod(py + cr, 2 * cr) - cr;
-  const m = Math.min(a, b);
-  return Math.max(Math.min(Math.hypot(px, py) - cr, px, a, b), m - Math.SQRT1_2 * r * Math.max(0, 1 + m / Math.max(r, 1e-6)));
+  return withinReach(Math.min(Math.hypot(px, py) - cr, px, a, b), Math.min(a, b), r);
 }
 
 const k = (q: ParamValues) => q.k as number;

@@ -19,18 +19,22 @@ fn pickSample(a: Sample, b: Sample, d: f32) -> Sample {
   return Sample(d, b.color, b.id);
 }`, [sampleStruct]);
 
-// hg_sdf's chamfer plane (a + b - r) √½ falls √2 times faster than the
-// surfaces deep inside both shapes; negated for intersection and subtraction,
-// that makes the field overshoot √2 times far outside, and the raymarcher
-// steps through the shape. It is held within 0.71 r of min(a, b) near the
-// surfaces and to min(a, b) beyond r, which leaves the chamfer itself as it was.
+// hg_sdf's chamfer plane (a + b - r) √½, and the columns' rotated p.x, fall √2
+// times faster than the surfaces deep inside both shapes; negated for
+// intersection and subtraction, that makes the field overshoot √2 times far
+// outside, and the raymarcher steps through the shape. The blend term is held
+// within 0.71 r of m = min(a, b) near the surfaces and to m beyond r, which
+// leaves the blend itself as it was.
+const withinReach = wgslHelper('A union blend term d kept from falling more than 0.71 r below m = min(a, b), and not below m past r.', `
+fn withinReach(d: f32, m: f32, r: f32) -> f32 {
+  return max(d, m - 0.7071067812 * r * max(0.0, 1.0 + m / max(r, 1e-6)));
+}`);
+
 const fChamfer = wgslHelper('hg_sdf fOpUnionChamfer: union with a 45° chamfer of size r, kept within reach of the surfaces.', `
 fn fOpUnionChamfer(a: f32, b: f32, r: f32) -> f32 {
   let m: f32 = min(a, b);
-  let t: f32 = (a - r + b) * 0.7071067812;
-  let reach: f32 = m - 0.7071067812 * r * max(0.0, 1.0 + m / max(r, 1e-6));
-  return min(m, max(t, reach));
-}`);
+  return min(m, withinReach((a - r + b) * 0.7071067812, m, r));
+}`, [withinReach]);
 
 const fStairs = wgslHelper('hg_sdf fOpUnionStairs: union with n steps across a blend of size r.', `
 fn fOpUnionStairs(a: f32, b: f32, r: f32, n0: f32) -> f32 {
@@ -59,12 +63,10 @@ fn fOpUnionColumns(a: f32, b: f32, r: f32, n0: f32) -> f32 {
     result = min(result, p.x);
     result = min(result, a);
     result = min(result, b);
-    // Deep inside both the columns' p.x falls √2 times too fast (see fOpUnionChamfer): keep it within reach.
-    let m: f32 = min(a, b);
-    return max(result, m - 0.7071067812 * r * max(0.0, 1.0 + m / max(r, 1e-6)));
+    return withinReach(result, min(a, b), r);
   }
   return min(a, b);
-}`);
+}`, [withinReach]);
 
 type Mode = 'union' | 'intersection' | 'subtraction';
 type Family = 'chamfer' | 'stairs' | 'columns';
