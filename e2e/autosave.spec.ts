@@ -7,11 +7,13 @@ const ballRadius = (page: import('@playwright/test').Page) => page.evaluate(() =
   return blob.children.find((c) => c.name === 'Ball')!.params.radius;
 });
 
-/** The ball's radius in the autosaved document, straight from IndexedDB. */
+/** The ball's radius in the open document's library entry, straight from IndexedDB. */
 const storedRadius = (page: import('@playwright/test').Page) => page.evaluate(() => new Promise<unknown>((resolve) => {
-  const open = indexedDB.open('isoform', 1);
+  const key = sessionStorage.getItem('isoform:open-document');
+  if (!key) return resolve(undefined);
+  const open = indexedDB.open('isoform');
   open.onsuccess = () => {
-    const get = open.result.transaction('documents').objectStore('documents').get('current');
+    const get = open.result.transaction('documents').objectStore('documents').get(key);
     get.onsuccess = () => {
       const doc = get.result ? JSON.parse(get.result.json) : null;
       resolve(doc?.root.children.find((c: { name: string }) => c.name === 'Blob')?.children.find((c: { name: string }) => c.name === 'Ball')?.params.radius);
@@ -35,24 +37,36 @@ test('an edit survives closing the tab without saving: reopening brings it back'
   await expect(again.getByRole('tree', { name: 'Scene tree' })).toContainText('Ball');
 });
 
-test('an unreadable autosave is kept aside and reported; the editor starts from the default scene', async ({ context }) => {
+test('an unreadable autosave is kept as it is and reported; the editor starts from the default scene', async ({ context }) => {
   const page = await context.newPage();
   await openEditor(page);
   await page.evaluate(() => new Promise<void>((resolve, reject) => {
-    const open = indexedDB.open('isoform', 1);
+    const open = indexedDB.open('isoform');
     open.onsuccess = () => {
       const tx = open.result.transaction('documents', 'readwrite');
-      tx.objectStore('documents').put({ key: 'current', json: '{"format":"isoform-scene","version":99}', savedAt: 0 });
+      tx.objectStore('documents').put({ key: 'doc-broken', name: 'Broken scene', json: '{"format":"isoform-scene","version":99}', savedAt: 0 });
       tx.oncomplete = () => resolve();
       tx.onerror = () => reject(tx.error);
     };
+    localStorage.setItem('isoform:open-document', 'doc-broken');
   }));
   await page.close();
   const again = await context.newPage();
   await openEditor(again);
-  await expect(again.locator('.diagnostics')).toContainText('The autosaved scene could not be read (kept aside as "unreadable-1970-01-01T00:00:00.000Z")');
+  await expect(again.locator('.diagnostics')).toContainText('The autosaved scene "Broken scene" could not be read');
   await expect(again.locator('.diagnostics')).toContainText('made by a newer Isoform');
   expect(await ballRadius(again)).toBe(0.55);
+  // An edit saves into a new entry; the broken one is still there, unchanged.
+  await selectInOutliner(again, 'Ball');
+  await again.getByLabel('Radius', { exact: true }).fill('0.33');
+  await again.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.flushAutosave());
+  await again.getByRole('button', { name: 'Scenes' }).click();
+  const mine = again.getByRole('list', { name: 'Your scenes' });
+  await expect(mine.getByRole('listitem', { name: 'Broken scene' })).toBeVisible();
+  await expect(mine.getByRole('listitem', { name: 'Untitled scene' })).toContainText('open');
+  await mine.getByRole('listitem', { name: 'Broken scene' }).getByRole('button', { name: 'Open Broken scene' }).click();
+  await expect(again.locator('.diagnostics')).toContainText('"Broken scene" cannot be read');
+  expect(await ballRadius(again)).toBe(0.33);
   await idle(again);
 });
 
@@ -82,7 +96,10 @@ test('a share link opens its scene in a fresh editor, keeping the work it replac
   await mine.goto(link);
   await mine.waitForFunction(() => '__isoform' in window);
   await idle(mine);
-  await expect(mine.locator('.diagnostics')).toContainText(/your previous work is kept as "before-link-\d{4}-/);
+  await expect(mine.locator('.diagnostics')).toContainText('your previous work is kept in Scenes as "Untitled scene"');
+  await mine.getByRole('button', { name: 'Scenes' }).click();
+  await expect(mine.getByRole('list', { name: 'Your scenes' }).getByRole('listitem')).toHaveText([/New scene/, /Shared scene.*open/, /Untitled scene/]);
+  await mine.keyboard.press('Escape');
 
   // A link cut short changes nothing and says so.
   const cut = await (await browser.newContext()).newPage();

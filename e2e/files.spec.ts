@@ -17,15 +17,16 @@ test.beforeEach(async ({ page }) => {
 });
 
 test('an edit marks the document unsaved; Save downloads it and clears the mark', async ({ page }) => {
-  await expect(page.locator('.brand')).toHaveText('Isoform scene.isoform.json');
+  await expect(page.locator('.brand')).toHaveText('Isoform Untitled scene');
   await selectInOutliner(page, 'Ring');
   await page.getByLabel('Name').fill('Halo');
   await page.getByLabel('Name').press('Enter');
-  await expect(page.locator('.brand .file-name.dirty')).toHaveText(' scene.isoform.json •');
-  expect(await page.title()).toBe('• scene.isoform.json — Isoform');
+  await expect(page.locator('.brand .file-name.dirty')).toHaveText(' Untitled scene •');
+  expect(await page.title()).toBe('• Untitled scene — Isoform');
   const download = page.waitForEvent('download');
   await page.keyboard.press('Control+s');
   const file = await download;
+  expect(file.suggestedFilename()).toBe('Untitled scene.isoform.json');
   const saved = JSON.parse(readFileSync(await file.path(), 'utf8'));
   expect(saved.root.children.map((c: { name: string }) => c.name)).toContain('Halo');
   await expect(page.locator('.brand .file-name')).not.toHaveClass(/dirty/);
@@ -39,7 +40,7 @@ test('Open loads a scene file; a bad file is refused with its JSON path and chan
   await (await chooser).setFiles({ name: 'ring.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
   await expect(page.locator('.diagnostics')).toContainText('Opened ring.json');
   expect(await names(page)).toEqual(['Ground', 'Blob', 'Loaded ring']);
-  await expect(page.locator('.brand')).toHaveText('Isoform ring.json');
+  await expect(page.locator('.brand')).toHaveText('Isoform ring');
 
   const bad = JSON.parse(JSON.stringify(scene));
   bad.root.children[0].params.height = 'big';

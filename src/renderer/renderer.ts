@@ -255,6 +255,27 @@ export class Renderer {
     this.onFrame?.();
   }
 
+  /**
+   * Draws a frame now and returns it scaled to cover `width` x `height`, as a
+   * JPEG data URL (for thumbnails); null before the first program is ready.
+   * It reads the canvas in the task that drew it, while its texture still
+   * holds the frame, so it waits for the GPU.
+   */
+  snapshot(width: number, height: number): string | null {
+    if (!this.current) return null;
+    this.draw();
+    const out = document.createElement('canvas');
+    out.width = width;
+    out.height = height;
+    const ctx = out.getContext('2d');
+    if (!ctx) return null;
+    const sw = this.canvas.width, sh = this.canvas.height;
+    const scale = Math.max(width / sw, height / sh);
+    const w = width / scale, h = height / scale;
+    ctx.drawImage(this.canvas, (sw - w) / 2, (sh - h) / 2, w, h, 0, 0, width, height);
+    return out.toDataURL('image/jpeg', 0.85);
+  }
+
   /** Resolves when the GPU has finished all submitted work. */
   async finished(): Promise<void> {
     await this.device.queue.onSubmittedWorkDone();

@@ -4,12 +4,16 @@
  * a new format version adds one step here and never edits an old one.
  */
 type Json = Record<string, unknown>;
+export type MigrationSteps = Readonly<Record<number, (doc: Json) => Json>>;
 
-const steps: Readonly<Record<number, (doc: Json) => Json>> = {};
+const steps: MigrationSteps = {};
 
-/** Runs every step from `fromVersion` up to the current version. */
-export function migrate(doc: Json, fromVersion: number): Json {
+/**
+ * Runs every step from `fromVersion` up to the version the steps end at, in
+ * order, and sets `version` after each; `table` is for tests.
+ */
+export function migrate(doc: Json, fromVersion: number, table: MigrationSteps = steps): Json {
   let out = doc;
-  for (let v = fromVersion; steps[v]; v++) out = steps[v]!(out);
+  for (let v = fromVersion; table[v]; v++) out = { ...table[v]!(out), version: v + 1 };
   return out;
 }

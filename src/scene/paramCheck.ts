@@ -9,7 +9,7 @@ function describe(v: unknown): string {
   if (typeof v === 'number') return String(v);
   if (v === null) return 'null';
   if (v === undefined) return 'nothing (the field is missing)';
-  if (Array.isArray(v)) return 'an array';
+  if (Array.isArray(v)) return `an array of ${v.length} ${v.length === 1 ? 'item' : 'items'}`;
   return typeof v === 'object' ? 'an object' : `a ${typeof v}`;
 }
 

@@ -229,7 +229,12 @@ export function validateDocument(input: unknown): ValidationResult {
       errors: [{ path: 'version', message: `this file is version ${version}, made by a newer Isoform; this one reads versions up to ${CURRENT_VERSION}` }],
     };
   }
-  const migrated = migrate(top, version as number);
+  let migrated: Record<string, unknown>;
+  try {
+    migrated = migrate(top, version as number);
+  } catch (e) {
+    return { ok: false, errors: [{ path: 'version', message: `this version-${version} file could not be brought up to version ${CURRENT_VERSION}: ${(e as Error).message}` }] };
+  }
   c.unknownKeys(migrated, ['format', 'version', 'root', 'camera', 'render'], '$');
   const root = checkNode(c, migrated.root, 'root', 0);
   const camera = checkCamera(c, migrated.camera, 'camera');

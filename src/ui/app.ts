@@ -50,6 +50,7 @@ export class App {
     this.files = new SceneFiles(this.store);
     const toolbar = new Toolbar(el.toolbar, this.store, {
       add: (kind) => this.addNode(kind),
+      scenes: () => this.showScenes?.(),
       exportShader: (target) => this.exportShader(target),
       shareLink: () => void this.shareLink(),
       open: () => void this.files.open(),
@@ -60,13 +61,14 @@ export class App {
         this.pushSettings();
       },
     });
-    this.files.onChange = () => toolbar.showFile(this.files.name, this.files.dirty);
+    this.files.onChange = () => toolbar.showFile(this.store.name, this.files.name, this.files.dirty);
     this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
     this.camera.onChange = () => this.renderer?.setCamera(this.camera.uniforms());
     this.store.subscribe((e) => {
       if (e === 'document') this.sync();
       if (e === 'opened') this.camera.setState(this.store.doc.camera);
+      if (e === 'name') this.files.onChange?.();
     });
     this.installShortcuts();
   }
@@ -184,6 +186,26 @@ export class App {
       // No clipboard permission (an embed, an insecure origin): offer the link to copy by hand.
       window.prompt('Copy this link to share the scene:', url);
     }
+  }
+
+  /** Opens the Scenes dialog (set once the document library is open). */
+  showScenes: (() => void) | null = null;
+
+  /** Resolves once every build has settled, the last frame is drawn and the GPU is done. */
+  async idle(): Promise<void> {
+    const r = this.renderer;
+    if (!r) return;
+    for (let i = 0; i < 100; i++) {
+      await r.whenBuilt();
+      await new Promise<void>((done) => requestAnimationFrame(() => done()));
+      if (!r.framePending) break;
+    }
+    await r.finished();
+  }
+
+  /** A 320 x 200 picture of the viewport for the scene list, or null without a renderer. */
+  thumbnail(): string | null {
+    return this.renderer?.snapshot(320, 200) ?? null;
   }
 
   /** The last link `shareLink` made. */

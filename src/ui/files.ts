@@ -19,6 +19,12 @@ interface PickerWindow {
   showSaveFilePicker?(o: unknown): Promise<FileHandle>;
 }
 const picker = window as unknown as PickerWindow;
+/** The file name Save suggests for a document name. */
+export function fileNameFor(name: string): string {
+  const base = name.trim().replace(/[\\/:*?"<>|]+/g, '-').slice(0, 80) || 'scene';
+  return `${base}.isoform.json`;
+}
+
 const types = [{ description: 'Isoform scene', accept: { 'application/json': ['.json'] } }];
 
 export class SceneFiles {
@@ -26,16 +32,29 @@ export class SceneFiles {
   /** The document as last opened or saved. Documents are immutable, so identity says whether it changed
    * (undoing back to it gives the same object), and no edit pays for serialising the scene. */
   private savedDoc: SceneDocument;
-  private fileName = 'scene.isoform.json';
+  private fileName: string;
   private shownDirty = false;
   /** Called when the dirty state or file name changes. */
   onChange: (() => void) | null = null;
 
   constructor(private readonly store: Store) {
     this.savedDoc = store.doc;
+    this.fileName = fileNameFor(store.name);
     store.subscribe((e) => {
-      if (e !== 'document' || this.dirty === this.shownDirty) return;
-      this.changed();
+      if (e === 'opened') {
+        // Whatever was opened is its own saved state; only a file keeps a handle to save back to.
+        this.savedDoc = store.doc;
+        if (store.source !== 'file') {
+          this.handle = null;
+          this.fileName = fileNameFor(store.name);
+        }
+        this.changed();
+      } else if (e === 'name' && !this.handle) {
+        this.fileName = fileNameFor(store.name);
+        this.changed();
+      } else if (e === 'document' && this.dirty !== this.shownDirty) {
+        this.changed();
+      }
     });
     window.addEventListener('beforeunload', (e) => {
       if (this.dirty) e.preventDefault();
@@ -61,12 +80,6 @@ export class SceneFiles {
 
   get name(): string {
     return this.fileName;
-  }
-
-  /** Marks the current document as the saved state (after loading something that is not a file: a link, the autosave). */
-  markSaved(): void {
-    this.savedDoc = this.store.doc;
-    this.changed();
   }
 
   async open(): Promise<void> {
@@ -95,10 +108,9 @@ export class SceneFiles {
       this.store.say({ kind: 'error', text: `${file.name} was not opened: ${formatErrors(r.errors)}` });
       return false;
     }
-    this.store.load(r.doc);
     this.handle = handle;
     this.fileName = file.name;
-    this.markSaved();
+    this.store.load(r.doc, file.name.replace(/(\.isoform)?\.json$/i, ''), 'file');
     this.store.say({ kind: 'info', text: `Opened ${file.name}` });
     return true;
   }

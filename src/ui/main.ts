@@ -1,7 +1,8 @@
 /** Editor entry point. */
-import { createDefaultScene, formatErrors, openShareFragment, SHARE_PREFIX, validateDocument } from '../scene/index.ts';
+import { createDefaultScene, formatErrors, openShareFragment, parseDocument, SHARE_PREFIX, validateDocument } from '../scene/index.ts';
 import { App } from './app.ts';
-import { Autosave } from './autosave.ts';
+import { DocumentLibrary } from './library.ts';
+import { fetchExample, ScenesDialog } from './scenes.ts';
 import { startOffline } from './offline.ts';
 import './styles.css';
 
@@ -21,30 +22,65 @@ const app = new App({
   message: q('.viewport-message'),
 }, createDefaultScene());
 
-const nextFrame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
-
-/** Brings back the autosaved document (if any), then keeps saving every change. */
-async function startAutosave(): Promise<Autosave | null> {
-  const autosave = await Autosave.open();
-  if (!autosave) {
+/**
+ * Brings back the document that was open last (if any), then keeps every
+ * document in the library: the open one saves into its entry on each change,
+ * anything opened from elsewhere gets a new entry.
+ */
+async function startLibrary(): Promise<DocumentLibrary | null> {
+  const library = await DocumentLibrary.open();
+  const dialog = new ScenesDialog(library, {
+    newScene: () => app.store.load(createDefaultScene(), 'Untitled scene', 'new'),
+    openEntry: async (key) => {
+      if (!library) return;
+      const r = await library.load(key);
+      if (r.ok) app.store.load(r.doc, r.name, 'library');
+      else app.store.say({ kind: 'error', text: `${r.error}. The open document is unchanged.` });
+    },
+    openExample: async (ex) => {
+      let r: ReturnType<typeof parseDocument>;
+      try {
+        r = parseDocument(await fetchExample(ex));
+      } catch (e) {
+        app.store.say({ kind: 'error', text: `The example "${ex.title}" could not be loaded (${(e as Error).message}). The open document is unchanged.` });
+        return;
+      }
+      if (!r.ok) {
+        app.store.say({ kind: 'error', text: `The example "${ex.title}" is invalid: ${formatErrors(r.errors)}` });
+        return;
+      }
+      app.store.load(r.doc, ex.title, 'example');
+      app.store.say({ kind: 'info', text: `Opened the example "${ex.title}" as a new scene` });
+    },
+    renamedOpen: (name) => app.store.rename(name),
+  });
+  app.showScenes = () => void dialog.open();
+  scenes = dialog;
+  if (!library) {
     app.store.say({ kind: 'info', text: 'This browser keeps no storage here, so work is not autosaved.' });
     await openSharedLink(null);
     return null;
   }
-  const r = await autosave.restore();
-  if (r.kind === 'restored') {
-    app.store.load(r.doc);
-    app.files.markSaved();
-  }
+  const r = await library.restore();
+  if (r.kind === 'restored') app.store.load(r.doc, r.name, 'library');
   else if (r.kind === 'unreadable') {
-    app.store.say({ kind: 'error', text: `The autosaved scene could not be read (kept aside as "${r.keptAs}"): ${r.message}. Starting from the default scene.` });
+    app.store.say({ kind: 'error', text: `The autosaved scene "${r.name}" could not be read: ${r.message}. It is kept, unchanged, in Scenes; starting from the default scene.` });
   }
-  await openSharedLink(autosave);
-  app.store.subscribe((e) => { if (e === 'document') autosave.schedule(app.store.doc); });
-  return autosave;
+  library.thumbnailer = () => app.thumbnail();
+  app.store.subscribe((e) => {
+    if (e === 'opened') {
+      if (app.store.source !== 'library') void library.begin(app.store.doc, app.store.name);
+      // The new entry's thumbnail, once the new scene is on screen (scripts, loading scene after scene, skip it).
+      if (app.store.source !== 'script') void hooks.ready.then(() => app.idle()).then(() => library.updateThumbnail());
+    } else if (e === 'document' || e === 'name') {
+      library.schedule(app.store.doc, app.store.name);
+    }
+  });
+  await openSharedLink(library);
+  return library;
 }
-/** A `#scene=...` link opens its scene; the work it replaces stays in storage, and a bad link changes nothing. */
-async function openSharedLink(autosave: Autosave | null): Promise<void> {
+/** A `#scene=...` link opens its scene as a new entry; the work it replaces stays in the library, and a bad link changes nothing. */
+async function openSharedLink(library: DocumentLibrary | null): Promise<void> {
   if (!location.hash.startsWith(SHARE_PREFIX)) return;
   const r = openShareFragment(location.hash);
   // The fragment has done its job; edits from here on are the person's own document.
@@ -53,13 +89,13 @@ async function openSharedLink(autosave: Autosave | null): Promise<void> {
     app.store.say({ kind: 'error', text: `${r.error}. The open document is unchanged.` });
     return;
   }
-  const kept = await autosave?.keepAside('before-link');
-  app.store.load(r.doc);
-  app.files.markSaved();
-  app.store.say({ kind: 'info', text: `Opened the scene from the link${kept ? `; your previous work is kept as "${kept}"` : ''}` });
+  const previous = library?.openKey ? app.store.name : null;
+  app.store.load(r.doc, 'Shared scene', 'link');
+  app.store.say({ kind: 'info', text: `Opened the scene from the link${previous ? `; your previous work is kept in Scenes as "${previous}"` : ''}` });
 }
 
-const autosaving = startAutosave();
+let scenes: ScenesDialog | null = null;
+const autosaving = startLibrary();
 startOffline();
 
 /** Hooks for tests and benchmarks; not an API for scene authors. */
@@ -72,13 +108,15 @@ const hooks = {
   ready: autosaving.then(() => app.start()),
   /** Writes any pending autosave now and resolves when it is stored. */
   flushAutosave: async () => { await (await autosaving)?.flush(); },
+  get library() { return autosaving; },
+  get scenes() { return scenes; },
   select: (id: string | null) => app.store.select(id),
   breakNextCompile: () => app.breakNextCompile(),
   /** Replaces the document with a JSON value (benchmarks load their scenes this way). */
   load(json: unknown): void {
     const r = validateDocument(json);
     if (!r.ok) throw new Error(formatErrors(r.errors));
-    app.store.load(r.doc);
+    app.store.load(r.doc, 'Loaded scene', 'script');
   },
   /** Draws `count` frames one after another and returns each one's milliseconds until the GPU finished. */
   async timeFrames(count: number): Promise<number[]> {
@@ -96,14 +134,7 @@ const hooks = {
   /** Resolves once every build has settled, the last frame is drawn and the GPU is done. */
   async idle(): Promise<void> {
     await hooks.ready;
-    const r = app.renderer;
-    if (!r) return;
-    for (let i = 0; i < 100; i++) {
-      await r.whenBuilt();
-      await nextFrame();
-      if (!r.framePending) break;
-    }
-    await r.finished();
+    await app.idle();
   },
 };
 (window as unknown as { __isoform: typeof hooks }).__isoform = hooks;

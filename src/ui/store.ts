@@ -8,8 +8,15 @@ import {
   type EditResult, type History, type SceneDocument,
 } from '../scene/index.ts';
 
-/** `opened`: another document replaced this one (its camera applies); `document`: any change. */
-export type StoreEvent = 'document' | 'opened' | 'selection' | 'message';
+/**
+ * `opened`: another document replaced this one (its camera applies), sent
+ * before that change's `document`; `document`: any change; `name`: the
+ * document was renamed.
+ */
+export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name';
+
+/** Where an opened document came from; the document library keeps one entry per opened document. */
+export type OpenSource = 'library' | 'file' | 'link' | 'example' | 'new' | 'script';
 
 export interface StoreMessage {
   readonly kind: 'error' | 'info';
@@ -22,9 +29,30 @@ export class Store {
   private _doc: SceneDocument;
   private _selection: string | null = null;
   private _message: StoreMessage | null = null;
+  private _name: string;
+  private _source: OpenSource;
 
-  constructor(doc: SceneDocument) {
+  constructor(doc: SceneDocument, name = 'Untitled scene') {
     this._doc = doc;
+    this._name = name;
+    this._source = 'new';
+  }
+
+  /** The document's name, shown in the toolbar and the scene list (not part of the file). */
+  get name(): string {
+    return this._name;
+  }
+
+  /** How the open document was opened. */
+  get source(): OpenSource {
+    return this._source;
+  }
+
+  rename(name: string): void {
+    const trimmed = name.trim();
+    if (!trimmed || trimmed === this._name) return;
+    this._name = trimmed;
+    this.emit('name');
   }
 
   get doc(): SceneDocument {
@@ -101,11 +129,15 @@ export class Store {
   }
 
   /** Opens another document: history and selection start afresh. */
-  load(doc: SceneDocument): void {
+  load(doc: SceneDocument, name: string, source: OpenSource): void {
     this.history = emptyHistory;
     this._selection = null;
-    this.replace(doc);
+    this._doc = doc;
+    this._name = name.trim() || 'Untitled scene';
+    this._source = source;
     this.emit('opened');
+    this.emit('document');
+    this.emit('name');
   }
 
   select(id: string | null): void {

@@ -9,6 +9,7 @@ import type { Store } from './store.ts';
 
 export interface ToolbarActions {
   add(kind: OpKind): void;
+  scenes(): void;
   exportShader(target: ExportTarget): void;
   shareLink(): void;
   open(): void;
@@ -87,6 +88,8 @@ export class Toolbar {
       exportTo.value = '';
     });
 
+    const scenesButton = h('button', { class: 'button', title: 'Your scenes, a new scene and the examples' }, 'Scenes');
+    scenesButton.addEventListener('click', () => actions.scenes());
     const openButton = h('button', { class: 'button', title: 'Open a scene file (Ctrl+O); you can also drop one on the window' }, 'Open');
     openButton.addEventListener('click', () => actions.open());
     this.saveButton = h('button', { class: 'button', title: 'Save to the file (Ctrl+S); Shift-click or Ctrl+Shift+S: save as' }, 'Save');
@@ -103,7 +106,7 @@ export class Toolbar {
       h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
       this.deleteButton, this.undoButton, this.redoButton,
       h('span', { class: 'spacer' }),
-      openButton, this.saveButton, shareButton,
+      scenesButton, openButton, this.saveButton, shareButton,
       exportTo,
       h('label', { class: 'inline-label' }, 'View ', view),
     );
@@ -122,10 +125,11 @@ export class Toolbar {
     this.addButton.setAttribute('aria-expanded', 'false');
   }
 
-  /** Shows the file name, with a dot while there are unsaved changes. */
-  showFile(name: string, dirty: boolean): void {
+  /** Shows the document's name, with a dot while there are changes not saved to a file. */
+  showFile(name: string, fileName: string, dirty: boolean): void {
     this.brand.textContent = 'Isoform';
-    this.brand.append(h('span', { class: `file-name${dirty ? ' dirty' : ''}`, title: dirty ? 'Unsaved changes' : 'Saved' }, ` ${name}${dirty ? ' •' : ''}`));
+    const title = `${dirty ? 'Changes not saved to a file' : 'Saved'} (${fileName}); autosaved in this browser`;
+    this.brand.append(h('span', { class: `file-name${dirty ? ' dirty' : ''}`, title }, ` ${name}${dirty ? ' •' : ''}`));
     this.saveButton.classList.toggle('primary', dirty);
     document.title = `${dirty ? '• ' : ''}${name} — Isoform`;
   }

@@ -23,7 +23,7 @@ describe('validateDocument', () => {
   const cases: [string, (d: Json) => void, string, RegExp][] = [
     ['a negative radius', (d) => { d.root.children[1].children[0].params.radius = -1; }, 'root.children[1].children[0].params.radius', /below the minimum 0/],
     ['a string where a number belongs', (d) => { d.root.children[2].params.majorRadius = 'big'; }, 'root.children[2].params.majorRadius', /finite number, got a string/],
-    ['a vec3 with two components', (d) => { d.root.children[1].children[1].params.halfExtents = [1, 2]; }, 'root.children[1].children[1].params.halfExtents', /array of 3 numbers/],
+    ['a vec3 with two components', (d) => { d.root.children[1].children[1].params.halfExtents = [1, 2]; }, 'root.children[1].children[1].params.halfExtents', /array of 3 numbers, got an array of 2 items/],
     ['an unknown op kind', (d) => { d.root.children[0].kind = 'blob'; }, 'root.children[0].kind', /unknown op kind "blob"/],
     ['an unknown parameter', (d) => { d.root.children[2].params.thickness = 1; }, 'root.children[2].params.thickness', /not a parameter of torus/],
     ['a duplicate id', (d) => { d.root.children[2].id = 'n2'; }, 'root.children[2].id', /already used by root.children\[0\]/],

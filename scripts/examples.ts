@@ -1,0 +1,311 @@
+/**
+ * The example scenes of the editor's gallery, built from the editor's own ops.
+ * `npm run docs:examples` writes each to public/examples/<id>.json (current
+ * format) with a thumbnail, and public/examples/index.json lists them; a unit
+ * test keeps the committed files equal to what this module builds, and an e2e
+ * test renders each against its reference image.
+ */
+import { defaultSceneJson } from '../src/scene/defaultScene.ts';
+import { galleryDocument } from '../src/cli/opsDoc.ts';
+import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
+
+type Json = Record<string, unknown>;
+type Vec = [number, number, number];
+
+interface NodeOptions {
+  name?: string;
+  at?: number[];
+  rot?: number[];
+  scale?: number;
+  color?: number[];
+  params?: Json;
+  mods?: [string, Json?][];
+  children?: Json[];
+}
+
+let serial = 0;
+function n(kind: string, o: NodeOptions = {}): Json {
+  return {
+    id: `n${++serial}`, kind, name: o.name ?? kind,
+    transform: { position: o.at ?? [0, 0, 0], rotation: o.rot ?? [0, 0, 0], scale: o.scale ?? 1 },
+    material: { color: o.color ?? [1, 1, 1] },
+    params: o.params ?? {},
+    modifiers: (o.mods ?? []).map(([kind, params]) => ({ kind, params: params ?? {} })),
+    children: o.children ?? [],
+  };
+}
+
+function scene(root: Json, camera: { position: Vec; target: Vec; fov?: number }, render: Json = {}): Json {
+  return {
+    format: FORMAT, version: CURRENT_VERSION, root,
+    camera: { fov: 45, ...camera },
+    render: { ...defaultRender, ...render },
+  };
+}
+
+const ground = (color = [0.32, 0.34, 0.37]) => n('plane', { name: 'Ground', color, params: { normal: [0, 1, 0], height: 0 } });
+
+export interface Example {
+  readonly id: string;
+  readonly title: string;
+  readonly description: string;
+  readonly doc: Json;
+}
+
+/** "Hello SDF": the rounded cube with a rounded cross cut out (the thesis, figure 3.19). */
+function helloSdf(): Json {
+  const bar = (name: string, rot: number[]) => n('roundedCylinder', {
+    name, rot, color: [0.1, 0.55, 0.25], params: { radius: 0.26, halfHeight: 0.8, rounding: 0.06 },
+  });
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('subtraction', {
+        name: 'Hello SDF', at: [0, 0.72, 0], rot: [0, 25, 0], children: [
+          n('intersection', {
+            name: 'Rounded cube', children: [
+              n('roundBox', { name: 'Cube', color: [0.85, 0.15, 0.12], params: { halfExtents: [0.5, 0.5, 0.5], radius: 0.04 } }),
+              n('sphere', { name: 'Ball', color: [0.15, 0.3, 0.85], params: { radius: 0.68 } }),
+            ],
+          }),
+          n('union', { name: 'Cross', children: [bar('Bar Y', [0, 0, 0]), bar('Bar X', [0, 0, 90]), bar('Bar Z', [90, 0, 0])] }),
+        ],
+      }),
+    ],
+  }), { position: [2.3, 1.9, 2.6], target: [0, 0.65, 0] });
+}
+
+/** A bunny of smoothly blended ellipsoids (the thesis, figure 3.15). */
+function bunny(): Json {
+  const fur = [0.86, 0.8, 0.72];
+  const ear = (z: number) => n('ellipsoid', {
+    name: z > 0 ? 'Left ear' : 'Right ear', at: [0.42, 1.38, z], rot: [z > 0 ? 14 : -14, 0, 18], color: fur, params: { radii: [0.06, 0.3, 0.1] },
+  });
+  const foot = (z: number) => n('ellipsoid', { name: z > 0 ? 'Left foot' : 'Right foot', at: [0.3, 0.07, z], color: fur, params: { radii: [0.22, 0.07, 0.1] } });
+  const eye = (z: number) => n('sphere', { name: z > 0 ? 'Left eye' : 'Right eye', at: [0.75, 1.0, z], color: [0.05, 0.04, 0.04], params: { radius: 0.04 } });
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.35, 0.45, 0.3]),
+      n('smoothUnion', {
+        name: 'Bunny', params: { k: 0.1 }, children: [
+          n('ellipsoid', { name: 'Body', at: [-0.05, 0.45, 0], rot: [0, 0, 15], color: fur, params: { radii: [0.58, 0.42, 0.4] } }),
+          n('ellipsoid', { name: 'Head', at: [0.55, 0.95, 0], color: fur, params: { radii: [0.25, 0.22, 0.22] } }),
+          ear(0.12), ear(-0.12), foot(0.2), foot(-0.2),
+          n('sphere', { name: 'Tail', at: [-0.64, 0.52, 0], color: [0.97, 0.96, 0.94], params: { radius: 0.13 } }),
+        ],
+      }),
+      n('sphere', { name: 'Nose', at: [0.81, 0.93, 0], color: [0.9, 0.45, 0.5], params: { radius: 0.035 } }),
+      eye(0.11), eye(-0.11),
+    ],
+  }), { position: [2.3, 1.5, 2.3], target: [0.1, 0.7, 0] });
+}
+
+/** A standing figure: capsule limbs, a rounded torso and a head, blended (the thesis, figures 3.4–3.8). */
+function figure(): Json {
+  const skin = [0.9, 0.68, 0.52], shirt = [0.15, 0.4, 0.8], trousers = [0.18, 0.18, 0.22];
+  const limb = (name: string, a: number[], b: number[], radius: number, color: number[]) => n('capsule', { name, color, params: { a, b, radius } });
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('smoothUnion', {
+        name: 'Figure', params: { k: 0.04 }, children: [
+          n('roundBox', { name: 'Torso', at: [0, 1.12, 0], color: shirt, params: { halfExtents: [0.25, 0.3, 0.13], radius: 0.1 } }),
+          n('roundBox', { name: 'Hips', at: [0, 0.78, 0], color: trousers, params: { halfExtents: [0.22, 0.1, 0.12], radius: 0.08 } }),
+          limb('Neck', [0, 1.45, 0], [0, 1.55, 0], 0.06, skin),
+          n('ellipsoid', { name: 'Head', at: [0, 1.7, 0.01], color: skin, params: { radii: [0.15, 0.19, 0.16] } }),
+          limb('Left upper arm', [0.33, 1.34, 0], [0.42, 1.02, 0.04], 0.07, shirt),
+          limb('Left forearm', [0.42, 1.02, 0.04], [0.45, 0.72, 0.14], 0.06, skin),
+          limb('Right upper arm', [-0.33, 1.34, 0], [-0.44, 1.06, -0.06], 0.07, shirt),
+          limb('Right forearm', [-0.44, 1.06, -0.06], [-0.58, 0.84, 0.08], 0.06, skin),
+          limb('Left thigh', [0.12, 0.72, 0], [0.14, 0.4, 0.03], 0.09, trousers),
+          limb('Left shin', [0.14, 0.4, 0.03], [0.14, 0.09, 0], 0.075, trousers),
+          limb('Right thigh', [-0.12, 0.72, 0], [-0.15, 0.41, -0.06], 0.09, trousers),
+          limb('Right shin', [-0.15, 0.41, -0.06], [-0.16, 0.09, -0.02], 0.075, trousers),
+          n('roundBox', { name: 'Left shoe', at: [0.14, 0.05, 0.06], color: [0.45, 0.25, 0.12], params: { halfExtents: [0.07, 0.04, 0.13], radius: 0.03 } }),
+          n('roundBox', { name: 'Right shoe', at: [-0.16, 0.05, 0.04], color: [0.45, 0.25, 0.12], params: { halfExtents: [0.07, 0.04, 0.13], radius: 0.03 } }),
+        ],
+      }),
+    ],
+  }), { position: [1.2, 1.45, 2.5], target: [0, 0.88, 0] });
+}
+
+/** Onion layers on a rounded box and a cut torus, opened to show the shells (the thesis, figure 3.17). */
+function onion(): Json {
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('subtraction', {
+        name: 'Layered box', at: [-0.7, 0.55, 0], rot: [0, 20, 0], children: [
+          n('roundBox', {
+            name: 'Rounded box', color: [0.9, 0.6, 0.15], params: { halfExtents: [0.45, 0.45, 0.45], radius: 0.12 },
+            mods: [['onion', { thickness: 0.06, layers: 3 }]],
+          }),
+          n('box', { name: 'Cut', at: [0.4, 0.4, 0.4], params: { halfExtents: [0.4, 0.4, 0.4] } }),
+        ],
+      }),
+      n('subtraction', {
+        name: 'Layered torus', at: [0.75, 0.3, 0.2], children: [
+          n('cappedTorus', {
+            name: 'Cut torus', rot: [90, 0, 0], color: [0.2, 0.55, 0.75], params: { aperture: 150, majorRadius: 0.45, minorRadius: 0.2 },
+            mods: [['onion', { thickness: 0.035, layers: 2 }]],
+          }),
+          n('box', { name: 'Cut', at: [0, 0.5, 0], params: { halfExtents: [0.8, 0.5, 0.8] } }),
+        ],
+      }),
+    ],
+  }), { position: [1.4, 2.4, 3.0], target: [0, 0.35, 0] });
+}
+
+/** Twisted columns repeated without end across the ground. */
+function twistedRepetition(): Json {
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.25, 0.26, 0.3]),
+      n('roundBox', {
+        name: 'Twisted columns', at: [0, 1.0, 0], color: [0.8, 0.35, 0.6], params: { halfExtents: [0.18, 1.0, 0.18], radius: 0.03 },
+        mods: [['twist', { amount: 120 }], ['repeat', { period: [1.2, 0, 1.2] }]],
+      }),
+    ],
+  }), { position: [3.4, 3.0, 4.4], target: [0, 0.8, 0] }, { maxSteps: 192, hitEpsilon: 0.001 });
+}
+
+/** A chess pawn revolved from a 2D profile, and a star and a heart extruded from 2D shapes. */
+function latheAndExtrude(): Json {
+  const wood = [0.92, 0.86, 0.7];
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('union', {
+        name: 'Pawn', at: [-0.5, 0, 0], children: [
+          n('smoothUnion', {
+            name: 'Profile', params: { k: 0.05 }, mods: [['revolve', { offset: 0 }]], children: [
+              n('roundedRectangle', { name: 'Foot', at: [0, 0.07, 0], color: wood, params: { halfWidth: 0.34, halfHeight: 0.07, radius: 0.03 } }),
+              n('trapezoid', { name: 'Body', at: [0, 0.42, 0], color: wood, params: { bottomHalfWidth: 0.24, topHalfWidth: 0.08, halfHeight: 0.3 } }),
+              n('roundedRectangle', { name: 'Collar', at: [0, 0.72, 0], color: wood, params: { halfWidth: 0.17, halfHeight: 0.03, radius: 0.02 } }),
+              n('circle', { name: 'Head', at: [0, 0.92, 0], color: wood, params: { radius: 0.17 } }),
+            ],
+          }),
+        ],
+      }),
+      n('star', {
+        name: 'Star', at: [0.55, 0.5, -0.2], color: [0.95, 0.75, 0.1], params: { radius: 0.45, points: 5, sharpness: 2.5 },
+        mods: [['extrude', { halfHeight: 0.08 }], ['round', { radius: 0.03 }]],
+      }),
+      n('heart', {
+        name: 'Heart', at: [0.75, 0.0, 0.75], rot: [0, -30, 0], color: [0.85, 0.12, 0.2], params: { size: 0.7 },
+        mods: [['extrude', { halfHeight: 0.06 }], ['round', { radius: 0.02 }]],
+      }),
+    ],
+  }), { position: [1.6, 1.3, 2.5], target: [0.1, 0.45, 0] });
+}
+
+/** Spheres melted together with a wide smooth union and roughened with noise. */
+function organic(): Json {
+  const blob = (name: string, at: number[], radius: number, color: number[]) => n('sphere', { name, at, color, params: { radius } });
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.3, 0.3, 0.32]),
+      n('smoothUnion', {
+        name: 'Organic', params: { k: 0.2, kernel: 'cubic' },
+        mods: [['displace', { amplitude: 0.02, frequency: 4, octaves: 3, noise: 'simplex' }]],
+        children: [
+          blob('Core', [0, 0.5, 0], 0.36, [0.75, 0.2, 0.35]),
+          blob('Lobe 1', [0.62, 0.32, 0.25], 0.24, [0.95, 0.55, 0.2]),
+          blob('Lobe 2', [-0.6, 0.3, 0.3], 0.22, [0.3, 0.6, 0.9]),
+          blob('Lobe 3', [0.15, 1.0, -0.2], 0.2, [0.55, 0.85, 0.35]),
+          blob('Lobe 4', [-0.4, 0.85, -0.3], 0.17, [0.9, 0.85, 0.3]),
+          blob('Lobe 5', [0.4, 0.22, -0.55], 0.18, [0.6, 0.3, 0.85]),
+        ],
+      }),
+    ],
+  }), { position: [2.4, 1.9, 2.9], target: [0, 0.5, 0] });
+}
+
+/** A flanged hub with chamfered joints, a bore and a ring of bolt holes. */
+function mechanicalPart(): Json {
+  const steel = [0.62, 0.64, 0.68];
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.22, 0.24, 0.28]),
+      n('chamferSubtraction', {
+        name: 'Flange', at: [0, 0.16, 0], params: { r: 0.03 }, children: [
+          n('chamferUnion', {
+            name: 'Body', params: { r: 0.08 }, children: [
+              n('cylinder', { name: 'Plate', color: steel, params: { radius: 0.8, halfHeight: 0.1 } }),
+              n('cylinder', { name: 'Hub', at: [0, 0.25, 0], color: steel, params: { radius: 0.36, halfHeight: 0.25 } }),
+            ],
+          }),
+          n('cylinder', { name: 'Bore', at: [0, 0.2, 0], color: [0.85, 0.5, 0.2], params: { radius: 0.2, halfHeight: 0.5 } }),
+          n('union', {
+            name: 'Bolt holes', mods: [['polarRepeat', { count: 6 }]], children: [
+              n('cylinder', { name: 'Hole', at: [0.6, 0, 0], color: [0.85, 0.5, 0.2], params: { radius: 0.075, halfHeight: 0.3 } }),
+            ],
+          }),
+          n('box', { name: 'Keyway', at: [0.2, 0.25, 0], color: [0.85, 0.5, 0.2], params: { halfExtents: [0.06, 0.4, 0.05] } }),
+        ],
+      }),
+    ],
+  }), { position: [1.7, 1.9, 2.3], target: [0, 0.2, 0] });
+}
+
+/**
+ * Shapes that the debug views explain: a twist and a bend (distances
+ * stretched, so the step count climbs), displacement noise (fine normals), a
+ * gyroid cut to a sphere, thin frames, a ground plane seen at a grazing angle.
+ */
+function debugTour(): Json {
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('box', {
+        name: 'Twisted bar', at: [-1.1, 0.7, 0], color: [0.9, 0.3, 0.2], params: { halfExtents: [0.18, 0.7, 0.18] },
+        mods: [['twist', { amount: 180 }]],
+      }),
+      n('box', {
+        name: 'Bent plank', at: [0, 0.25, 0.9], color: [0.9, 0.7, 0.2], params: { halfExtents: [0.7, 0.06, 0.2] },
+        mods: [['bend', { amount: 40 }]],
+      }),
+      n('sphere', {
+        name: 'Rough ball', at: [0, 0.55, -0.2], color: [0.3, 0.7, 0.4], params: { radius: 0.45 },
+        mods: [['displace', { amplitude: 0.06, frequency: 5, octaves: 4 }]],
+      }),
+      n('intersection', {
+        name: 'Gyroid ball', at: [1.1, 0.5, 0], children: [
+          n('gyroid', { name: 'Gyroid', color: [0.3, 0.5, 0.9], params: { period: 0.5, thickness: 0.03 } }),
+          n('sphere', { name: 'Bound', color: [0.3, 0.5, 0.9], params: { radius: 0.45 } }),
+        ],
+      }),
+      n('boxFrame', {
+        name: 'Frame', at: [0, 0.4, -1.3], rot: [0, 35, 0], color: [0.8, 0.8, 0.85], params: { halfExtents: [0.4, 0.4, 0.4], thickness: 0.02 },
+      }),
+    ],
+  }), { position: [2.6, 2.2, 3.4], target: [0, 0.4, -0.1] }, { maxSteps: 256 });
+}
+
+/** Every example, in gallery order. */
+export function examples(): Example[] {
+  const make = (id: string, title: string, description: string, build: () => Json): Example => {
+    serial = 0;
+    return { id, title, description, doc: build() };
+  };
+  return [
+    { id: 'default', title: 'Starter scene', description: 'The scene a new document starts with: a ground, a blend and a ring.', doc: defaultSceneJson },
+    make('hello-sdf', 'Hello SDF', 'Constructive solid geometry: a cube intersected with a ball, a rounded cross cut out.', helloSdf),
+    make('bunny', 'Bunny', 'Ellipsoids melted together with one smooth union.', bunny),
+    make('figure', 'Figure', 'A standing character: capsule limbs, a rounded torso and a head, blended.', figure),
+    make('onion', 'Onion layers', 'Onion shells on a rounded box and a cut torus, opened with a subtraction.', onion),
+    { id: 'gallery', title: 'Every primitive', description: 'All 3D primitives and 2D shapes (extruded) in a grid.', doc: galleryDocument() },
+    make('twisted-repetition', 'Twisted repetition', 'A twisted column repeated without end across the ground.', twistedRepetition),
+    make('lathe-and-extrude', 'Lathe and extrude', 'A pawn revolved from a 2D profile; a star and a heart extruded from 2D shapes.', latheAndExtrude),
+    make('organic', 'Organic blend', 'Spheres blended with a wide cubic smooth union, roughened with noise.', organic),
+    make('mechanical-part', 'Mechanical part', 'A flange with chamfered joints, a bore, a keyway and six bolt holes.', mechanicalPart),
+    make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
+  ];
+}
+
+/** public/examples/index.json: what the gallery menu lists. */
+export function examplesIndex(list: readonly Example[]): Json {
+  return {
+    examples: list.map((e) => ({ id: e.id, title: e.title, description: e.description, file: `${e.id}.json`, thumbnail: `${e.id}.png` })),
+  };
+}

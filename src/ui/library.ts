@@ -1,0 +1,253 @@
+/**
+ * The document library: every document a person works on is kept in
+ * IndexedDB (through `idb`), each with its name, the time of its last change
+ * and a thumbnail, so that several can be kept and reopened from the scene
+ * list. The open document autosaves into its entry half a second after each
+ * change, and at once when the page is hidden or closed, so a crash, a closed
+ * tab or a reload brings the work back. Opening anything else (a file, a
+ * link, an example, a new scene) starts a new entry, so nothing already kept
+ * is overwritten; an entry that no longer validates stays as it is and is
+ * reported, never replaced.
+ */
+import { openDB, type IDBPDatabase, type IDBPTransaction } from 'idb';
+import { parseDocument, formatErrors, serializeDocument, type SceneDocument } from '../scene/index.ts';
+
+const DB_NAME = 'isoform';
+const DB_VERSION = 2;
+const STORE = 'documents';
+/** Where version 1 of the database kept its single autosaved document. */
+const V1_CURRENT = 'current';
+/** The entry this browser had open last (per tab in sessionStorage, per browser in localStorage). */
+const OPEN_KEY = 'isoform:open-document';
+
+interface StoredDocument {
+  readonly key: string;
+  readonly json: string;
+  readonly savedAt: number;
+  /** Absent on entries kept by version 1 ("unreadable-…", "before-link-…"): the key is the name. */
+  readonly name?: string;
+  readonly thumbnail?: string | null;
+}
+
+/** One entry of the scene list (without its document). */
+export interface LibraryEntry {
+  readonly key: string;
+  readonly name: string;
+  readonly savedAt: number;
+  readonly thumbnail: string | null;
+}
+
+export type Restored =
+  | { readonly kind: 'none' }
+  | { readonly kind: 'restored'; readonly doc: SceneDocument; readonly name: string; readonly savedAt: number }
+  | { readonly kind: 'unreadable'; readonly message: string; readonly name: string };
+
+export type Opened =
+  | { readonly ok: true; readonly doc: SceneDocument; readonly name: string }
+  | { readonly ok: false; readonly error: string };
+
+const storage = {
+  get(): string | null {
+    try { return sessionStorage.getItem(OPEN_KEY) ?? localStorage.getItem(OPEN_KEY); } catch { return null; }
+  },
+  set(key: string | null): void {
+    try {
+      for (const s of [sessionStorage, localStorage]) {
+        if (key) s.setItem(OPEN_KEY, key);
+        else s.removeItem(OPEN_KEY);
+      }
+    } catch {
+      // Storage refused (a sandboxed embed): the library still works for this page.
+    }
+  },
+};
+
+function newKey(): string {
+  const random = typeof crypto.randomUUID === 'function' ? crypto.randomUUID() : `${Math.random()}`.slice(2);
+  return `doc-${random}`;
+}
+
+/** Database version 1 kept one document under "current": it becomes an entry of its own, and the open one. */
+async function upgradeFromV1(tx: IDBPTransaction<unknown, string[], 'versionchange'>): Promise<void> {
+  const store = tx.objectStore(STORE);
+  const current = (await store.get(V1_CURRENT)) as StoredDocument | undefined;
+  if (!current) return;
+  const key = newKey();
+  await store.put({ ...current, key, name: 'Autosaved scene' });
+  await store.delete(V1_CURRENT);
+  storage.set(key);
+}
+
+export class DocumentLibrary {
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private pending: { key: string; doc: SceneDocument; name: string } | null = null;
+  private lastWritten: { key: string; json: string; name: string } | null = null;
+  private lastThumbnailAt = 0;
+  private _openKey: string | null;
+  /** Resolves when the last requested write is done (tests wait on it). */
+  settled: Promise<void> = Promise.resolve();
+  /** Draws the scene list's picture of the open document (a data URL), or null when there is none to take. */
+  thumbnailer: (() => string | null) | null = null;
+  /** Called after an entry is written, renamed or removed. */
+  onChange: (() => void) | null = null;
+
+  private constructor(private readonly db: IDBPDatabase, private readonly delayMs: number) {
+    this._openKey = storage.get();
+    const flush = () => void this.flush(false);
+    window.addEventListener('pagehide', flush);
+    document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
+  }
+
+  /** Opens the database; null when the browser offers no IndexedDB (private modes, some embeds). */
+  static async open(delayMs = 500): Promise<DocumentLibrary | null> {
+    if (typeof indexedDB === 'undefined') return null;
+    try {
+      const db = await openDB(DB_NAME, DB_VERSION, {
+        async upgrade(d, oldVersion, _newVersion, tx) {
+          if (oldVersion < 1) d.createObjectStore(STORE, { keyPath: 'key' });
+          if (oldVersion === 1) await upgradeFromV1(tx as unknown as IDBPTransaction<unknown, string[], 'versionchange'>);
+        },
+      });
+      return new DocumentLibrary(db, delayMs);
+    } catch {
+      return null;
+    }
+  }
+
+  /** The entry the open document saves into; null until its first save. */
+  get openKey(): string | null {
+    return this._openKey;
+  }
+
+  /** The entries, most recently changed first. */
+  async list(): Promise<LibraryEntry[]> {
+    const all = (await this.db.getAll(STORE)) as StoredDocument[];
+    return all
+      .map((s) => ({ key: s.key, name: s.name ?? s.key, savedAt: s.savedAt, thumbnail: s.thumbnail ?? null }))
+      .sort((a, b) => b.savedAt - a.savedAt);
+  }
+
+  /** The document that was open last, if it is still there and still validates. */
+  async restore(): Promise<Restored> {
+    if (!this._openKey) return { kind: 'none' };
+    const stored = (await this.db.get(STORE, this._openKey)) as StoredDocument | undefined;
+    if (!stored) {
+      this.setOpen(null);
+      return { kind: 'none' };
+    }
+    const name = stored.name ?? stored.key;
+    const r = parseDocument(stored.json);
+    if (!r.ok) {
+      // The entry stays as it is; the next save starts a new one.
+      this.setOpen(null);
+      return { kind: 'unreadable', message: formatErrors(r.errors), name };
+    }
+    this.lastWritten = { key: stored.key, json: stored.json, name };
+    return { kind: 'restored', doc: r.doc, name, savedAt: stored.savedAt };
+  }
+
+  /** Reads an entry to open it; it becomes the one the open document saves into. */
+  async load(key: string): Promise<Opened> {
+    await this.flush();
+    const stored = (await this.db.get(STORE, key)) as StoredDocument | undefined;
+    if (!stored) return { ok: false, error: 'That scene is no longer stored here (deleted in another tab?)' };
+    const name = stored.name ?? stored.key;
+    const r = parseDocument(stored.json);
+    if (!r.ok) return { ok: false, error: `"${name}" cannot be read: ${formatErrors(r.errors)}` };
+    this.setOpen(key);
+    this.lastWritten = { key, json: stored.json, name };
+    this.lastThumbnailAt = stored.thumbnail ? Date.now() : 0;
+    return { ok: true, doc: r.doc, name };
+  }
+
+  /**
+   * A document opened from elsewhere (a file, a link, an example, a new
+   * scene): the pending save of the previous one goes to its own entry, and
+   * this one gets a new entry, written now (without a thumbnail: the new
+   * scene is not drawn yet; see `updateThumbnail`). The state changes happen
+   * before this returns, so a `schedule` right after it saves into the new entry.
+   */
+  begin(doc: SceneDocument, name: string): Promise<void> {
+    void this.flush();
+    this.setOpen(newKey());
+    this.lastThumbnailAt = 0;
+    this.schedule(doc, name);
+    return this.flush(false);
+  }
+
+  /** Draws a new thumbnail for the open entry (after the scene it shows is on screen). */
+  updateThumbnail(): Promise<void> {
+    const key = this._openKey;
+    if (!key || !this.thumbnailer) return this.settled;
+    void this.flush(false);
+    const thumbnail = this.thumbnailer();
+    if (!thumbnail) return this.settled;
+    this.lastThumbnailAt = Date.now();
+    this.settled = this.settled.then(async () => {
+      const old = (await this.db.get(STORE, key)) as StoredDocument | undefined;
+      if (!old) return;
+      await this.db.put(STORE, { ...old, thumbnail });
+      this.onChange?.();
+    }).then(() => undefined, () => undefined);
+    return this.settled;
+  }
+
+  /** Schedules a save of the open document (debounced). */
+  schedule(doc: SceneDocument, name: string): void {
+    if (!this._openKey) this.setOpen(newKey());
+    this.pending = { key: this._openKey!, doc, name };
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = setTimeout(() => void this.flush(), this.delayMs);
+  }
+
+  /**
+   * Writes the pending save now. `withThumbnail: false` (the page is going
+   * away) skips drawing a new thumbnail, since that waits for the GPU.
+   */
+  flush(withThumbnail = true): Promise<void> {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    const p = this.pending;
+    this.pending = null;
+    if (!p) return this.settled;
+    const json = serializeDocument(p.doc);
+    const last = this.lastWritten;
+    if (last && last.key === p.key && last.json === json && last.name === p.name) return this.settled;
+    this.lastWritten = { key: p.key, json, name: p.name };
+    // A new thumbnail at most every few seconds: taking one draws a frame and waits for it.
+    const now = Date.now();
+    const thumbnail = withThumbnail && now - this.lastThumbnailAt > 3000 ? this.thumbnailer?.() ?? null : null;
+    if (thumbnail) this.lastThumbnailAt = now;
+    this.settled = this.settled.then(async () => {
+      const old = (await this.db.get(STORE, p.key)) as StoredDocument | undefined;
+      const record: StoredDocument = { key: p.key, name: p.name, json, savedAt: now, thumbnail: thumbnail ?? old?.thumbnail ?? null };
+      await this.db.put(STORE, record);
+      this.onChange?.();
+    }).then(() => undefined, () => undefined);
+    return this.settled;
+  }
+
+  async rename(key: string, name: string): Promise<void> {
+    const trimmed = name.trim();
+    if (!trimmed) return;
+    await this.flush();
+    const stored = (await this.db.get(STORE, key)) as StoredDocument | undefined;
+    if (!stored) return;
+    await this.db.put(STORE, { ...stored, name: trimmed });
+    if (this.lastWritten?.key === key) this.lastWritten = { ...this.lastWritten, name: trimmed };
+    this.onChange?.();
+  }
+
+  /** Deletes an entry; deleting the open one means its next change starts a new entry. */
+  async remove(key: string): Promise<void> {
+    await this.flush();
+    await this.db.delete(STORE, key);
+    if (key === this._openKey) this.setOpen(null);
+    this.onChange?.();
+  }
+
+  private setOpen(key: string | null): void {
+    this._openKey = key;
+    storage.set(key);
+  }
+}

@@ -1,0 +1,30 @@
+import { describe, expect, it } from 'vitest';
+import { migrate, type MigrationSteps } from '../../src/scene/migrate.ts';
+import { defaultSceneJson, validateDocument } from '../../src/scene/index.ts';
+
+describe('migrate', () => {
+  // The format has one version so far; the chain is tested with a made-up history of three.
+  const history: MigrationSteps = {
+    1: (d) => ({ ...d, renamed: d.old, old: undefined, log: [...(d.log as string[] ?? []), '1->2'] }),
+    2: (d) => ({ ...d, log: [...(d.log as string[]), '2->3'] }),
+  };
+
+  it('runs every step from the file version up, in order, and stamps each new version', () => {
+    expect(migrate({ version: 1, old: 7 }, 1, history)).toEqual({ version: 3, renamed: 7, old: undefined, log: ['1->2', '2->3'] });
+    expect(migrate({ version: 2, log: [] }, 2, history)).toEqual({ version: 3, log: ['2->3'] });
+  });
+
+  it('leaves a current-version document alone', () => {
+    const doc = { version: 3, x: 1 };
+    expect(migrate(doc, 3, history)).toBe(doc);
+  });
+
+  it('has nothing to do for version 1 today, and the loader refuses versions it does not know', () => {
+    expect(migrate({ version: 1 }, 1)).toEqual({ version: 1 });
+    for (const [version, message] of [[2, /version 2, made by a newer Isoform; this one reads versions up to 1/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
+      const r = validateDocument({ ...defaultSceneJson, version });
+      expect(r.ok).toBe(false);
+      if (!r.ok) expect(r.errors).toEqual([{ path: 'version', message: expect.stringMatching(message) }]);
+    }
+  });
+});
