@@ -1,7 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference, selectInOutliner } from './helpers.ts';
 
-test('after one visit the editor works with the network off: reload, build, edit, autosave, export', async ({ context, page }) => {
+test('after one visit the editor works with the network off: reload, build, edit, autosave, export, examples', async ({ context, page }) => {
   test.setTimeout(90_000);
   await openEditor(page);
   // The service worker has precached everything once it is active.
@@ -36,6 +36,15 @@ test('after one visit the editor works with the network off: reload, build, edit
   await page.waitForFunction(() => '__isoform' in window);
   await idle(page);
   await expect(page.getByRole('tree', { name: 'Scene tree' })).toContainText('Octahedron');
+
+  // The example gallery is precached too: thumbnails show and an example opens.
+  await page.getByRole('button', { name: 'Scenes' }).click();
+  const gallery = page.getByRole('list', { name: 'Examples' });
+  await expect(gallery.getByRole('listitem')).toHaveCount(11);
+  await expect.poll(() => gallery.locator('img').evaluateAll((imgs) => imgs.every((i) => (i as HTMLImageElement).naturalWidth > 0))).toBe(true);
+  await gallery.getByRole('button', { name: 'Open Mechanical part', exact: true }).click();
+  await expect(page.getByRole('tree', { name: 'Scene tree' })).toContainText('Bolt holes');
+  await idle(page);
 });
 
 test('the web manifest makes it installable', async ({ page }) => {

@@ -12,7 +12,7 @@ import {
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
 import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
-import { typecheckScene, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
+import { findNode, typecheckScene, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 export type { Diagnostic };
 import {
@@ -81,7 +81,6 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
   const reqs = new RequirementSet();
   reqs.add(sampleStruct);
   const diagnostics: Diagnostic[] = [...typing.diagnostics];
-  const consts: Decl[] = [];
   const fns: Decl[] = [];
   const pickIds = layout.nodes.map((n) => n.id);
   const functionNames = new Map<string, string>();
@@ -90,8 +89,14 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
   const slot = (base: number, at: number, swizzle: string): Expr => member(index(valuesIdent, base + at), swizzle);
   const vecOf = (t2: FieldType) => (t2 === 'sdf3' ? t.vec3f : t.vec2f);
 
+  // Inlined values, grouped by node under a comment naming it, in layout order.
+  const constsByNode = new Map<string, Decl[]>();
+
   const lowerNode = (n: SceneNode): string => {
     const { nl, pickId } = layoutById.get(n.id)!;
+    const own: Decl[] = [];
+    constsByNode.set(n.id, own);
+    const consts = { push: (d: Decl) => own.push(d) };
     const ty = typing.nodes.get(n.id)!;
     const op = getOp(n.kind);
     const name = functionName(n, inline);
@@ -163,19 +168,19 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
     if (inline) {
       if (three ? position.some((c) => c !== 0) : position[0] !== 0 || position[1] !== 0) {
         const pos = three ? constLiteral('vec3', position) : construct(t.vec2f, float(position[0]), float(position[1]));
-        consts.push(constDecl(constName('position'), three ? t.vec3f : t.vec2f, pos, `${n.name} (${n.kind}, ${n.id})`));
+        consts.push(constDecl(constName('position'), three ? t.vec3f : t.vec2f, pos, null));
         p = sub(p, ident(constName('position')));
       }
       if (three && rotation.some((c) => c !== 0)) {
         const rows = rotationRows(rotation);
         consts.push(constDecl(constName('rotation'), t.mat3, construct(t.mat3, ...rows.map((r) => constLiteral('vec3', r))),
-          `inverse rotation of ${n.name} (Euler XYZ ${rotation.join(', ')} degrees)`));
+          `inverse rotation (Euler XYZ ${rotation.join(', ')} degrees)`));
         p = intrinsic('mulMatVec', ident(constName('rotation')), p);
       } else if (!three && rotation[2] !== 0) {
         const a = (rotation[2] * Math.PI) / 180;
         consts.push(constDecl(constName('rotation'), t.mat2, construct(t.mat2,
           tidy(Math.cos(a)), tidy(-Math.sin(a)), tidy(Math.sin(a)), tidy(Math.cos(a))),
-        `inverse rotation of ${n.name} (${rotation[2]} degrees about Z)`));
+        `inverse rotation (${rotation[2]} degrees about Z)`));
         p = intrinsic('mulMatVec', ident(constName('rotation')), p);
       }
       scaleExpr = scale !== 1 ? float(scale) : null;
@@ -254,6 +259,14 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
   ];
   const helpers = reqs.ordered().flatMap((r) => r.build());
   // Children are lowered before their parents return, so `fns` is already callee-first.
+  const consts: Decl[] = [];
+  for (const nl of layout.nodes) {
+    const group = constsByNode.get(nl.id);
+    if (!group?.length) continue;
+    const n = findNode(doc.root, nl.id)!;
+    const [first, ...rest] = group as [Decl & { kind: 'const' }, ...Decl[]];
+    consts.push(constDecl(first.name, first.type, first.value, `${n.name} (${getOp(n.kind).label}, ${n.id})`), ...rest);
+  }
   const ast = module([...header, ...binding, ...consts, ...helpers, ...fns, ...entry]);
   return { ast, layout, diagnostics, pickIds, functionNames };
 }

@@ -102,10 +102,12 @@ export function rotationRows(rotation: Vec3): [Vec3, Vec3, Vec3] {
   const c = Math.cos(y * DEG), d = Math.sin(y * DEG);
   const e = Math.cos(z * DEG), f = Math.sin(z * DEG);
   const ae = a * e, af = a * f, be = b * e, bf = b * f;
+  // cos(90 degrees) is 6e-17 in doubles: write it as the 0 it means.
+  const zero = (v: number) => (Math.abs(v) < 1e-12 ? 0 : v);
   return [
-    [c * e, -c * f, d],
-    [af + be * d, ae - bf * d, -b * c],
-    [bf - ae * d, be + af * d, a * c],
+    [zero(c * e), zero(-c * f), zero(d)],
+    [zero(af + be * d), zero(ae - bf * d), zero(-b * c)],
+    [zero(bf - ae * d), zero(be + af * d), zero(a * c)],
   ];
 }
 
