@@ -19,7 +19,9 @@ export function assertChromium(): void {
 export const chromiumArgs = [
   '--enable-unsafe-webgpu',
   '--enable-features=Vulkan',
-  '--use-angle=vulkan',
+  // WebGL (the gizmo overlay) on SwiftShader through ANGLE; with --use-angle=vulkan there is no WebGL at all.
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
   '--use-vulkan=swiftshader',
   '--use-webgpu-adapter=swiftshader',
   '--no-sandbox',

@@ -68,10 +68,10 @@ test('an invalid value is refused with a message and changes nothing', async ({ 
 });
 
 test('a shader that fails to compile is reported and the last picture stays', async ({ page }) => {
+  await selectInOutliner(page, 'Blob');
   const before = await canvasShot(page);
   const builds = await pipelineBuilds(page);
   await page.evaluate(() => (window as any).__isoform.breakNextCompile()); // eslint-disable-line
-  await selectInOutliner(page, 'Blob');
   await page.getByLabel('Kind').selectOption('union');
   await expect(page.locator('.diagnostics')).toContainText('WGSL compile error');
   await expect(page.locator('.diagnostics')).toContainText('The last good picture is kept');

@@ -5,7 +5,10 @@
  */
 
 /** Byte size of the `Frame` uniform block below. */
-export const FRAME_UNIFORM_BYTES = 144;
+export const FRAME_UNIFORM_BYTES = 208;
+/** Float offset of `Frame.highlight`, and how many id ranges it holds. */
+export const FRAME_HIGHLIGHT_OFFSET = 36;
+export const HIGHLIGHT_RANGES = 8;
 
 export const raymarchWgsl = /* wgsl */ `
 struct Frame {
@@ -17,9 +20,13 @@ struct Frame {
   resolution: vec4f,
   // x: max steps, y: max distance, z: hit epsilon (relative to distance), w: debug view
   march: vec4f,
+  // Selected pick-id ranges, two per vec4 (first, last); an empty range has first > last.
+  highlight: array<vec4f, 4>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
+// Picking: in, the pixel's NDC (x, y); out, the pick id and the ray distance (-1 for a miss).
+@group(0) @binding(2) var<storage, read_write> pickIo: array<f32, 4>;
 
 struct VertexOut {
   @builtin(position) position: vec4f,
@@ -94,6 +101,44 @@ fn sky(rd: vec3f) -> vec3f {
   return mix(frame.background.rgb * 0.75, frame.background.rgb, up);
 }
 
+fn isHighlighted(id: u32) -> bool {
+  let x = f32(id);
+  for (var i = 0; i < 4; i++) {
+    let r = frame.highlight[i];
+    if ((x >= r.x && x <= r.y) || (x >= r.z && x <= r.w)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+struct Ray {
+  origin: vec3f,
+  direction: vec3f,
+}
+
+fn cameraRay(ndc: vec2f) -> Ray {
+  // three.js projection matrices use the OpenGL clip range: z = -1 is the near plane, +1 the far.
+  let nearPoint = frame.invViewProj * vec4f(ndc, -1.0, 1.0);
+  let farPoint = frame.invViewProj * vec4f(ndc, 1.0, 1.0);
+  let ro = nearPoint.xyz / nearPoint.w;
+  return Ray(ro, normalize(farPoint.xyz / farPoint.w - ro));
+}
+
+// The same ray as the pixel at pickIo's NDC, marched the same way: what is drawn there is what is picked.
+@compute @workgroup_size(1)
+fn cs_pick() {
+  let ray = cameraRay(vec2f(pickIo[0], pickIo[1]));
+  let hit = march(ray.origin, ray.direction);
+  if (hit.hit) {
+    pickIo[2] = f32(sceneSample(ray.origin + ray.direction * hit.t).id);
+    pickIo[3] = hit.t;
+  } else {
+    pickIo[2] = 0.0;
+    pickIo[3] = -1.0;
+  }
+}
+
 fn linearToSrgb(c: vec3f) -> vec3f {
   return pow(clamp(c, vec3f(0.0), vec3f(1.0)), vec3f(1.0 / 2.2));
 }
@@ -101,11 +146,9 @@ fn linearToSrgb(c: vec3f) -> vec3f {
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4f {
   let ndc = vec2f(in.position.x * frame.resolution.z * 2.0 - 1.0, 1.0 - in.position.y * frame.resolution.w * 2.0);
-  // three.js projection matrices use the OpenGL clip range: z = -1 is the near plane, +1 the far.
-  let nearPoint = frame.invViewProj * vec4f(ndc, -1.0, 1.0);
-  let farPoint = frame.invViewProj * vec4f(ndc, 1.0, 1.0);
-  let ro = nearPoint.xyz / nearPoint.w;
-  let rd = normalize(farPoint.xyz / farPoint.w - ro);
+  let ray = cameraRay(ndc);
+  let ro = ray.origin;
+  let rd = ray.direction;
 
   let hit = march(ro, rd);
   let debugView = i32(frame.march.w);
@@ -130,6 +173,13 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
   let skyFill = 0.5 + 0.5 * n.y;
   let albedo = sample.color;
   var color = albedo * (diffuse * vec3f(1.0, 0.95, 0.88) + skyFill * 0.3 * frame.background.rgb + 0.03);
+  if (isHighlighted(sample.id)) {
+    // The selection: an orange tint, strongest at the silhouette, with faint diagonal
+    // stripes of brightness so that it shows on surfaces of any colour.
+    let rim = pow(1.0 - clamp(dot(n, -rd), 0.0, 1.0), 2.0);
+    let stripe = select(0.0, 1.0, fract((in.position.x + in.position.y) / 10.0) < 0.5);
+    color = mix(color, vec3f(1.0, 0.45, 0.08), 0.15 + 0.6 * rim) * (0.82 + 0.36 * stripe);
+  }
   // Fade to the sky with distance so the infinite ground has a horizon.
   let fog = 1.0 - exp(-0.0008 * hit.t * hit.t);
   color = mix(color, sky(rd), fog);

@@ -7,7 +7,7 @@
  * that fails leaves the current program in place and reports the error.
  */
 import type { CompiledScene } from '../codegen/index.ts';
-import { FRAME_UNIFORM_BYTES, raymarchWgsl } from './raymarchShader.ts';
+import { FRAME_HIGHLIGHT_OFFSET, FRAME_UNIFORM_BYTES, HIGHLIGHT_RANGES, raymarchWgsl } from './raymarchShader.ts';
 
 export interface ShaderMessage {
   readonly line: number;
@@ -51,9 +51,19 @@ export interface RendererStats {
 
 interface Program {
   readonly key: string;
+  readonly module: GPUShaderModule;
   readonly pipeline: GPURenderPipeline;
   readonly values: GPUBuffer;
   readonly bindGroup: GPUBindGroup;
+  /** The picking pipeline, built on the first pick. */
+  pick?: Promise<{ pipeline: GPUComputePipeline; bindGroup: GPUBindGroup }>;
+}
+
+/** What a pick found: the pick id (0: nothing) and the ray distance, for the program with `key`. */
+export interface PickResult {
+  readonly id: number;
+  readonly t: number;
+  readonly key: string;
 }
 
 export class Renderer {
@@ -75,6 +85,11 @@ export class Renderer {
   private frameRequested = false;
   private swapStartedAt = 0;
   private building: Promise<void> = Promise.resolve();
+  private readonly pickLayout: GPUBindGroupLayout;
+  private readonly pickPipelineLayout: GPUPipelineLayout;
+  private readonly pickIo: GPUBuffer;
+  private readonly pickRead: GPUBuffer;
+  private picking: Promise<unknown> = Promise.resolve();
 
   constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat) {
     const context = canvas.getContext('webgpu');
@@ -89,6 +104,17 @@ export class Renderer {
       ],
     });
     this.pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.bindGroupLayout] });
+    this.pickLayout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'read-only-storage' } },
+        { binding: 2, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'storage' } },
+      ],
+    });
+    this.pickPipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.pickLayout] });
+    this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });
+    this.pickRead = device.createBuffer({ size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST, label: 'pick readback' });
+    this.setHighlight([]);
   }
 
   /** The structure key of the program on screen. */
@@ -168,7 +194,7 @@ export class Renderer {
         ],
       });
       const old = this.current;
-      this.current = { key: scene.structureKey, pipeline, values, bindGroup };
+      this.current = { key: scene.structureKey, module, pipeline, values, bindGroup };
       this.pendingKey = null;
       if (this.pendingValues) this.writeValues(scene.structureKey, this.pendingValues);
       this.pendingValues = null;
@@ -203,6 +229,65 @@ export class Renderer {
     this.requestRender();
   }
 
+  /**
+   * Tints the surfaces whose pick ids fall in `ranges` (inclusive; at most
+   * eight, the rest are not shown). A uniform: no rebuild.
+   */
+  setHighlight(ranges: readonly (readonly [number, number])[]): void {
+    const data = new Float32Array(HIGHLIGHT_RANGES * 2).fill(0);
+    for (let i = 0; i < HIGHLIGHT_RANGES; i++) {
+      const r = ranges[i];
+      data[i * 2] = r ? r[0] : 1;
+      data[i * 2 + 1] = r ? r[1] : 0;
+    }
+    this.frameData.set(data, FRAME_HIGHLIGHT_OFFSET);
+    this.requestRender();
+  }
+
+  /**
+   * Marches the ray through the pixel at `ndc` (x right, y up, -1..1) with
+   * the program on screen and reads back what it hit. Picks run one at a time.
+   */
+  pick(ndcX: number, ndcY: number): Promise<PickResult | null> {
+    const run = async (): Promise<PickResult | null> => {
+      const program = this.current;
+      if (!program) return null;
+      program.pick ??= this.device.createComputePipelineAsync({
+        layout: this.pickPipelineLayout,
+        compute: { module: program.module, entryPoint: 'cs_pick' },
+      }).then((pipeline) => ({
+        pipeline,
+        bindGroup: this.device.createBindGroup({
+          layout: this.pickLayout,
+          entries: [
+            { binding: 0, resource: { buffer: this.frameBuffer } },
+            { binding: 1, resource: { buffer: program.values } },
+            { binding: 2, resource: { buffer: this.pickIo } },
+          ],
+        }),
+      }));
+      const { pipeline, bindGroup } = await program.pick;
+      if (program !== this.current) return null; // swapped while the pipeline was built
+      this.writeFrame();
+      this.device.queue.writeBuffer(this.pickIo, 0, new Float32Array([ndcX, ndcY, 0, -1]));
+      const encoder = this.device.createCommandEncoder();
+      const pass = encoder.beginComputePass();
+      pass.setPipeline(pipeline);
+      pass.setBindGroup(0, bindGroup);
+      pass.dispatchWorkgroups(1);
+      pass.end();
+      encoder.copyBufferToBuffer(this.pickIo, 0, this.pickRead, 0, 16);
+      this.device.queue.submit([encoder.finish()]);
+      await this.pickRead.mapAsync(GPUMapMode.READ);
+      const out = new Float32Array(this.pickRead.getMappedRange().slice(0));
+      this.pickRead.unmap();
+      return { id: Math.round(out[2]!), t: out[3]!, key: program.key };
+    };
+    const result = this.picking.then(run, run);
+    this.picking = result.catch(() => undefined);
+    return result;
+  }
+
   setSettings(s: MarchSettings): void {
     this.frameData.set([...s.lightDirection, 0], 20);
     this.frameData.set([...s.background, 1], 24);
@@ -231,13 +316,17 @@ export class Renderer {
     });
   }
 
-  /** Draws one frame now, if a program is ready. */
-  draw(): void {
-    if (!this.current) return;
+  private writeFrame(): void {
     const w = this.canvas.width;
     const h = this.canvas.height;
     this.frameData.set([w, h, 1 / w, 1 / h], 28);
     this.device.queue.writeBuffer(this.frameBuffer, 0, this.frameData);
+  }
+
+  /** Draws one frame now, if a program is ready. */
+  draw(): void {
+    if (!this.current) return;
+    this.writeFrame();
     const encoder = this.device.createCommandEncoder();
     const pass = encoder.beginRenderPass({
       colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],

@@ -7,10 +7,11 @@
 import { compileIfChanged, exportShader, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
-  addNode, deleteNode, findNode, findParent, makeNode, shareFragment, typecheckScene, valueDiagnostics, type SceneDocument,
+  addNode, deleteNode, findNode, findParent, makeNode, shareFragment, typecheckScene, valueDiagnostics, walk, type SceneDocument,
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
+import { Gizmo } from './gizmo.ts';
 import { SceneFiles } from './files.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
@@ -33,6 +34,7 @@ export class App {
   readonly camera: ViewportCamera;
   readonly diagnostics: DiagnosticsPanel;
   renderer: Renderer | null = null;
+  gizmo: Gizmo | null = null;
   compiled: CompiledScene | null = null;
   private debugView = 0;
   /** Test hook: the next structural build gets this appended to its WGSL. */
@@ -61,12 +63,17 @@ export class App {
         this.pushSettings();
       },
     });
+    el.viewport.append(toolbar.viewControl);
     this.files.onChange = () => toolbar.showFile(this.store.name, this.files.name, this.files.dirty);
     this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
-    this.camera.onChange = () => this.renderer?.setCamera(this.camera.uniforms());
+    this.camera.onChange = () => {
+      this.renderer?.setCamera(this.camera.uniforms());
+      this.gizmo?.render();
+    };
     this.store.subscribe((e) => {
       if (e === 'document') this.sync();
+      if (e === 'selection') this.pushHighlight();
       if (e === 'opened') this.camera.setState(this.store.doc.camera);
       if (e === 'name') this.files.onChange?.();
     });
@@ -92,7 +99,11 @@ export class App {
       this.breakNextBuild = false;
       return `${wgsl}\nfn brokenOnPurpose( -> f32 { }\n`;
     };
+    // The gizmo's pointer handlers go first, so a press on a handle is not also a pick.
+    this.gizmo = new Gizmo(this.el.viewport, this.el.canvas, this.camera, this.store);
+    if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
+    this.installPicking();
     this.resize();
     this.pushSettings();
     this.renderer.setCamera(this.camera.uniforms());
@@ -105,6 +116,7 @@ export class App {
     if (rect.width < 1 || rect.height < 1) return;
     this.camera.setAspect(rect.width / rect.height);
     this.renderer?.resize(rect.width, rect.height, window.devicePixelRatio || 1);
+    this.gizmo?.render();
   }
 
   private pushSettings(): void {
@@ -127,6 +139,7 @@ export class App {
     }
     this.pushSettings();
     if (!this.renderer) return;
+    if (structural) this.pushHighlight();
     const values = packValues(doc, compiled.layout);
     this.renderer.setScene(compiled, values).then(
       () => structural && this.diagnostics.setCompileErrors([]),
@@ -138,6 +151,77 @@ export class App {
         }]);
       },
     );
+  }
+
+  /**
+   * The selection's pick-id ranges for the shader's highlight. Layout order is
+   * depth-first, so a node and its descendants have consecutive ids.
+   */
+  private pushHighlight(): void {
+    if (!this.renderer || !this.compiled) return;
+    const ids = this.compiled.pickIds;
+    const ranges: [number, number][] = [];
+    for (const id of this.store.selected) {
+      // The root is the whole scene: tinting everything would only hide it.
+      if (id === this.store.doc.root.id) continue;
+      const at = ids.indexOf(id);
+      const node = findNode(this.store.doc.root, id);
+      if (at < 0 || !node) continue;
+      let size = 0;
+      walk(node, () => { size++; });
+      ranges.push([at + 1, at + size]);
+    }
+    this.renderer.setHighlight(ranges);
+  }
+
+  /** Milliseconds the last viewport pick took, from the click to the node id (benchmarks read it), and how many have finished. */
+  lastPickMs = 0;
+  picks = 0;
+
+  /**
+   * Selects what is drawn at a viewport point (client coordinates): the node
+   * whose surface the pixel's ray hits, or nothing for the sky. `additive`
+   * (Shift) adds it to the selection or takes it out. Returns the node id.
+   */
+  async pickAt(clientX: number, clientY: number, additive: boolean): Promise<string | null> {
+    const r = this.renderer;
+    if (!r) return null;
+    const t0 = performance.now();
+    await r.whenBuilt();
+    const canvas = this.el.canvas;
+    const rect = canvas.getBoundingClientRect();
+    // The centre of the canvas pixel under the pointer, as the fragment shader sees it.
+    const px = Math.floor(((clientX - rect.left) / rect.width) * canvas.width) + 0.5;
+    const py = Math.floor(((clientY - rect.top) / rect.height) * canvas.height) + 0.5;
+    const hit = await r.pick((px / canvas.width) * 2 - 1, 1 - (py / canvas.height) * 2);
+    const compiled = this.compiled;
+    // A build landed in between: the ids belong to another layout, so pick again on the new one.
+    if (hit && compiled && hit.key !== compiled.structureKey) return this.pickAt(clientX, clientY, additive);
+    this.lastPickMs = performance.now() - t0;
+    this.picks++;
+    if (!hit || !compiled) return null;
+    const id = hit.id > 0 ? compiled.pickIds[hit.id - 1] ?? null : null;
+    if (additive) {
+      if (id) this.store.toggleSelected(id);
+    } else {
+      this.store.select(id);
+    }
+    return id;
+  }
+
+  /** A click on the viewport (a press and release without dragging the camera) picks. */
+  private installPicking(): void {
+    const canvas = this.el.canvas;
+    let down: { x: number; y: number } | null = null;
+    canvas.addEventListener('pointerdown', (e) => {
+      down = e.button === 0 && !this.gizmo?.active ? { x: e.clientX, y: e.clientY } : null;
+    });
+    canvas.addEventListener('pointerup', (e) => {
+      if (!down || e.button !== 0) return;
+      const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
+      down = null;
+      if (moved <= 4) void this.pickAt(e.clientX, e.clientY, e.shiftKey);
+    });
   }
 
   addNode(kind: OpKind): void {
@@ -235,6 +319,12 @@ export class App {
       } else if (mod && e.key.toLowerCase() === 'y') {
         e.preventDefault();
         this.store.redo();
+      } else if (e.key === 'Escape' && !document.querySelector('dialog[open], .menu:not([hidden])')) {
+        if (!this.gizmo?.cancelDrag()) this.store.select(null);
+      } else if (!mod && !e.altKey && this.gizmo && ['w', 'e', 'r', 'q'].includes(e.key.toLowerCase())) {
+        const k = e.key.toLowerCase();
+        if (k === 'q') this.gizmo.toggleSpace();
+        else this.gizmo.setMode(k === 'w' ? 'translate' : k === 'e' ? 'rotate' : 'scale');
       } else if ((e.key === 'Delete' || e.key === 'Backspace') && this.store.selection) {
         e.preventDefault();
         this.deleteNode(this.store.selection);

@@ -27,7 +27,8 @@ export class Store {
   private listeners = new Set<(e: StoreEvent) => void>();
   private history: History = emptyHistory;
   private _doc: SceneDocument;
-  private _selection: string | null = null;
+  /** Selected node ids; the last is the primary one the inspector shows. */
+  private _selected: readonly string[] = [];
   private _message: StoreMessage | null = null;
   private _name: string;
   private _source: OpenSource;
@@ -59,8 +60,14 @@ export class Store {
     return this._doc;
   }
 
+  /** The primary selected node (the last one selected). */
   get selection(): string | null {
-    return this._selection;
+    return this._selected.at(-1) ?? null;
+  }
+
+  /** Every selected node, the primary one last. */
+  get selected(): readonly string[] {
+    return this._selected;
   }
 
   get message(): StoreMessage | null {
@@ -97,7 +104,7 @@ export class Store {
     if (result.doc === this._doc) return null;
     this.history = record(this.history, this._doc, label, key);
     this._doc = result.doc;
-    if (this._selection && !findNode(this._doc.root, this._selection)) this._selection = null;
+    this.dropMissingSelection();
     if (this._message?.kind === 'error') this.say(null);
     this.emit('document');
     return null;
@@ -124,14 +131,19 @@ export class Store {
 
   private replace(doc: SceneDocument): void {
     this._doc = doc;
-    if (this._selection && !findNode(doc.root, this._selection)) this._selection = null;
+    this.dropMissingSelection();
     this.emit('document');
+  }
+
+  private dropMissingSelection(): void {
+    const kept = this._selected.filter((id) => findNode(this._doc.root, id));
+    if (kept.length !== this._selected.length) this._selected = kept;
   }
 
   /** Opens another document: history and selection start afresh. */
   load(doc: SceneDocument, name: string, source: OpenSource): void {
     this.history = emptyHistory;
-    this._selection = null;
+    this._selected = [];
     this._doc = doc;
     this._name = name.trim() || 'Untitled scene';
     this._source = source;
@@ -140,9 +152,18 @@ export class Store {
     this.emit('name');
   }
 
+  /** Selects one node (null: none). */
   select(id: string | null): void {
-    if (id === this._selection) return;
-    this._selection = id !== null && findNode(this._doc.root, id) ? id : null;
+    const next = id !== null && findNode(this._doc.root, id) ? [id] : [];
+    if (next.length === this._selected.length && next[0] === this._selected[0]) return;
+    this._selected = next;
+    this.emit('selection');
+  }
+
+  /** Adds a node to the selection (as the primary one), or takes it out if it is already in (Shift-click). */
+  toggleSelected(id: string): void {
+    if (!findNode(this._doc.root, id)) return;
+    this._selected = this._selected.includes(id) ? this._selected.filter((x) => x !== id) : [...this._selected, id];
     this.emit('selection');
   }
 

@@ -40,6 +40,8 @@ export class Toolbar {
   private readonly addButton: HTMLButtonElement;
   private readonly saveButton: HTMLButtonElement;
   private readonly brand: HTMLElement;
+  /** The debug-view picker; the app places it over the viewport. */
+  readonly viewControl: HTMLElement;
 
   constructor(root: HTMLElement, private readonly store: Store, actions: ToolbarActions) {
     this.brand = h('span', { class: 'brand' }, 'Isoform');
@@ -108,8 +110,8 @@ export class Toolbar {
       h('span', { class: 'spacer' }),
       scenesButton, openButton, this.saveButton, shareButton,
       exportTo,
-      h('label', { class: 'inline-label' }, 'View ', view),
     );
+    this.viewControl = h('label', { class: 'inline-label viewport-view' }, 'View ', view);
     store.subscribe(() => this.sync());
     this.sync();
   }

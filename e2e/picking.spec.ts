@@ -1,0 +1,97 @@
+import { expect, test, type Page } from '@playwright/test';
+import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
+
+type Vec3 = [number, number, number];
+interface Hooks {
+  app: {
+    lastPickMs: number;
+    picks: number;
+    store: { selected: readonly string[] };
+  };
+}
+
+/** Where a world point appears on screen (page coordinates), with the editor's own camera. */
+async function onScreen(page: Page, p: Vec3): Promise<{ x: number; y: number }> {
+  return page.evaluate((point) => {
+    const app = (window as unknown as { __isoform: { app: { camera: { camera: { matrixWorldInverse: { elements: number[] }; projectionMatrix: { elements: number[] }; updateMatrixWorld(): void } } } } }).__isoform.app;
+    const cam = app.camera.camera;
+    cam.updateMatrixWorld();
+    const mul = (m: number[], v: number[]) => [0, 1, 2, 3].map((r) => m[r]! * v[0]! + m[4 + r]! * v[1]! + m[8 + r]! * v[2]! + m[12 + r]! * v[3]!);
+    const clip = mul(cam.projectionMatrix.elements, mul(cam.matrixWorldInverse.elements, [...point, 1]));
+    const ndc = [clip[0]! / clip[3]!, clip[1]! / clip[3]!];
+    const rect = document.querySelector('canvas.viewport-canvas')!.getBoundingClientRect();
+    return { x: rect.left + (ndc[0]! * 0.5 + 0.5) * rect.width, y: rect.top + (0.5 - ndc[1]! * 0.5) * rect.height };
+  }, p);
+}
+
+const selected = (page: Page) => page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.app.store.selected);
+const selectedRows = (page: Page) => page.locator('[role="treeitem"][aria-selected="true"] > .tree-row .tree-name').allTextContents();
+
+const picks = (page: Page) => page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.app.picks);
+
+async function clickScreen(page: Page, x: number, y: number, modifiers: ('Shift')[] = []): Promise<void> {
+  const before = await picks(page);
+  for (const m of modifiers) await page.keyboard.down(m);
+  await page.mouse.click(x, y);
+  for (const m of modifiers) await page.keyboard.up(m);
+  // The pick reads back from the GPU; wait until it has finished.
+  await expect.poll(() => picks(page)).toBe(before + 1);
+}
+
+async function clickAt(page: Page, p: Vec3, modifiers: ('Shift')[] = []): Promise<void> {
+  const { x, y } = await onScreen(page, p);
+  await clickScreen(page, x, y, modifiers);
+}
+
+test.beforeEach(async ({ page }) => {
+  page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
+  await openEditor(page);
+});
+
+test('clicking the rendered surface selects the node under the cursor; Shift adds; the sky clears', async ({ page }) => {
+  // The default scene: the ball (n4) and the block (n5) blended in "Blob", the ring (n6), the ground (n2).
+  const targets: [string, Vec3, string][] = [
+    ['n4', [-0.6, 0.85, 0.3], 'Ball'],
+    ['n5', [0.75, 0.55, 0.3], 'Block'],
+    ['n6', [0.45, 0.2, 1.1], 'Ring'],
+    ['n2', [1.6, 0, 2.2], 'Ground'],
+  ];
+  const builds = await pipelineBuilds(page);
+  for (const [id, point, name] of targets) {
+    await clickAt(page, point);
+    expect(await selected(page), name).toEqual([id]);
+    expect(await selectedRows(page)).toEqual([name]);
+  }
+  await clickAt(page, [0.45, 0.2, 1.1], ['Shift']);
+  await clickAt(page, [-0.6, 0.85, 0.3], ['Shift']);
+  expect(await selected(page)).toEqual(['n2', 'n6', 'n4']);
+  expect(await selectedRows(page)).toEqual(['Ground', 'Ball', 'Ring']);
+  await clickAt(page, [-0.6, 0.85, 0.3], ['Shift']);
+  expect(await selected(page)).toEqual(['n2', 'n6']);
+  // The sky, at the top of the viewport.
+  const rect = (await page.locator('canvas.viewport-canvas').boundingBox())!;
+  await clickScreen(page, rect.x + rect.width / 2, rect.y + 6);
+  expect(await selected(page)).toEqual([]);
+  // Picking and selecting never rebuild the shader.
+  expect(await pipelineBuilds(page)).toBe(builds);
+});
+
+test('in a smooth blend the heavier side wins; the selection is tinted without a rebuild', async ({ page }) => {
+  // Just inside the ball, and just inside the block, near where they blend.
+  await clickAt(page, [-0.2, 0.95, 0.35]);
+  expect(await selected(page)).toEqual(['n4']);
+  await clickAt(page, [0.4, 0.8, 0.3]);
+  expect(await selected(page)).toEqual(['n5']);
+
+  await page.keyboard.press('Escape');
+  await idle(page);
+  const before = await canvasShot(page);
+  const builds = await pipelineBuilds(page);
+  // Selecting the blend tints both of its children.
+  await page.getByRole('treeitem', { name: /Blob/ }).locator('> .tree-row').click();
+  const tinted = await canvasShot(page);
+  expect(pixelDifference(before, tinted)).toBeGreaterThan(0.05);
+  expect(await pipelineBuilds(page)).toBe(builds);
+  await page.keyboard.press('Escape');
+  expect(pixelDifference(before, await canvasShot(page))).toBe(0);
+});
