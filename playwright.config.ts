@@ -6,7 +6,7 @@ assertChromium();
 export default defineConfig({
   testDir: 'e2e',
   timeout: 60_000,
-  expect: { timeout: 15_000, toHaveScreenshot: { maxDiffPixelRatio: 0.02, threshold: 0.15 } },
+  expect: { timeout: 15_000, toHaveScreenshot: { maxDiffPixelRatio: 0.02, threshold: 0.15, stylePath: 'e2e/screenshot.css' } },
   fullyParallel: false,
   workers: 1,
   reporter: [['list']],

@@ -61,7 +61,7 @@ test('an invalid value is refused with a message and changes nothing', async ({ 
   const before = await page.evaluate(() => JSON.stringify((window as any).__isoform.doc)); // eslint-disable-line
   const radius = page.getByLabel('Radius', { exact: true });
   await radius.fill('abc');
-  await expect(page.locator('.field.invalid .field-error')).toHaveText('"abc" is not a number');
+  await expect(page.locator('.field.invalid .field-error')).toHaveText('"abc" is not a number (unknown name "abc" at character 1)');
   await radius.fill('-1');
   await expect(page.locator('.field.invalid .field-error')).toHaveText('Radius: -1 is below the minimum 0');
   expect(await page.evaluate(() => JSON.stringify((window as any).__isoform.doc))).toBe(before); // eslint-disable-line

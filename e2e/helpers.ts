@@ -1,5 +1,6 @@
 /** Shared steps for the editor's end-to-end tests. */
 import { expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 
 export async function openEditor(page: Page): Promise<void> {
@@ -17,9 +18,10 @@ export async function pipelineBuilds(page: Page): Promise<number> {
   return page.evaluate(() => (window as unknown as { __isoform: { pipelineBuilds: number } }).__isoform.pipelineBuilds);
 }
 
+/** The raymarched picture, without the overlays drawn over it (as the reference images are taken). */
 export async function canvasShot(page: Page): Promise<Buffer> {
   await idle(page);
-  return page.locator('canvas.viewport-canvas').screenshot();
+  return page.locator('canvas.viewport-canvas').screenshot({ style: readFileSync('e2e/screenshot.css', 'utf8') });
 }
 
 /** Fraction of pixels that differ by more than `tolerance` (0..255) in any channel. */

@@ -7,7 +7,7 @@ import { lowerScene, type CompileOptions, type SceneModule } from './compile.ts'
 import { structureKey } from './structure.ts';
 
 export { lowerScene, FAR, type CompileOptions, type Diagnostic, type SceneModule } from './compile.ts';
-export { buildLayout, packValues, rotationRows, type NodeLayout, type ValueLayout } from './layout.ts';
+export { buildLayout, nodeBounds, packValues, rotationRows, type NodeLayout, type ValueLayout } from './layout.ts';
 export { structureKey } from './structure.ts';
 
 export interface CompiledScene extends SceneModule {

@@ -160,6 +160,26 @@ export function packValues(doc: SceneDocument, layout: ValueLayout, out?: Float3
   return data;
 }
 
+/**
+ * Every node's bounds in its own frame (null: unbounded), the boxes culling
+ * uses: children first, moved into their parent's frame, then modifiers.
+ */
+export function nodeBounds(doc: SceneDocument, layout: ValueLayout): Map<string, Aabb | null> {
+  const byId = new Map(layout.nodes.map((nl) => [nl.id, nl]));
+  const own = new Map<string, Aabb | null>();
+  const inParent = new Map<string, Aabb | null>();
+  const visit = (n: SceneNode): void => {
+    n.children.forEach(visit);
+    const nl = byId.get(n.id);
+    if (!nl) return;
+    const b = localBounds(n, nl, inParent);
+    own.set(n.id, b);
+    inParent.set(n.id, b && toParent(n, nl, b));
+  };
+  visit(doc.root);
+  return own;
+}
+
 const finiteBox = (b: Aabb | null): Aabb | null =>
   b && [...b.min, ...b.max].every(Number.isFinite) ? b : null;
 

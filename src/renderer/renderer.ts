@@ -154,7 +154,14 @@ export class Renderer {
     return build;
   }
 
+  /**
+   * Builds run one at a time, and a build whose structure was superseded
+   * while it waited never starts: a burst of structural edits (undo held down,
+   * a script) costs the GPU at most the build in flight and the last one.
+   */
   private async build(scene: Pick<CompiledScene, 'structureKey' | 'wgsl' | 'layout'>, generation: number): Promise<void> {
+    await this.building;
+    if (generation !== this.buildGeneration) return;
     const startedAt = performance.now();
     const sceneSource = this.sourceTransform ? this.sourceTransform(scene.wgsl) : scene.wgsl;
     const code = `${sceneSource}\n${raymarchWgsl}`;

@@ -16,13 +16,14 @@ export interface History {
 }
 
 export const emptyHistory: History = { undo: [], redo: [] };
-const LIMIT = 200;
+/** Undo steps kept; older ones are dropped. */
+export const HISTORY_LIMIT = 500;
 
 /** Records that `before` was replaced by an edit named `label`. */
 export function record(h: History, before: SceneDocument, label: string, key: string | null = null): History {
   const last = h.undo[h.undo.length - 1];
   if (key !== null && last && last.key === key && h.redo.length === 0) return h;
-  const undo = [...h.undo, { doc: before, label, key }].slice(-LIMIT);
+  const undo = [...h.undo, { doc: before, label, key }].slice(-HISTORY_LIMIT);
   return { undo, redo: [] };
 }
 

@@ -10,3 +10,4 @@ export * from './typecheck.ts';
 export * from './modifierEdits.ts';
 export * from './shareLink.ts';
 export { sceneSchema } from './schema.ts';
+export * from './clipboard.ts';

@@ -4,17 +4,22 @@
  * codegen checks its structure key; unchanged structure only repacks values,
  * a new structure compiles and swaps the pipeline when ready.
  */
-import { compileIfChanged, exportShader, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
+import { compileIfChanged, exportShader, nodeBounds, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
-  addNode, deleteNode, findNode, findParent, makeNode, shareFragment, typecheckScene, valueDiagnostics, walk, type SceneDocument,
+  addNode, copyNodes, deleteNode, duplicateNodes, findNode, findParent, insertNodes, makeNode, parseClipboard, shareFragment,
+  typecheckScene, valueDiagnostics, walk, withFreshIds, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
+import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
-import { Gizmo } from './gizmo.ts';
+import { h } from './dom.ts';
+import { Vector3 } from 'three';
+import { Gizmo, worldMatrix } from './gizmo.ts';
 import { SceneFiles } from './files.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
+import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
 import { Toolbar } from './toolbar.ts';
 import { ViewportCamera } from './viewport.ts';
@@ -57,13 +62,12 @@ export class App {
       shareLink: () => void this.shareLink(),
       open: () => void this.files.open(),
       save: (as) => void (as ? this.files.saveAs() : this.files.save()),
-      deleteSelection: () => this.store.selection && this.deleteNode(this.store.selection),
+      deleteSelection: () => this.deleteSelection(),
       setDebugView: (v) => {
         this.debugView = v;
         this.pushSettings();
       },
     });
-    el.viewport.append(toolbar.viewControl);
     this.files.onChange = () => toolbar.showFile(this.store.name, this.files.name, this.files.dirty);
     this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
@@ -77,8 +81,16 @@ export class App {
       if (e === 'opened') this.camera.setState(this.store.doc.camera);
       if (e === 'name') this.files.onChange?.();
     });
+    // After the subscription above, so it draws the code of the compile that edit made.
+    this.code = new CodePanel(el.viewport, this.store, () => this.compiled);
+    this.overlayBar = h('div', { class: 'viewport-bar' }, h('div', { class: 'viewport-tools' }, this.code.button, toolbar.viewControl));
+    el.viewport.append(this.overlayBar);
     this.installShortcuts();
   }
+
+  readonly code: CodePanel;
+  /** The strip over the top of the viewport: gizmo modes on the left, code and debug view on the right. */
+  private readonly overlayBar: HTMLElement;
 
   /** Acquires WebGPU and draws the first frame; without WebGPU the panels still work. */
   async start(): Promise<void> {
@@ -100,7 +112,7 @@ export class App {
       return `${wgsl}\nfn brokenOnPurpose( -> f32 { }\n`;
     };
     // The gizmo's pointer handlers go first, so a press on a handle is not also a pick.
-    this.gizmo = new Gizmo(this.el.viewport, this.el.canvas, this.camera, this.store);
+    this.gizmo = new Gizmo(this.el.viewport, this.overlayBar, this.el.canvas, this.camera, this.store);
     if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
     this.installPicking();
@@ -224,12 +236,19 @@ export class App {
     });
   }
 
-  addNode(kind: OpKind): void {
+  /** Where new nodes go: into the selected combiner, or after the selected node in its parent (default: the root's end). */
+  private insertionPoint(): { parent: SceneNode; index: number | undefined } {
     const doc = this.store.doc;
     const selected = this.store.selection ? findNode(doc.root, this.store.selection) : null;
-    let parent = doc.root;
-    if (selected && getOp(selected.kind).category === 'combiner') parent = selected;
-    else if (selected) parent = findParent(doc.root, selected.id) ?? doc.root;
+    if (selected && getOp(selected.kind).category === 'combiner') return { parent: selected, index: undefined };
+    const parent = selected ? findParent(doc.root, selected.id) : null;
+    if (!selected || !parent) return { parent: doc.root, index: undefined };
+    return { parent, index: parent.children.findIndex((c) => c.id === selected.id) + 1 };
+  }
+
+  addNode(kind: OpKind): void {
+    const doc = this.store.doc;
+    const { parent } = this.insertionPoint();
     const category = getOp(kind).category;
     const made = makeNode(doc, kind, undefined, {
       position: category === 'combiner' ? [0, 0, 0] : [0, 0.5, 0], rotation: [0, 0, 0], scale: 1,
@@ -300,7 +319,99 @@ export class App {
     if (this.store.apply('Delete', (d) => deleteNode(d, id)) === null) this.store.select(parent?.id ?? null);
   }
 
+  /** Deletes every selected node (not the root) as one undo step. */
+  deleteSelection(): void {
+    const ids = this.store.selected.filter((id) => id !== this.store.doc.root.id);
+    if (ids.length <= 1) {
+      if (ids[0]) this.deleteNode(ids[0]);
+      return;
+    }
+    const parent = findParent(this.store.doc.root, ids.at(-1)!);
+    const error = this.store.apply(`Delete ${ids.length} nodes`, (d) => ids.reduce<ReturnType<typeof deleteNode>>(
+      (r, id) => (r.ok && findNode(r.doc.root, id) ? deleteNode(r.doc, id) : r), { ok: true, doc: d }));
+    if (error === null) this.store.select(parent && findNode(this.store.doc.root, parent.id) ? parent.id : null);
+  }
+
+  /**
+   * Points the camera at the selection (F), or at the whole scene when
+   * nothing is selected; unbounded nodes (a plane) count as a unit sphere at their origin.
+   */
+  frameSelection(): void {
+    const doc = this.store.doc;
+    const compiled = this.compiled;
+    if (!compiled) return;
+    const bounds = nodeBounds(doc, compiled.layout);
+    const ids = this.store.selected.length > 0 ? this.store.selected : [doc.root.id];
+    const points: Vector3[] = [];
+    for (const id of ids) {
+      const m = worldMatrix(doc.root, id);
+      if (!m) continue;
+      const b = bounds.get(id);
+      if (!b) {
+        for (const d of [-1, 1]) for (const k of [0, 1, 2]) points.push(new Vector3(k === 0 ? d : 0, k === 1 ? d : 0, k === 2 ? d : 0).applyMatrix4(m));
+        continue;
+      }
+      for (let k = 0; k < 8; k++) {
+        points.push(new Vector3(k & 1 ? b.max[0] : b.min[0], k & 2 ? b.max[1] : b.min[1], k & 4 ? b.max[2] : b.min[2]).applyMatrix4(m));
+      }
+    }
+    if (points.length === 0) return;
+    const min = points.reduce((a, p) => a.min(p), points[0]!.clone());
+    const max = points.reduce((a, p) => a.max(p), points[0]!.clone());
+    const centre = min.clone().add(max).multiplyScalar(0.5);
+    this.camera.frame([centre.x, centre.y, centre.z], max.distanceTo(min) / 2);
+  }
+
+  /** Duplicates the selection next to itself and selects the copies (Shift+D). */
+  duplicateSelection(): void {
+    const ids = this.store.selected.filter((id) => id !== this.store.doc.root.id);
+    if (ids.length === 0) return;
+    let made: readonly string[] = [];
+    const error = this.store.apply(ids.length === 1 ? 'Duplicate' : `Duplicate ${ids.length} nodes`, (d) => {
+      const r = duplicateNodes(d, ids);
+      if (r.ok) made = r.ids ?? [];
+      return r;
+    });
+    if (error === null) this.selectAll(made);
+  }
+
+  private selectAll(ids: readonly string[]): void {
+    this.store.select(ids[0] ?? null);
+    for (const id of ids.slice(1)) this.store.toggleSelected(id);
+  }
+
+  /** Pastes clipboard text holding copied nodes where new nodes go; returns false when the text is not nodes. */
+  pasteNodes(text: string): boolean {
+    const parsed = parseClipboard(text);
+    if (!parsed.ok) {
+      if (text.includes('isoform-nodes')) this.store.say({ kind: 'error', text: `Paste: ${parsed.error}` });
+      return false;
+    }
+    const { parent, index } = this.insertionPoint();
+    const nodes = withFreshIds(this.store.doc, parsed.nodes);
+    const label = nodes.length === 1 ? `Paste ${nodes[0]!.name}` : `Paste ${nodes.length} nodes`;
+    if (this.store.apply(label, (d) => insertNodes(d, parent.id, nodes, index)) === null) this.selectAll(nodes.map((n) => n.id));
+    return true;
+  }
+
+  private readonly shortcutsOverlay = new ShortcutsOverlay();
+
   private installShortcuts(): void {
+    const typing = (t: EventTarget | null) => t instanceof HTMLElement && t.closest('input, select, textarea') !== null;
+    // The system clipboard carries subtrees as JSON, so they paste into other tabs and documents too.
+    document.addEventListener('copy', (e) => {
+      if (typing(e.target) || document.getSelection()?.toString()) return;
+      const text = copyNodes(this.store.doc, this.store.selected);
+      if (!text || !e.clipboardData) return;
+      e.clipboardData.setData('text/plain', text);
+      e.preventDefault();
+      this.store.say({ kind: 'info', text: `Copied ${this.store.selected.length === 1 ? 'the node' : `${this.store.selected.length} nodes`}` });
+    });
+    document.addEventListener('paste', (e) => {
+      if (typing(e.target)) return;
+      const text = e.clipboardData?.getData('text/plain');
+      if (text && this.pasteNodes(text)) e.preventDefault();
+    });
     window.addEventListener('keydown', (e) => {
       const target = e.target as HTMLElement;
       const mod = e.ctrlKey || e.metaKey;
@@ -325,9 +436,16 @@ export class App {
         const k = e.key.toLowerCase();
         if (k === 'q') this.gizmo.toggleSpace();
         else this.gizmo.setMode(k === 'w' ? 'translate' : k === 'e' ? 'rotate' : 'scale');
+      } else if (e.key === '?') {
+        this.shortcutsOverlay.toggle();
+      } else if (!mod && !e.shiftKey && e.key.toLowerCase() === 'f') {
+        this.frameSelection();
+      } else if (!mod && e.shiftKey && e.key.toLowerCase() === 'd') {
+        e.preventDefault();
+        this.duplicateSelection();
       } else if ((e.key === 'Delete' || e.key === 'Backspace') && this.store.selection) {
         e.preventDefault();
-        this.deleteNode(this.store.selection);
+        this.deleteSelection();
       }
     });
   }

@@ -5,6 +5,7 @@
  * field keeps the text so the person can fix it.
  */
 import { h, nextDomId } from './dom.ts';
+import { evaluateExpression } from './expression.ts';
 
 export interface Field<T> {
   readonly element: HTMLElement;
@@ -41,11 +42,10 @@ function formatNumber(v: number): string {
   return String(Number(v.toFixed(4)));
 }
 
-/** Parses a number field's text; returns NaN for anything that is not a plain number. */
+/** Parses a number field's text: a number or an arithmetic expression (`2*0.5`); NaN when it is neither. */
 export function parseNumber(text: string): number {
-  const t = text.trim();
-  if (t === '' || !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return Number.NaN;
-  return Number(t);
+  const r = evaluateExpression(text);
+  return r.ok ? r.value : Number.NaN;
 }
 
 /**
@@ -63,7 +63,8 @@ export function numberField(o: NumberOptions): Field<number> {
 
   const propose = (v: number, fromText: boolean): void => {
     if (!Number.isFinite(v)) {
-      shell.showError(`"${input.value}" is not a number`);
+      const r = evaluateExpression(input.value);
+      shell.showError(`"${input.value}" is not a number${r.ok ? '' : ` (${r.error})`}`);
       return;
     }
     const problem = o.onInput(v);

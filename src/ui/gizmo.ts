@@ -28,6 +28,15 @@ export function localMatrix(t: Transform, out = new Matrix4()): Matrix4 {
   return out.compose(new Vector3(...t.position), q, new Vector3(t.scale, t.scale, t.scale));
 }
 
+/** A node's world matrix: its ancestors' transforms and its own, composed; null when it is not in the tree. */
+export function worldMatrix(root: SceneNode, id: string): Matrix4 | null {
+  const path = pathTo(root, id);
+  if (!path) return null;
+  const m = new Matrix4();
+  for (const n of path) m.multiply(localMatrix(n.transform));
+  return m;
+}
+
 /** The chain of nodes from the root down to `id` (inclusive), or null when it is not in the tree. */
 function pathTo(root: SceneNode, id: string): SceneNode[] | null {
   if (root.id === id) return [root];
@@ -55,7 +64,8 @@ export class Gizmo {
   /** Why there is no gizmo (no WebGL), or null. */
   readonly unavailable: string | null;
 
-  constructor(viewport: HTMLElement, events: HTMLElement, private readonly camera: ViewportCamera, private readonly store: Store) {
+  /** `bar`: where the gizmo's mode buttons go (the viewport's overlay bar). */
+  constructor(viewport: HTMLElement, bar: HTMLElement, events: HTMLElement, private readonly camera: ViewportCamera, private readonly store: Store) {
     this.overlay = h('canvas', { class: 'gizmo-canvas', 'aria-hidden': 'true' });
     viewport.append(this.overlay);
     let renderer: WebGLRenderer | null = null;
@@ -82,18 +92,18 @@ export class Gizmo {
     this.controls.addEventListener('objectChange', () => this.write());
     this.controls.addEventListener('change', () => this.render());
 
-    const bar = h('div', { class: 'gizmo-bar', role: 'toolbar', 'aria-label': 'Transform gizmo' });
+    const group = h('div', { class: 'gizmo-bar', role: 'toolbar', 'aria-label': 'Transform gizmo' });
     for (const [mode, label, key] of [['translate', 'Move', 'W'], ['rotate', 'Rotate', 'E'], ['scale', 'Scale', 'R']] as const) {
       const b = h('button', { class: 'gizmo-button', title: `${label} (${key})`, 'aria-pressed': 'false' }, label);
       b.addEventListener('click', () => this.setMode(mode));
       this.buttons.set(mode, b);
-      bar.append(b);
+      group.append(b);
     }
     this.spaceButton = h('button', { class: 'gizmo-button', title: 'Local or world axes (Q)' }, 'World');
     this.spaceButton.addEventListener('click', () => this.toggleSpace());
-    bar.append(this.spaceButton);
-    viewport.append(bar);
-    if (!renderer) bar.hidden = true;
+    group.append(this.spaceButton);
+    bar.prepend(group);
+    if (!renderer) group.hidden = true;
 
     store.subscribe((e) => {
       if (e === 'selection' || e === 'document' || e === 'opened') this.sync();
@@ -149,7 +159,8 @@ export class Gizmo {
     if (this.controls.dragging) return;
     const doc = this.store.doc;
     const id = this.store.selection;
-    const path = id ? pathTo(doc.root, id) : null;
+    // The root is the whole scene; it moves in the inspector, not with a gizmo in the middle of everything.
+    const path = id && id !== doc.root.id ? pathTo(doc.root, id) : null;
     if (!path || !this.renderer) {
       this.nodeId = null;
       this.controls.detach();

@@ -1,5 +1,8 @@
 /** Editor entry point. */
-import { createDefaultScene, formatErrors, openShareFragment, parseDocument, SHARE_PREFIX, validateDocument } from '../scene/index.ts';
+import {
+  addModifier, createDefaultScene, deleteNode, formatErrors, openShareFragment, parseDocument, renameNode, setColor, setParam,
+  setTransform, SHARE_PREFIX, validateDocument,
+} from '../scene/index.ts';
 import { App } from './app.ts';
 import { DocumentLibrary } from './library.ts';
 import { fetchExample, ScenesDialog } from './scenes.ts';
@@ -111,6 +114,8 @@ const hooks = {
   get library() { return autosaving; },
   get scenes() { return scenes; },
   select: (id: string | null) => app.store.select(id),
+  /** Pure document edits, for tests that drive the store directly (`app.store.apply(label, (d) => edits.setParam(d, …))`). */
+  edits: { addModifier, deleteNode, renameNode, setColor, setParam, setTransform },
   breakNextCompile: () => app.breakNextCompile(),
   /** Replaces the document with a JSON value (benchmarks load their scenes this way). */
   load(json: unknown): void {

@@ -32,6 +32,19 @@ export class ViewportCamera {
     this.onChange?.();
   }
 
+  /** Turns the view onto a sphere (centre, radius) from the current direction, so that it fills about 80% of the view. */
+  frame(centre: readonly [number, number, number], radius: number): void {
+    const dir = this.camera.position.clone().sub(this.controls.target);
+    if (dir.lengthSq() < 1e-12) dir.set(0, 0, 1);
+    dir.normalize();
+    const halfFov = (Math.min(this.camera.fov, this.camera.fov * this.camera.aspect) * Math.PI) / 360;
+    const distance = Math.max(radius, 0.05) / Math.sin(halfFov) / 0.8;
+    this.controls.target.set(...centre);
+    this.camera.position.copy(this.controls.target).addScaledVector(dir, distance);
+    this.controls.update();
+    this.onChange?.();
+  }
+
   setAspect(aspect: number): void {
     this.camera.aspect = aspect;
     this.camera.updateProjectionMatrix();
