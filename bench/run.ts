@@ -2,7 +2,8 @@
  * `npm run bench`: prints figures, asserts nothing.
  *  - codegen (Node): lower + print time for scenes of 10, 100 and 1000 nodes, and packValues time;
  *  - editor (Chromium): median frame time at a fixed size for standard scenes, and the time from
- *    a structural edit to the first frame drawn with the new pipeline.
+ *    a structural edit to the first frame drawn with the new pipeline;
+ *  - picking (Chromium): click-to-node latency of a viewport pick (the first builds the pick pipeline).
  */
 import { spawn } from 'node:child_process';
 import { chromium } from 'playwright-core';
@@ -50,6 +51,7 @@ async function benchEditor(): Promise<void> {
     }
     const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
     for (const cull of [false, true]) await benchScenes(browser, cull);
+    await benchPicking(browser);
     await browser.close();
   } finally {
     if (server.pid) process.kill(-server.pid);
@@ -94,6 +96,34 @@ async function benchScenes(browser: Awaited<ReturnType<typeof chromium.launch>>,
     }
     await page.close();
   }
+}
+
+/** Latency of a viewport pick, from the call to the node id, on the default and the 25-node scene. */
+async function benchPicking(browser: Awaited<ReturnType<typeof chromium.launch>>): Promise<void> {
+  const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
+  await page.goto('http://localhost:4174/');
+  await page.waitForFunction(() => '__isoform' in window);
+  console.log('picking (Chromium, canvas centre, median of 10 after the first)');
+  for (const [name, json] of [['default scene (6 nodes)', serializeDocument(createDefaultScene())], ['25 nodes', serializeDocument(sceneOfSize(25))]] as const) {
+    const r = await page.evaluate(async (text) => {
+      const h = (window as any).__isoform; // eslint-disable-line
+      h.load(JSON.parse(text));
+      await h.idle();
+      const rect = (h.app.renderer.canvas as HTMLCanvasElement).getBoundingClientRect();
+      const x = rect.left + rect.width / 2, y = rect.top + rect.height / 2;
+      await h.app.pickAt(x, y, false);
+      const first = h.app.lastPickMs as number;
+      const times: number[] = [];
+      for (let i = 0; i < 10; i++) {
+        await h.app.pickAt(x, y, false);
+        times.push(h.app.lastPickMs as number);
+      }
+      times.sort((a, b) => a - b);
+      return { first, median: times[5]! };
+    }, json);
+    console.log(`  ${name.padEnd(24)} first pick ${ms(r.first)}, then ${ms(r.median)}`);
+  }
+  await page.close();
 }
 
 benchCodegen();

@@ -115,3 +115,27 @@ export function deleteNode(doc: SceneDocument, id: string): EditResult {
   if (!parent) return fail(`no node with id "${id}"`);
   return withNode(doc, parent.id, (p) => ({ ...p, children: p.children.filter((c) => c.id !== id) }));
 }
+
+/**
+ * Moves a node (with its subtree) to be child `index` of `parentId` (default:
+ * last). Refused for the root, into the node itself or its own subtree, and
+ * into a primitive.
+ */
+export function moveNode(doc: SceneDocument, id: string, parentId: string, index?: number): EditResult {
+  if (doc.root.id === id) return fail('the scene root cannot be moved');
+  const node = findNode(doc.root, id);
+  if (!node) return fail(`no node with id "${id}"`);
+  if (findNode(node, parentId)) return fail(`${node.name} cannot go inside itself`);
+  const target = findNode(doc.root, parentId);
+  if (!target) return fail(`no node with id "${parentId}"`);
+  if (getOp(target.kind).category !== 'combiner') return fail(`${target.name} is a primitive and cannot hold children`);
+  const from = findParent(doc.root, id)!;
+  let at = index ?? target.children.length;
+  // Moving later within the same parent: the node's own slot closes up first.
+  if (from.id === parentId && from.children.findIndex((c) => c.id === id) < at) at -= 1;
+  const removed = deleteNode(doc, id);
+  if (!removed.ok) return removed;
+  const r = addNode(removed.doc, parentId, node, at);
+  if (r.ok && JSON.stringify(r.doc.root) === JSON.stringify(doc.root)) return { ok: true, doc };
+  return r;
+}

@@ -1,15 +1,33 @@
 /**
  * The outliner: the scene tree as an ARIA tree. Click selects, Shift-click
  * adds to the selection; the toolbar's Add menu inserts next to the primary
- * selection; Delete removes it.
+ * selection; Delete removes it. Drag a row onto another to reorder (the upper
+ * or lower edge of a row: before or after it) or reparent (the middle of a
+ * combiner: into it); a drop that the scene would refuse (into a primitive,
+ * into its own subtree, a field type its new slot cannot take) is marked and
+ * does nothing. Double-click or F2 renames in place. Arrow keys move through
+ * the tree (Left and Right collapse and expand), as an ARIA tree should.
  */
 import { getOp } from '../ops/index.ts';
-import { walk, type SceneNode } from '../scene/index.ts';
+import { findNode, findParent, moveNode, renameNode, typecheckScene, walk, type SceneNode } from '../scene/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
 
+const NODE_TYPE = 'application/x-isoform-node';
+
+/** Where a drop would put the dragged node. */
+interface DropTarget {
+  readonly parentId: string;
+  readonly index: number;
+  readonly zone: 'before' | 'after' | 'inside';
+  readonly rowId: string;
+}
+
 export class Outliner {
   private readonly tree: HTMLElement;
+  private readonly collapsed = new Set<string>();
+  private dragging: string | null = null;
+  private renaming: string | null = null;
 
   constructor(private readonly root: HTMLElement, private readonly store: Store, private readonly onDelete: (id: string) => void) {
     this.tree = h('ul', { role: 'tree', 'aria-label': 'Scene tree', 'aria-multiselectable': 'true', class: 'tree' });
@@ -17,39 +35,63 @@ export class Outliner {
     store.subscribe((e) => {
       if (e === 'document' || e === 'selection') this.render();
     });
+    this.tree.addEventListener('keydown', (e) => this.onKey(e));
     this.render();
   }
 
   /** What the tree shows; value edits (every slider step) leave it alone, so the DOM is not rebuilt. */
   private shown = '';
 
-  private render(): void {
-    const parts: string[] = [this.store.selected.join(',')];
+  private render(force = false): void {
+    const parts: string[] = [this.store.selected.join(','), [...this.collapsed].join(','), this.renaming ?? ''];
     walk(this.store.doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${n.kind}:${n.name}`));
     const shown = parts.join('\n');
-    if (shown === this.shown) return;
+    if (shown === this.shown && !force) return;
     this.shown = shown;
+    const hadFocus = this.tree.contains(document.activeElement);
     this.tree.replaceChildren(this.item(this.store.doc.root, 1));
+    if (hadFocus) this.focusPrimary();
+  }
+
+  private focusPrimary(): void {
+    const id = this.store.selection;
+    const li = id ? this.tree.querySelector<HTMLElement>(`li[data-node-id="${CSS.escape(id)}"]`) : null;
+    (li ?? this.tree.querySelector<HTMLElement>('li'))?.focus();
   }
 
   private item(n: SceneNode, level: number): HTMLElement {
     const op = getOp(n.kind);
     const selected = this.store.selected.includes(n.id);
     const primary = this.store.selection === n.id;
-    const row = h('div', { class: 'tree-row' },
+    const open = !this.collapsed.has(n.id);
+    const twisty = n.children.length > 0
+      ? h('button', { class: 'tree-twisty', tabindex: -1, 'aria-label': `${open ? 'Collapse' : 'Expand'} ${n.name}` }, open ? '▾' : '▸')
+      : h('span', { class: 'tree-twisty', 'aria-hidden': 'true' });
+    twisty.addEventListener('click', (e) => {
+      e.stopPropagation();
+      this.setOpen(n.id, !open);
+    });
+    const name = this.renaming === n.id ? this.renameInput(n) : h('span', { class: 'tree-name' }, n.name);
+    const row = h('div', { class: 'tree-row', draggable: n.id !== this.store.doc.root.id ? 'true' : undefined },
+      twisty,
       h('span', { class: `tree-icon ${op.category}`, 'aria-hidden': 'true' }, op.category === 'combiner' ? '◆' : '●'),
-      h('span', { class: 'tree-name' }, n.name),
+      name,
       h('span', { class: 'tree-kind' }, op.label),
     );
     const li = h('li', {
       role: 'treeitem', 'aria-level': level, 'aria-selected': selected ? 'true' : 'false', 'data-node-id': n.id,
-      'aria-expanded': n.children.length > 0 ? 'true' : undefined, tabindex: primary ? 0 : -1, class: selected ? 'selected' : '',
+      'aria-expanded': n.children.length > 0 ? String(open) : undefined, tabindex: primary ? 0 : -1, class: selected ? 'selected' : '',
     }, row);
     row.addEventListener('click', (e) => {
       e.stopPropagation();
       if (e.shiftKey) this.store.toggleSelected(n.id);
       else this.store.select(n.id);
     });
+    row.addEventListener('dblclick', (e) => {
+      e.stopPropagation();
+      this.startRename(n.id);
+    });
+    this.installDrag(row, n);
     if (primary && n.id !== this.store.doc.root.id) {
       const del = h('button', { class: 'icon-button', title: 'Delete (Del)', 'aria-label': `Delete ${n.name}` }, '✕');
       del.addEventListener('click', (e) => {
@@ -58,9 +100,168 @@ export class Outliner {
       });
       row.append(del);
     }
-    if (n.children.length > 0) {
+    if (n.children.length > 0 && open) {
       li.append(h('ul', { role: 'group' }, ...n.children.map((c) => this.item(c, level + 1))));
     }
     return li;
+  }
+
+  private setOpen(id: string, open: boolean): void {
+    if (open) this.collapsed.delete(id);
+    else this.collapsed.add(id);
+    this.render();
+  }
+
+  // --- rename in place
+
+  startRename(id: string): void {
+    this.renaming = id;
+    this.render(true);
+    const input = this.tree.querySelector<HTMLInputElement>('.tree-rename');
+    input?.focus();
+    input?.select();
+  }
+
+  private renameInput(n: SceneNode): HTMLInputElement {
+    const input = h('input', { class: 'tree-rename', value: n.name, 'aria-label': `Rename ${n.name}`, spellcheck: 'false' });
+    let done = false;
+    const finish = (keep: boolean) => {
+      if (done) return;
+      done = true;
+      this.renaming = null;
+      const name = input.value.trim();
+      if (keep && name && name !== n.name) this.store.apply('Rename', (d) => renameNode(d, n.id, name));
+      this.render(true);
+      this.focusPrimary();
+    };
+    input.addEventListener('keydown', (e) => {
+      e.stopPropagation();
+      if (e.key === 'Enter') finish(true);
+      if (e.key === 'Escape') finish(false);
+    });
+    input.addEventListener('blur', () => finish(true));
+    input.addEventListener('click', (e) => e.stopPropagation());
+    return input;
+  }
+
+  // --- keyboard
+
+  /** The visible rows, top to bottom. */
+  private visibleIds(): string[] {
+    return [...this.tree.querySelectorAll<HTMLElement>('li[role="treeitem"]')].map((li) => li.dataset.nodeId!);
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    if ((e.target as HTMLElement).closest('input')) return;
+    const id = this.store.selection;
+    const doc = this.store.doc;
+    const ids = this.visibleIds();
+    const at = id ? ids.indexOf(id) : -1;
+    const node = id ? findNode(doc.root, id) : null;
+    let handled = true;
+    switch (e.key) {
+      case 'ArrowDown': this.store.select(ids[Math.min(ids.length - 1, at + 1)] ?? null); break;
+      case 'ArrowUp': this.store.select(ids[Math.max(0, at - 1)] ?? null); break;
+      case 'Home': this.store.select(ids[0] ?? null); break;
+      case 'End': this.store.select(ids.at(-1) ?? null); break;
+      case 'ArrowRight':
+        if (node && node.children.length > 0) {
+          if (this.collapsed.has(node.id)) this.setOpen(node.id, true);
+          else this.store.select(node.children[0]!.id);
+        }
+        break;
+      case 'ArrowLeft':
+        if (node && node.children.length > 0 && !this.collapsed.has(node.id)) this.setOpen(node.id, false);
+        else if (node) this.store.select(findParent(doc.root, node.id)?.id ?? node.id);
+        break;
+      case 'F2': case 'Enter': if (id) this.startRename(id); break;
+      default: handled = false;
+    }
+    if (handled) {
+      e.preventDefault();
+      e.stopPropagation();
+      this.focusPrimary();
+    }
+  }
+
+  // --- drag and drop
+
+  /** Why the scene would refuse this move, or null when it takes it. */
+  private refusal(id: string, t: DropTarget): string | null {
+    const doc = this.store.doc;
+    const r = moveNode(doc, id, t.parentId, t.index);
+    if (!r.ok) return r.error;
+    const before = typecheckScene(doc).nodes.get(id);
+    const after = typecheckScene(r.doc).nodes.get(id);
+    if (before?.included && after && !after.included) {
+      const why = typecheckScene(r.doc).diagnostics.find((d) => d.nodeId === id);
+      return why ? why.message : 'its field does not fit there';
+    }
+    return null;
+  }
+
+  private dropTarget(row: HTMLElement, n: SceneNode, clientY: number): DropTarget | null {
+    const doc = this.store.doc;
+    const rect = row.getBoundingClientRect();
+    const f = (clientY - rect.top) / Math.max(1, rect.height);
+    const combiner = getOp(n.kind).category === 'combiner';
+    const parent = findParent(doc.root, n.id);
+    if (!parent || (combiner && f > 0.25 && f < 0.75)) {
+      return combiner ? { parentId: n.id, index: n.children.length, zone: 'inside', rowId: n.id } : null;
+    }
+    const index = parent.children.findIndex((c) => c.id === n.id) + (f >= 0.5 ? 1 : 0);
+    return { parentId: parent.id, index, zone: f >= 0.5 ? 'after' : 'before', rowId: n.id };
+  }
+
+  private clearMarks(): void {
+    for (const el of this.tree.querySelectorAll('.drop-before, .drop-after, .drop-inside, .drop-refused')) {
+      el.classList.remove('drop-before', 'drop-after', 'drop-inside', 'drop-refused');
+      el.removeAttribute('title');
+    }
+  }
+
+  private installDrag(row: HTMLElement, n: SceneNode): void {
+    row.addEventListener('dragstart', (e) => {
+      this.dragging = n.id;
+      e.dataTransfer?.setData(NODE_TYPE, n.id);
+      e.dataTransfer?.setData('text/plain', n.name);
+      if (e.dataTransfer) e.dataTransfer.effectAllowed = 'move';
+    });
+    row.addEventListener('dragend', () => {
+      this.dragging = null;
+      this.clearMarks();
+    });
+    row.addEventListener('dragover', (e) => {
+      const id = this.dragging;
+      if (!id) return;
+      const t = this.dropTarget(row, n, e.clientY);
+      this.clearMarks();
+      const why = t ? this.refusal(id, t) : 'the scene root has no siblings';
+      if (!t || why) {
+        row.classList.add('drop-refused');
+        row.title = `Cannot move here: ${why}`;
+        if (e.dataTransfer) e.dataTransfer.dropEffect = 'none';
+        return;
+      }
+      e.preventDefault();
+      if (e.dataTransfer) e.dataTransfer.dropEffect = 'move';
+      row.classList.add(`drop-${t.zone}`);
+    });
+    row.addEventListener('dragleave', () => row.classList.remove('drop-before', 'drop-after', 'drop-inside', 'drop-refused'));
+    row.addEventListener('drop', (e) => {
+      const id = this.dragging;
+      this.clearMarks();
+      if (!id) return;
+      e.preventDefault();
+      e.stopPropagation();
+      const t = this.dropTarget(row, n, e.clientY);
+      const why = t ? this.refusal(id, t) : 'the scene root has no siblings';
+      const name = findNode(this.store.doc.root, id)?.name ?? id;
+      if (!t || why) {
+        this.store.say({ kind: 'error', text: `${name} cannot move there: ${why}` });
+        return;
+      }
+      if (this.store.apply(`Move ${name}`, (d) => moveNode(d, id, t.parentId, t.index)) === null) this.store.select(id);
+    });
   }
 }

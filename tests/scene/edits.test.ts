@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addNode, changeKind, createDefaultScene, deleteNode, emptyHistory, findNode, makeNode, record, redo, seal,
-  setColor, setParam, setTransform, undo,
+  addNode, changeKind, createDefaultScene, deleteNode, emptyHistory, findNode, makeNode, moveNode, record, redo, seal,
+  setColor, setParam, setTransform, undo, walk, type SceneDocument,
 } from '../../src/scene/index.ts';
 
 const deepFreezeCheck = (v: unknown) => JSON.stringify(v);
@@ -71,5 +71,31 @@ describe('history', () => {
     expect(u2.doc).toBe(d0);
     const r1 = redo(u2.history, u2.doc)!;
     expect(r1.doc).toBe(d2);
+  });
+});
+
+describe('moveNode', () => {
+  const doc = createDefaultScene();
+  const order = (d: SceneDocument) => {
+    const out: string[] = [];
+    walk(d.root, (n, depth) => out.push(`${'-'.repeat(depth)}${n.id}`));
+    return out.join(' ');
+  };
+
+  it('reparents and reorders, keeping the subtree', () => {
+    const into = moveNode(doc, 'n6', 'n3', 0);
+    expect(into.ok && order(into.doc)).toBe('n1 -n2 -n3 --n6 --n4 --n5');
+    const later = moveNode(doc, 'n2', 'n1', 3);
+    expect(later.ok && order(later.doc)).toBe('n1 -n3 --n4 --n5 -n6 -n2');
+    const earlier = moveNode(doc, 'n6', 'n1', 0);
+    expect(earlier.ok && order(earlier.doc)).toBe('n1 -n6 -n2 -n3 --n4 --n5');
+    const same = moveNode(doc, 'n3', 'n1', 1);
+    expect(same.ok && same.doc).toBe(doc);
+  });
+
+  it('refuses the root, cycles and primitives as parents', () => {
+    expect(moveNode(doc, 'n1', 'n3')).toEqual({ ok: false, error: 'the scene root cannot be moved' });
+    expect(moveNode(doc, 'n3', 'n3')).toEqual({ ok: false, error: 'Blob cannot go inside itself' });
+    expect(moveNode(doc, 'n6', 'n4')).toEqual({ ok: false, error: 'Ball is a primitive and cannot hold children' });
   });
 });
