@@ -65,7 +65,8 @@ export class Outliner {
     const primary = this.store.selection === n.id;
     const open = !this.collapsed.has(n.id);
     const twisty = n.children.length > 0
-      ? h('button', { class: 'tree-twisty', tabindex: -1, 'aria-label': `${open ? 'Collapse' : 'Expand'} ${n.name}` }, open ? '▾' : '▸')
+      // Hidden from the accessibility tree: the item's aria-expanded says it, and Left / Right toggle it.
+      ? h('button', { class: 'tree-twisty', tabindex: -1, 'aria-hidden': 'true', title: open ? 'Collapse' : 'Expand' }, open ? '▾' : '▸')
       : h('span', { class: 'tree-twisty', 'aria-hidden': 'true' });
     twisty.addEventListener('click', (e) => {
       e.stopPropagation();
