@@ -47,7 +47,7 @@ test('Ctrl+C and Ctrl+V copy a subtree through the system clipboard, into anothe
   expect(await names(other)).toEqual(['Ground', 'Blob', 'Ring', 'Blob']);
 });
 
-test('Shift+D duplicates next to the original; Delete removes the whole selection in one step; F frames it', async ({ page }) => {
+test('Shift+D duplicates next to the original; Delete removes the whole selection in one step; Ctrl+G groups; F frames', async ({ page }) => {
   await selectInOutliner(page, 'Ring');
   await page.keyboard.press('Shift+D');
   expect(await names(page)).toEqual(['Ground', 'Blob', 'Ring', 'Ring copy']);
@@ -57,6 +57,15 @@ test('Shift+D duplicates next to the original; Delete removes the whole selectio
   await page.keyboard.press('Delete');
   expect(await names(page)).toEqual(['Ground', 'Blob', 'Ring']);
   expect((await doc(page)).root.children[1]!.children.map((c) => c.name)).toEqual(['Block']);
+  await page.keyboard.press('Control+z');
+  expect(await names(page)).toEqual(['Ground', 'Blob', 'Ring', 'Ring copy']);
+
+  // Ctrl+G groups siblings into a new union, where the first of them was.
+  await page.getByRole('treeitem', { name: /^Ground/ }).locator('> .tree-row').click();
+  await page.getByRole('treeitem', { name: /^Ring copy/ }).locator('> .tree-row').click({ modifiers: ['Shift'] });
+  await page.keyboard.press('Control+g');
+  expect(await names(page)).toEqual(['Group', 'Blob', 'Ring']);
+  expect((await doc(page)).root.children[0]!.children.map((c) => c.name)).toEqual(['Ground', 'Ring copy']);
   await page.keyboard.press('Control+z');
   expect(await names(page)).toEqual(['Ground', 'Blob', 'Ring', 'Ring copy']);
 

@@ -139,3 +139,26 @@ export function moveNode(doc: SceneDocument, id: string, parentId: string, index
   if (r.ok && JSON.stringify(r.doc.root) === JSON.stringify(doc.root)) return { ok: true, doc };
   return r;
 }
+
+/**
+ * Puts sibling nodes into a new combiner of `kind` (default union) where the
+ * first of them was, keeping their order; `group` is the new node (its id
+ * must be free). Refused for the root and for nodes of different parents,
+ * whose frames differ.
+ */
+export function groupNodes(doc: SceneDocument, ids: readonly string[], group: SceneNode): EditResult {
+  if (ids.length === 0) return fail('nothing to group');
+  if (ids.includes(doc.root.id)) return fail('the scene root cannot be grouped');
+  const parents = new Set(ids.map((id) => findParent(doc.root, id)?.id ?? null));
+  if (parents.size !== 1 || parents.has(null)) return fail('only nodes with the same parent can be grouped');
+  const parentId = [...parents][0]!;
+  if (getOp(group.kind).category !== 'combiner') return fail(`${group.name} is not a combiner`);
+  if (findNode(doc.root, group.id)) return fail(`the id "${group.id}" is already in use`);
+  return withNode(doc, parentId, (p) => {
+    const members = p.children.filter((c) => ids.includes(c.id));
+    const at = p.children.findIndex((c) => ids.includes(c.id));
+    const rest = p.children.filter((c) => !ids.includes(c.id));
+    rest.splice(at, 0, { ...group, children: members });
+    return { ...p, children: rest };
+  });
+}

@@ -7,7 +7,7 @@
 import { compileIfChanged, exportShader, nodeBounds, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
-  addNode, copyNodes, deleteNode, duplicateNodes, findNode, findParent, insertNodes, makeNode, parseClipboard, shareFragment,
+  addNode, copyNodes, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
   typecheckScene, valueDiagnostics, walk, withFreshIds, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
@@ -362,6 +362,14 @@ export class App {
     this.camera.frame([centre.x, centre.y, centre.z], max.distanceTo(min) / 2);
   }
 
+  /** Puts the selected siblings into a new union where the first was, and selects it (Ctrl+G). */
+  groupSelection(): void {
+    const ids = this.store.selected;
+    if (ids.length === 0) return;
+    const group = makeNode(this.store.doc, 'union', 'Group');
+    if (this.store.apply(`Group ${ids.length === 1 ? 'the node' : `${ids.length} nodes`}`, (d) => groupNodes(d, ids, group)) === null) this.store.select(group.id);
+  }
+
   /** Duplicates the selection next to itself and selects the copies (Shift+D). */
   duplicateSelection(): void {
     const ids = this.store.selected.filter((id) => id !== this.store.doc.root.id);
@@ -427,6 +435,9 @@ export class App {
         e.preventDefault();
         if (e.shiftKey) this.store.redo();
         else this.store.undo();
+      } else if (mod && e.key.toLowerCase() === 'g') {
+        e.preventDefault();
+        this.groupSelection();
       } else if (mod && e.key.toLowerCase() === 'y') {
         e.preventDefault();
         this.store.redo();

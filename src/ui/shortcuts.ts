@@ -9,6 +9,7 @@ export const shortcuts: readonly (readonly [string, string])[] = [
   ['Ctrl (while dragging)', 'snap: 0.1 units, 15°, 0.1 scale'],
   ['F', 'frame the selection (nothing selected: the scene)'],
   ['Shift+D', 'duplicate the selection'],
+  ['Ctrl+G', 'group the selection (siblings) into a new union'],
   ['Delete / Backspace', 'delete the selection'],
   ['Ctrl+C / Ctrl+V', 'copy / paste nodes (as JSON, also between tabs)'],
   ['Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y', 'undo / redo'],

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addNode, changeKind, createDefaultScene, deleteNode, emptyHistory, findNode, makeNode, moveNode, record, redo, seal,
+  addNode, changeKind, createDefaultScene, deleteNode, emptyHistory, findNode, groupNodes, makeNode, moveNode, record, redo, seal,
   setColor, setParam, setTransform, undo, walk, type SceneDocument,
 } from '../../src/scene/index.ts';
 
@@ -97,5 +97,23 @@ describe('moveNode', () => {
     expect(moveNode(doc, 'n1', 'n3')).toEqual({ ok: false, error: 'the scene root cannot be moved' });
     expect(moveNode(doc, 'n3', 'n3')).toEqual({ ok: false, error: 'Blob cannot go inside itself' });
     expect(moveNode(doc, 'n6', 'n4')).toEqual({ ok: false, error: 'Ball is a primitive and cannot hold children' });
+  });
+});
+
+describe('groupNodes', () => {
+  const doc = createDefaultScene();
+  const group = makeNode(doc, 'union', 'Group');
+
+  it('puts siblings into a new combiner where the first was, in their order', () => {
+    const r = groupNodes(doc, ['n6', 'n2'], group);
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(r.doc.root.children.map((c) => c.name)).toEqual(['Group', 'Blob']);
+    expect(r.doc.root.children[0]!.children.map((c) => c.id)).toEqual(['n2', 'n6']);
+  });
+
+  it('refuses the root and nodes of different parents', () => {
+    expect(groupNodes(doc, ['n1'], group)).toEqual({ ok: false, error: 'the scene root cannot be grouped' });
+    expect(groupNodes(doc, ['n4', 'n6'], group)).toEqual({ ok: false, error: 'only nodes with the same parent can be grouped' });
   });
 });
