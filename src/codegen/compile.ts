@@ -12,7 +12,7 @@ import {
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
 import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
-import { findNode, typecheckScene, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
+import { typecheckScene, walk, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 export type { Diagnostic };
 import {
@@ -260,10 +260,12 @@ export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): Sc
   const helpers = reqs.ordered().flatMap((r) => r.build());
   // Children are lowered before their parents return, so `fns` is already callee-first.
   const consts: Decl[] = [];
+  const byId = new Map<string, SceneNode>();
+  walk(doc.root, (n) => { byId.set(n.id, n); });
   for (const nl of layout.nodes) {
     const group = constsByNode.get(nl.id);
     if (!group?.length) continue;
-    const n = findNode(doc.root, nl.id)!;
+    const n = byId.get(nl.id)!;
     const [first, ...rest] = group as [Decl & { kind: 'const' }, ...Decl[]];
     consts.push(constDecl(first.name, first.type, first.value, `${n.name} (${getOp(n.kind).label}, ${n.id})`), ...rest);
   }
