@@ -1,26 +1,12 @@
 import { expect, test, type Page } from '@playwright/test';
-import { idle, openEditor, pipelineBuilds, selectInOutliner } from './helpers.ts';
+import { idle, onScreen, openEditor, pipelineBuilds, selectInOutliner, type Vec3 } from './helpers.ts';
 
-type Vec3 = [number, number, number];
 interface Hooks {
   app: {
     gizmo: { controls: { axis: string | null; dragging: boolean } } | null;
     camera: { state(): unknown };
     store: { selected: readonly string[]; doc: { root: { children: { id: string; children: { id: string; transform: { position: Vec3; rotation: Vec3; scale: number } }[] }[] } } };
   };
-}
-const app = 'window.__isoform.app';
-
-async function onScreen(page: Page, p: Vec3): Promise<{ x: number; y: number }> {
-  return page.evaluate((point) => {
-    const a = (window as unknown as { __isoform: { app: { camera: { camera: { matrixWorldInverse: { elements: number[] }; projectionMatrix: { elements: number[] }; updateMatrixWorld(): void } } } } }).__isoform.app;
-    const cam = a.camera.camera;
-    cam.updateMatrixWorld();
-    const mul = (m: number[], v: number[]) => [0, 1, 2, 3].map((r) => m[r]! * v[0]! + m[4 + r]! * v[1]! + m[8 + r]! * v[2]! + m[12 + r]! * v[3]!);
-    const clip = mul(cam.projectionMatrix.elements, mul(cam.matrixWorldInverse.elements, [...point, 1]));
-    const rect = document.querySelector('canvas.viewport-canvas')!.getBoundingClientRect();
-    return { x: rect.left + (clip[0]! / clip[3]! * 0.5 + 0.5) * rect.width, y: rect.top + (0.5 - clip[1]! / clip[3]! * 0.5) * rect.height };
-  }, p);
 }
 
 const ball = (page: Page) => page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.app.store.doc.root.children[1]!.children[0]!.transform);
@@ -40,7 +26,6 @@ async function findHandle(page: Page, centre: Vec3, dir: Vec3, want: string): Pr
 test.beforeEach(async ({ page }) => {
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
   await openEditor(page);
-  void app;
 });
 
 test('dragging the move gizmo along X moves the node that far, as one undo step, without a pipeline build', async ({ page }) => {

@@ -1,27 +1,11 @@
 import { expect, test, type Page } from '@playwright/test';
-import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
+import { canvasShot, idle, onScreen, openEditor, pipelineBuilds, pixelDifference, type Vec3 } from './helpers.ts';
 
-type Vec3 = [number, number, number];
 interface Hooks {
   app: {
-    lastPickMs: number;
     picks: number;
     store: { selected: readonly string[] };
   };
-}
-
-/** Where a world point appears on screen (page coordinates), with the editor's own camera. */
-async function onScreen(page: Page, p: Vec3): Promise<{ x: number; y: number }> {
-  return page.evaluate((point) => {
-    const app = (window as unknown as { __isoform: { app: { camera: { camera: { matrixWorldInverse: { elements: number[] }; projectionMatrix: { elements: number[] }; updateMatrixWorld(): void } } } } }).__isoform.app;
-    const cam = app.camera.camera;
-    cam.updateMatrixWorld();
-    const mul = (m: number[], v: number[]) => [0, 1, 2, 3].map((r) => m[r]! * v[0]! + m[4 + r]! * v[1]! + m[8 + r]! * v[2]! + m[12 + r]! * v[3]!);
-    const clip = mul(cam.projectionMatrix.elements, mul(cam.matrixWorldInverse.elements, [...point, 1]));
-    const ndc = [clip[0]! / clip[3]!, clip[1]! / clip[3]!];
-    const rect = document.querySelector('canvas.viewport-canvas')!.getBoundingClientRect();
-    return { x: rect.left + (ndc[0]! * 0.5 + 0.5) * rect.width, y: rect.top + (0.5 - ndc[1]! * 0.5) * rect.height };
-  }, p);
 }
 
 const selected = (page: Page) => page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.app.store.selected);

@@ -6,7 +6,7 @@
  * with what is there.
  */
 import { addNode, type EditResult } from './edits.ts';
-import { findNode, findParent, walk } from './tree.ts';
+import { findNode, findParent, nextNodeId } from './tree.ts';
 import { CURRENT_VERSION, FORMAT, identityTransform, type SceneDocument, type SceneNode } from './types.ts';
 import { formatErrors, validateDocument } from './validate.ts';
 
@@ -50,11 +50,7 @@ export function parseClipboard(text: string): ParsedClipboard {
 
 /** Gives every node of `nodes` a fresh id for `doc` (n<k>, counting up from the largest in use). */
 export function withFreshIds(doc: SceneDocument, nodes: readonly SceneNode[]): SceneNode[] {
-  let max = 0;
-  walk(doc.root, (n) => {
-    const m = /^n(\d+)$/.exec(n.id);
-    if (m) max = Math.max(max, Number(m[1]));
-  });
+  let max = Number(nextNodeId(doc).slice(1)) - 1;
   const renumber = (n: SceneNode): SceneNode => ({ ...n, id: `n${++max}`, children: n.children.map(renumber) });
   return nodes.map(renumber);
 }

@@ -8,7 +8,7 @@ import { compileIfChanged, exportShader, nodeBounds, packValues, type CompiledSc
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
   addNode, copyNodes, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
-  typecheckScene, valueDiagnostics, walk, withFreshIds, type SceneDocument, type SceneNode,
+  countNodes, typecheckScene, valueDiagnostics, withFreshIds, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
@@ -112,7 +112,7 @@ export class App {
       return `${wgsl}\nfn brokenOnPurpose( -> f32 { }\n`;
     };
     // The gizmo's pointer handlers go first, so a press on a handle is not also a pick.
-    this.gizmo = new Gizmo(this.el.viewport, this.overlayBar, this.el.canvas, this.camera, this.store);
+    this.gizmo = new Gizmo(this.el.viewport, this.overlayBar, this.el.canvas, this.camera, this.store, this.flatOf);
     if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
     this.installPicking();
@@ -179,9 +179,7 @@ export class App {
       const at = ids.indexOf(id);
       const node = findNode(this.store.doc.root, id);
       if (at < 0 || !node) continue;
-      let size = 0;
-      walk(node, () => { size++; });
-      ranges.push([at + 1, at + size]);
+      ranges.push([at + 1, at + countNodes(node)]);
     }
     this.renderer.setHighlight(ranges);
   }
@@ -291,6 +289,9 @@ export class App {
     }
   }
 
+  /** Whether a node's frame is 2D, as the compiled layout says (the frame codegen builds). */
+  private readonly flatOf = (id: string): boolean => this.compiled?.layout.nodes.find((n) => n.id === id)?.flat ?? false;
+
   /** Opens the Scenes dialog (set once the document library is open). */
   showScenes: (() => void) | null = null;
 
@@ -344,7 +345,7 @@ export class App {
     const ids = this.store.selected.length > 0 ? this.store.selected : [doc.root.id];
     const points: Vector3[] = [];
     for (const id of ids) {
-      const m = worldMatrix(doc.root, id);
+      const m = worldMatrix(doc.root, id, this.flatOf);
       if (!m) continue;
       const b = bounds.get(id);
       if (!b) {
@@ -380,13 +381,9 @@ export class App {
       if (r.ok) made = r.ids ?? [];
       return r;
     });
-    if (error === null) this.selectAll(made);
+    if (error === null) this.store.selectMany(made);
   }
 
-  private selectAll(ids: readonly string[]): void {
-    this.store.select(ids[0] ?? null);
-    for (const id of ids.slice(1)) this.store.toggleSelected(id);
-  }
 
   /** Pastes clipboard text holding copied nodes where new nodes go; returns false when the text is not nodes. */
   pasteNodes(text: string): boolean {
@@ -398,7 +395,7 @@ export class App {
     const { parent, index } = this.insertionPoint();
     const nodes = withFreshIds(this.store.doc, parsed.nodes);
     const label = nodes.length === 1 ? `Paste ${nodes[0]!.name}` : `Paste ${nodes.length} nodes`;
-    if (this.store.apply(label, (d) => insertNodes(d, parent.id, nodes, index)) === null) this.selectAll(nodes.map((n) => n.id));
+    if (this.store.apply(label, (d) => insertNodes(d, parent.id, nodes, index)) === null) this.store.selectMany(nodes.map((n) => n.id));
     return true;
   }
 

@@ -62,11 +62,6 @@ export function numberField(o: NumberOptions): Field<number> {
   let current = o.value;
 
   const propose = (v: number, fromText: boolean): void => {
-    if (!Number.isFinite(v)) {
-      const r = evaluateExpression(input.value);
-      shell.showError(`"${input.value}" is not a number${r.ok ? '' : ` (${r.error})`}`);
-      return;
-    }
     const problem = o.onInput(v);
     shell.showError(problem);
     if (problem === null) {
@@ -75,7 +70,11 @@ export function numberField(o: NumberOptions): Field<number> {
       if (slider && fromText) slider.value = String(v);
     }
   };
-  input.addEventListener('input', () => propose(parseNumber(input.value), true));
+  input.addEventListener('input', () => {
+    const r = evaluateExpression(input.value);
+    if (r.ok) propose(r.value, true);
+    else shell.showError(`"${input.value}" is not a number (${r.error})`);
+  });
   input.addEventListener('change', () => o.onCommit());
   input.addEventListener('blur', () => {
     if (shell.el.classList.contains('invalid')) return;

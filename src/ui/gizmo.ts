@@ -12,7 +12,6 @@
  */
 import { Euler, MathUtils, Matrix4, Object3D, Quaternion, Scene, Vector2, Vector3, WebGLRenderer } from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import { getOp } from '../ops/index.ts';
 import { findNode, setTransform, type SceneNode, type Transform } from '../scene/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
@@ -22,18 +21,26 @@ export type GizmoMode = 'translate' | 'rotate' | 'scale';
 
 const DEG = MathUtils.DEG2RAD;
 
-/** The matrix a node's transform stands for: T * R(XYZ) * S, the frame codegen inverts. */
-export function localMatrix(t: Transform, out = new Matrix4()): Matrix4 {
-  const q = new Quaternion().setFromEuler(new Euler(t.rotation[0] * DEG, t.rotation[1] * DEG, t.rotation[2] * DEG, 'XYZ'));
-  return out.compose(new Vector3(...t.position), q, new Vector3(t.scale, t.scale, t.scale));
+/**
+ * The matrix a node's transform stands for: T * R(XYZ) * S, the frame codegen
+ * inverts. A flat (2D) frame uses x, y and the turn about Z only, as codegen does.
+ */
+export function localMatrix(t: Transform, flat = false, out = new Matrix4()): Matrix4 {
+  const [rx, ry, rz] = flat ? [0, 0, t.rotation[2]] : t.rotation;
+  const q = new Quaternion().setFromEuler(new Euler(rx * DEG, ry * DEG, rz * DEG, 'XYZ'));
+  const position = flat ? new Vector3(t.position[0], t.position[1], 0) : new Vector3(...t.position);
+  return out.compose(position, q, new Vector3(t.scale, t.scale, t.scale));
 }
 
+/** Whether a node's frame is 2D (the layout's `flat`: its output field is 2D). */
+export type FlatOf = (id: string) => boolean;
+
 /** A node's world matrix: its ancestors' transforms and its own, composed; null when it is not in the tree. */
-export function worldMatrix(root: SceneNode, id: string): Matrix4 | null {
+export function worldMatrix(root: SceneNode, id: string, flatOf: FlatOf): Matrix4 | null {
   const path = pathTo(root, id);
   if (!path) return null;
   const m = new Matrix4();
-  for (const n of path) m.multiply(localMatrix(n.transform));
+  for (const n of path) m.multiply(localMatrix(n.transform, flatOf(n.id)));
   return m;
 }
 
@@ -65,7 +72,10 @@ export class Gizmo {
   readonly unavailable: string | null;
 
   /** `bar`: where the gizmo's mode buttons go (the viewport's overlay bar). */
-  constructor(viewport: HTMLElement, bar: HTMLElement, events: HTMLElement, private readonly camera: ViewportCamera, private readonly store: Store) {
+  constructor(
+    viewport: HTMLElement, bar: HTMLElement, events: HTMLElement,
+    private readonly camera: ViewportCamera, private readonly store: Store, private readonly flatOf: FlatOf,
+  ) {
     this.overlay = h('canvas', { class: 'gizmo-canvas', 'aria-hidden': 'true' });
     viewport.append(this.overlay);
     let renderer: WebGLRenderer | null = null;
@@ -169,22 +179,15 @@ export class Gizmo {
     }
     const node = path.at(-1)!;
     this.nodeId = node.id;
-    this.flat = getOp(node.kind).category === 'primitive2d' || this.isFlat(node);
+    this.flat = this.flatOf(node.id);
     this.parentWorld.identity();
-    for (const a of path.slice(0, -1)) this.parentWorld.multiply(localMatrix(a.transform));
-    const world = this.parentWorld.clone().multiply(localMatrix(node.transform));
+    for (const a of path.slice(0, -1)) this.parentWorld.multiply(localMatrix(a.transform, this.flatOf(a.id)));
+    const world = this.parentWorld.clone().multiply(localMatrix(node.transform, this.flat));
     world.decompose(this.proxy.position, this.proxy.quaternion, this.proxy.scale);
     this.proxy.updateMatrixWorld(true);
     if (this.controls.object !== this.proxy) this.controls.attach(this.proxy);
     this.applyAxes();
     this.render();
-  }
-
-  /** A combiner of 2D children is 2D too (its children are shapes): its transform acts in XY. */
-  private isFlat(node: SceneNode): boolean {
-    if (getOp(node.kind).category !== 'combiner') return false;
-    const first = node.children[0];
-    return first !== undefined && (getOp(first.kind).category === 'primitive2d' || this.isFlat(first)) && node.modifiers.every((m) => m.kind !== 'extrude' && m.kind !== 'revolve');
   }
 
   /** 2D nodes move in their XY plane and turn about Z only. */

@@ -189,17 +189,16 @@ export class Outliner {
 
   /** Why the scene would refuse this move, or null when it takes it. */
   private refusal(id: string, t: DropTarget): string | null {
-    const doc = this.store.doc;
-    const r = moveNode(doc, id, t.parentId, t.index);
+    const r = moveNode(this.store.doc, id, t.parentId, t.index);
     if (!r.ok) return r.error;
-    const before = typecheckScene(doc).nodes.get(id);
-    const after = typecheckScene(r.doc).nodes.get(id);
-    if (before?.included && after && !after.included) {
-      const why = typecheckScene(r.doc).diagnostics.find((d) => d.nodeId === id);
-      return why ? why.message : 'its field does not fit there';
-    }
-    return null;
+    if (!this.draggedWasIncluded) return null;
+    const after = typecheckScene(r.doc);
+    if (after.nodes.get(id)?.included !== false) return null;
+    return after.diagnostics.find((d) => d.nodeId === id)?.message ?? 'its field does not fit there';
   }
+
+  /** Whether the dragged node fits where it is now (typed once per drag, not per dragover). */
+  private draggedWasIncluded = false;
 
   private dropTarget(row: HTMLElement, n: SceneNode, clientY: number): DropTarget | null {
     const doc = this.store.doc;
@@ -224,6 +223,7 @@ export class Outliner {
   private installDrag(row: HTMLElement, n: SceneNode): void {
     row.addEventListener('dragstart', (e) => {
       this.dragging = n.id;
+      this.draggedWasIncluded = typecheckScene(this.store.doc).nodes.get(n.id)?.included ?? false;
       e.dataTransfer?.setData(NODE_TYPE, n.id);
       e.dataTransfer?.setData('text/plain', n.name);
       if (e.dataTransfer) e.dataTransfer.effectAllowed = 'move';

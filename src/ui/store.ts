@@ -160,6 +160,12 @@ export class Store {
     this.emit('selection');
   }
 
+  /** Selects these nodes (the last is the primary one), in one selection event. */
+  selectMany(ids: readonly string[]): void {
+    this._selected = ids.filter((id, i) => ids.indexOf(id) === i && findNode(this._doc.root, id));
+    this.emit('selection');
+  }
+
   /** Adds a node to the selection (as the primary one), or takes it out if it is already in (Shift-click). */
   toggleSelected(id: string): void {
     if (!findNode(this._doc.root, id)) return;
