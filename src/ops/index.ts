@@ -2,3 +2,4 @@
 export * from './types.ts';
 export * from './registry.ts';
 export { sampleStruct, sampleType } from './sample.ts';
+export * from './handles.ts';

@@ -17,6 +17,7 @@ import { h } from './dom.ts';
 import { Vector3 } from 'three';
 import { Gizmo, worldMatrix } from './gizmo.ts';
 import { SceneFiles } from './files.ts';
+import { ParamHandles } from './handles.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
 import { ShortcutsOverlay } from './shortcuts.ts';
@@ -40,6 +41,8 @@ export class App {
   readonly diagnostics: DiagnosticsPanel;
   renderer: Renderer | null = null;
   gizmo: Gizmo | null = null;
+  /** The selected node's parameter handles (null without WebGL, like the gizmo). */
+  handles: ParamHandles | null = null;
   compiled: CompiledScene | null = null;
   private debugView = 0;
   /** Test hook: the next structural build gets this appended to its WGSL. */
@@ -114,6 +117,11 @@ export class App {
     // The gizmo's pointer handlers go first, so a press on a handle is not also a pick.
     this.gizmo = new Gizmo(this.el.viewport, this.overlayBar, this.el.canvas, this.camera, this.store, this.flatOf);
     if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
+    else {
+      const gizmo = this.gizmo;
+      this.handles = new ParamHandles(this.el.viewport, this.el.canvas, this.camera.camera, this.store, this.flatOf, gizmo.scene,
+        () => gizmo.render(), () => gizmo.controls.dragging);
+    }
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
     this.installPicking();
     this.resize();

@@ -59,7 +59,8 @@ const tidy = (v: number) => Math.round(v * 1e4) / 1e4 + 0;
 
 export class Gizmo {
   private readonly renderer: WebGLRenderer | null;
-  private readonly scene = new Scene();
+  /** What the overlay draws (the parameter handles add theirs). */
+  readonly scene = new Scene();
   private readonly proxy = new Object3D();
   readonly controls: TransformControls;
   private readonly parentWorld = new Matrix4();
