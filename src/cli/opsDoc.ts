@@ -6,6 +6,7 @@
 import {
   allDeclarations, categoryLabels, defaultParams, getModifier, getOp, isOpKind, type AnyOpDecl, type ParamDecl,
 } from '../ops/index.ts';
+import { CURRENT_VERSION, FORMAT } from '../scene/index.ts';
 
 const categories = Object.keys(categoryLabels) as (keyof typeof categoryLabels)[];
 
@@ -162,7 +163,7 @@ export function thumbnailDocument(kind: string): Json {
   const eye = front ? [0.4, 0.5, 2.4] : [1.7, 1.4, 2.3];
   const camera = { position: eye.map((x, i) => x + target[i]!), target, fov: 40 };
   return {
-    format: 'isoform-scene', version: 1,
+    format: FORMAT, version: CURRENT_VERSION,
     root: node('union', { children: [subject] }),
     camera,
     render: { background: [0.16, 0.18, 0.22] },
@@ -209,7 +210,7 @@ export function galleryDocument(): Json {
     });
   });
   return {
-    format: 'isoform-scene', version: 1,
+    format: FORMAT, version: CURRENT_VERSION,
     root: node('union', { name: 'Gallery', children }),
     camera: { position: [0, 9.5, 9], target: [0, 0, 0.3], fov: 45 },
     render: { maxSteps: 160 },

@@ -12,7 +12,7 @@ import {
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
 import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
-import { typecheckScene, walk, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
+import { shownScene, typecheckScene, walk, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 export type { Diagnostic };
 import {
@@ -74,7 +74,9 @@ function constLiteral(decl: ParamDecl | 'vec3' | 'float', v: unknown): Expr {
 }
 
 /** Lowers a validated document to a WGSL-ready AST module. */
-export function lowerScene(doc: SceneDocument, options: CompileOptions = {}): SceneModule {
+export function lowerScene(input: SceneDocument, options: CompileOptions = {}): SceneModule {
+  // Hidden nodes are not drawn, picked or exported: codegen never sees them.
+  const doc = shownScene(input);
   const inline = options.values === 'inline';
   const typing = typecheckScene(doc);
   const layout = buildLayout(doc.root, { typing, bounds: !inline && !!options.cull });

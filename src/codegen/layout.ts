@@ -12,7 +12,7 @@
  *               the node's own, then its modifiers' as `m<index>.<name>`
  */
 import { getModifier, getOp, type Aabb, type ParamValue } from '../ops/index.ts';
-import { typecheckScene, type SceneDocument, type SceneNode, type SceneTyping, type Vec3 } from '../scene/index.ts';
+import { shownScene, typecheckScene, type SceneDocument, type SceneNode, type SceneTyping, type Vec3 } from '../scene/index.ts';
 
 export const SLOT_TRANSFORM = 0;
 export const SLOT_ROTATION = 1;
@@ -155,7 +155,7 @@ export function packValues(doc: SceneDocument, layout: ValueLayout, out?: Float3
     });
     if (layout.bounds) childBounds.set(n.id, own && toParent(n, nl, own));
   };
-  visit(doc.root);
+  visit(shownScene(doc).root);
   if (i !== layout.nodes.length) throw new Error('layout does not match the document: node count differs');
   return data;
 }
@@ -176,7 +176,7 @@ export function nodeBounds(doc: SceneDocument, layout: ValueLayout): Map<string,
     own.set(n.id, b);
     inParent.set(n.id, b && toParent(n, nl, b));
   };
-  visit(doc.root);
+  visit(shownScene(doc).root);
   return own;
 }
 

@@ -6,7 +6,7 @@
  * documents with one key share one shader and one pipeline.
  */
 import { getModifier, getOp, type ParamDecl, type ParamValues } from '../ops/index.ts';
-import type { SceneDocument, SceneNode } from '../scene/index.ts';
+import { shownScene, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 function optionsKey(decls: readonly ParamDecl[], params: ParamValues): string {
   const options = decls.filter((p) => p.structural).map((p) => `${p.name}=${JSON.stringify(params[p.name])}`).join(',');
@@ -20,5 +20,6 @@ function nodeKey(n: SceneNode): string {
 }
 
 export function structureKey(doc: SceneDocument): string {
-  return `v${doc.version}|${nodeKey(doc.root)}`;
+  // Hiding or showing a node changes the code; hidden nodes' own edits do not.
+  return `v${doc.version}|${nodeKey(shownScene(doc).root)}`;
 }

@@ -58,6 +58,21 @@ export function setColor(doc: SceneDocument, id: string, color: Vec3): EditResul
   });
 }
 
+/** Hides or shows nodes (and so their subtrees) as one edit; the root is always shown. */
+export function setHidden(doc: SceneDocument, ids: readonly string[], hidden: boolean): EditResult {
+  if (ids.includes(doc.root.id)) return fail('the scene root is always shown; hide its children instead');
+  let root = doc.root;
+  for (const id of ids) {
+    if (!findNode(root, id)) return fail(`no node with id "${id}"`);
+    root = mapNode(root, id, (n) => {
+      if (!!n.hidden === hidden) return n;
+      const { hidden: _, ...rest } = n;
+      return hidden ? { ...rest, hidden: true } : rest;
+    });
+  }
+  return { ok: true, doc: root === doc.root ? doc : { ...doc, root } };
+}
+
 export function renameNode(doc: SceneDocument, id: string, name: string): EditResult {
   return withNode(doc, id, (n) => (name.trim() === '' ? 'A name cannot be empty' : { ...n, name: name.trim() }));
 }

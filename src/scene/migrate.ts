@@ -1,12 +1,15 @@
 /**
  * Ordered migrations: `steps[v]` turns a version-v document (as parsed JSON)
- * into version v+1. Version 1 is the first format, so there are none yet;
- * a new format version adds one step here and never edits an old one.
+ * into version v+1. A new format version adds one step here and never edits
+ * an old one.
  */
 type Json = Record<string, unknown>;
 export type MigrationSteps = Readonly<Record<number, (doc: Json) => Json>>;
 
-const steps: MigrationSteps = {};
+const steps: MigrationSteps = {
+  // Version 2 added the optional `hidden` flag on nodes: a version-1 node is shown, which is what its absence means.
+  1: (doc) => doc,
+};
 
 /**
  * Runs every step from `fromVersion` up to the version the steps end at, in

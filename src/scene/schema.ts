@@ -76,6 +76,7 @@ export function sceneSchema(): Schema {
           params: { type: 'object' },
           modifiers: { type: 'array', items: { $ref: '#/$defs/modifier' } },
           children: { type: 'array', items: { $ref: '#/$defs/node' } },
+          hidden: { type: 'boolean', description: 'Left out of the picture and of exports, with its subtree (absent: shown).' },
         },
         allOf: [
           ...nodes.map((op) => ({ if: { properties: { kind: { const: op.kind } } }, then: { properties: { params: paramsOf(op) } } })),

@@ -52,3 +52,55 @@ export function countNodes(root: SceneNode): number {
   walk(root, () => n++);
   return n;
 }
+
+/** The tree without hidden nodes (their subtrees go with them); the same object when nothing is hidden. */
+function withoutHidden(n: SceneNode): SceneNode {
+  let changed = false;
+  const children: SceneNode[] = [];
+  for (const c of n.children) {
+    if (c.hidden) {
+      changed = true;
+      continue;
+    }
+    const next = withoutHidden(c);
+    if (next !== c) changed = true;
+    children.push(next);
+  }
+  return changed ? { ...n, children } : n;
+}
+
+const shownCache = new WeakMap<SceneDocument, SceneDocument>();
+
+/**
+ * What is drawn, picked and exported: the document without its hidden nodes
+ * (the root is always shown). The same document when nothing is hidden, and
+ * one object per document, so codegen can call it freely.
+ */
+export function shownScene(doc: SceneDocument): SceneDocument {
+  const cached = shownCache.get(doc);
+  if (cached) return cached;
+  const root = withoutHidden(doc.root);
+  const shown = root === doc.root ? doc : { ...doc, root };
+  shownCache.set(doc, shown);
+  return shown;
+}
+
+/**
+ * A view of only `ids` (solo): each kept node whole, and the nodes above them
+ * for their frames and modifiers. A combiner above that loses children
+ * becomes a plain union of what is left, so a soloed subtrahend shows as the
+ * shape it is instead of cutting nothing. Ids not in the tree are ignored;
+ * with none left, the document itself.
+ */
+export function soloScene(doc: SceneDocument, ids: readonly string[]): SceneDocument {
+  const want = new Set(ids.filter((id) => id !== doc.root.id && findNode(doc.root, id)));
+  if (want.size === 0) return doc;
+  const keep = (n: SceneNode): SceneNode | null => {
+    if (want.has(n.id)) return n;
+    const children = n.children.map(keep).filter((c): c is SceneNode => c !== null);
+    if (children.length === 0) return null;
+    if (children.length === n.children.length && children.every((c, i) => c === n.children[i])) return n;
+    return { ...n, kind: 'union', params: {}, children };
+  };
+  return { ...doc, root: keep(doc.root) ?? { ...doc.root, kind: 'union', params: {}, children: [] } };
+}

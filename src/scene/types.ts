@@ -1,5 +1,5 @@
 /**
- * The scene document, format "isoform-scene" version 1 (docs/scene-format.md).
+ * The scene document, format "isoform-scene" version 2 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
  */
 import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
@@ -7,7 +7,7 @@ import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 1;
+export const CURRENT_VERSION = 2;
 
 export interface Transform {
   readonly position: Vec3;
@@ -37,6 +37,11 @@ export interface SceneNode {
   readonly params: ParamValues;
   readonly modifiers: readonly ModifierEntry[];
   readonly children: readonly SceneNode[];
+  /**
+   * Left out of the picture, the picking and every export, with its subtree
+   * (format version 2). Absent means shown; only `true` is ever written.
+   */
+  readonly hidden?: true;
 }
 
 export interface CameraState {

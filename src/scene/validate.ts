@@ -92,7 +92,7 @@ function checkMaterial(c: Checker, v: unknown, path: string): Material | null {
   return color ? Object.freeze({ color }) : null;
 }
 
-const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children'];
+const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children', 'hidden'];
 
 function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNode | null {
   const o = c.object(v, path);
@@ -114,6 +114,7 @@ function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNo
     c.fail(`${path}.kind`, `unknown op kind "${kind}" (known: ${opKinds.join(', ')})`);
   }
   const name = c.string(o.name, `${path}.name`);
+  if (o.hidden !== undefined && typeof o.hidden !== 'boolean') c.fail(`${path}.hidden`, `must be true or false, got ${describe(o.hidden)}`);
   const transform = checkTransform(c, o.transform, `${path}.transform`);
   const material = checkMaterial(c, o.material, `${path}.material`);
 
@@ -153,6 +154,7 @@ function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNo
   return Object.freeze({
     id, kind, name, transform, material, params: Object.freeze(params),
     modifiers: Object.freeze(modifiers), children: Object.freeze(children),
+    ...(o.hidden === true ? { hidden: true as const } : {}),
   });
 }
 

@@ -7,7 +7,7 @@
 import { compileIfChanged, exportShader, nodeBounds, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
-  addNode, copyNodes, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
+  addModifier, addNode, copyNodes, setHidden, shownScene, soloScene, walk, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
   countNodes, typecheckScene, valueDiagnostics, withFreshIds, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
@@ -44,6 +44,8 @@ export class App {
   /** The selected node's parameter handles (null without WebGL, like the gizmo). */
   handles: ParamHandles | null = null;
   compiled: CompiledScene | null = null;
+  /** The document as drawn: the solo view of it while one is on (hidden nodes drop out in codegen). */
+  private rendered: SceneDocument;
   private debugView = 0;
   /** Test hook: the next structural build gets this appended to its WGSL. */
   private diagnosticsKey = '';
@@ -54,8 +56,17 @@ export class App {
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
     this.store = new Store(doc);
+    this.rendered = doc;
     this.diagnostics = new DiagnosticsPanel(el.diagnostics, this.store);
-    new Outliner(el.outliner, this.store, (id) => this.deleteNode(id));
+    new Outliner(el.outliner, this.store, {
+      delete: (id) => this.deleteNode(id),
+      deleteSelection: () => this.deleteSelection(),
+      duplicate: () => this.duplicateSelection(),
+      group: (kind) => this.groupSelection(kind),
+      addModifier: (kind) => this.addModifierToSelection(kind),
+      toggleHidden: (ids) => this.toggleHidden(ids),
+      toggleSolo: () => this.toggleSolo(),
+    });
     new Inspector(el.inspector, this.store);
     this.files = new SceneFiles(this.store);
     const toolbar = new Toolbar(el.toolbar, this.store, {
@@ -81,6 +92,7 @@ export class App {
     this.store.subscribe((e) => {
       if (e === 'document') this.sync();
       if (e === 'selection') this.pushHighlight();
+      if (e === 'solo') this.sync();
       if (e === 'opened') this.camera.setState(this.store.doc.camera);
       if (e === 'name') this.files.onChange?.();
     });
@@ -146,12 +158,15 @@ export class App {
 
   /** Compiles if the structure changed, then sends values; runs after every document change. */
   private sync(): void {
-    const doc = this.store.doc;
+    const full = this.store.doc;
+    const doc = this.store.solo.length > 0 ? soloScene(full, this.store.solo) : full;
+    this.rendered = doc;
+    this.showSolo();
     const compiled = compileIfChanged(doc, this.compiled, { cull: this.cull });
     const structural = compiled !== this.compiled;
     this.compiled = compiled;
     // Type problems come with the compile; value problems (a zero period) can appear on any edit.
-    const diagnostics = [...compiled.diagnostics, ...valueDiagnostics(doc)];
+    const diagnostics = [...compiled.diagnostics, ...valueDiagnostics(full)];
     const key = JSON.stringify(diagnostics);
     if (key !== this.diagnosticsKey) {
       this.diagnosticsKey = key;
@@ -181,11 +196,13 @@ export class App {
     if (!this.renderer || !this.compiled) return;
     const ids = this.compiled.pickIds;
     const ranges: [number, number][] = [];
+    // Count in the tree as drawn: hidden descendants have no ids.
+    const drawn = shownScene(this.rendered).root;
     for (const id of this.store.selected) {
       // The root is the whole scene: tinting everything would only hide it.
-      if (id === this.store.doc.root.id) continue;
+      if (id === drawn.id) continue;
       const at = ids.indexOf(id);
-      const node = findNode(this.store.doc.root, id);
+      const node = findNode(drawn, id);
       if (at < 0 || !node) continue;
       ranges.push([at + 1, at + countNodes(node)]);
     }
@@ -371,12 +388,66 @@ export class App {
     this.camera.frame([centre.x, centre.y, centre.z], max.distanceTo(min) / 2);
   }
 
-  /** Puts the selected siblings into a new union where the first was, and selects it (Ctrl+G). */
-  groupSelection(): void {
+  /**
+   * Puts the selected siblings into a new combiner where the first was, and
+   * selects it: Ctrl+G makes a union; the node menu's "Wrap in" any combiner.
+   */
+  groupSelection(kind: OpKind = 'union'): void {
     const ids = this.store.selected;
     if (ids.length === 0) return;
-    const group = makeNode(this.store.doc, 'union', 'Group');
-    if (this.store.apply(`Group ${ids.length === 1 ? 'the node' : `${ids.length} nodes`}`, (d) => groupNodes(d, ids, group)) === null) this.store.select(group.id);
+    const op = getOp(kind);
+    const group = makeNode(this.store.doc, kind, kind === 'union' ? 'Group' : op.label);
+    const what = ids.length === 1 ? 'the node' : `${ids.length} nodes`;
+    const label = kind === 'union' ? `Group ${what}` : `Wrap ${what} in ${op.label}`;
+    if (this.store.apply(label, (d) => groupNodes(d, ids, group)) === null) this.store.select(group.id);
+  }
+
+  /** Adds a modifier (defaults) to the end of every selected node's stack, as one step. */
+  addModifierToSelection(kind: string): void {
+    const ids = this.store.selected;
+    if (ids.length === 0) return;
+    const label = `Add ${getModifier(kind).label}`;
+    this.store.apply(label, (d) => ids.reduce<ReturnType<typeof addModifier>>((r, id) => (r.ok ? addModifier(r.doc, id, kind) : r), { ok: true, doc: d }));
+  }
+
+  /** Hides the selection, or shows it when all of it is hidden (H). */
+  toggleHidden(ids: readonly string[] = this.store.selected): void {
+    const doc = this.store.doc;
+    const nodes = ids.filter((id) => id !== doc.root.id).map((id) => findNode(doc.root, id)).filter((n): n is SceneNode => n !== null);
+    if (nodes.length === 0) return;
+    const hide = !nodes.every((n) => n.hidden);
+    const what = nodes.length === 1 ? nodes[0]!.name : `${nodes.length} nodes`;
+    this.store.apply(`${hide ? 'Hide' : 'Show'} ${what}`, (d) => setHidden(d, nodes.map((n) => n.id), hide));
+  }
+
+  /** Shows every hidden node, as one step (Alt+H). */
+  showAll(): void {
+    const hidden: string[] = [];
+    walk(this.store.doc.root, (n) => { if (n.hidden) hidden.push(n.id); });
+    if (hidden.length > 0) this.store.apply('Show all', (d) => setHidden(d, hidden, false));
+  }
+
+  /** Shows only the selection (Shift+H); again, or with nothing selected, shows everything. */
+  toggleSolo(): void {
+    const sel = this.store.selected.filter((id) => id !== this.store.doc.root.id);
+    const same = sel.length === this.store.solo.length && sel.every((id) => this.store.solo.includes(id));
+    this.store.setSolo(same ? [] : sel);
+  }
+
+  private soloBanner: HTMLElement | null = null;
+
+  /** The strip that says a solo view is on, with a way out. */
+  private showSolo(): void {
+    const solo = this.store.solo;
+    if (!this.soloBanner) {
+      const leave = h('button', { class: 'button small' }, 'Show all');
+      leave.addEventListener('click', () => this.store.setSolo([]));
+      this.soloBanner = h('div', { class: 'solo-banner', role: 'status' }, h('span', {}), leave);
+      this.el.viewport.append(this.soloBanner);
+    }
+    this.soloBanner.hidden = solo.length === 0;
+    const names = solo.map((id) => findNode(this.store.doc.root, id)?.name ?? id);
+    this.soloBanner.firstElementChild!.textContent = `Solo: ${names.join(', ')} (Shift+H to leave)`;
   }
 
   /** Duplicates the selection next to itself and selects the copies (Shift+D). */
@@ -440,6 +511,11 @@ export class App {
         e.preventDefault();
         if (e.shiftKey) this.store.redo();
         else this.store.undo();
+      } else if (!mod && e.key.toLowerCase() === 'h') {
+        e.preventDefault();
+        if (e.altKey) this.showAll();
+        else if (e.shiftKey) this.toggleSolo();
+        else this.toggleHidden();
       } else if (mod && e.key.toLowerCase() === 'g') {
         e.preventDefault();
         this.groupSelection();

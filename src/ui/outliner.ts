@@ -7,8 +7,10 @@
  * into its own subtree, a field type its new slot cannot take) is marked and
  * does nothing. Double-click or F2 renames in place. Arrow keys move through
  * the tree (Left and Right collapse and expand), as an ARIA tree should.
+ * The eye on each row hides or shows that node; right-click (or Shift+F10)
+ * opens the node menu: wrap in a combiner, add a modifier, hide, solo.
  */
-import { getOp } from '../ops/index.ts';
+import { getModifier, getOp, modifierKinds, opsInCategory, type OpKind } from '../ops/index.ts';
 import { findNode, findParent, moveNode, renameNode, typecheckScene, walk, type SceneNode } from '../scene/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
@@ -23,17 +25,34 @@ interface DropTarget {
   readonly rowId: string;
 }
 
+/** What the tree's buttons and node menu do; the editor carries them out on the selection. */
+export interface OutlinerActions {
+  delete(id: string): void;
+  deleteSelection(): void;
+  duplicate(): void;
+  group(kind: OpKind): void;
+  addModifier(kind: string): void;
+  toggleHidden(ids: readonly string[]): void;
+  toggleSolo(): void;
+}
+
+const EYE = '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M1 8s2.5-5 7-5 7 5 7 5-2.5 5-7 5-7-5-7-5z" fill="none" stroke="currentColor" stroke-width="1.4"/><circle cx="8" cy="8" r="2.2" fill="currentColor"/></svg>';
+const EYE_OFF = '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M1 8s2.5-5 7-5 7 5 7 5-2.5 5-7 5-7-5-7-5z" fill="none" stroke="currentColor" stroke-width="1.4" opacity=".5"/><path d="M2 14L14 2" stroke="currentColor" stroke-width="1.6"/></svg>';
+
 export class Outliner {
   private readonly tree: HTMLElement;
   private readonly collapsed = new Set<string>();
   private dragging: string | null = null;
   private renaming: string | null = null;
 
-  constructor(private readonly root: HTMLElement, private readonly store: Store, private readonly onDelete: (id: string) => void) {
+  private readonly menu: NodeMenu;
+
+  constructor(private readonly root: HTMLElement, private readonly store: Store, private readonly actions: OutlinerActions) {
     this.tree = h('ul', { role: 'tree', 'aria-label': 'Scene tree', 'aria-multiselectable': 'true', class: 'tree' });
     root.replaceChildren(h('h2', { class: 'panel-title' }, 'Scene'), this.tree);
+    this.menu = new NodeMenu(store, actions, (id) => this.startRename(id), () => this.focusPrimary());
     store.subscribe((e) => {
-      if (e === 'document' || e === 'selection') this.render();
+      if (e === 'document' || e === 'selection' || e === 'solo') this.render();
     });
     this.tree.addEventListener('keydown', (e) => this.onKey(e));
     this.render();
@@ -43,13 +62,18 @@ export class Outliner {
   private shown = '';
 
   private render(force = false): void {
-    const parts: string[] = [this.store.selected.join(','), [...this.collapsed].join(','), this.renaming ?? ''];
-    walk(this.store.doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${n.kind}:${n.name}`));
+    const parts: string[] = [this.store.selected.join(','), [...this.collapsed].join(','), this.renaming ?? '', this.store.solo.join(',')];
+    walk(this.store.doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${n.kind}:${n.name}:${n.hidden ? 'h' : ''}`));
     const shown = parts.join('\n');
     if (shown === this.shown && !force) return;
     this.shown = shown;
     const hadFocus = this.tree.contains(document.activeElement);
-    this.tree.replaceChildren(this.item(this.store.doc.root, 1));
+    // Rows a solo view leaves out are dimmed: neither a soloed node, inside one, nor above one.
+    const solo = new Set(this.store.solo);
+    const aboveSolo = new Set<string>();
+    for (const id of solo) for (let p = findParent(this.store.doc.root, id); p; p = findParent(this.store.doc.root, p.id)) aboveSolo.add(p.id);
+    this.soloView = solo.size > 0 ? { solo, aboveSolo } : null;
+    this.tree.replaceChildren(this.item(this.store.doc.root, 1, false, false));
     if (hadFocus) this.focusPrimary();
   }
 
@@ -59,8 +83,14 @@ export class Outliner {
     (li ?? this.tree.querySelector<HTMLElement>('li'))?.focus();
   }
 
-  private item(n: SceneNode, level: number): HTMLElement {
+  private soloView: { solo: ReadonlySet<string>; aboveSolo: ReadonlySet<string> } | null = null;
+
+  /** `underHidden`: an ancestor is hidden; `inSolo`: an ancestor is soloed. */
+  private item(n: SceneNode, level: number, underHidden: boolean, inSolo: boolean): HTMLElement {
     const op = getOp(n.kind);
+    const isRoot = n.id === this.store.doc.root.id;
+    const soloed = inSolo || !!this.soloView?.solo.has(n.id);
+    const outOfSolo = this.soloView !== null && !soloed && !this.soloView.aboveSolo.has(n.id) && !isRoot;
     const selected = this.store.selected.includes(n.id);
     const primary = this.store.selection === n.id;
     const open = !this.collapsed.has(n.id);
@@ -79,9 +109,29 @@ export class Outliner {
       name,
       h('span', { class: 'tree-kind' }, op.label),
     );
+    if (!isRoot) {
+      const eye = h('button', {
+        class: `tree-eye${n.hidden ? ' off' : ''}`, tabindex: -1,
+        title: n.hidden ? 'Show (H)' : 'Hide (H)', 'aria-label': `${n.hidden ? 'Show' : 'Hide'} ${n.name}`,
+      });
+      eye.innerHTML = n.hidden ? EYE_OFF : EYE;
+      eye.addEventListener('click', (e) => {
+        e.stopPropagation();
+        this.actions.toggleHidden([n.id]);
+      });
+      row.append(eye);
+    }
+    row.addEventListener('contextmenu', (e) => {
+      e.preventDefault();
+      e.stopPropagation();
+      if (!this.store.selected.includes(n.id)) this.store.select(n.id);
+      this.menu.open(e.clientX, e.clientY);
+    });
+    const classes = [selected ? 'selected' : '', n.hidden || underHidden ? 'is-hidden' : '', outOfSolo ? 'out-of-solo' : ''].filter(Boolean).join(' ');
     const li = h('li', {
       role: 'treeitem', 'aria-level': level, 'aria-selected': selected ? 'true' : 'false', 'data-node-id': n.id,
-      'aria-expanded': n.children.length > 0 ? String(open) : undefined, tabindex: primary ? 0 : -1, class: selected ? 'selected' : '',
+      'aria-expanded': n.children.length > 0 ? String(open) : undefined, tabindex: primary ? 0 : -1, class: classes,
+      'aria-description': n.hidden ? 'hidden' : underHidden ? 'inside a hidden node' : outOfSolo ? 'not in the solo view' : undefined,
     }, row);
     row.addEventListener('click', (e) => {
       e.stopPropagation();
@@ -97,12 +147,12 @@ export class Outliner {
       const del = h('button', { class: 'icon-button', title: 'Delete (Del)', 'aria-label': `Delete ${n.name}` }, '✕');
       del.addEventListener('click', (e) => {
         e.stopPropagation();
-        this.onDelete(n.id);
+        this.actions.delete(n.id);
       });
       row.append(del);
     }
     if (n.children.length > 0 && open) {
-      li.append(h('ul', { role: 'group' }, ...n.children.map((c) => this.item(c, level + 1))));
+      li.append(h('ul', { role: 'group' }, ...n.children.map((c) => this.item(c, level + 1, underHidden || !!n.hidden, soloed))));
     }
     return li;
   }
@@ -176,6 +226,8 @@ export class Outliner {
         else if (node) this.store.select(findParent(doc.root, node.id)?.id ?? node.id);
         break;
       case 'F2': case 'Enter': if (id) this.startRename(id); break;
+      case 'ContextMenu': this.openMenuAtRow(); break;
+      case 'F10': if (e.shiftKey) this.openMenuAtRow(); else handled = false; break;
       default: handled = false;
     }
     if (handled) {
@@ -183,6 +235,15 @@ export class Outliner {
       e.stopPropagation();
       this.focusPrimary();
     }
+  }
+
+  /** Opens the node menu under the primary row (keyboard: Shift+F10, the menu key). */
+  private openMenuAtRow(): void {
+    const id = this.store.selection;
+    const row = id ? this.tree.querySelector<HTMLElement>(`li[data-node-id="${CSS.escape(id)}"] > .tree-row`) : null;
+    if (!row) return;
+    const r = row.getBoundingClientRect();
+    this.menu.open(r.left + 24, r.bottom);
   }
 
   // --- drag and drop
@@ -264,5 +325,105 @@ export class Outliner {
       }
       if (this.store.apply(`Move ${name}`, (d) => moveNode(d, id, t.parentId, t.index)) === null) this.store.select(id);
     });
+  }
+}
+
+/**
+ * The node menu (right-click a row, or Shift+F10): acts on the selection.
+ * "Wrap in" and "Add modifier" open a second page with every combiner or
+ * modifier; Esc or a click elsewhere closes it; arrow keys move through it.
+ */
+class NodeMenu {
+  private readonly el: HTMLElement;
+
+  constructor(
+    private readonly store: Store, private readonly actions: OutlinerActions,
+    private readonly rename: (id: string) => void, private readonly refocus: () => void,
+  ) {
+    this.el = h('div', { class: 'menu context-menu', role: 'menu', 'aria-label': 'Node', hidden: '' });
+    document.body.append(this.el);
+    this.el.addEventListener('keydown', (e) => this.onKey(e));
+    document.addEventListener('pointerdown', (e) => {
+      if (!this.el.hidden && !this.el.contains(e.target as Node)) this.close(false);
+    }, { capture: true });
+  }
+
+  open(x: number, y: number): void {
+    this.page('main');
+    this.el.hidden = false;
+    const w = this.el.offsetWidth, hgt = this.el.offsetHeight;
+    this.el.style.left = `${Math.max(4, Math.min(x, innerWidth - w - 4))}px`;
+    this.el.style.top = `${Math.max(4, Math.min(y, innerHeight - hgt - 4))}px`;
+    this.el.querySelector<HTMLElement>('[role="menuitem"]')?.focus();
+  }
+
+  close(refocus = true): void {
+    if (this.el.hidden) return;
+    this.el.hidden = true;
+    if (refocus) this.refocus();
+  }
+
+  private item(label: string, hint: string, run: () => void, keepOpen = false): HTMLElement {
+    const b = h('button', { class: 'menu-item', role: 'menuitem', tabindex: -1 }, h('span', {}, label), h('span', { class: 'menu-hint' }, hint));
+    b.addEventListener('click', () => {
+      if (!keepOpen) this.close();
+      run();
+    });
+    return b;
+  }
+
+  private page(which: 'main' | 'wrap' | 'modifier'): void {
+    const doc = this.store.doc;
+    const ids = this.store.selected.filter((id) => id !== doc.root.id);
+    const nodes = ids.map((id) => findNode(doc.root, id)).filter((n): n is SceneNode => n !== null);
+    const none = nodes.length === 0;
+    const items: HTMLElement[] = [];
+    if (which === 'main') {
+      const allHidden = !none && nodes.every((n) => n.hidden);
+      const soloNow = !none && ids.length === this.store.solo.length && ids.every((id) => this.store.solo.includes(id));
+      if (this.store.selection) items.push(this.item('Rename', 'F2', () => this.rename(this.store.selection!)));
+      if (!none) {
+        items.push(
+          this.item('Duplicate', 'Shift+D', () => this.actions.duplicate()),
+          this.item('Group in a union', 'Ctrl+G', () => this.actions.group('union')),
+          this.item('Wrap in…', '▸', () => this.show('wrap'), true),
+        );
+      }
+      if (this.store.selection) items.push(this.item('Add modifier…', '▸', () => this.show('modifier'), true));
+      if (!none) {
+        items.push(
+          this.item(allHidden ? 'Show' : 'Hide', 'H', () => this.actions.toggleHidden(ids)),
+          this.item(soloNow ? 'Leave solo' : 'Solo', 'Shift+H', () => this.actions.toggleSolo()),
+          this.item('Delete', 'Del', () => this.actions.deleteSelection()),
+        );
+      }
+    } else {
+      items.push(this.item('Back', '◂', () => this.show('main'), true));
+      const kinds = which === 'wrap'
+        ? opsInCategory('combiner').map((o) => [o.kind, o.label] as const)
+        : modifierKinds.map((k) => [k, getModifier(k).label] as const);
+      for (const [kind, label] of kinds) {
+        items.push(this.item(label, '', () => (which === 'wrap' ? this.actions.group(kind as OpKind) : this.actions.addModifier(kind))));
+      }
+    }
+    const title = which === 'main' ? (nodes.length > 1 ? `${nodes.length} nodes` : nodes[0]?.name ?? doc.root.name) : which === 'wrap' ? 'Wrap in' : 'Add modifier';
+    this.el.replaceChildren(h('div', { class: 'menu-heading' }, title), ...items);
+  }
+
+  private show(which: 'main' | 'wrap' | 'modifier'): void {
+    this.page(which);
+    this.el.querySelector<HTMLElement>('[role="menuitem"]')?.focus();
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    const items = [...this.el.querySelectorAll<HTMLElement>('[role="menuitem"]')];
+    const at = items.indexOf(document.activeElement as HTMLElement);
+    if (e.key === 'ArrowDown') items[(at + 1) % items.length]?.focus();
+    else if (e.key === 'ArrowUp') items[(at - 1 + items.length) % items.length]?.focus();
+    else if (e.key === 'Escape') this.close();
+    else if (e.key === 'Tab') this.close();
+    else return;
+    e.preventDefault();
+    e.stopPropagation();
   }
 }

@@ -11,9 +11,9 @@ import {
 /**
  * `opened`: another document replaced this one (its camera applies), sent
  * before that change's `document`; `document`: any change; `name`: the
- * document was renamed.
+ * document was renamed; `solo`: the solo view changed.
  */
-export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name';
+export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name' | 'solo';
 
 /** Where an opened document came from; the document library keeps one entry per opened document. */
 export type OpenSource = 'library' | 'file' | 'link' | 'example' | 'new' | 'script';
@@ -32,6 +32,7 @@ export class Store {
   private _message: StoreMessage | null = null;
   private _name: string;
   private _source: OpenSource;
+  private _solo: readonly string[] = [];
 
   constructor(doc: SceneDocument, name = 'Untitled scene') {
     this._doc = doc;
@@ -138,12 +139,16 @@ export class Store {
   private dropMissingSelection(): void {
     const kept = this._selected.filter((id) => findNode(this._doc.root, id));
     if (kept.length !== this._selected.length) this._selected = kept;
+    // A soloed node that an edit removed leaves the solo view (the 'document' event that follows redraws).
+    const solo = this._solo.filter((id) => findNode(this._doc.root, id));
+    if (solo.length !== this._solo.length) this._solo = solo;
   }
 
   /** Opens another document: history and selection start afresh. */
   load(doc: SceneDocument, name: string, source: OpenSource): void {
     this.history = emptyHistory;
     this._selected = [];
+    this._solo = [];
     this._doc = doc;
     this._name = name.trim() || 'Untitled scene';
     this._source = source;
@@ -171,6 +176,21 @@ export class Store {
     if (!findNode(this._doc.root, id)) return;
     this._selected = this._selected.includes(id) ? this._selected.filter((x) => x !== id) : [...this._selected, id];
     this.emit('selection');
+  }
+
+  /**
+   * The nodes shown alone (Shift+H), or none. A view of the document, not a
+   * change to it: not saved, not undone, and it ends when the document is replaced.
+   */
+  get solo(): readonly string[] {
+    return this._solo;
+  }
+
+  setSolo(ids: readonly string[]): void {
+    const next = ids.filter((id, i) => ids.indexOf(id) === i && id !== this._doc.root.id && findNode(this._doc.root, id));
+    if (next.length === this._solo.length && next.every((id, i) => id === this._solo[i])) return;
+    this._solo = next;
+    this.emit('solo');
   }
 
   say(message: StoreMessage | null): void {

@@ -3,7 +3,7 @@ import { migrate, type MigrationSteps } from '../../src/scene/migrate.ts';
 import { defaultSceneJson, validateDocument } from '../../src/scene/index.ts';
 
 describe('migrate', () => {
-  // The format has one version so far; the chain is tested with a made-up history of three.
+  // The chain is tested with a made-up history of three versions; the real table has one step.
   const history: MigrationSteps = {
     1: (d) => ({ ...d, renamed: d.old, old: undefined, log: [...(d.log as string[] ?? []), '1->2'] }),
     2: (d) => ({ ...d, log: [...(d.log as string[]), '2->3'] }),
@@ -19,9 +19,11 @@ describe('migrate', () => {
     expect(migrate(doc, 3, history)).toBe(doc);
   });
 
-  it('has nothing to do for version 1 today, and the loader refuses versions it does not know', () => {
-    expect(migrate({ version: 1 }, 1)).toEqual({ version: 1 });
-    for (const [version, message] of [[2, /version 2, made by a newer Isoform; this one reads versions up to 1/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
+  it('brings version 1 to version 2 unchanged (2 only added the optional hidden flag), and the loader refuses versions it does not know', () => {
+    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 2, root: { id: 'n1' } });
+    const v1 = validateDocument({ ...defaultSceneJson, version: 1 });
+    expect(v1.ok && v1.doc.version).toBe(2);
+    for (const [version, message] of [[3, /version 3, made by a newer Isoform; this one reads versions up to 2/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
       const r = validateDocument({ ...defaultSceneJson, version });
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.errors).toEqual([{ path: 'version', message: expect.stringMatching(message) }]);
