@@ -38,13 +38,13 @@ test('dragging the sphere radius handle sets the radius, without a pipeline buil
   const centre: Vec3 = [-0.45, 0.7, 0];
   const [h] = await handles(page);
   expect(h).toMatchObject({ param: 'radius', label: 'Radius' });
-  // The handle sits on the ball's surface (radius 0.55 along the diagonal), where the document says.
-  const expected = await onScreen(page, along(centre, [1, 1, 1], 0.55));
+  // The handle sits on the ball's surface (radius 0.55 along (1, 1, -1)), where the document says.
+  const expected = await onScreen(page, along(centre, [1, 1, -1], 0.55));
   expect(Math.hypot(h!.x - expected.x, h!.y - expected.y)).toBeLessThan(1.5);
 
   const builds = await pipelineBuilds(page);
   const view = await cameraState(page);
-  await drag(page, h!, [0.6, 0.65, 0.7, 0.75, 0.8].map((t) => along(centre, [1, 1, 1], t)));
+  await drag(page, h!, [0.6, 0.65, 0.7, 0.75, 0.8].map((t) => along(centre, [1, 1, -1], t)));
   await idle(page);
   const radius = (await node(page, 'Ball')).params.radius as number;
   expect(Math.abs(radius - 0.8)).toBeLessThan(0.02);
@@ -55,7 +55,7 @@ test('dragging the sphere radius handle sets the radius, without a pipeline buil
   await expect(page.getByRole('treeitem', { name: /^Ball/ })).toHaveAttribute('aria-selected', 'true');
   // The handle followed the surface out.
   const [after] = await handles(page);
-  const there = await onScreen(page, along(centre, [1, 1, 1], radius));
+  const there = await onScreen(page, along(centre, [1, 1, -1], radius));
   expect(Math.hypot(after!.x - there.x, after!.y - there.y)).toBeLessThan(1.5);
 
   await page.keyboard.press('Control+z');

@@ -141,8 +141,8 @@ const S2 = Math.SQRT1_2;
  * one (tests/ops/handles.test.ts checks it).
  */
 export const opHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
-  // On the diagonal, clear of the move gizmo's arrows.
-  sphere: [along('radius', [1, 1, 1])],
+  // Up, right and back from the default view: clear of the gizmo's arrows, and across the view rather than at it.
+  sphere: [along('radius', [1, 1, -1])],
   box: extents('halfExtents'),
   roundBox: [...extents('halfExtents'),
     // On the rounded edge between +X and +Y: the edge's corner moved in by r (1 - 1/sqrt 2) on both axes.

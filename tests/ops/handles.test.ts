@@ -101,7 +101,8 @@ describe('parameter handles', () => {
     const h = opHandles.sphere![0]!;
     const params = { radius: 0.5 };
     const k = 1 / Math.sqrt(3);
-    handlePoint(h, params).forEach((x) => expect(x).toBeCloseTo(0.5 * k, 12));
-    expect(handleValue(h, params, [0.7 * k + 0.1, 0.7 * k - 0.2, 0.7 * k + 0.1])).toBeCloseTo(0.7, 12);
+    handlePoint(h, params).forEach((x, i) => expect(x).toBeCloseTo(i === 2 ? -0.5 * k : 0.5 * k, 12));
+    // Off the line, the nearest point along it counts: (0.1, -0.2, -0.1) is at right angles to (1, 1, -1).
+    expect(handleValue(h, params, [0.7 * k + 0.1, 0.7 * k - 0.2, -0.7 * k - 0.1])).toBeCloseTo(0.7, 12);
   });
 });
