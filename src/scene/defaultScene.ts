@@ -39,6 +39,13 @@ export const defaultSceneJson = {
   render: defaultRender,
 };
 
+/** A scene with nothing in it but its root union, for building from scratch. */
+export function createEmptyScene(): SceneDocument {
+  const r = validateDocument({ ...defaultSceneJson, root: { ...defaultSceneJson.root, children: [] } });
+  if (!r.ok) throw new Error('the empty scene is invalid');
+  return r.doc;
+}
+
 export function createDefaultScene(): SceneDocument {
   const r = validateDocument(defaultSceneJson);
   if (!r.ok) throw new Error(`the default scene is invalid: ${r.errors.map((e) => `${e.path}: ${e.message}`).join('; ')}`);

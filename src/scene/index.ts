@@ -4,7 +4,7 @@ export * from './validate.ts';
 export * from './edits.ts';
 export * from './tree.ts';
 export * from './history.ts';
-export { createDefaultScene, defaultSceneJson } from './defaultScene.ts';
+export { createDefaultScene, createEmptyScene, defaultSceneJson } from './defaultScene.ts';
 export { checkParamValue } from './paramCheck.ts';
 export * from './typecheck.ts';
 export * from './modifierEdits.ts';

@@ -1,6 +1,6 @@
 /** Editor entry point. */
 import {
-  addModifier, createDefaultScene, deleteNode, formatErrors, openShareFragment, parseDocument, renameNode, setColor, setParam,
+  addModifier, createDefaultScene, createEmptyScene, deleteNode, formatErrors, openShareFragment, parseDocument, renameNode, setColor, setParam,
   setTransform, SHARE_PREFIX, validateDocument,
 } from '../scene/index.ts';
 import { App } from './app.ts';
@@ -34,6 +34,7 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
   const library = await DocumentLibrary.open();
   const dialog = new ScenesDialog(library, {
     newScene: () => app.store.load(createDefaultScene(), 'Untitled scene', 'new'),
+    emptyScene: () => app.store.load(createEmptyScene(), 'Untitled scene', 'new'),
     openEntry: async (key) => {
       if (!library) return;
       const r = await library.load(key);

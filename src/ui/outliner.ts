@@ -107,8 +107,10 @@ export class Outliner {
       twisty,
       h('span', { class: `tree-icon ${op.category}`, 'aria-hidden': 'true' }, op.category === 'combiner' ? '◆' : '●'),
       name,
-      h('span', { class: 'tree-kind' }, op.label),
+      // The kind, unless the name already says it ("Cylinder", "Cylinder copy").
+      ...(n.name.startsWith(op.label) ? [] : [h('span', { class: 'tree-kind' }, op.label)]),
     );
+    row.title = n.name === op.label ? op.label : `${n.name} (${op.label})`;
     if (!isRoot) {
       const eye = h('button', {
         class: `tree-eye${n.hidden ? ' off' : ''}`, tabindex: -1,

@@ -18,6 +18,7 @@ export interface ExampleInfo {
 
 export interface ScenesActions {
   newScene(): void;
+  emptyScene(): void;
   openEntry(key: string): Promise<void>;
   openExample(example: ExampleInfo): Promise<void>;
   /** The entry of the open document was renamed. */
@@ -97,7 +98,9 @@ export class ScenesDialog {
     const entries = await this.library.list();
     const newCard = this.card('New scene', null, 'the starter scene', () => { this.close(); this.actions.newScene(); });
     newCard.classList.add('scene-new');
-    this.mine.replaceChildren(newCard, ...entries.map((e) => this.entryCard(e)));
+    const emptyCard = this.card('Empty scene', null, 'nothing but the root: build from scratch', () => { this.close(); this.actions.emptyScene(); });
+    emptyCard.classList.add('scene-new');
+    this.mine.replaceChildren(newCard, emptyCard, ...entries.map((e) => this.entryCard(e)));
   }
 
   private entryCard(e: LibraryEntry): HTMLElement {
