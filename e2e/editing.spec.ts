@@ -142,3 +142,25 @@ test('the ? overlay lists the shortcuts; the code panel shows the WGSL with the 
   await page.getByLabel('Kind').selectOption('sphere');
   await expect(code.locator('.code-line.selected').first()).toHaveText(/^fn sphere_n6\(/);
 });
+
+test('modifiers reorder by dragging their headings; one undo step puts them back', async ({ page }) => {
+  await selectInOutliner(page, 'Ring');
+  const add = page.getByLabel('Add', { exact: true });
+  for (const kind of ['twist', 'round', 'onion']) {
+    await add.selectOption(kind);
+    await idle(page);
+  }
+  const stack = () => page.locator('.modifier .modifier-label').allTextContents();
+  expect(await stack()).toEqual(['1. Twist', '2. Round', '3. Onion']);
+  const heading = (kind: string) => page.locator(`.modifier[data-modifier="${kind}"] .modifier-heading`);
+  // Onion onto the upper half of Twist: first.
+  await heading('onion').dragTo(page.locator('.modifier[data-modifier="twist"]'), { targetPosition: { x: 40, y: 4 } });
+  await expect.poll(stack).toEqual(['1. Onion', '2. Twist', '3. Round']);
+  // Onion onto the lower half of Round: last again.
+  const round = page.locator('.modifier[data-modifier="round"]');
+  const box = (await round.boundingBox())!;
+  await heading('onion').dragTo(round, { targetPosition: { x: 40, y: box.height - 4 } });
+  await expect.poll(stack).toEqual(['1. Twist', '2. Round', '3. Onion']);
+  await page.keyboard.press('Control+z');
+  await expect.poll(stack).toEqual(['1. Onion', '2. Twist', '3. Round']);
+});

@@ -14,6 +14,8 @@ import { h } from './dom.ts';
 import { colorField, numberField, selectField, textField, vec3Field, type Field } from './fields.ts';
 import type { Store } from './store.ts';
 
+const MODIFIER_TYPE = 'application/x-isoform-modifier';
+
 type Updater = (node: SceneNode) => void;
 
 export class Inspector {
@@ -92,6 +94,46 @@ export class Inspector {
     }), (n) => n.material.color);
   }
 
+  /**
+   * Drag a modifier's heading onto another modifier to move it there (the
+   * upper half: before it, the lower: after it), as the arrow buttons do.
+   */
+  private installModifierDrag(
+    box: HTMLElement, id: string, index: number,
+    edit: (label: string, f: (d: SceneDocument) => EditResult, key: string | null) => string | null,
+  ): void {
+    const heading = box.querySelector<HTMLElement>('.modifier-heading')!;
+    heading.draggable = true;
+    heading.addEventListener('dragstart', (e) => {
+      e.dataTransfer?.setData(MODIFIER_TYPE, String(index));
+      if (e.dataTransfer) e.dataTransfer.effectAllowed = 'move';
+      box.classList.add('dragging');
+    });
+    heading.addEventListener('dragend', () => box.classList.remove('dragging'));
+    const target = (e: DragEvent) => {
+      const r = box.getBoundingClientRect();
+      return e.clientY - r.top < r.height / 2 ? index : index + 1;
+    };
+    box.addEventListener('dragover', (e) => {
+      if (!e.dataTransfer?.types.includes(MODIFIER_TYPE)) return;
+      e.preventDefault();
+      const before = target(e) === index;
+      box.classList.toggle('drop-before', before);
+      box.classList.toggle('drop-after', !before);
+    });
+    box.addEventListener('dragleave', () => box.classList.remove('drop-before', 'drop-after'));
+    box.addEventListener('drop', (e) => {
+      box.classList.remove('drop-before', 'drop-after');
+      const from = Number(e.dataTransfer?.getData(MODIFIER_TYPE));
+      if (!e.dataTransfer?.types.includes(MODIFIER_TYPE) || !Number.isInteger(from)) return;
+      e.preventDefault();
+      // Moving down, the slot shifts up by the entry taken out.
+      let to = target(e);
+      if (to > from) to -= 1;
+      if (to !== from) edit('Move modifier', (d) => moveModifier(d, id, from, to - from), null);
+    });
+  }
+
   /** The modifier stack: each entry with its parameters, move and remove buttons, then an Add menu. */
   private buildModifiers(
     node: SceneNode,
@@ -117,6 +159,7 @@ export class Inspector {
           button('↓', 'Move down', () => edit('Move modifier', (d) => moveModifier(d, id, i, 1), null), i === node.modifiers.length - 1),
           button('✕', `Remove ${mod.label}`, () => edit(`Remove ${mod.label}`, (d) => removeModifier(d, id, i), null))));
       if (!applied.has(i)) box.append(h('p', { class: 'modifier-note' }, 'Skipped: it does not fit the field here (see Diagnostics).'));
+      this.installModifierDrag(box, id, i, edit);
       this.root.append(box);
       for (const decl of mod.params) {
         const set = (v: ParamValue) => edit(`Set ${mod.label} ${decl.label}`, (d) => setModifierParam(d, id, i, decl.name, v), `${id}:m${i}:${decl.name}`);
