@@ -27,8 +27,8 @@ export interface LiveHandle {
   readonly paramDecl: ParamDecl;
   /** World position. */
   readonly world: Vector3;
-  /** World position of the line's or circle's origin (what the guide line starts from). */
-  readonly anchor: Vector3;
+  /** The guide drawn with it (world points of a polyline): the line it slides on up to it, or the dial's arc. */
+  readonly guide: readonly Vector3[];
   readonly label: string;
 }
 
@@ -60,6 +60,21 @@ function dotTexture(): CanvasTexture | null {
   g.strokeStyle = '#111';
   g.stroke();
   return new CanvasTexture(c);
+}
+
+/**
+ * The guide of a handle in the node's frame: a linear handle's line from its
+ * origin, a dial's spoke at zero and its arc round to the value (a full turn
+ * at most; past that the ring is closed).
+ */
+function guideOf(decl: HandleDecl, params: ParamValues): HandleVec[] {
+  if (decl.type === 'point') return [];
+  if (decl.type === 'linear') return [handleLine(decl, params).origin, handlePoint(decl, params)];
+  const c = handleCircle(decl, params);
+  const turn = Math.max(-2 * Math.PI, Math.min(2 * Math.PI, (handleCurrent(decl, params) as number) * (decl.per ?? 1) * Math.PI / 180));
+  const at = (a: number): HandleVec => [0, 1, 2].map((i) => c.origin[i]! + c.radius * (c.from[i]! * Math.cos(a) + c.toward[i]! * Math.sin(a))) as unknown as HandleVec;
+  const steps = Math.max(2, Math.ceil(Math.abs(turn) / 0.1));
+  return [c.origin, at(0), ...Array.from({ length: steps }, (_, k) => at((turn * (k + 1)) / steps))];
 }
 
 export class ParamHandles {
@@ -142,12 +157,11 @@ export class ParamHandles {
       if (decl.visible && !decl.visible(params)) return;
       const paramDecl = findParam({ params: decls }, decl.param);
       if (!paramDecl) return;
-      const anchor = decl.type === 'linear' ? handleLine(decl, params).origin : decl.type === 'angle' ? handleCircle(decl, params).origin : handlePoint(decl, params);
       const component = decl.type === 'linear' && decl.component !== undefined ? ` ${'XYZ'[decl.component]}` : '';
       out.push({
         decl, modifier, paramDecl, label: `${owner}${paramDecl.label}${component}`,
         world: new Vector3(...handlePoint(decl, params)).applyMatrix4(m),
-        anchor: new Vector3(...anchor).applyMatrix4(m),
+        guide: guideOf(decl, params).map((p) => new Vector3(...p).applyMatrix4(m)),
       });
     };
     const op = getOp(node.kind);
@@ -194,8 +208,8 @@ export class ParamHandles {
       s.scale.set(size, size, 1);
       const line = lines[i];
       if (line) {
-        line.geometry.setAttribute('position', new Float32BufferAttribute([...l.anchor.toArray(), ...l.world.toArray()], 3));
-        line.visible = l.decl.type !== 'point';
+        line.geometry.setAttribute('position', new Float32BufferAttribute(l.guide.flatMap((p) => p.toArray()), 3));
+        line.visible = l.guide.length > 1;
       }
     });
     this.redraw();
