@@ -9,6 +9,17 @@ export default defineConfig({
   server: { host: 'localhost' },
   preview: { host: 'localhost' },
   plugins: [
+    // The dev server serves the viewer element from source where the build puts its library file.
+    {
+      name: 'isoform-viewer-dev',
+      apply: 'serve',
+      configureServer(server) {
+        server.middlewares.use((req, _res, next) => {
+          if (req.url === '/viewer/isoform-viewer.js') req.url = '/src/viewer/index.ts';
+          next();
+        });
+      },
+    },
     // Offline: a service worker precaches everything the editor needs; a new
     // version waits until the person chooses to reload (src/ui/offline.ts).
     VitePWA({

@@ -59,6 +59,83 @@ interface Program {
   pick?: Promise<{ pipeline: GPUComputePipeline; bindGroup: GPUBindGroup }>;
 }
 
+/**
+ * Layouts and compiled pipelines for one device and canvas format. Every
+ * renderer has one; renderers that share one (the viewer element's, on one
+ * page) share the layouts and, when `shared`, compile each distinct shader
+ * once: the second viewer of a scene structure reuses the first one's pipeline.
+ */
+export class PipelineCache {
+  /** Shader modules and pipelines actually compiled (cache hits not counted). */
+  builds = 0;
+  readonly bindGroupLayout: GPUBindGroupLayout;
+  readonly pipelineLayout: GPUPipelineLayout;
+  readonly pickLayout: GPUBindGroupLayout;
+  readonly pickPipelineLayout: GPUPipelineLayout;
+  private readonly entries = new Map<string, Promise<{ module: GPUShaderModule; pipeline: GPURenderPipeline }>>();
+
+  constructor(readonly device: GPUDevice, readonly format: GPUTextureFormat, readonly shared = false) {
+    this.bindGroupLayout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
+      ],
+    });
+    this.pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.bindGroupLayout] });
+    this.pickLayout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'read-only-storage' } },
+        { binding: 2, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'storage' } },
+      ],
+    });
+    this.pickPipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.pickLayout] });
+  }
+
+  /**
+   * The module and render pipeline for a scene module's source (the
+   * raymarcher is appended here). Rejects with ShaderCompileError, whose
+   * lines are counted in the scene module or the raymarcher.
+   */
+  pipeline(sceneSource: string, label: string): Promise<{ module: GPUShaderModule; pipeline: GPURenderPipeline }> {
+    const hit = this.shared ? this.entries.get(sceneSource) : undefined;
+    if (hit) return hit;
+    const built = this.compile(sceneSource, label);
+    if (this.shared) {
+      this.entries.set(sceneSource, built);
+      // A failure is not kept: the next try compiles again.
+      built.catch(() => this.entries.delete(sceneSource));
+    }
+    return built;
+  }
+
+  private async compile(sceneSource: string, label: string): Promise<{ module: GPUShaderModule; pipeline: GPURenderPipeline }> {
+    const code = `${sceneSource}\n${raymarchWgsl}`;
+    const sceneLines = sceneSource.split('\n').length;
+    const module = this.device.createShaderModule({ code, label });
+    const info = await module.getCompilationInfo();
+    const errors = info.messages.filter((m) => m.type === 'error');
+    if (errors.length > 0) {
+      const messages = errors.map((m) => ({
+        line: m.lineNum <= sceneLines ? m.lineNum : m.lineNum - sceneLines,
+        column: m.linePos,
+        message: m.message,
+        inScene: m.lineNum <= sceneLines,
+      }));
+      const where = (m: ShaderMessage) => `${m.inScene ? 'scene' : 'raymarcher'} ${m.line}:${m.column}`;
+      throw new ShaderCompileError(`WGSL compile error: ${messages.map((m) => `${where(m)} ${m.message}`).join('; ')}`, messages);
+    }
+    const pipeline = await this.device.createRenderPipelineAsync({
+      layout: this.pipelineLayout,
+      vertex: { module, entryPoint: 'vs_main' },
+      fragment: { module, entryPoint: 'fs_main', targets: [{ format: this.format }] },
+      primitive: { topology: 'triangle-list' },
+    });
+    this.builds++;
+    return { module, pipeline };
+  }
+}
+
 /** What a pick found: the pick id (0: nothing) and the ray distance, for the program with `key`. */
 export interface PickResult {
   readonly id: number;
@@ -76,8 +153,7 @@ export class Renderer {
   private readonly context: GPUCanvasContext;
   private readonly frameBuffer: GPUBuffer;
   private readonly frameData = new Float32Array(FRAME_UNIFORM_BYTES / 4);
-  private readonly bindGroupLayout: GPUBindGroupLayout;
-  private readonly pipelineLayout: GPUPipelineLayout;
+  private readonly cache: PipelineCache;
   private current: Program | null = null;
   private pendingKey: string | null = null;
   private pendingValues: Float32Array | null = null;
@@ -85,33 +161,18 @@ export class Renderer {
   private frameRequested = false;
   private swapStartedAt = 0;
   private building: Promise<void> = Promise.resolve();
-  private readonly pickLayout: GPUBindGroupLayout;
-  private readonly pickPipelineLayout: GPUPipelineLayout;
   private readonly pickIo: GPUBuffer;
   private readonly pickRead: GPUBuffer;
   private picking: Promise<unknown> = Promise.resolve();
 
-  constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat) {
+  /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
+  constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat, cache?: PipelineCache) {
     const context = canvas.getContext('webgpu');
     if (!context) throw new Error('could not get a WebGPU context from the canvas');
     this.context = context;
     context.configure({ device, format, alphaMode: 'opaque' });
+    this.cache = cache ?? new PipelineCache(device, format);
     this.frameBuffer = device.createBuffer({ size: FRAME_UNIFORM_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-    this.bindGroupLayout = device.createBindGroupLayout({
-      entries: [
-        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
-      ],
-    });
-    this.pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.bindGroupLayout] });
-    this.pickLayout = device.createBindGroupLayout({
-      entries: [
-        { binding: 0, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'read-only-storage' } },
-        { binding: 2, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'storage' } },
-      ],
-    });
-    this.pickPipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.pickLayout] });
     this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });
     this.pickRead = device.createBuffer({ size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST, label: 'pick readback' });
     this.setHighlight([]);
@@ -164,28 +225,8 @@ export class Renderer {
     if (generation !== this.buildGeneration) return;
     const startedAt = performance.now();
     const sceneSource = this.sourceTransform ? this.sourceTransform(scene.wgsl) : scene.wgsl;
-    const code = `${sceneSource}\n${raymarchWgsl}`;
-    const sceneLines = sceneSource.split('\n').length;
-    const module = this.device.createShaderModule({ code, label: `scene ${scene.structureKey.slice(0, 40)}` });
-    const info = await module.getCompilationInfo();
-    const errors = info.messages.filter((m) => m.type === 'error');
     try {
-      if (errors.length > 0) {
-        const messages = errors.map((m) => ({
-          line: m.lineNum <= sceneLines ? m.lineNum : m.lineNum - sceneLines,
-          column: m.linePos,
-          message: m.message,
-          inScene: m.lineNum <= sceneLines,
-        }));
-        const where = (m: ShaderMessage) => `${m.inScene ? 'scene' : 'raymarcher'} ${m.line}:${m.column}`;
-        throw new ShaderCompileError(`WGSL compile error: ${messages.map((m) => `${where(m)} ${m.message}`).join('; ')}`, messages);
-      }
-      const pipeline = await this.device.createRenderPipelineAsync({
-        layout: this.pipelineLayout,
-        vertex: { module, entryPoint: 'vs_main' },
-        fragment: { module, entryPoint: 'fs_main', targets: [{ format: this.format }] },
-        primitive: { topology: 'triangle-list' },
-      });
+      const { module, pipeline } = await this.cache.pipeline(sceneSource, `scene ${scene.structureKey.slice(0, 40)}`);
       if (generation !== this.buildGeneration) return; // a newer structure superseded this one
       this.stats.pipelineBuilds++;
       const values = this.device.createBuffer({
@@ -194,7 +235,7 @@ export class Renderer {
         label: 'scene values',
       });
       const bindGroup = this.device.createBindGroup({
-        layout: this.bindGroupLayout,
+        layout: this.cache.bindGroupLayout,
         entries: [
           { binding: 0, resource: { buffer: this.frameBuffer } },
           { binding: 1, resource: { buffer: values } },
@@ -260,12 +301,12 @@ export class Renderer {
       const program = this.current;
       if (!program) return null;
       program.pick ??= this.device.createComputePipelineAsync({
-        layout: this.pickPipelineLayout,
+        layout: this.cache.pickPipelineLayout,
         compute: { module: program.module, entryPoint: 'cs_pick' },
       }).then((pipeline) => ({
         pipeline,
         bindGroup: this.device.createBindGroup({
-          layout: this.pickLayout,
+          layout: this.cache.pickLayout,
           entries: [
             { binding: 0, resource: { buffer: this.frameBuffer } },
             { binding: 1, resource: { buffer: program.values } },
@@ -313,8 +354,31 @@ export class Renderer {
     this.requestRender();
   }
 
+  private pausedFrame = false;
+  private _paused = false;
+
+  /**
+   * While paused (off screen, a hidden tab) no frame is drawn; a frame
+   * requested meanwhile is drawn on resuming.
+   */
+  get paused(): boolean {
+    return this._paused;
+  }
+
+  set paused(on: boolean) {
+    this._paused = on;
+    if (!on && this.pausedFrame) {
+      this.pausedFrame = false;
+      this.requestRender();
+    }
+  }
+
   /** Schedules one frame on the next animation frame (several requests make one frame). */
   requestRender(): void {
+    if (this._paused) {
+      this.pausedFrame = true;
+      return;
+    }
     if (this.frameRequested) return;
     this.frameRequested = true;
     requestAnimationFrame(() => {
@@ -370,6 +434,17 @@ export class Renderer {
     const w = width / scale, h = height / scale;
     ctx.drawImage(this.canvas, (sw - w) / 2, (sh - h) / 2, w, h, 0, 0, width, height);
     return out.toDataURL('image/jpeg', 0.85);
+  }
+
+  /** Releases this renderer's buffers and its canvas (the shared cache stays); it draws no more. */
+  destroy(): void {
+    this.buildGeneration++;
+    this.current?.values.destroy();
+    this.current = null;
+    this.frameBuffer.destroy();
+    this.pickIo.destroy();
+    this.pickRead.destroy();
+    this.context.unconfigure();
   }
 
   /** Resolves when the GPU has finished all submitted work. */
