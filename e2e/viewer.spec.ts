@@ -7,6 +7,9 @@
 import { expect, test, type Page } from '@playwright/test';
 import { pixelDifference } from './helpers.ts';
 
+// The editor's service worker would answer the made-up pages these tests route themselves.
+test.use({ serviceWorkers: 'block' });
+
 type Viewer = HTMLElement & { isLoaded: boolean; setValue(id: string, p: string, v: unknown): boolean; document: unknown; values: Record<string, Record<string, unknown>> };
 
 const loaded = (page: Page, id: string) => page.waitForFunction((id) => (document.getElementById(id) as Viewer | null)?.isLoaded === true, id, { timeout: 60_000 });
@@ -65,7 +68,7 @@ test('the host page slider changes the second viewer through values only; the fi
   const refused = await page.evaluate(() => {
     const v = document.getElementById('second') as Viewer;
     const errors: string[] = [];
-    v.addEventListener('error', (e) => errors.push(`${(e as CustomEvent).detail.type}: ${(e as CustomEvent).detail.message}`));
+    v.addEventListener('error', (e) => errors.push(`${(e as unknown as CustomEvent).detail.type}: ${(e as unknown as CustomEvent).detail.message}`));
     return { negative: v.setValue('n3', 'radius', -1), structural: v.setValue('n9', 'kernel', 'cubic'), errors };
   });
   expect(refused.negative).toBe(false);
@@ -83,7 +86,7 @@ test('a broken viewer fires error and shows its fallback while the others keep r
       const v = document.createElement('isoform-viewer') as Viewer;
       v.setAttribute('loading', 'eager');
       v.innerHTML = '<p slot="fallback">No scene here</p>';
-      v.addEventListener('error', (e) => done(`${(e as CustomEvent).detail.type}: ${(e as CustomEvent).detail.message}`));
+      v.addEventListener('error', (e) => done(`${(e as unknown as CustomEvent).detail.type}: ${(e as unknown as CustomEvent).detail.message}`));
       v.addEventListener('load', () => done('loaded'));
       setup(v);
       document.querySelector('main')!.prepend(v);
@@ -131,4 +134,31 @@ test("the page works under Content-Security-Policy script-src 'self'", async ({ 
   expect(await page.evaluate(() => (window as unknown as { inlineScriptRan?: boolean }).inlineScriptRan)).toBeUndefined();
   expect(violations.filter((v) => !/inline script/i.test(v))).toEqual([]);
   expect(violations.some((v) => /inline script/i.test(v))).toBe(true);
+});
+
+test("the editor's Embed action gives a snippet with the scene inline or as a file, and a live preview", async ({ page }) => {
+  page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
+  await page.goto('/');
+  await page.waitForFunction(() => '__isoform' in window);
+  await page.getByRole('button', { name: 'Embed' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Embed' });
+  await expect(dialog).toBeVisible();
+  const code = dialog.getByLabel('Embed code');
+  await expect(code).toHaveValue(/<script type="module" src="http:\/\/localhost:4173\/viewer\/isoform-viewer\.js"><\/script>/);
+  const inline = await code.inputValue();
+  const json = /<script type="application\/json">(.*)<\/script>/.exec(inline)![1]!;
+  const embedded = JSON.parse(json) as { root: { children: { name: string }[] } };
+  expect(embedded.root.children.map((c) => c.name)).toEqual(['Ground', 'Blob', 'Ring']);
+  // The preview is a viewer of the open scene.
+  await page.waitForFunction(() => (document.querySelector('.embed-preview') as Viewer | null)?.isLoaded === true, null, { timeout: 60_000 });
+  await dialog.getByLabel(/Scene as a file/).check();
+  await expect(code).toHaveValue(/<isoform-viewer src="untitled-scene\.json" alt="Untitled scene"/);
+  const download = page.waitForEvent('download');
+  await dialog.getByRole('button', { name: 'Download the scene file' }).click();
+  expect((await download).suggestedFilename()).toBe('untitled-scene.json');
+
+  // The inline snippet works on a page of its own, served from this origin.
+  await page.route('**/embed-test.html', (route) => route.fulfill({ contentType: 'text/html', body: `<!doctype html><body>${inline}</body>` }));
+  await page.goto('/embed-test.html');
+  await page.waitForFunction(() => (document.querySelector('isoform-viewer') as Viewer | null)?.isLoaded === true, null, { timeout: 60_000 });
 });

@@ -16,6 +16,7 @@ import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { h } from './dom.ts';
 import { Vector3 } from 'three';
 import { Gizmo, worldMatrix } from './gizmo.ts';
+import { EmbedDialog } from './embed.ts';
 import { SceneFiles } from './files.ts';
 import { ParamHandles } from './handles.ts';
 import { Inspector } from './inspector.ts';
@@ -53,6 +54,7 @@ export class App {
   readonly cull = new URLSearchParams(location.search).has('cull');
   private breakNextBuild = false;
   readonly files: SceneFiles;
+  private embedDialog: EmbedDialog | null = null;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
     this.store = new Store(doc);
@@ -74,6 +76,7 @@ export class App {
       scenes: () => this.showScenes?.(),
       exportShader: (target) => this.exportShader(target),
       shareLink: () => void this.shareLink(),
+      embed: () => (this.embedDialog ??= new EmbedDialog(this.store)).open(),
       open: () => void this.files.open(),
       save: (as) => void (as ? this.files.saveAs() : this.files.save()),
       deleteSelection: () => this.deleteSelection(),

@@ -12,6 +12,7 @@ export interface ToolbarActions {
   scenes(): void;
   exportShader(target: ExportTarget): void;
   shareLink(): void;
+  embed(): void;
   open(): void;
   save(as: boolean): void;
   deleteSelection(): void;
@@ -98,6 +99,8 @@ export class Toolbar {
     this.saveButton.addEventListener('click', (e) => actions.save(e.shiftKey));
     const shareButton = h('button', { class: 'button', title: 'Copy a link that opens this scene (no server involved)' }, 'Share link');
     shareButton.addEventListener('click', () => actions.shareLink());
+    const embedButton = h('button', { class: 'button', title: 'HTML that plays this scene on any page (<isoform-viewer>)' }, 'Embed');
+    embedButton.addEventListener('click', () => actions.embed());
 
     const view = h('select', { 'aria-label': 'Debug view', class: 'select' },
       ...debugViews.map((v) => h('option', { value: v.value }, v.label)));
@@ -108,7 +111,7 @@ export class Toolbar {
       h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
       this.deleteButton, this.undoButton, this.redoButton,
       h('span', { class: 'spacer' }),
-      scenesButton, openButton, this.saveButton, shareButton,
+      scenesButton, openButton, this.saveButton, shareButton, embedButton,
       exportTo,
     );
     this.viewControl = h('label', { class: 'inline-label viewport-view' }, 'View ', view);

@@ -10,3 +10,9 @@ export { IsoformViewer, viewerStats, type ViewerErrorDetail, type ViewerErrorTyp
 if (typeof customElements !== 'undefined' && !customElements.get('isoform-viewer')) {
   customElements.define('isoform-viewer', IsoformViewer);
 }
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'isoform-viewer': IsoformViewer;
+  }
+}
