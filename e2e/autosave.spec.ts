@@ -98,7 +98,7 @@ test('a share link opens its scene in a fresh editor, keeping the work it replac
   await idle(mine);
   await expect(mine.locator('.diagnostics')).toContainText('your previous work is kept in Scenes as "Untitled scene"');
   await mine.getByRole('button', { name: 'Scenes' }).click();
-  await expect(mine.getByRole('list', { name: 'Your scenes' }).getByRole('listitem')).toHaveText([/New scene/, /Shared scene.*open/, /Untitled scene/]);
+  await expect(mine.getByRole('list', { name: 'Your scenes' }).getByRole('listitem')).toHaveText([/New scene/, /Empty scene/, /Shared scene.*open/, /Untitled scene/]);
   await mine.keyboard.press('Escape');
 
   // A link cut short changes nothing and says so.

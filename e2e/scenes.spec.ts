@@ -56,7 +56,7 @@ test('several scenes are kept: each has its own entry and thumbnail; switch, ren
   await page.getByRole('list', { name: 'Examples' }).getByRole('button', { name: 'Open Hello SDF', exact: true }).click();
   await idle(page);
   await page.getByRole('button', { name: 'Scenes' }).click();
-  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Hello SDF.*open/, /Untitled scene/]);
+  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Empty scene/, /Hello SDF.*open/, /Untitled scene/]);
   await expect(yours(page).getByRole('listitem', { name: 'Hello SDF' }).locator('img')).toHaveAttribute('src', /^data:image\/jpeg/);
   await yours(page).getByRole('button', { name: 'Open Untitled scene' }).click();
   await expect(page.locator('.brand')).toHaveText('Isoform Untitled scene');
@@ -84,14 +84,14 @@ test('several scenes are kept: each has its own entry and thumbnail; switch, ren
   await expect(yours(page).getByRole('listitem', { name: 'Hello SDF' })).toBeVisible();
   page.once('dialog', (d) => void d.accept());
   await yours(page).getByRole('button', { name: 'Delete Hello SDF' }).click();
-  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /My blob/]);
+  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Empty scene/, /My blob/]);
 
   // A new scene is the starter scene, in an entry of its own once it changes.
   await yours(page).getByRole('button', { name: 'Open New scene' }).click();
   await expect(page.locator('.brand')).toHaveText('Isoform Untitled scene');
   expect(await ballRadius(page)).toBe(0.55);
   await page.getByRole('button', { name: 'Scenes' }).click();
-  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Untitled scene.*open/, /My blob/]);
+  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Empty scene/, /Untitled scene.*open/, /My blob/]);
   await page.keyboard.press('Escape');
   await idle(page);
 });
@@ -116,5 +116,5 @@ test('a version-1 database is upgraded: its autosaved document opens and joins t
   expect(await ballRadius(page)).toBe(0.44);
   await expect(page.locator('.brand')).toHaveText('Isoform Autosaved scene');
   await page.getByRole('button', { name: 'Scenes' }).click();
-  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Autosaved scene.*open/]);
+  await expect(yours(page).getByRole('listitem')).toHaveText([/New scene/, /Empty scene/, /Autosaved scene.*open/]);
 });
