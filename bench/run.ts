@@ -3,7 +3,9 @@
  *  - codegen (Node): lower + print time for scenes of 10, 100 and 1000 nodes, and packValues time;
  *  - editor (Chromium): median frame time at a fixed size for standard scenes, and the time from
  *    a structural edit to the first frame drawn with the new pipeline;
- *  - picking (Chromium): click-to-node latency of a viewport pick (the first builds the pick pipeline).
+ *  - picking (Chromium): click-to-node latency of a viewport pick (the first builds the pick pipeline);
+ *  - lighting (Chromium): frame time with shadows and occlusion off and on, and at the reduced
+ *    resolution used while the camera moves against full resolution.
  */
 import { spawn } from 'node:child_process';
 import { chromium } from 'playwright-core';
@@ -52,6 +54,7 @@ async function benchEditor(): Promise<void> {
     const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
     for (const cull of [false, true]) await benchScenes(browser, cull);
     await benchPicking(browser);
+    await benchLighting(browser);
     await browser.close();
   } finally {
     if (server.pid) process.kill(-server.pid);
@@ -123,6 +126,37 @@ async function benchPicking(browser: Awaited<ReturnType<typeof chromium.launch>>
     }, json);
     console.log(`  ${name.padEnd(24)} first pick ${ms(r.first)}, then ${ms(r.median)}`);
   }
+  await page.close();
+}
+
+/** Frame times of the default scene with shadows and occlusion off / on, and reduced resolution against full. */
+async function benchLighting(browser: Awaited<ReturnType<typeof chromium.launch>>): Promise<void> {
+  const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
+  await page.goto('http://localhost:4174/');
+  await page.waitForFunction(() => '__isoform' in window);
+  console.log('lighting and interaction (Chromium, default scene, median of 8 frames, one run)');
+  const base = JSON.parse(serializeDocument(createDefaultScene()));
+  const frame = (render: Record<string, unknown>, interacting: boolean) => page.evaluate(async ([text, moving]) => {
+    const h = (window as any).__isoform; // eslint-disable-line
+    h.load(JSON.parse(text as string));
+    await h.idle();
+    if (moving) h.app.setInteracting(true);
+    await new Promise((r) => requestAnimationFrame(r));
+    const c = h.app.renderer.canvas as HTMLCanvasElement;
+    const size = `${c.width}x${c.height}`;
+    const times = (await h.timeFrames(9)).slice(1) as number[];
+    if (moving) h.app.setInteracting(false);
+    times.sort((a, b) => a - b);
+    return { frame: times[Math.floor(times.length / 2)]!, size };
+  }, [JSON.stringify({ ...base, render: { ...base.render, ...render } }), interacting] as const);
+  const off = await frame({ shadows: false, ambientOcclusion: false }, false);
+  const shadows = await frame({ shadows: true, ambientOcclusion: false }, false);
+  const both = await frame({ shadows: true, ambientOcclusion: true }, false);
+  console.log(`  shadows and occlusion off    ${ms(off.frame)} (canvas ${off.size})`);
+  console.log(`  shadows on, occlusion off    ${ms(shadows.frame)} (${(shadows.frame / off.frame).toFixed(2)}x)`);
+  console.log(`  shadows and occlusion on     ${ms(both.frame)} (${(both.frame / off.frame).toFixed(2)}x)`);
+  const moving = await frame({}, true);
+  console.log(`  while moving (canvas ${moving.size}) ${ms(moving.frame)}: ${(both.frame / moving.frame).toFixed(2)}x faster than full resolution`);
   await page.close();
 }
 

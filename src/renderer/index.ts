@@ -1,4 +1,4 @@
 /** Public surface of the renderer. */
 export * from './renderer.ts';
 export * from './gpu.ts';
-export { raymarchWgsl, FRAME_UNIFORM_BYTES } from './raymarchShader.ts';
+export { raymarchWgsl, FRAME_UNIFORM_BYTES, DEBUG_VIEWS, SHADOW_STEPS, AO_TAPS } from './raymarchShader.ts';

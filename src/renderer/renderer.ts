@@ -7,7 +7,9 @@
  * that fails leaves the current program in place and reports the error.
  */
 import type { CompiledScene } from '../codegen/index.ts';
-import { FRAME_HIGHLIGHT_OFFSET, FRAME_UNIFORM_BYTES, HIGHLIGHT_RANGES, raymarchWgsl } from './raymarchShader.ts';
+import {
+  FRAME_HIGHLIGHT_OFFSET, FRAME_OVERLAY_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, HIGHLIGHT_RANGES, raymarchWgsl,
+} from './raymarchShader.ts';
 
 export interface ShaderMessage {
   readonly line: number;
@@ -36,8 +38,23 @@ export interface MarchSettings {
   readonly hitEpsilon: number;
   readonly lightDirection: readonly [number, number, number];
   readonly background: readonly [number, number, number];
-  /** 0 shaded, 1 normals, 2 step count. */
+  /** A value of DEBUG_VIEWS (0 shaded). */
   readonly debugView: number;
+  /** Soft shadows from the key light, and their sharpness k (larger: harder). Default on, 8. */
+  readonly shadows?: boolean;
+  readonly shadowSoftness?: number;
+  /** Ambient occlusion and its strength 0..1. Default on, 1. */
+  readonly ambientOcclusion?: boolean;
+  readonly aoStrength?: number;
+  /** Multiplies the light before gamma. Default 1. */
+  readonly exposure?: number;
+  /** Fog density towards the sky (0: none). Default 0.0008. */
+  readonly fog?: number;
+  /** World-space grid lines over any view, every `gridSpacing` units. */
+  readonly grid?: boolean;
+  readonly gridSpacing?: number;
+  /** The distance-slice view's plane (unit normal, offset along it) and contour spacing. */
+  readonly slice?: { readonly normal: readonly [number, number, number]; readonly offset: number; readonly spacing: number };
 }
 
 export interface RendererStats {
@@ -340,6 +357,12 @@ export class Renderer {
     this.frameData.set([...s.lightDirection, 0], 20);
     this.frameData.set([...s.background, 1], 24);
     this.frameData.set([s.maxSteps, s.maxDistance, s.hitEpsilon, s.debugView], 32);
+    const shadows = s.shadows ?? true, ao = s.ambientOcclusion ?? true;
+    this.frameData.set([shadows ? Math.max(0.5, s.shadowSoftness ?? 8) : 0, ao ? Math.max(0, s.aoStrength ?? 1) : 0, s.exposure ?? 1, s.fog ?? 0.0008], FRAME_SHADING_OFFSET);
+    const slice = s.slice ?? { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
+    this.frameData.set([s.grid ? 1 : 0, s.gridSpacing ?? 1, slice.spacing, 0], FRAME_OVERLAY_OFFSET);
+    const len = Math.hypot(...slice.normal) || 1;
+    this.frameData.set([slice.normal[0] / len, slice.normal[1] / len, slice.normal[2] / len, slice.offset], FRAME_SLICE_OFFSET);
     this.requestRender();
   }
 

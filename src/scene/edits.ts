@@ -6,7 +6,8 @@
 import { defaultParams, findParam, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
 import { checkParamValue } from './paramCheck.ts';
 import { findNode, findParent, mapNode, nextNodeId } from './tree.ts';
-import { identityTransform, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
+import { identityTransform, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
+import { validateRender } from './validate.ts';
 
 export type EditResult =
   | { readonly ok: true; readonly doc: SceneDocument }
@@ -56,6 +57,14 @@ export function setColor(doc: SceneDocument, id: string, color: Vec3): EditResul
     if (!color.every((c) => c >= 0 && c <= 1)) return 'Colour components must be between 0 and 1';
     return { ...n, material: { ...n.material, color } };
   });
+}
+
+/** Changes render settings (values only: no rebuild); a value out of range is refused with its reason. */
+export function setRender(doc: SceneDocument, changes: Partial<RenderSettings>): EditResult {
+  const r = validateRender({ ...doc.render, ...changes });
+  if (!r.ok) return fail(r.errors.map((e) => `${e.path.replace(/^render\./, '')}: ${e.message}`).join('; '));
+  if (JSON.stringify(r.render) === JSON.stringify(doc.render)) return { ok: true, doc };
+  return { ok: true, doc: { ...doc, render: r.render } };
 }
 
 /** Hides or shows nodes (and so their subtrees) as one edit; the root is always shown. */

@@ -9,6 +9,9 @@ export type MigrationSteps = Readonly<Record<number, (doc: Json) => Json>>;
 const steps: MigrationSteps = {
   // Version 2 added the optional `hidden` flag on nodes: a version-1 node is shown, which is what its absence means.
   1: (doc) => doc,
+  // Version 3 added render settings (shadows, occlusion, exposure, fog) and the camera's projection;
+  // a file without them gets the defaults, which draw as version 2 did apart from the occlusion.
+  2: (doc) => doc,
 };
 
 /**

@@ -49,13 +49,15 @@ export function sceneSchema(): Schema {
       root: { $ref: '#/$defs/node' },
       camera: {
         type: 'object', additionalProperties: false, required: ['position', 'target', 'fov'],
-        properties: { position: vec3(), target: vec3(), fov: num(1, 170) },
+        properties: { position: vec3(), target: vec3(), fov: num(1, 170), projection: { enum: ['perspective', 'orthographic'] } },
       },
       render: {
         type: 'object', additionalProperties: false,
         properties: {
           maxSteps: num(1, 2048), maxDistance: num(0.1, 1e5), hitEpsilon: num(1e-7, 0.1),
           lightDirection: vec3(), background: vec3(0, 1),
+          shadows: { type: 'boolean' }, shadowSoftness: num(2, 64), ambientOcclusion: { type: 'boolean' }, aoStrength: num(0, 1),
+          exposure: num(0.05, 20), fog: num(0, 1),
         },
       },
     },

@@ -1,5 +1,5 @@
 /**
- * The scene document, format "isoform-scene" version 2 (docs/scene-format.md).
+ * The scene document, format "isoform-scene" version 3 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
  */
 import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
@@ -7,7 +7,7 @@ import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 2;
+export const CURRENT_VERSION = 3;
 
 export interface Transform {
   readonly position: Vec3;
@@ -47,8 +47,14 @@ export interface SceneNode {
 export interface CameraState {
   readonly position: Vec3;
   readonly target: Vec3;
-  /** Vertical field of view in degrees. */
+  /** Vertical field of view in degrees (perspective). */
   readonly fov: number;
+  /**
+   * Perspective or orthographic (version 3). Orthographic shows the height
+   * the perspective view has at the target's distance, so switching keeps
+   * the framing.
+   */
+  readonly projection: 'perspective' | 'orthographic';
 }
 
 export interface RenderSettings {
@@ -59,6 +65,16 @@ export interface RenderSettings {
   /** Direction towards the key light. */
   readonly lightDirection: Vec3;
   readonly background: Vec3;
+  /** Soft shadows from the key light, and their sharpness k (2 soft .. 64 hard). Version 3. */
+  readonly shadows: boolean;
+  readonly shadowSoftness: number;
+  /** Ambient occlusion, and its strength 0..1. Version 3. */
+  readonly ambientOcclusion: boolean;
+  readonly aoStrength: number;
+  /** Multiplies the light before the display curve. Version 3. */
+  readonly exposure: number;
+  /** Fog density towards the sky with distance squared (0: none). Version 3. */
+  readonly fog: number;
 }
 
 export interface SceneDocument {
@@ -73,8 +89,9 @@ export const identityTransform: Transform = Object.freeze({
   position: [0, 0, 0] as Vec3, rotation: [0, 0, 0] as Vec3, scale: 1,
 });
 
-export const defaultCamera: CameraState = { position: [3.2, 2.4, 4.2], target: [0, 0.4, 0], fov: 45 };
+export const defaultCamera: CameraState = { position: [3.2, 2.4, 4.2], target: [0, 0.4, 0], fov: 45, projection: 'perspective' };
 
 export const defaultRender: RenderSettings = {
   maxSteps: 128, maxDistance: 60, hitEpsilon: 0.0005, lightDirection: [0.5, 0.8, 0.3], background: [0.62, 0.7, 0.8],
+  shadows: true, shadowSoftness: 8, ambientOcclusion: true, aoStrength: 1, exposure: 1, fog: 0.0008,
 };

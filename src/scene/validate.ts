@@ -183,12 +183,17 @@ function checkCamera(c: Checker, v: unknown, path: string): CameraState | null {
   if (v === undefined) return defaultCamera;
   const o = c.object(v, path);
   if (!o) return null;
-  c.unknownKeys(o, ['position', 'target', 'fov'], path);
+  c.unknownKeys(o, ['position', 'target', 'fov', 'projection'], path);
   const position = c.vec3(o.position, `${path}.position`);
   const target = c.vec3(o.target, `${path}.target`);
   const fov = c.number(o.fov, `${path}.fov`, 1, 170);
+  const projection = o.projection === undefined ? 'perspective' : o.projection;
+  if (projection !== 'perspective' && projection !== 'orthographic') {
+    c.fail(`${path}.projection`, `must be "perspective" or "orthographic", got ${describe(projection)}`);
+    return null;
+  }
   if (!position || !target || fov === null) return null;
-  return Object.freeze({ position, target, fov });
+  return Object.freeze({ position, target, fov, projection });
 }
 
 function checkRender(c: Checker, v: unknown, path: string): RenderSettings | null {
@@ -202,12 +207,34 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
   const hitEpsilon = o.hitEpsilon === undefined ? defaultRender.hitEpsilon : c.number(o.hitEpsilon, `${path}.hitEpsilon`, 1e-7, 0.1);
   const lightDirection = o.lightDirection === undefined ? defaultRender.lightDirection : c.vec3(o.lightDirection, `${path}.lightDirection`);
   const background = o.background === undefined ? defaultRender.background : c.vec3(o.background, `${path}.background`, 0, 1);
+  const flag = (k: 'shadows' | 'ambientOcclusion'): boolean | null => {
+    if (o[k] === undefined) return defaultRender[k];
+    if (typeof o[k] === 'boolean') return o[k] as boolean;
+    c.fail(`${path}.${k}`, `must be true or false, got ${describe(o[k])}`);
+    return null;
+  };
+  const num = (k: 'shadowSoftness' | 'aoStrength' | 'exposure' | 'fog', min: number, max: number): number | null =>
+    (o[k] === undefined ? defaultRender[k] : c.number(o[k], `${path}.${k}`, min, max));
+  const shadows = flag('shadows'), ambientOcclusion = flag('ambientOcclusion');
+  const shadowSoftness = num('shadowSoftness', 2, 64), aoStrength = num('aoStrength', 0, 1);
+  const exposure = num('exposure', 0.05, 20), fog = num('fog', 0, 1);
   if (maxSteps === null || maxDistance === null || hitEpsilon === null || !lightDirection || !background) return null;
+  if (shadows === null || ambientOcclusion === null || shadowSoftness === null || aoStrength === null || exposure === null || fog === null) return null;
   if (lightDirection.every((x) => x === 0)) {
     c.fail(`${path}.lightDirection`, 'must not be the zero vector');
     return null;
   }
-  return Object.freeze({ maxSteps: Math.round(maxSteps), maxDistance, hitEpsilon, lightDirection, background });
+  return Object.freeze({
+    maxSteps: Math.round(maxSteps), maxDistance, hitEpsilon, lightDirection, background,
+    shadows, shadowSoftness, ambientOcclusion, aoStrength, exposure, fog,
+  });
+}
+
+/** Checks render settings on their own (the editor's Render panel); a missing field takes its default. */
+export function validateRender(input: unknown): { ok: true; render: RenderSettings } | { ok: false; errors: readonly ValidationError[] } {
+  const c = new Checker();
+  const render = checkRender(c, input, 'render');
+  return render && c.errors.length === 0 ? { ok: true, render } : { ok: false, errors: c.errors };
 }
 
 /**

@@ -10,7 +10,7 @@ import {
   addModifier, addNode, copyNodes, setHidden, shownScene, soloScene, walk, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
   countNodes, typecheckScene, valueDiagnostics, withFreshIds, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
-import { Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
+import { AO_TAPS, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { h } from './dom.ts';
@@ -21,6 +21,7 @@ import { SceneFiles } from './files.ts';
 import { ParamHandles } from './handles.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
+import { RenderPanel } from './renderPanel.ts';
 import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
 import { Toolbar } from './toolbar.ts';
@@ -48,6 +49,9 @@ export class App {
   /** The document as drawn: the solo view of it while one is on (hidden nodes drop out in codegen). */
   private rendered: SceneDocument;
   private debugView = 0;
+  /** View state (not in the document): the grid overlay and the distance-slice plane. */
+  private grid = false;
+  private slice = { axis: 'z' as 'x' | 'y' | 'z', offset: 0, spacing: 0.1 };
   /** Test hook: the next structural build gets this appended to its WGSL. */
   private diagnosticsKey = '';
   /** Bounding-sphere culling in the generated shader (`?cull` in the URL; off by default, see codegen). */
@@ -80,14 +84,13 @@ export class App {
       open: () => void this.files.open(),
       save: (as) => void (as ? this.files.saveAs() : this.files.save()),
       deleteSelection: () => this.deleteSelection(),
-      setDebugView: (v) => {
-        this.debugView = v;
-        this.pushSettings();
-      },
+      setDebugView: (v) => this.setDebugView(v),
     });
     this.files.onChange = () => toolbar.showFile(this.store.name, this.files.name, this.files.dirty);
     this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
+    this.camera.controls.addEventListener('start', () => this.setInteracting(true));
+    this.camera.controls.addEventListener('end', () => this.setInteracting(false));
     this.camera.onChange = () => {
       this.renderer?.setCamera(this.camera.uniforms());
       this.gizmo?.render();
@@ -101,62 +104,219 @@ export class App {
     });
     // After the subscription above, so it draws the code of the compile that edit made.
     this.code = new CodePanel(el.viewport, this.store, () => this.compiled);
-    this.overlayBar = h('div', { class: 'viewport-bar' }, h('div', { class: 'viewport-tools' }, this.code.button, toolbar.viewControl));
-    el.viewport.append(this.overlayBar);
+    this.renderPanel = new RenderPanel(el.viewport, this.store);
+    this.projectionButton = h('button', { class: 'gizmo-button', title: 'Perspective or orthographic (O)', 'aria-label': 'Projection' }, 'Persp');
+    this.projectionButton.addEventListener('click', () => this.toggleProjection());
+    this.gridButton = h('button', { class: 'gizmo-button', title: 'World grid over the picture (G)', 'aria-pressed': 'false' }, 'Grid');
+    this.gridButton.addEventListener('click', () => this.setGrid(!this.grid));
+    this.viewSelect = toolbar.viewSelect;
+    this.overlayBar = h('div', { class: 'viewport-bar' }, h('div', { class: 'viewport-tools' },
+      this.code.button, this.projectionButton, this.gridButton, this.renderPanel.button, toolbar.viewControl));
+    el.viewport.append(this.overlayBar, this.buildSlicePanel(), this.legend);
+    this.camera.onProjection = () => {
+      this.projectionButton.textContent = this.camera.projection === 'orthographic' ? 'Ortho' : 'Persp';
+      this.projectionButton.title = `${this.camera.projection === 'orthographic' ? 'Orthographic' : 'Perspective'}: switch with O`;
+      this.gizmo?.followCamera();
+    };
+    this.camera.onProjection();
     this.installShortcuts();
   }
 
   readonly code: CodePanel;
+  readonly renderPanel: RenderPanel;
+  private readonly projectionButton: HTMLButtonElement;
+  private readonly gridButton: HTMLButtonElement;
+  private readonly viewSelect: HTMLSelectElement;
+  /** The colour ramp's legend, for the step-count and cost views. */
+  private readonly legend = h('div', { class: 'view-legend', hidden: '' });
+  private slicePanel: HTMLElement | null = null;
+
+  /** Switches between perspective and orthographic (O). */
+  toggleProjection(): void {
+    this.camera.setProjection(this.camera.projection === 'orthographic' ? 'perspective' : 'orthographic');
+  }
+
+  setGrid(on: boolean): void {
+    this.grid = on;
+    this.gridButton.setAttribute('aria-pressed', String(on));
+    this.pushSettings();
+  }
+
+  /** Shows a debug view (a value of DEBUG_VIEWS): a uniform, never a rebuild. */
+  setDebugView(view: number): void {
+    this.debugView = view;
+    this.viewSelect.value = String(view);
+    const counts = view === 2 || view === 9;
+    this.legend.hidden = !counts;
+    if (counts) {
+      const r = this.store.doc.render;
+      const max = view === 2 ? r.maxSteps : r.maxSteps + 4 + SHADOW_STEPS + AO_TAPS;
+      this.legend.replaceChildren(
+        h('span', { class: 'legend-title' }, view === 2 ? 'Steps' : 'Field evaluations'),
+        h('span', { class: 'legend-ramp', 'aria-hidden': 'true' }),
+        h('span', { class: 'legend-scale' }, h('span', {}, '0'), h('span', {}, String(Math.round(max / 2))), h('span', {}, String(max))),
+      );
+    }
+    if (this.slicePanel) this.slicePanel.hidden = view !== 7;
+    this.pushSettings();
+  }
+
+  /** The distance-slice controls: which axis the plane faces, where it is, the contour spacing. */
+  private buildSlicePanel(): HTMLElement {
+    const axis = h('select', { 'aria-label': 'Slice plane facing' },
+      ...(['x', 'y', 'z'] as const).map((a) => h('option', { value: a, selected: a === this.slice.axis }, `${a.toUpperCase()} axis`)));
+    const offset = h('input', { type: 'range', min: -3, max: 3, step: 0.01, value: this.slice.offset, 'aria-label': 'Slice plane offset' }) as HTMLInputElement;
+    const offsetText = h('output', {}, '0');
+    const spacing = h('select', { 'aria-label': 'Contour spacing' },
+      ...[0.05, 0.1, 0.25, 0.5].map((s) => h('option', { value: s, selected: s === this.slice.spacing }, `contours ${s}`)));
+    axis.addEventListener('change', () => { this.slice.axis = axis.value as 'x' | 'y' | 'z'; this.pushSettings(); });
+    offset.addEventListener('input', () => {
+      this.slice.offset = Number(offset.value);
+      offsetText.textContent = this.slice.offset.toFixed(2);
+      this.pushSettings();
+    });
+    spacing.addEventListener('change', () => { this.slice.spacing = Number(spacing.value); this.pushSettings(); });
+    this.slicePanel = h('div', { class: 'slice-panel', role: 'group', 'aria-label': 'Distance slice', hidden: '' },
+      h('span', {}, 'Slice'), axis, offset, offsetText, spacing);
+    return this.slicePanel;
+  }
+
+  /** Moves the slice plane (for scripts and tests). */
+  setSlice(axis: 'x' | 'y' | 'z', offset: number, spacing = this.slice.spacing): void {
+    this.slice = { axis, offset, spacing };
+    this.pushSettings();
+  }
   /** The strip over the top of the viewport: gizmo modes on the left, code and debug view on the right. */
   private readonly overlayBar: HTMLElement;
 
   /** Acquires WebGPU and draws the first frame; without WebGPU the panels still work. */
   async start(): Promise<void> {
     try {
-      const gpu = await requestGpu();
-      this.renderer = new Renderer(gpu.device, this.el.canvas, gpu.format);
-      gpu.device.lost.then((info) => {
-        if (info.reason !== 'destroyed') this.showViewportMessage(`The GPU device was lost (${info.message}). Reload the page to continue; your document is kept in this tab.`);
-      });
-      this.diagnostics.setStatus(gpu.adapterInfo);
+      await this.attachGpu();
     } catch (e) {
       const text = e instanceof WebGpuUnavailableError ? e.message : `WebGPU failed to start: ${(e as Error).message}`;
       this.showViewportMessage(text);
       return;
     }
-    this.renderer.sourceTransform = (wgsl) => {
-      if (!this.breakNextBuild) return wgsl;
-      this.breakNextBuild = false;
-      return `${wgsl}\nfn brokenOnPurpose( -> f32 { }\n`;
-    };
+    // No drawing while the tab is hidden; a change of pixel ratio (another screen, zoom) resizes.
+    document.addEventListener('visibilitychange', () => { if (this.renderer) this.renderer.paused = document.hidden; });
+    const watchRatio = () => matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`).addEventListener('change', () => {
+      this.resize();
+      watchRatio();
+    }, { once: true });
+    watchRatio();
     // The gizmo's pointer handlers go first, so a press on a handle is not also a pick.
     this.gizmo = new Gizmo(this.el.viewport, this.overlayBar, this.el.canvas, this.camera, this.store, this.flatOf);
     if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
     else {
       const gizmo = this.gizmo;
-      this.handles = new ParamHandles(this.el.viewport, this.el.canvas, this.camera.camera, this.store, this.flatOf, gizmo.scene,
+      this.handles = new ParamHandles(this.el.viewport, this.el.canvas, () => this.camera.camera, this.store, this.flatOf, gizmo.scene,
         () => gizmo.render(), () => gizmo.controls.dragging);
+      this.handles.onDragging = (on) => this.setInteracting(on);
+      gizmo.controls.addEventListener('dragging-changed', (e) => this.setInteracting(!!e.value));
     }
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
     this.installPicking();
     this.resize();
     this.pushSettings();
-    this.renderer.setCamera(this.camera.uniforms());
+    this.renderer?.setCamera(this.camera.uniforms());
     this.sync();
-    await this.renderer.whenBuilt();
+    await this.renderer?.whenBuilt();
+  }
+
+  /** Devices lost so far (each one recovered from). */
+  deviceLosses = 0;
+
+  /** Gets a device and makes a renderer on it; a lost device is replaced the same way. */
+  private async attachGpu(): Promise<void> {
+    const gpu = await requestGpu();
+    const old = this.renderer;
+    const renderer = new Renderer(gpu.device, this.el.canvas, gpu.format);
+    if (old) Object.assign(renderer.stats, old.stats);
+    renderer.sourceTransform = (wgsl) => {
+      if (!this.breakNextBuild) return wgsl;
+      this.breakNextBuild = false;
+      return `${wgsl}\nfn brokenOnPurpose( -> f32 { }\n`;
+    };
+    renderer.paused = document.hidden;
+    this.renderer = renderer;
+    this.diagnostics.setStatus(gpu.adapterInfo);
+    void gpu.device.lost.then((info) => this.recoverDevice(renderer, info));
+  }
+
+  /**
+   * The GPU device went away (a driver reset, a GPU switch; tests destroy it):
+   * a new device, the same scene, camera and settings. The document was never
+   * on the GPU, so nothing is lost; the person sees a short notice.
+   */
+  private async recoverDevice(lost: Renderer, info: GPUDeviceLostInfo): Promise<void> {
+    if (this.renderer !== lost) return;
+    this.deviceLosses++;
+    const why = info.message || info.reason || 'no reason given';
+    try {
+      await this.attachGpu();
+    } catch (e) {
+      this.showViewportMessage(`The GPU device was lost (${why}) and a new one could not be had: ${(e as Error).message}. Your document is kept; reload the page to try again.`);
+      return;
+    }
+    this.resize();
+    this.pushSettings();
+    this.renderer?.setCamera(this.camera.uniforms());
+    this.pushHighlight();
+    const compiled = this.compiled;
+    if (compiled && this.renderer) {
+      await this.renderer.setScene(compiled, packValues(this.rendered, compiled.layout)).catch(() => undefined);
+    }
+    this.store.say({ kind: 'info', text: `The GPU device was lost (${why}); the view was restored on a new one. Nothing was lost.` });
+  }
+
+  /** Test hook: loses the GPU device as a driver reset would. */
+  loseDevice(): void {
+    this.renderer?.device.destroy();
   }
 
   private resize(): void {
     const rect = this.el.viewport.getBoundingClientRect();
     if (rect.width < 1 || rect.height < 1) return;
     this.camera.setAspect(rect.width / rect.height);
-    this.renderer?.resize(rect.width, rect.height, window.devicePixelRatio || 1);
+    const scale = this.interacting ? this.interactionScale : 1;
+    this.renderer?.resize(rect.width, rect.height, (window.devicePixelRatio || 1) * scale);
     this.gizmo?.render();
+  }
+
+  /**
+   * While the camera, the gizmo or a handle moves, the picture is drawn at
+   * this fraction of the resolution (`?fullres` in the URL: never), and at
+   * full resolution again once nothing has moved for a moment.
+   */
+  readonly interactionScale = new URLSearchParams(location.search).has('fullres') ? 1 : 0.5;
+  private interacting = false;
+  private refineTimer = 0;
+
+  /** Starts or ends an interaction (a drag of the camera, the gizmo or a handle). */
+  setInteracting(on: boolean): void {
+    clearTimeout(this.refineTimer);
+    if (on) {
+      if (this.interacting) return;
+      this.interacting = true;
+      this.resize();
+      return;
+    }
+    // Refine once the view has rested, not between two quick drags.
+    this.refineTimer = window.setTimeout(() => {
+      this.interacting = false;
+      this.resize();
+    }, 150);
   }
 
   private pushSettings(): void {
     const r = this.store.doc.render;
-    this.renderer?.setSettings({ ...r, debugView: this.debugView });
+    const s = this.slice;
+    const normal: [number, number, number] = [s.axis === 'x' ? 1 : 0, s.axis === 'y' ? 1 : 0, s.axis === 'z' ? 1 : 0];
+    this.renderer?.setSettings({
+      ...r, debugView: this.debugView, grid: this.grid, gridSpacing: 0.5,
+      slice: { normal, offset: s.offset, spacing: s.spacing },
+    });
   }
 
   /** Compiles if the structure changed, then sends values; runs after every document change. */
@@ -325,14 +485,15 @@ export class App {
 
   /** Resolves once every build has settled, the last frame is drawn and the GPU is done. */
   async idle(): Promise<void> {
-    const r = this.renderer;
-    if (!r) return;
-    for (let i = 0; i < 100; i++) {
+    for (let i = 0; i < 200; i++) {
+      const r = this.renderer;
+      if (!r) return;
       await r.whenBuilt();
       await new Promise<void>((done) => requestAnimationFrame(() => done()));
-      if (!r.framePending) break;
+      // Settled: built, drawn, back at full resolution, and no device swapped in meanwhile.
+      if (!r.framePending && !this.interacting && r === this.renderer) break;
     }
-    await r.finished();
+    await this.renderer?.finished();
   }
 
   /** A 320 x 200 picture of the viewport for the scene list, or null without a renderer. */
@@ -531,6 +692,10 @@ export class App {
         const k = e.key.toLowerCase();
         if (k === 'q') this.gizmo.toggleSpace();
         else this.gizmo.setMode(k === 'w' ? 'translate' : k === 'e' ? 'rotate' : 'scale');
+      } else if (!mod && !e.altKey && !e.shiftKey && e.key.toLowerCase() === 'o') {
+        this.toggleProjection();
+      } else if (!mod && !e.altKey && !e.shiftKey && e.key.toLowerCase() === 'g') {
+        this.setGrid(!this.grid);
       } else if (e.key === '?') {
         this.shortcutsOverlay.toggle();
       } else if (!mod && !e.shiftKey && e.key.toLowerCase() === 'f') {

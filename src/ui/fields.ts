@@ -212,3 +212,17 @@ export function textField(o: { label: string; value: string; onChange: (v: strin
     },
   };
 }
+
+export function checkField(o: { label: string; value: boolean; help?: string; onChange: (v: boolean) => string | null }): Field<boolean> {
+  const id = nextDomId('chk');
+  const input = h('input', { id, type: 'checkbox' }) as HTMLInputElement;
+  input.checked = o.value;
+  const shell = fieldShell(o.label, id, o.help, false, input);
+  input.addEventListener('change', () => shell.showError(o.onChange(input.checked)));
+  return {
+    element: shell.el,
+    update(v) {
+      input.checked = v;
+    },
+  };
+}

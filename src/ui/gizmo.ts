@@ -228,6 +228,12 @@ export class Gizmo {
     this.store.apply(`${label} ${node.name}`, (d) => setTransform(d, id, { position, rotation, scale }), `gizmo:${id}`);
   }
 
+  /** After the viewport switched camera (perspective / orthographic): the handles take the new one. */
+  followCamera(): void {
+    this.controls.camera = this.camera.camera;
+    this.render();
+  }
+
   /** Draws the gizmo over the viewport at the canvas's size, with the raymarcher's camera. */
   render(): void {
     const r = this.renderer;

@@ -92,7 +92,8 @@ export class ParamHandles {
   constructor(
     private readonly viewport: HTMLElement,
     private readonly canvas: HTMLElement,
-    private readonly camera: Camera,
+    /** The viewport's camera (it changes with the projection). */
+    private readonly cameraOf: () => Camera,
     private readonly store: Store,
     private readonly flatOf: FlatOf,
     scene: { add(o: Group): void },
@@ -119,6 +120,9 @@ export class ParamHandles {
     }, { capture: true });
     this.sync();
   }
+
+  /** Told when a drag starts and ends (the editor draws at a lower resolution meanwhile). */
+  onDragging: ((on: boolean) => void) | null = null;
 
   /** True while a handle is dragged. */
   get dragging(): boolean {
@@ -217,7 +221,7 @@ export class ParamHandles {
 
   private toScreen(p: Vector3): Vector2 {
     const rect = this.canvas.getBoundingClientRect();
-    const v = p.clone().project(this.camera);
+    const v = p.clone().project(this.cameraOf());
     return new Vector2(rect.left + ((v.x + 1) / 2) * rect.width, rect.top + ((1 - v.y) / 2) * rect.height);
   }
 
@@ -239,8 +243,8 @@ export class ParamHandles {
   private ray(x: number, y: number): Ray {
     const rect = this.canvas.getBoundingClientRect();
     const ndc = new Vector2(((x - rect.left) / rect.width) * 2 - 1, 1 - ((y - rect.top) / rect.height) * 2);
-    const origin = new Vector3(ndc.x, ndc.y, -1).unproject(this.camera);
-    const far = new Vector3(ndc.x, ndc.y, 1).unproject(this.camera);
+    const origin = new Vector3(ndc.x, ndc.y, -1).unproject(this.cameraOf());
+    const far = new Vector3(ndc.x, ndc.y, 1).unproject(this.cameraOf());
     return new Ray(origin, far.sub(origin).normalize());
   }
 
@@ -259,6 +263,7 @@ export class ParamHandles {
     const raw = typeof current === 'number' ? current : 0;
     this.drag = { index: i, handle, nodeId, start, inverse: m.clone().invert(), flat: this.flatOf(nodeId), lastRaw: raw, value: raw, pointerId: e.pointerId };
     this.viewport.setPointerCapture(e.pointerId);
+    this.onDragging?.(true);
     this.showLabel(handle, current, e);
     this.place();
   }
@@ -297,6 +302,7 @@ export class ParamHandles {
     if (!d) return;
     if (this.viewport.hasPointerCapture(d.pointerId)) this.viewport.releasePointerCapture(d.pointerId);
     this.drag = null;
+    this.onDragging?.(false);
     this.label.hidden = true;
     this.store.commit();
     this.sync();

@@ -8,6 +8,8 @@ export const shortcuts: readonly (readonly [string, string])[] = [
   ['Q', 'gizmo: local or world axes'],
   ['Ctrl (while dragging)', 'snap: 0.1 units, 15°, 0.1 scale (handles: 0.05, 5°)'],
   ['F', 'frame the selection (nothing selected: the scene)'],
+  ['O', 'perspective or orthographic view'],
+  ['G', 'world grid over the picture'],
   ['Shift+D', 'duplicate the selection'],
   ['Ctrl+G', 'group the selection (siblings) into a new union'],
   ['H / Alt+H', 'hide or show the selection / show every hidden node'],

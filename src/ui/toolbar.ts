@@ -4,6 +4,7 @@
  */
 import type { ExportTarget } from '../codegen/index.ts';
 import { categoryLabels, opsInCategory, type OpCategory, type OpKind } from '../ops/index.ts';
+import { DEBUG_VIEWS } from '../renderer/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
 
@@ -19,11 +20,6 @@ export interface ToolbarActions {
   setDebugView(view: number): void;
 }
 
-export const debugViews = [
-  { value: 0, label: 'Shaded' },
-  { value: 1, label: 'Normals' },
-  { value: 2, label: 'Step count' },
-] as const;
 
 const exportChoices: readonly { value: ExportTarget; label: string }[] = [
   { value: 'shadertoy', label: 'Shadertoy' },
@@ -43,6 +39,7 @@ export class Toolbar {
   private readonly brand: HTMLElement;
   /** The debug-view picker; the app places it over the viewport. */
   readonly viewControl: HTMLElement;
+  readonly viewSelect: HTMLSelectElement;
 
   constructor(root: HTMLElement, private readonly store: Store, actions: ToolbarActions) {
     this.brand = h('span', { class: 'brand' }, 'Isoform');
@@ -103,7 +100,8 @@ export class Toolbar {
     embedButton.addEventListener('click', () => actions.embed());
 
     const view = h('select', { 'aria-label': 'Debug view', class: 'select' },
-      ...debugViews.map((v) => h('option', { value: v.value }, v.label)));
+      ...DEBUG_VIEWS.map((v) => h('option', { value: v.value }, v.label)));
+    this.viewSelect = view;
     view.addEventListener('change', () => actions.setDebugView(Number(view.value)));
 
     root.replaceChildren(

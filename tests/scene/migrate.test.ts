@@ -19,11 +19,15 @@ describe('migrate', () => {
     expect(migrate(doc, 3, history)).toBe(doc);
   });
 
-  it('brings version 1 to version 2 unchanged (2 only added the optional hidden flag), and the loader refuses versions it does not know', () => {
-    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 2, root: { id: 'n1' } });
-    const v1 = validateDocument({ ...defaultSceneJson, version: 1 });
-    expect(v1.ok && v1.doc.version).toBe(2);
-    for (const [version, message] of [[3, /version 3, made by a newer Isoform; this one reads versions up to 2/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
+  it('brings versions 1 and 2 to 3 unchanged (2 added the optional hidden flag, 3 optional render settings), and the loader refuses versions it does not know', () => {
+    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 3, root: { id: 'n1' } });
+    for (const old of [1, 2]) {
+      const r = validateDocument({ ...defaultSceneJson, version: old, render: { maxSteps: 100 }, camera: { position: [1, 2, 3], target: [0, 0, 0], fov: 40 } });
+      expect(r.ok && r.doc.version).toBe(3);
+      expect(r.ok && r.doc.render).toMatchObject({ maxSteps: 100, shadows: true, ambientOcclusion: true, exposure: 1 });
+      expect(r.ok && r.doc.camera.projection).toBe('perspective');
+    }
+    for (const [version, message] of [[4, /version 4, made by a newer Isoform; this one reads versions up to 3/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
       const r = validateDocument({ ...defaultSceneJson, version });
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.errors).toEqual([{ path: 'version', message: expect.stringMatching(message) }]);
