@@ -162,3 +162,39 @@ test("the editor's Embed action gives a snippet with the scene inline or as a fi
   await page.goto('/embed-test.html');
   await page.waitForFunction(() => (document.querySelector('isoform-viewer') as Viewer | null)?.isLoaded === true, null, { timeout: 60_000 });
 });
+
+test('scripting: a new document swaps the scene; orbiting fires camera-change; debug-view is a uniform', async ({ page }) => {
+  await openDemo(page);
+  const r = await page.evaluate(async () => {
+    const v = document.getElementById('first') as Viewer & { cameraOrbit: string; debugView: string };
+    const events: string[] = [];
+    v.addEventListener('camera-change', (e) => events.push((e as unknown as CustomEvent).detail.cameraOrbit));
+    const before = v.cameraOrbit;
+    v.shadowRoot!.querySelector('canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
+    const loaded = new Promise((done) => v.addEventListener('load', done, { once: true }));
+    v.document = await (await fetch('/examples/twisted-repetition.json')).json();
+    await loaded;
+    return { before, after: v.cameraOrbit, events, nodes: Object.keys(v.values).length };
+  });
+  expect(r.events).toHaveLength(1);
+  expect(r.events[0]).not.toBe(r.before);
+  expect(r.nodes).toBeGreaterThan(2);
+  const pipelines = (await stats(page)).pipelines;
+  expect(pipelines).toBe(2);
+  const shaded = await shot(page, 'first');
+  await page.evaluate(() => { (document.getElementById('first') as Viewer & { debugView: string }).debugView = 'normals'; });
+  await expect.poll(async () => pixelDifference(shaded, await shot(page, 'first'))).toBeGreaterThan(0.1);
+  expect((await stats(page)).pipelines).toBe(pipelines);
+});
+
+test('without WebGPU a viewer shows its fallback and the reason, and nothing throws into the page', async ({ page }) => {
+  await page.addInitScript(() => { Object.defineProperty(navigator, 'gpu', { value: undefined, configurable: true }); });
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/viewer-demo.html');
+  const first = page.locator('#first');
+  await expect(first.getByText('This browser cannot show the 3D dice')).toBeVisible();
+  await expect(first.getByRole('alert')).toContainText('does not expose WebGPU');
+  expect(await page.evaluate(() => (document.getElementById('first') as Viewer).isLoaded)).toBe(false);
+  expect(errors).toEqual([]);
+});

@@ -4,7 +4,7 @@
  *   <isoform-viewer src="scene.json" camera-orbit="30deg 20deg 4m" auto-rotate alt="A dice"></isoform-viewer>
  *
  * Attributes (each also a property): `src`, `camera-orbit`, `auto-rotate`,
- * `interaction` (orbit | none), `debug-view` (shaded | normals | steps),
+ * `interaction` (orbit | none), `debug-view` (shaded, normals, steps, ...),
  * `render-scale`, `loading` (lazy | eager), `alt`, `poster`. The scene can
  * also come from a `scene` / `document` property or from a child
  * `<script type="application/json">` (data, which a strict
@@ -19,7 +19,7 @@
  */
 import { compileIfChanged, packValues, type CompiledScene } from '../codegen/index.ts';
 import { findParam, getOp } from '../ops/index.ts';
-import { PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type Gpu } from '../renderer/index.ts';
+import { DEBUG_VIEWS, PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type Gpu } from '../renderer/index.ts';
 import {
   findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
@@ -33,7 +33,8 @@ export interface ViewerErrorDetail {
   readonly message: string;
 }
 
-const DEBUG_VIEWS: Record<string, number> = { shaded: 0, normals: 1, steps: 2 };
+/** `debug-view` values: the renderer's views by their ids (shaded, albedo, normals, ids, steps, cost, depth, ao, slice, overstep). */
+const VIEWS: Record<string, number> = Object.fromEntries(DEBUG_VIEWS.map((v) => [v.id, v.value]));
 
 // --- one device and one pipeline cache for every viewer on the page
 
@@ -152,7 +153,7 @@ export class IsoformViewer extends HTMLElement {
   set autoRotate(v: boolean) { this.toggleAttribute('auto-rotate', v); }
   get interaction(): 'orbit' | 'none' { return this.getAttribute('interaction') === 'none' ? 'none' : 'orbit'; }
   set interaction(v: 'orbit' | 'none') { this.setAttribute('interaction', v); }
-  get debugView(): string { const v = this.getAttribute('debug-view'); return v && v in DEBUG_VIEWS ? v : 'shaded'; }
+  get debugView(): string { const v = this.getAttribute('debug-view'); return v && v in VIEWS ? v : 'shaded'; }
   set debugView(v: string) { this.setAttribute('debug-view', v); }
   get renderScale(): number {
     const v = Number(this.getAttribute('render-scale') ?? '1');
@@ -418,7 +419,7 @@ export class IsoformViewer extends HTMLElement {
 
   private pushSettings(): void {
     if (!this.renderer || !this.doc) return;
-    this.renderer.setSettings({ ...this.doc.render, debugView: DEBUG_VIEWS[this.debugView] ?? 0 });
+    this.renderer.setSettings({ ...this.doc.render, debugView: VIEWS[this.debugView] ?? 0 });
   }
 
   /** Turns the view while `auto-rotate` is on, the viewer visible and nobody dragging it. */
