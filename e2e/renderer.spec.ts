@@ -7,7 +7,8 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { canvasShot, idle, luminanceSpread, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
+import { PNG } from 'pngjs';
+import { canvasShot, idle, luminanceSpread, onScreen, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
 
 const views = [
   ['shaded', 0], ['albedo', 3], ['normals', 1], ['ids', 4], ['steps', 2], ['cost', 9], ['depth', 5], ['ao', 6], ['slice', 7], ['overstep', 8],
@@ -139,4 +140,39 @@ test('the camera moving draws at half resolution, and full resolution comes back
   await page.mouse.up();
   await idle(page);
   expect(await canvasSize(page)).toEqual(full);
+});
+
+test('a reference mesh half inside an SDF sphere is cut by it: depth is shared with the raymarch', async ({ page }) => {
+  // A red ball of radius 0.5 at the origin, seen from +Z; a box from x = 0 to 1 through it.
+  const t = { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 };
+  await page.evaluate((t) => (window as unknown as { __isoform: { load(d: unknown): void } }).__isoform.load({
+    format: 'isoform-scene', version: 3,
+    root: { id: 'n1', kind: 'union', name: 'Scene', transform: t, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [
+      { id: 'n2', kind: 'sphere', name: 'Ball', transform: t, material: { color: [0.8, 0.1, 0.1] }, params: { radius: 0.5 }, modifiers: [], children: [] },
+    ] },
+    camera: { position: [0.3, 0, 3], target: [0.3, 0, 0], fov: 45 },
+  }), t);
+  await idle(page);
+  const obj = [
+    'v 0 -0.2 -0.2', 'v 1 -0.2 -0.2', 'v 1 0.2 -0.2', 'v 0 0.2 -0.2', 'v 0 -0.2 0.2', 'v 1 -0.2 0.2', 'v 1 0.2 0.2', 'v 0 0.2 0.2',
+    'f 1 2 3 4', 'f 5 6 7 8', 'f 1 2 6 5', 'f 2 3 7 6', 'f 3 4 8 7', 'f 4 1 5 8',
+  ].join('\n');
+  await page.getByLabel('Reference mesh file').setInputFiles({ name: 'box.obj', mimeType: 'text/plain', buffer: Buffer.from(obj) });
+  await expect(page.locator('.diagnostics')).toContainText('Showing box.obj (12 triangles) as a reference');
+  await idle(page);
+  const colour = async (p: [number, number, number]) => {
+    const s = await onScreen(page, p);
+    const png = PNG.sync.read(await page.screenshot({ clip: { x: Math.round(s.x), y: Math.round(s.y), width: 1, height: 1 }, style: readFileSync('e2e/screenshot.css', 'utf8') }));
+    return [png.data[0]!, png.data[1]!, png.data[2]!];
+  };
+  // Outside the ball the box is in front: its green. Inside, the ball's surface is nearer: red.
+  const outside = await colour([0.8, 0, 0.2]);
+  const inside = await colour([0.15, 0, 0.2]);
+  expect(outside[1]!).toBeGreaterThan(outside[0]! + 40);
+  expect(inside[0]!).toBeGreaterThan(inside[1]! + 40);
+  // Mesh ✕ takes the box away: the sky (blue over green) is back there.
+  await page.getByRole('button', { name: 'Mesh ✕' }).click();
+  await idle(page);
+  const gone = await colour([0.8, 0, 0.2]);
+  expect(gone[1]!).toBeLessThan(gone[2]! + 10);
 });

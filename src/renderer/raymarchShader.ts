@@ -8,12 +8,13 @@
  */
 
 /** Byte size of the `Frame` uniform block below. */
-export const FRAME_UNIFORM_BYTES = 256;
+export const FRAME_UNIFORM_BYTES = 320;
 /** Float offsets in `Frame`. */
 export const FRAME_HIGHLIGHT_OFFSET = 36;
 export const FRAME_SHADING_OFFSET = 52;
 export const FRAME_OVERLAY_OFFSET = 56;
 export const FRAME_SLICE_OFFSET = 60;
+export const FRAME_VIEW_PROJ_OFFSET = 64;
 export const HIGHLIGHT_RANGES = 8;
 
 /** The debug views, by the number the shader switches on. */
@@ -52,6 +53,8 @@ struct Frame {
   overlay: vec4f,
   // The distance-slice plane: unit normal, offset along it.
   slice: vec4f,
+  // Projection * view (the inverse of invViewProj), for depth: three.js's OpenGL clip range, mapped to WebGPU's 0..1.
+  viewProj: mat4x4f,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -275,10 +278,30 @@ fn shade(p: vec3f, n: vec3f, rd: vec3f, t: f32, albedo: vec3f) -> vec4f {
   return vec4f(color * frame.shading.z, evals);
 }
 
+struct FragOut {
+  @location(0) color: vec4f,
+  @builtin(frag_depth) depth: f32,
+}
+
+// The depth of a world point as the three.js camera's depth buffer would hold it, in WebGPU's 0..1 range.
+fn depthOf(p: vec3f) -> f32 {
+  let clip = frame.viewProj * vec4f(p, 1.0);
+  return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+}
+
+// The picture and its depth: meshes drawn after the march (reference meshes) are hidden where the field is nearer.
 @fragment
-fn fs_main(in: VertexOut) -> @location(0) vec4f {
+fn fs_main(in: VertexOut) -> FragOut {
   let ndc = vec2f(in.position.x * frame.resolution.z * 2.0 - 1.0, 1.0 - in.position.y * frame.resolution.w * 2.0);
   let ray = cameraRay(ndc);
+  var out: FragOut;
+  let hit = march(ray.origin, ray.direction);
+  out.color = shadePixel(in.position.xy, ndc, ray, hit);
+  out.depth = select(1.0, depthOf(ray.origin + ray.direction * hit.t), hit.hit);
+  return out;
+}
+
+fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
   let ro = ray.origin;
   let rd = ray.direction;
   // One pixel's size at distance t: footprint0 + t * footprintRate (perspective grows, orthographic does not).
@@ -286,7 +309,6 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
   let footprint0 = length(side.origin - ro);
   let footprintRate = length(side.direction - rd);
 
-  let hit = march(ro, rd);
   let debugView = i32(frame.march.w);
   let maxCost = frame.march.x + 4.0 + ${SHADOW_STEPS}.0 + ${AO_TAPS}.0;
   if (debugView == 2) {
@@ -354,7 +376,7 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
       // The selection: an orange tint, strongest at the silhouette, with faint diagonal
       // stripes of brightness so that it shows on surfaces of any colour.
       let rim = pow(1.0 - clamp(dot(n, -rd), 0.0, 1.0), 2.0);
-      let stripe = select(0.0, 1.0, fract((in.position.x + in.position.y) / 10.0) < 0.5);
+      let stripe = select(0.0, 1.0, fract((pixel.x + pixel.y) / 10.0) < 0.5);
       color = mix(color, vec3f(1.0, 0.45, 0.08), 0.15 + 0.6 * rim) * (0.82 + 0.36 * stripe);
     }
     if (frame.shading.w > 0.0) {
@@ -375,5 +397,52 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
     color = mix(color, vec3f(0.05), 0.55 * gridLines(p, n, footprint));
   }
   return vec4f(linearToSrgb(color), 1.0);
+}
+`;
+
+/**
+ * Reference meshes (an imported glTF or OBJ, in world space), drawn after the
+ * raymarch into the same depth buffer: the field hides them where it is
+ * nearer, and they hide it. Lambert and sky light, the same key light.
+ */
+export const meshWgsl = /* wgsl */ `
+struct Frame {
+  invViewProj: mat4x4f,
+  cameraPosition: vec4f,
+  lightDirection: vec4f,
+  background: vec4f,
+  resolution: vec4f,
+  march: vec4f,
+  highlight: array<vec4f, 4>,
+  shading: vec4f,
+  overlay: vec4f,
+  slice: vec4f,
+  viewProj: mat4x4f,
+}
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(1) var<uniform> meshColor: vec4f;
+
+struct MeshOut {
+  @builtin(position) position: vec4f,
+  @location(0) normal: vec3f,
+}
+
+@vertex
+fn vs_mesh(@location(0) p: vec3f, @location(1) n: vec3f) -> MeshOut {
+  var out: MeshOut;
+  let clip = frame.viewProj * vec4f(p, 1.0);
+  // three.js's clip z runs -w..w; WebGPU's 0..w.
+  out.position = vec4f(clip.x, clip.y, (clip.z + clip.w) * 0.5, clip.w);
+  out.normal = n;
+  return out;
+}
+
+@fragment
+fn fs_mesh(in: MeshOut) -> @location(0) vec4f {
+  let n = normalize(in.normal);
+  let l = normalize(frame.lightDirection.xyz);
+  let light = abs(dot(n, l)) * 0.8 + 0.25 + 0.15 * n.y;
+  let c = meshColor.rgb * light * frame.shading.z;
+  return vec4f(pow(clamp(c, vec3f(0.0), vec3f(1.0)), vec3f(1.0 / 2.2)), 1.0);
 }
 `;

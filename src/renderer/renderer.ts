@@ -8,8 +8,47 @@
  */
 import type { CompiledScene } from '../codegen/index.ts';
 import {
-  FRAME_HIGHLIGHT_OFFSET, FRAME_OVERLAY_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, HIGHLIGHT_RANGES, raymarchWgsl,
+  FRAME_HIGHLIGHT_OFFSET, FRAME_OVERLAY_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET,
+  HIGHLIGHT_RANGES, meshWgsl, raymarchWgsl,
 } from './raymarchShader.ts';
+
+/** The depth buffer the raymarch writes and reference meshes test against. */
+export const DEPTH_FORMAT: GPUTextureFormat = 'depth24plus';
+
+/** A triangle mesh in world space to draw with the scene (a reference for scale or tracing). */
+export interface ReferenceMesh {
+  /** x, y, z per vertex, three vertices per triangle (not indexed). */
+  readonly positions: Float32Array;
+  /** A normal per vertex, like `positions`. */
+  readonly normals: Float32Array;
+  /** Linear RGB. */
+  readonly color: readonly [number, number, number];
+}
+
+/** The inverse of a column-major 4x4 matrix (the identity for a singular one). */
+export function invert4(m: ArrayLike<number>): Float32Array {
+  const a = Array.from(m);
+  const inv = new Array<number>(16);
+  inv[0] = a[5]! * a[10]! * a[15]! - a[5]! * a[11]! * a[14]! - a[9]! * a[6]! * a[15]! + a[9]! * a[7]! * a[14]! + a[13]! * a[6]! * a[11]! - a[13]! * a[7]! * a[10]!;
+  inv[4] = -a[4]! * a[10]! * a[15]! + a[4]! * a[11]! * a[14]! + a[8]! * a[6]! * a[15]! - a[8]! * a[7]! * a[14]! - a[12]! * a[6]! * a[11]! + a[12]! * a[7]! * a[10]!;
+  inv[8] = a[4]! * a[9]! * a[15]! - a[4]! * a[11]! * a[13]! - a[8]! * a[5]! * a[15]! + a[8]! * a[7]! * a[13]! + a[12]! * a[5]! * a[11]! - a[12]! * a[7]! * a[9]!;
+  inv[12] = -a[4]! * a[9]! * a[14]! + a[4]! * a[10]! * a[13]! + a[8]! * a[5]! * a[14]! - a[8]! * a[6]! * a[13]! - a[12]! * a[5]! * a[10]! + a[12]! * a[6]! * a[9]!;
+  inv[1] = -a[1]! * a[10]! * a[15]! + a[1]! * a[11]! * a[14]! + a[9]! * a[2]! * a[15]! - a[9]! * a[3]! * a[14]! - a[13]! * a[2]! * a[11]! + a[13]! * a[3]! * a[10]!;
+  inv[5] = a[0]! * a[10]! * a[15]! - a[0]! * a[11]! * a[14]! - a[8]! * a[2]! * a[15]! + a[8]! * a[3]! * a[14]! + a[12]! * a[2]! * a[11]! - a[12]! * a[3]! * a[10]!;
+  inv[9] = -a[0]! * a[9]! * a[15]! + a[0]! * a[11]! * a[13]! + a[8]! * a[1]! * a[15]! - a[8]! * a[3]! * a[13]! - a[12]! * a[1]! * a[11]! + a[12]! * a[3]! * a[9]!;
+  inv[13] = a[0]! * a[9]! * a[14]! - a[0]! * a[10]! * a[13]! - a[8]! * a[1]! * a[14]! + a[8]! * a[2]! * a[13]! + a[12]! * a[1]! * a[10]! - a[12]! * a[2]! * a[9]!;
+  inv[2] = a[1]! * a[6]! * a[15]! - a[1]! * a[7]! * a[14]! - a[5]! * a[2]! * a[15]! + a[5]! * a[3]! * a[14]! + a[13]! * a[2]! * a[7]! - a[13]! * a[3]! * a[6]!;
+  inv[6] = -a[0]! * a[6]! * a[15]! + a[0]! * a[7]! * a[14]! + a[4]! * a[2]! * a[15]! - a[4]! * a[3]! * a[14]! - a[12]! * a[2]! * a[7]! + a[12]! * a[3]! * a[6]!;
+  inv[10] = a[0]! * a[5]! * a[15]! - a[0]! * a[7]! * a[13]! - a[4]! * a[1]! * a[15]! + a[4]! * a[3]! * a[13]! + a[12]! * a[1]! * a[7]! - a[12]! * a[3]! * a[5]!;
+  inv[14] = -a[0]! * a[5]! * a[14]! + a[0]! * a[6]! * a[13]! + a[4]! * a[1]! * a[14]! - a[4]! * a[2]! * a[13]! - a[12]! * a[1]! * a[6]! + a[12]! * a[2]! * a[5]!;
+  inv[3] = -a[1]! * a[6]! * a[11]! + a[1]! * a[7]! * a[10]! + a[5]! * a[2]! * a[11]! - a[5]! * a[3]! * a[10]! - a[9]! * a[2]! * a[7]! + a[9]! * a[3]! * a[6]!;
+  inv[7] = a[0]! * a[6]! * a[11]! - a[0]! * a[7]! * a[10]! - a[4]! * a[2]! * a[11]! + a[4]! * a[3]! * a[10]! + a[8]! * a[2]! * a[7]! - a[8]! * a[3]! * a[6]!;
+  inv[11] = -a[0]! * a[5]! * a[11]! + a[0]! * a[7]! * a[9]! + a[4]! * a[1]! * a[11]! - a[4]! * a[3]! * a[9]! - a[8]! * a[1]! * a[7]! + a[8]! * a[3]! * a[5]!;
+  inv[15] = a[0]! * a[5]! * a[10]! - a[0]! * a[6]! * a[9]! - a[4]! * a[1]! * a[10]! + a[4]! * a[2]! * a[9]! + a[8]! * a[1]! * a[6]! - a[8]! * a[2]! * a[5]!;
+  const det = a[0]! * inv[0]! + a[1]! * inv[4]! + a[2]! * inv[8]! + a[3]! * inv[12]!;
+  if (Math.abs(det) < 1e-30) return new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  return new Float32Array(inv.map((x) => x / det));
+}
 
 export interface ShaderMessage {
   readonly line: number;
@@ -90,6 +129,31 @@ export class PipelineCache {
   readonly pickLayout: GPUBindGroupLayout;
   readonly pickPipelineLayout: GPUPipelineLayout;
   private readonly entries = new Map<string, Promise<{ module: GPUShaderModule; pipeline: GPURenderPipeline }>>();
+  private meshPipelineValue: { pipeline: GPURenderPipeline; layout: GPUBindGroupLayout } | null = null;
+
+  /** The reference-mesh pipeline (fixed code, built on first use). */
+  meshPipeline(): { pipeline: GPURenderPipeline; layout: GPUBindGroupLayout } {
+    if (this.meshPipelineValue) return this.meshPipelineValue;
+    const layout = this.device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+      ],
+    });
+    const module = this.device.createShaderModule({ code: meshWgsl, label: 'reference mesh' });
+    const pipeline = this.device.createRenderPipeline({
+      layout: this.device.createPipelineLayout({ bindGroupLayouts: [layout] }),
+      vertex: {
+        module, entryPoint: 'vs_mesh',
+        buffers: [{ arrayStride: 24, attributes: [{ shaderLocation: 0, offset: 0, format: 'float32x3' }, { shaderLocation: 1, offset: 12, format: 'float32x3' }] }],
+      },
+      fragment: { module, entryPoint: 'fs_mesh', targets: [{ format: this.format }] },
+      primitive: { topology: 'triangle-list', cullMode: 'none' },
+      depthStencil: { format: DEPTH_FORMAT, depthWriteEnabled: true, depthCompare: 'less' },
+    });
+    this.meshPipelineValue = { pipeline, layout };
+    return this.meshPipelineValue;
+  }
 
   constructor(readonly device: GPUDevice, readonly format: GPUTextureFormat, readonly shared = false) {
     this.bindGroupLayout = device.createBindGroupLayout({
@@ -147,6 +211,8 @@ export class PipelineCache {
       vertex: { module, entryPoint: 'vs_main' },
       fragment: { module, entryPoint: 'fs_main', targets: [{ format: this.format }] },
       primitive: { topology: 'triangle-list' },
+      // The march writes its depth (three.js's convention), so meshes drawn after it meet the field correctly.
+      depthStencil: { format: DEPTH_FORMAT, depthWriteEnabled: true, depthCompare: 'always' },
     });
     this.builds++;
     return { module, pipeline };
@@ -290,6 +356,7 @@ export class Renderer {
 
   setCamera(camera: CameraUniforms): void {
     this.frameData.set(Array.from(camera.invViewProj).slice(0, 16), 0);
+    this.frameData.set(invert4(camera.invViewProj), FRAME_VIEW_PROJ_OFFSET);
     this.frameData.set([...camera.position, 1], 16);
     this.requestRender();
   }
@@ -417,6 +484,58 @@ export class Renderer {
     this.device.queue.writeBuffer(this.frameBuffer, 0, this.frameData);
   }
 
+  private depth: GPUTexture | null = null;
+  private meshes: { buffer: GPUBuffer; color: GPUBuffer; bindGroup: GPUBindGroup; count: number }[] = [];
+
+  /**
+   * Meshes to draw with the scene, in world space (reference meshes). They
+   * share the depth buffer with the march: the field hides them where it is
+   * nearer and they hide it. Replaces the meshes set before; [] removes them.
+   */
+  setMeshes(meshes: readonly ReferenceMesh[]): void {
+    for (const m of this.meshes) {
+      m.buffer.destroy();
+      m.color.destroy();
+    }
+    this.meshes = [];
+    if (meshes.length > 0) {
+      const { layout } = this.cache.meshPipeline();
+      for (const m of meshes) {
+        const count = Math.floor(m.positions.length / 3);
+        if (count < 3) continue;
+        const data = new Float32Array(count * 6);
+        for (let i = 0; i < count; i++) {
+          data.set(m.positions.subarray(i * 3, i * 3 + 3), i * 6);
+          data.set(m.normals.subarray(i * 3, i * 3 + 3), i * 6 + 3);
+        }
+        const buffer = this.device.createBuffer({ size: data.byteLength, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST, label: 'reference mesh' });
+        this.device.queue.writeBuffer(buffer, 0, data);
+        const color = this.device.createBuffer({ size: 16, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+        this.device.queue.writeBuffer(color, 0, new Float32Array([...m.color, 1]));
+        const bindGroup = this.device.createBindGroup({
+          layout,
+          entries: [{ binding: 0, resource: { buffer: this.frameBuffer } }, { binding: 1, resource: { buffer: color } }],
+        });
+        this.meshes.push({ buffer, color, bindGroup, count });
+      }
+    }
+    this.requestRender();
+  }
+
+  /** How many reference meshes are drawn. */
+  get meshCount(): number {
+    return this.meshes.length;
+  }
+
+  private depthView(): GPUTextureView {
+    const w = this.canvas.width, h = this.canvas.height;
+    if (!this.depth || this.depth.width !== w || this.depth.height !== h) {
+      this.depth?.destroy();
+      this.depth = this.device.createTexture({ size: [w, h], format: DEPTH_FORMAT, usage: GPUTextureUsage.RENDER_ATTACHMENT, label: 'depth' });
+    }
+    return this.depth.createView();
+  }
+
   /** Draws one frame now, if a program is ready. */
   draw(): void {
     if (!this.current) return;
@@ -424,10 +543,19 @@ export class Renderer {
     const encoder = this.device.createCommandEncoder();
     const pass = encoder.beginRenderPass({
       colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      depthStencilAttachment: { view: this.depthView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store' },
     });
     pass.setPipeline(this.current.pipeline);
     pass.setBindGroup(0, this.current.bindGroup);
     pass.draw(3);
+    if (this.meshes.length > 0) {
+      pass.setPipeline(this.cache.meshPipeline().pipeline);
+      for (const m of this.meshes) {
+        pass.setBindGroup(0, m.bindGroup);
+        pass.setVertexBuffer(0, m.buffer);
+        pass.draw(m.count);
+      }
+    }
     pass.end();
     this.device.queue.submit([encoder.finish()]);
     if (this.swapStartedAt > 0) {
@@ -465,6 +593,8 @@ export class Renderer {
     this.current?.values.destroy();
     this.current = null;
     this.frameBuffer.destroy();
+    this.setMeshes([]);
+    this.depth?.destroy();
     this.pickIo.destroy();
     this.pickRead.destroy();
     this.context.unconfigure();

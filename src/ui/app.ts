@@ -10,7 +10,7 @@ import {
   addModifier, addNode, copyNodes, setHidden, shownScene, soloScene, walk, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
   countNodes, typecheckScene, valueDiagnostics, withFreshIds, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
-import { AO_TAPS, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError } from '../renderer/index.ts';
+import { AO_TAPS, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type ReferenceMesh } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { h } from './dom.ts';
@@ -22,6 +22,7 @@ import { ParamHandles } from './handles.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
 import { RenderPanel } from './renderPanel.ts';
+import { loadReferenceFile } from './referenceMesh.ts';
 import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
 import { Toolbar } from './toolbar.ts';
@@ -110,8 +111,19 @@ export class App {
     this.gridButton = h('button', { class: 'gizmo-button', title: 'World grid over the picture (G)', 'aria-pressed': 'false' }, 'Grid');
     this.gridButton.addEventListener('click', () => this.setGrid(!this.grid));
     this.viewSelect = toolbar.viewSelect;
+    this.meshButton = h('button', { class: 'gizmo-button', title: 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing' }, 'Mesh…');
+    this.meshInput = h('input', { type: 'file', accept: '.glb,.gltf,.obj', hidden: '', 'aria-label': 'Reference mesh file' }) as HTMLInputElement;
+    this.meshButton.addEventListener('click', () => {
+      if (this.referenceMeshes.length > 0) this.setReferenceMeshes([]);
+      else this.meshInput.click();
+    });
+    this.meshInput.addEventListener('change', () => {
+      const file = this.meshInput.files?.[0];
+      this.meshInput.value = '';
+      if (file) void this.importReference(file);
+    });
     this.overlayBar = h('div', { class: 'viewport-bar' }, h('div', { class: 'viewport-tools' },
-      this.code.button, this.projectionButton, this.gridButton, this.renderPanel.button, toolbar.viewControl));
+      this.code.button, this.projectionButton, this.gridButton, this.meshButton, this.meshInput, this.renderPanel.button, toolbar.viewControl));
     el.viewport.append(this.overlayBar, this.buildSlicePanel(), this.legend);
     this.camera.onProjection = () => {
       this.projectionButton.textContent = this.camera.projection === 'orthographic' ? 'Ortho' : 'Persp';
@@ -125,6 +137,29 @@ export class App {
   readonly code: CodePanel;
   readonly renderPanel: RenderPanel;
   private readonly projectionButton: HTMLButtonElement;
+  private readonly meshButton: HTMLButtonElement;
+  private readonly meshInput: HTMLInputElement;
+  /** Reference meshes shown with the scene (this session only). */
+  private referenceMeshes: readonly ReferenceMesh[] = [];
+
+  /** Loads a glTF or OBJ file as the reference mesh; a bad file is reported and changes nothing. */
+  async importReference(file: File): Promise<void> {
+    try {
+      const meshes = await loadReferenceFile(file);
+      this.setReferenceMeshes(meshes);
+      const triangles = meshes.reduce((n, m) => n + m.positions.length / 9, 0);
+      this.store.say({ kind: 'info', text: `Showing ${file.name} (${triangles.toLocaleString('en')} triangles) as a reference; Mesh ✕ removes it` });
+    } catch (e) {
+      this.store.say({ kind: 'error', text: (e as Error).message });
+    }
+  }
+
+  setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {
+    this.referenceMeshes = meshes;
+    this.renderer?.setMeshes(meshes);
+    this.meshButton.textContent = meshes.length > 0 ? 'Mesh ✕' : 'Mesh…';
+    this.meshButton.title = meshes.length > 0 ? 'Remove the reference mesh' : 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing';
+  }
   private readonly gridButton: HTMLButtonElement;
   private readonly viewSelect: HTMLSelectElement;
   /** The colour ramp's legend, for the step-count and cost views. */
@@ -262,6 +297,7 @@ export class App {
     this.resize();
     this.pushSettings();
     this.renderer?.setCamera(this.camera.uniforms());
+    this.renderer?.setMeshes(this.referenceMeshes);
     this.pushHighlight();
     const compiled = this.compiled;
     if (compiled && this.renderer) {
