@@ -35,7 +35,8 @@ export const DEBUG_VIEWS = [
 export const SHADOW_STEPS = 64;
 export const AO_TAPS = 5;
 
-export const raymarchWgsl = /* wgsl */ `
+/** The `Frame` uniform block, shared by the raymarcher and the mesh pass. */
+const frameStruct = /* wgsl */ `
 struct Frame {
   invViewProj: mat4x4f,
   cameraPosition: vec4f,
@@ -56,7 +57,10 @@ struct Frame {
   // Projection * view (the inverse of invViewProj), for depth: three.js's OpenGL clip range, mapped to WebGPU's 0..1.
   viewProj: mat4x4f,
 }
+`;
 
+export const raymarchWgsl = /* wgsl */ `
+${frameStruct}
 @group(0) @binding(0) var<uniform> frame: Frame;
 // Picking: in, the pixel's NDC (x, y); out, the pick id and the ray distance (-1 for a miss).
 @group(0) @binding(2) var<storage, read_write> pickIo: array<f32, 4>;
@@ -238,6 +242,13 @@ fn distanceColor(d: f32, spacing: f32) -> vec3f {
   return mix(c, vec3f(1.0), 1.0 - smoothstep(0.0, 0.012, abs(d)));
 }
 
+// One pixel's size at distance t along its ray (perspective grows with t, orthographic does not);
+// only the grid needs it, so only the grid pays for the neighbouring ray.
+fn pixelFootprint(ndc: vec2f, ray: Ray, t: f32) -> f32 {
+  let side = cameraRay(ndc + vec2f(2.0 * frame.resolution.z, 0.0));
+  return length(side.origin - ray.origin) + t * length(side.direction - ray.direction);
+}
+
 // World-space grid lines at a spacing, about a pixel wide wherever they are (footprint: one pixel's size there).
 fn gridLines(p: vec3f, n: vec3f, footprint: f32) -> f32 {
   let s = frame.overlay.y;
@@ -304,10 +315,6 @@ fn fs_main(in: VertexOut) -> FragOut {
 fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
   let ro = ray.origin;
   let rd = ray.direction;
-  // One pixel's size at distance t: footprint0 + t * footprintRate (perspective grows, orthographic does not).
-  let side = cameraRay(ndc + vec2f(2.0 * frame.resolution.z, 0.0));
-  let footprint0 = length(side.origin - ro);
-  let footprintRate = length(side.direction - rd);
 
   let debugView = i32(frame.march.w);
   let maxCost = frame.march.x + 4.0 + ${SHADOW_STEPS}.0 + ${AO_TAPS}.0;
@@ -328,7 +335,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
       let q = ro + rd * slicePlane;
       var c = distanceColor(sceneDistance(q), frame.overlay.z);
       if (frame.overlay.x > 0.5) {
-        c = mix(c, vec3f(0.1), 0.6 * gridLines(q, frame.slice.xyz, footprint0 + slicePlane * footprintRate));
+        c = mix(c, vec3f(0.1), 0.6 * gridLines(q, frame.slice.xyz, pixelFootprint(ndc, ray, slicePlane)));
       }
       return vec4f(linearToSrgb(c), 1.0);
     }
@@ -351,7 +358,6 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
   let p = ro + rd * hit.t;
   let n = sceneNormal(p, hit.t);
   let sample = sceneSample(p);
-  let footprint = footprint0 + hit.t * footprintRate;
   var color: vec3f;
   if (debugView == 1) {
     color = n * 0.5 + 0.5;
@@ -394,7 +400,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
     }
   }
   if (frame.overlay.x > 0.5) {
-    color = mix(color, vec3f(0.05), 0.55 * gridLines(p, n, footprint));
+    color = mix(color, vec3f(0.05), 0.55 * gridLines(p, n, pixelFootprint(ndc, ray, hit.t)));
   }
   return vec4f(linearToSrgb(color), 1.0);
 }
@@ -406,19 +412,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
  * nearer, and they hide it. Lambert and sky light, the same key light.
  */
 export const meshWgsl = /* wgsl */ `
-struct Frame {
-  invViewProj: mat4x4f,
-  cameraPosition: vec4f,
-  lightDirection: vec4f,
-  background: vec4f,
-  resolution: vec4f,
-  march: vec4f,
-  highlight: array<vec4f, 4>,
-  shading: vec4f,
-  overlay: vec4f,
-  slice: vec4f,
-  viewProj: mat4x4f,
-}
+${frameStruct}
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<uniform> meshColor: vec4f;
 

@@ -13,7 +13,7 @@ import {
 import { AO_TAPS, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type ReferenceMesh } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
-import { h } from './dom.ts';
+import { downloadText, h } from './dom.ts';
 import { Vector3 } from 'three';
 import { Gizmo, worldMatrix } from './gizmo.ts';
 import { EmbedDialog } from './embed.ts';
@@ -486,12 +486,7 @@ export class App {
   /** Downloads the scene as shader code for another tool. */
   exportShader(target: ExportTarget): void {
     const e = exportShader(this.store.doc, target);
-    const url = URL.createObjectURL(new Blob([e.text], { type: 'text/plain' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = e.fileName;
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    downloadText(e.fileName, e.text, 'text/plain');
     this.store.say({ kind: 'info', text: `Exported ${e.fileName}` });
   }
 
@@ -646,8 +641,11 @@ export class App {
       this.el.viewport.append(this.soloBanner);
     }
     this.soloBanner.hidden = solo.length === 0;
-    const names = solo.map((id) => findNode(this.store.doc.root, id)?.name ?? id);
-    this.soloBanner.firstElementChild!.textContent = `Solo: ${names.join(', ')} (Shift+H to leave)`;
+    if (solo.length === 0) return;
+    // Runs on every edit: touch the DOM only when the text changes.
+    const text = `Solo: ${solo.map((id) => findNode(this.store.doc.root, id)?.name ?? id).join(', ')} (Shift+H to leave)`;
+    const label = this.soloBanner.firstElementChild!;
+    if (label.textContent !== text) label.textContent = text;
   }
 
   /** Duplicates the selection next to itself and selects the copies (Shift+D). */

@@ -23,3 +23,16 @@ export function nextDomId(prefix: string): string {
   uid += 1;
   return `${prefix}-${uid}`;
 }
+
+/** Offers text as a file download (the browser's Save dialog or downloads folder). */
+export function downloadText(fileName: string, text: string, type: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = fileName;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** Rounds a dragged value to 1e-4 (a tenth of a millimetre in metres, a ten-thousandth of a degree): no float noise in the document. */
+export const roundDragged = (v: number): number => Math.round(v * 1e4) / 1e4 + 0;

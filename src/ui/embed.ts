@@ -7,7 +7,7 @@ import { serializeDocument, type SceneDocument } from '../scene/index.ts';
 // Defines <isoform-viewer> for the preview.
 import '../viewer/index.ts';
 import type { IsoformViewer } from '../viewer/index.ts';
-import { h } from './dom.ts';
+import { downloadText, h } from './dom.ts';
 import type { Store } from './store.ts';
 
 type Mode = 'inline' | 'file';
@@ -94,11 +94,6 @@ export class EmbedDialog {
   }
 
   private downloadScene(): void {
-    const url = URL.createObjectURL(new Blob([serializeDocument(this.store.doc)], { type: 'application/json' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = fileNameOf(this.store.name);
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    downloadText(fileNameOf(this.store.name), serializeDocument(this.store.doc), 'application/json');
   }
 }

@@ -8,6 +8,7 @@
  */
 import { formatErrors, parseDocument, serializeDocument, type SceneDocument } from '../scene/index.ts';
 import type { Store } from './store.ts';
+import { downloadText } from './dom.ts';
 
 interface FileHandle {
   readonly name: string;
@@ -153,13 +154,7 @@ export class SceneFiles {
   }
 
   private download(doc: SceneDocument): void {
-    const json = serializeDocument(doc);
-    const url = URL.createObjectURL(new Blob([json], { type: 'application/json' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = this.fileName;
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    downloadText(this.fileName, serializeDocument(doc), 'application/json');
     this.savedDoc = doc;
     this.changed();
     this.store.say({ kind: 'info', text: `Saved ${this.fileName} to your downloads` });

@@ -13,7 +13,7 @@
 import { Euler, MathUtils, Matrix4, Object3D, Quaternion, Scene, Vector2, Vector3, WebGLRenderer } from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { findNode, setTransform, type SceneNode, type Transform } from '../scene/index.ts';
-import { h } from './dom.ts';
+import { h, roundDragged } from './dom.ts';
 import type { Store } from './store.ts';
 import type { ViewportCamera } from './viewport.ts';
 
@@ -54,8 +54,6 @@ function pathTo(root: SceneNode, id: string): SceneNode[] | null {
   return null;
 }
 
-/** Rounds a dragged value to 1e-4 (a tenth of a millimetre in metres, a ten-thousandth of a degree): no float noise in the document. */
-const tidy = (v: number) => Math.round(v * 1e4) / 1e4 + 0;
 
 export class Gizmo {
   private readonly renderer: WebGLRenderer | null;
@@ -219,11 +217,11 @@ export class Gizmo {
     local.decompose(p, q, sc);
     const e = new Euler().setFromQuaternion(q, 'XYZ');
     const old = node.transform;
-    const scale = MathUtils.clamp(tidy((sc.x + sc.y + sc.z) / 3), 0.0001, 10000);
-    const position: [number, number, number] = this.flat ? [tidy(p.x), tidy(p.y), old.position[2]] : [tidy(p.x), tidy(p.y), tidy(p.z)];
+    const scale = MathUtils.clamp(roundDragged((sc.x + sc.y + sc.z) / 3), 0.0001, 10000);
+    const position: [number, number, number] = this.flat ? [roundDragged(p.x), roundDragged(p.y), old.position[2]] : [roundDragged(p.x), roundDragged(p.y), roundDragged(p.z)];
     const rotation: [number, number, number] = this.flat
-      ? [old.rotation[0], old.rotation[1], tidy(e.z / DEG)]
-      : [tidy(e.x / DEG), tidy(e.y / DEG), tidy(e.z / DEG)];
+      ? [old.rotation[0], old.rotation[1], roundDragged(e.z / DEG)]
+      : [roundDragged(e.x / DEG), roundDragged(e.y / DEG), roundDragged(e.z / DEG)];
     const label = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' }[this.controls.mode as GizmoMode];
     this.store.apply(`${label} ${node.name}`, (d) => setTransform(d, id, { position, rotation, scale }), `gizmo:${id}`);
   }

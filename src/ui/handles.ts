@@ -16,7 +16,7 @@ import {
   type HandleDecl, type HandleVec, type ParamDecl, type ParamValues,
 } from '../ops/index.ts';
 import { findNode, setModifierParam, setParam, type SceneNode } from '../scene/index.ts';
-import { h } from './dom.ts';
+import { h, roundDragged } from './dom.ts';
 import { worldMatrix, type FlatOf } from './gizmo.ts';
 import type { Store } from './store.ts';
 
@@ -45,7 +45,6 @@ export interface HandleOnScreen {
 const HIT_PX = 10;
 const COLOR = 0xffd54a;
 const MODIFIER_COLOR = 0x5ad1ff;
-const tidy = (v: number) => Math.round(v * 1e4) / 1e4 + 0;
 
 function dotTexture(): CanvasTexture | null {
   const c = document.createElement('canvas');
@@ -141,10 +140,8 @@ export class ParamHandles {
 
   /** Rebuilds the handles of the selected node from the document (not during a drag, which moves its own). */
   sync(): void {
-    if (this.drag) {
-      this.place();
-      return;
-    }
+    // During a drag, write() moves the dragged handle and draws once per step.
+    if (this.drag) return;
     const doc = this.store.doc;
     const id = this.store.selection;
     const node = id ? findNode(doc.root, id) : null;
@@ -369,7 +366,7 @@ export class ParamHandles {
     value = Math.round(value / step) * step;
     const pd = d.handle.paramDecl;
     if (pd.type === 'float' || pd.type === 'vec3') value = Math.min(pd.max ?? Infinity, Math.max(pd.min ?? -Infinity, value));
-    return tidy(value);
+    return roundDragged(value);
   }
 
   private write(d: NonNullable<ParamHandles['drag']>, value: number | HandleVec): void {
