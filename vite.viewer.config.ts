@@ -1,9 +1,10 @@
 /**
  * The `<isoform-viewer>` library build: `dist/viewer/isoform-viewer.js` (an ES
  * module) and `isoform-viewer.iife.js` (one file for a plain script tag).
- * Prints each file's gzipped size.
+ * Prints each file's gzipped size, and copies the environment images beside
+ * them (a viewer finds `environments/<name>.png` next to its script).
  */
-import { readFileSync } from 'node:fs';
+import { cpSync, readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { defineConfig, type Plugin } from 'vite';
 
@@ -18,6 +19,7 @@ function gzipReport(): Plugin {
         const gz = gzipSync(bytes, { level: 9 }).length;
         console.log(`isoform-viewer size: ${file} ${(bytes.length / 1024).toFixed(1)} KB, ${(gz / 1024).toFixed(1)} KB gzipped`);
       }
+      cpSync('public/environments', `${outDir}/environments`, { recursive: true });
     },
   };
 }

@@ -18,6 +18,8 @@ interface NodeOptions {
   rot?: number[];
   scale?: number;
   color?: number[];
+  /** Roughness and metalness, when not the defaults. */
+  finish?: [number, number];
   params?: Json;
   mods?: [string, Json?][];
   children?: Json[];
@@ -28,7 +30,7 @@ function n(kind: string, o: NodeOptions = {}): Json {
   return {
     id: `n${++serial}`, kind, name: o.name ?? kind,
     transform: { position: o.at ?? [0, 0, 0], rotation: o.rot ?? [0, 0, 0], scale: o.scale ?? 1 },
-    material: { color: o.color ?? [1, 1, 1] },
+    material: { color: o.color ?? [1, 1, 1], ...(o.finish ? { roughness: o.finish[0], metalness: o.finish[1] } : {}) },
     params: o.params ?? {},
     modifiers: (o.mods ?? []).map(([kind, params]) => ({ kind, params: params ?? {} })),
     children: o.children ?? [],
@@ -166,7 +168,7 @@ function twistedRepetition(): Json {
         mods: [['twist', { amount: 120 }], ['repeat', { period: [1.2, 0, 1.2] }]],
       }),
     ],
-  }), { position: [3.4, 3.0, 4.4], target: [0, 0.8, 0] }, { maxSteps: 192, hitEpsilon: 0.001 });
+  }), { position: [3.4, 3.0, 4.4], target: [0, 0.8, 0] }, { maxSteps: 192, hitEpsilon: 0.7 });
 }
 
 /** A chess pawn revolved from a 2D profile, and a star and a heart extruded from 2D shapes. */
@@ -224,6 +226,7 @@ function organic(): Json {
 /** A flanged hub with chamfered joints, a bore and a ring of bolt holes. */
 function mechanicalPart(): Json {
   const steel = [0.62, 0.64, 0.68];
+  const machined: [number, number] = [0.3, 1];
   return scene(n('union', {
     name: 'Scene', children: [
       ground([0.22, 0.24, 0.28]),
@@ -231,8 +234,8 @@ function mechanicalPart(): Json {
         name: 'Flange', at: [0, 0.16, 0], params: { r: 0.03 }, children: [
           n('chamferUnion', {
             name: 'Body', params: { r: 0.08 }, children: [
-              n('cylinder', { name: 'Plate', color: steel, params: { radius: 0.8, halfHeight: 0.1 } }),
-              n('cylinder', { name: 'Hub', at: [0, 0.25, 0], color: steel, params: { radius: 0.36, halfHeight: 0.25 } }),
+              n('cylinder', { name: 'Plate', color: steel, finish: machined, params: { radius: 0.8, halfHeight: 0.1 } }),
+              n('cylinder', { name: 'Hub', at: [0, 0.25, 0], color: steel, finish: machined, params: { radius: 0.36, halfHeight: 0.25 } }),
             ],
           }),
           n('cylinder', { name: 'Bore', at: [0, 0.2, 0], color: [0.85, 0.5, 0.2], params: { radius: 0.2, halfHeight: 0.5 } }),
@@ -245,7 +248,33 @@ function mechanicalPart(): Json {
         ],
       }),
     ],
-  }), { position: [1.7, 1.9, 2.3], target: [0, 0.2, 0] });
+  }), { position: [1.7, 1.9, 2.3], target: [0, 0.2, 0] }, { environment: 'studio' });
+}
+
+/** Roughness across, metalness down, and a smooth blend of gold into rough red paint, in the studio. */
+function materials(): Json {
+  const balls: Json[] = [];
+  for (let row = 0; row < 2; row++) {
+    for (let col = 0; col < 4; col++) {
+      const roughness = [0.05, 0.3, 0.6, 1][col]!;
+      balls.push(n('sphere', {
+        name: `${row ? 'Metal' : 'Plastic'} ${roughness}`, at: [(col - 1.5) * 0.75, 0.3, row ? -1.1 : -0.3],
+        color: row ? [0.95, 0.7, 0.35] : [0.7, 0.1, 0.1], finish: [roughness, row], params: { radius: 0.3 },
+      }));
+    }
+  }
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.3, 0.3, 0.32]),
+      n('union', { name: 'Swatches', children: balls }),
+      n('smoothUnion', {
+        name: 'Blend', at: [0, 0.19, 0.6], scale: 0.75, params: { k: 0.25 }, children: [
+          n('roundBox', { name: 'Gold', at: [-0.35, 0, 0], color: [0.95, 0.72, 0.3], finish: [0.15, 1], params: { halfExtents: [0.3, 0.22, 0.22], radius: 0.05 } }),
+          n('sphere', { name: 'Paint', at: [0.35, 0, 0], color: [0.75, 0.12, 0.1], finish: [0.8, 0], params: { radius: 0.3 } }),
+        ],
+      }),
+    ],
+  }), { position: [0, 2.4, 3.3], target: [0, 0.15, -0.15] }, { environment: 'studio' });
 }
 
 /**
@@ -299,6 +328,7 @@ export function examples(): Example[] {
     make('lathe-and-extrude', 'Lathe and extrude', 'A pawn revolved from a 2D profile; a star and a heart extruded from 2D shapes.', latheAndExtrude),
     make('organic', 'Organic blend', 'Spheres blended with a wide cubic smooth union, roughened with noise.', organic),
     make('mechanical-part', 'Mechanical part', 'A flange with chamfered joints, a bore, a keyway and six bolt holes.', mechanicalPart),
+    make('materials', 'Materials', 'Roughness from polished to chalky, plastic and metal, a gold block blended into rough paint, lit by the studio.', materials),
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
   ];
 }

@@ -12,11 +12,11 @@ import {
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
 import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
-import { shownScene, typecheckScene, walk, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
+import { DEFAULT_METALNESS, DEFAULT_ROUGHNESS, finishOf, shownScene, typecheckScene, walk, type Diagnostic, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 export type { Diagnostic };
 import {
-  buildLayout, rotationRows, SLOT_BOUNDS, SLOT_COLOR, SLOT_PARAMS, SLOT_ROTATION, SLOT_TRANSFORM, type ValueLayout,
+  buildLayout, rotationRows, SLOT_BOUNDS, SLOT_COLOR, SLOT_FINISH, SLOT_PARAMS, SLOT_ROTATION, SLOT_TRANSFORM, type ValueLayout,
 } from './layout.ts';
 
 export interface CompileOptions {
@@ -125,6 +125,12 @@ export function lowerScene(input: SceneDocument, options: CompileOptions = {}): 
     core.push(...paramLets(ownKeys, op.params, (k) => k));
     const color: Expr = inline ? ident(constName('color')) : slot(nl.base, SLOT_COLOR, 'xyz');
     if (inline) consts.push(constDecl(constName('color'), t.vec3f, constLiteral('vec3', n.material.color), null));
+    // The finish (roughness, metalness): a named constant only where it is not the default, to keep exports short.
+    const [roughness, metalness] = finishOf(n.material);
+    const finishLiteral = construct(t.vec2f, tidy(roughness), tidy(metalness));
+    const plainFinish = roughness === DEFAULT_ROUGHNESS && metalness === DEFAULT_METALNESS;
+    if (inline && !plainFinish && op.category !== 'combiner') consts.push(constDecl(constName('finish'), t.vec2f, finishLiteral, 'roughness, metalness'));
+    const finish: Expr = !inline ? slot(nl.base, SLOT_FINISH, 'xy') : plainFinish ? finishLiteral : ident(constName('finish'));
     const ctx: EmitContext = {
       param: (pname) => {
         if (!nl.params.includes(pname)) throw new Error(`${n.kind} has no runtime parameter "${pname}"`);
@@ -135,13 +141,13 @@ export function lowerScene(input: SceneDocument, options: CompileOptions = {}): 
     };
     let coreResult: Expr;
     if (op.category !== 'combiner') {
-      coreResult = construct(sampleType, op.emit({ ...ctx, p: ident('p') }), color, int(pickId, true));
+      coreResult = construct(sampleType, op.emit({ ...ctx, p: ident('p') }), color, int(pickId, true), finish);
     } else {
       const childNames = ty.children.map(lowerNode);
       // Children that do not fit still get functions (their ids stay pickable), but are not called.
       for (const c of n.children) if (!ty.children.includes(c)) lowerNode(c);
       if (childNames.length === 0) {
-        coreResult = construct(sampleType, float(FAR), color, int(0, true));
+        coreResult = construct(sampleType, float(FAR), color, int(0, true), construct(t.vec2f, float(DEFAULT_ROUGHNESS), float(DEFAULT_METALNESS)));
       } else {
         const s = ident('s');
         const used = op.signature.minChildren > childNames.length ? childNames.slice(0, 1) : childNames;
@@ -157,7 +163,7 @@ export function lowerScene(input: SceneDocument, options: CompileOptions = {}): 
           const gap = sub(intrinsic('length', sub(ident('p'), centre)), member(sphere, 'w'));
           core.push(if_(lt(gap, beyond), [step]));
         });
-        coreResult = construct(sampleType, member(s, 'd'), mul(member(s, 'color'), color), member(s, 'id'));
+        coreResult = construct(sampleType, member(s, 'd'), mul(member(s, 'color'), color), member(s, 'id'), member(s, 'finish'));
       }
     }
 
@@ -205,14 +211,14 @@ export function lowerScene(input: SceneDocument, options: CompileOptions = {}): 
     frame.push(let_('p', vecOf(ty.output), p));
     const scaledSample = (sample: Expr): Stmt[] => (scaleExpr
       ? [let_('r', sampleType, sample),
-        ret(construct(sampleType, mul(member(ident('r'), 'd'), scaleExpr), member(ident('r'), 'color'), member(ident('r'), 'id')))]
+        ret(construct(sampleType, mul(member(ident('r'), 'd'), scaleExpr), member(ident('r'), 'color'), member(ident('r'), 'id'), member(ident('r'), 'finish')))]
       : [ret(sample)]);
     const doc = `${op.label} "${inline ? n.name : n.id}"`;
 
     if (ty.modifiers.length === 0) {
       const body = [...frame, ...core];
       if (coreResult.kind === 'construct' && scaleExpr) {
-        // Scale the distance in place: Sample(d * scale, colour, id).
+        // Scale the distance in place: Sample(d * scale, colour, id, finish).
         const [d, ...rest] = coreResult.args;
         body.push(ret(construct(sampleType, mul(d!, scaleExpr), ...rest)));
       } else body.push(...scaledSample(coreResult));
@@ -248,7 +254,7 @@ export function lowerScene(input: SceneDocument, options: CompileOptions = {}): 
 
   const rootName = lowerNode(doc.root);
   const rootTyping = typing.nodes.get(doc.root.id)!;
-  const rootCall = rootTyping.included ? call(rootName, ident('p')) : construct(sampleType, float(FAR), vec3(float(0)), int(0, true));
+  const rootCall = rootTyping.included ? call(rootName, ident('p')) : construct(sampleType, float(FAR), vec3(float(0)), int(0, true), construct(t.vec2f, float(DEFAULT_ROUGHNESS), float(DEFAULT_METALNESS)));
   const entry: Decl[] = [
     fnDecl('sceneSample', [param('p', t.vec3f)], sampleType, [ret(rootCall)],
       'The whole scene at p: distance, colour and the picking id of the nearest primitive.'),

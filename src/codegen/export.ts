@@ -56,7 +56,7 @@ const vec3 LIGHT_DIRECTION = ${vec3(render.lightDirection)};
 const vec3 BACKGROUND = ${vec3(render.background)};
 const int MAX_STEPS = ${Math.round(render.maxSteps)};
 const float MAX_DISTANCE = ${fmt(render.maxDistance)};
-const float HIT_EPSILON = ${fmt(render.hitEpsilon)}; // relative to the distance travelled
+const float HIT_PIXELS = ${fmt(render.hitEpsilon)}; // hit threshold, in pixels
 
 // Tetrahedron technique: four evaluations for the gradient.
 vec3 sceneNormal(vec3 p, float t) {
@@ -94,11 +94,13 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   vec2 uv = (2.0 * fragCoord - iResolution.xy) / iResolution.y;
   vec3 rd = normalize(forward + tan(radians(CAMERA_FOV) * 0.5) * (uv.x * right + uv.y * up));
 
+  float pixelAngle = 2.0 * tan(radians(CAMERA_FOV) * 0.5) / iResolution.y;
   float t = 0.0;
   bool hit = false;
   for (int i = 0; i < MAX_STEPS; i++) {
     float d = sceneDistance(ro + rd * t);
-    if (abs(d) < HIT_EPSILON * max(t, 1.0)) { hit = true; break; }
+    // A pixel at distance t is this big: 2 tan(fov / 2) t / height.
+    if (abs(d) < HIT_PIXELS * pixelAngle * t + 1e-6) { hit = true; break; }
     t += d;
     if (t > MAX_DISTANCE) break;
   }
@@ -110,7 +112,12 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     vec3 l = normalize(LIGHT_DIRECTION);
     float diffuse = max(dot(n, l), 0.0);
     if (diffuse > 0.0) diffuse *= softShadow(p + n * 0.002 * max(t, 1.0), l);
-    vec3 lit = s.color * (diffuse * vec3(1.0, 0.95, 0.88) + (0.5 + 0.5 * n.y) * 0.3 * BACKGROUND + 0.03);
+    // finish: roughness, metalness. A metal's highlight takes its colour and it has no diffuse.
+    float shininess = 3.0 * exp2(8.0 * (1.0 - clamp(s.finish.x, 0.02, 1.0)));
+    vec3 f0 = mix(vec3(0.04), s.color, s.finish.y);
+    float lobe = pow(max(dot(n, normalize(l - rd)), 0.0), shininess) * (shininess + 8.0) / 56.0;
+    vec3 lit = s.color * (1.0 - s.finish.y) * (diffuse * vec3(1.0, 0.95, 0.88) + (0.5 + 0.5 * n.y) * 0.3 * BACKGROUND + 0.03)
+      + f0 * 7.5 * lobe * diffuse + f0 * sky(reflect(rd, n)) * s.finish.y * 0.75;
     color = mix(lit, sky(rd), 1.0 - exp(-0.0008 * t * t));
   }
   fragColor = vec4(pow(clamp(color, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);

@@ -7,18 +7,20 @@
  *   base+1..3   inverse rotation as three matrix columns; base+1.w and
  *               base+2.w hold cos and sin of the Z angle (2D nodes rotate in XY only)
  *   base+4      colour.rgb
- *   base+5      bounding sphere in the parent frame: centre.xyz, radius (1e9: unbounded)
- *   base+6...   one slot per runtime parameter (floats in .x, vec3 in .xyz):
+ *   base+5      finish: roughness, metalness
+ *   base+6      bounding sphere in the parent frame: centre.xyz, radius (1e9: unbounded)
+ *   base+7...   one slot per runtime parameter (floats in .x, vec3 in .xyz):
  *               the node's own, then its modifiers' as `m<index>.<name>`
  */
 import { getModifier, getOp, type Aabb, type ParamValue } from '../ops/index.ts';
-import { shownScene, typecheckScene, type SceneDocument, type SceneNode, type SceneTyping, type Vec3 } from '../scene/index.ts';
+import { finishOf, shownScene, typecheckScene, type SceneDocument, type SceneNode, type SceneTyping, type Vec3 } from '../scene/index.ts';
 
 export const SLOT_TRANSFORM = 0;
 export const SLOT_ROTATION = 1;
 export const SLOT_COLOR = 4;
-export const SLOT_BOUNDS = 5;
-export const SLOT_PARAMS = 6;
+export const SLOT_FINISH = 5;
+export const SLOT_BOUNDS = 6;
+export const SLOT_PARAMS = 7;
 
 /** Radius written for nodes without bounds: no point is ever that far outside. */
 export const UNBOUNDED_RADIUS = 1e9;
@@ -138,6 +140,9 @@ export function packValues(doc: SceneDocument, layout: ValueLayout, out?: Float3
     data[o + (SLOT_ROTATION + 1) * 4 + 3] = Math.sin(rz);
     const co = o + SLOT_COLOR * 4;
     data[co] = n.material.color[0]; data[co + 1] = n.material.color[1]; data[co + 2] = n.material.color[2]; data[co + 3] = 1;
+    const [roughness, metalness] = finishOf(n.material);
+    const fo = o + SLOT_FINISH * 4;
+    data[fo] = roughness; data[fo + 1] = metalness; data[fo + 2] = 0; data[fo + 3] = 0;
     const own = layout.bounds ? localBounds(n, nl, childBounds) : null;
     if (layout.bounds) {
       const sphere = boundingSphere(n, nl, own);

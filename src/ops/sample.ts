@@ -1,7 +1,8 @@
 /**
- * The `Sample` every node function returns: a distance, a surface colour and
- * the id of the primitive that owns the surface there (for picking and debug
- * views). Combiner helpers blend colours with the same weight as distances.
+ * The `Sample` every node function returns: a distance, a surface colour, the
+ * id of the primitive that owns the surface there (for picking and debug
+ * views) and its finish (x: roughness, y: metalness, both 0..1). Combiner
+ * helpers blend colours and finishes with the same weight as distances.
  */
 import { requirement, structDecl, structType, types, type Requirement } from '../ast/index.ts';
 
@@ -12,5 +13,6 @@ export const sampleStruct: Requirement = requirement('Sample', [], () => [
     { name: 'd', type: types.f32 },
     { name: 'color', type: types.vec3f },
     { name: 'id', type: types.u32 },
+    { name: 'finish', type: types.vec2f },
   ]),
 ]);

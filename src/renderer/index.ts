@@ -1,4 +1,5 @@
 /** Public surface of the renderer. */
 export * from './renderer.ts';
 export * from './gpu.ts';
+export * from './environment.ts';
 export { raymarchWgsl, FRAME_UNIFORM_BYTES, DEBUG_VIEWS, SHADOW_STEPS, AO_TAPS } from './raymarchShader.ts';

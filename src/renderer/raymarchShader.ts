@@ -8,13 +8,16 @@
  */
 
 /** Byte size of the `Frame` uniform block below. */
-export const FRAME_UNIFORM_BYTES = 320;
+export const FRAME_UNIFORM_BYTES = 496;
 /** Float offsets in `Frame`. */
 export const FRAME_HIGHLIGHT_OFFSET = 36;
 export const FRAME_SHADING_OFFSET = 52;
 export const FRAME_OVERLAY_OFFSET = 56;
 export const FRAME_SLICE_OFFSET = 60;
 export const FRAME_VIEW_PROJ_OFFSET = 64;
+export const FRAME_ENVIRONMENT_OFFSET = 80;
+export const FRAME_FOOTPRINT_OFFSET = 84;
+export const FRAME_IRRADIANCE_OFFSET = 88;
 export const HIGHLIGHT_RANGES = 8;
 
 /** The debug views, by the number the shader switches on. */
@@ -29,6 +32,7 @@ export const DEBUG_VIEWS = [
   { value: 6, id: 'ao', label: 'Ambient occlusion' },
   { value: 7, id: 'slice', label: 'Distance slice' },
   { value: 8, id: 'overstep', label: 'Overstep' },
+  { value: 10, id: 'finish', label: 'Roughness / metalness' },
 ] as const;
 
 /** Field evaluations a pixel can cost at most: the march, the normal, the shadow and the occlusion taps. */
@@ -44,7 +48,7 @@ struct Frame {
   background: vec4f,
   // x: width, y: height, z: 1/width, w: 1/height
   resolution: vec4f,
-  // x: max steps, y: max distance, z: hit epsilon (relative to distance), w: debug view
+  // x: max steps, y: max distance, z: hit threshold in pixels, w: debug view
   march: vec4f,
   // Selected pick-id ranges, two per vec4 (first, last); an empty range has first > last.
   highlight: array<vec4f, 4>,
@@ -56,6 +60,13 @@ struct Frame {
   slice: vec4f,
   // Projection * view (the inverse of invViewProj), for depth: three.js's OpenGL clip range, mapped to WebGPU's 0..1.
   viewProj: mat4x4f,
+  // x: 1 when an environment image lights the scene (0: the background colour's gradient),
+  // y: the environment light's intensity, z: the image's last mip level
+  environment: vec4f,
+  // A pixel's size at distance t along a ray is x * t + y (perspective: x, orthographic: y).
+  footprint: vec4f,
+  // The environment's irradiance over pi, nine SH coefficients (rgb).
+  irradiance: array<vec4f, 9>,
 }
 `;
 
@@ -64,6 +75,9 @@ ${frameStruct}
 @group(0) @binding(0) var<uniform> frame: Frame;
 // Picking: in, the pixel's NDC (x, y); out, the pick id and the ray distance (-1 for a miss).
 @group(0) @binding(2) var<storage, read_write> pickIo: array<f32, 4>;
+// The environment image (equirectangular, with mips; a 1x1 stand-in when there is none).
+@group(0) @binding(3) var environmentMap: texture_2d<f32>;
+@group(0) @binding(4) var environmentSampler: sampler;
 
 struct VertexOut {
   @builtin(position) position: vec4f,
@@ -96,8 +110,9 @@ fn march(ro: vec3f, rd: vec3f) -> Hit {
   var result = Hit(maxDistance, 0.0, false, false, true);
   for (var i = 0; i < maxSteps; i++) {
     let d = sceneDistance(ro + rd * t);
-    // The threshold grows with distance, so far surfaces cost no more steps than near ones.
-    let threshold = epsilon * max(t, 1.0);
+    // A fraction of the pixel's footprint there: far surfaces cost no more steps than near ones,
+    // and no ray stops short of what its pixel can show.
+    let threshold = max(epsilon * (frame.footprint.x * t + frame.footprint.y), 1e-6);
     if (d < -4.0 * threshold) {
       result.overstep = true;
     }
@@ -168,9 +183,32 @@ fn ambientOcclusion(p: vec3f, n: vec3f) -> f32 {
   return clamp(1.0 - 2.5 * occ, 0.0, 1.0);
 }
 
-fn sky(rd: vec3f) -> vec3f {
+fn gradientSky(rd: vec3f) -> vec3f {
   let up = clamp(rd.y * 0.5 + 0.5, 0.0, 1.0);
   return mix(frame.background.rgb * 0.75, frame.background.rgb, up);
+}
+
+// The environment seen along rd, blurred to mip level lod: the image, or the gradient.
+fn environmentAt(rd: vec3f, lod: f32) -> vec3f {
+  if (frame.environment.x < 0.5) {
+    return gradientSky(rd);
+  }
+  let uv = vec2f(atan2(rd.x, -rd.z) * 0.1591549431 + 0.5, acos(clamp(rd.y, -1.0, 1.0)) * 0.3183098862);
+  return textureSampleLevel(environmentMap, environmentSampler, uv, lod).rgb;
+}
+
+fn sky(rd: vec3f) -> vec3f {
+  return environmentAt(rd, 0.0);
+}
+
+// The environment's diffuse light on a surface facing n (over pi), from its nine SH coefficients.
+fn irradianceAt(n: vec3f) -> vec3f {
+  let c = frame.irradiance;
+  return c[0].rgb * 0.282095
+    + (c[1].rgb * n.y + c[2].rgb * n.z + c[3].rgb * n.x) * 0.488603
+    + (c[4].rgb * n.x * n.y + c[5].rgb * n.y * n.z + c[7].rgb * n.x * n.z) * 1.092548
+    + c[6].rgb * 0.315392 * (3.0 * n.z * n.z - 1.0)
+    + c[8].rgb * 0.546274 * (n.x * n.x - n.y * n.y);
 }
 
 fn isHighlighted(id: u32) -> bool {
@@ -264,14 +302,20 @@ fn gridLines(p: vec3f, n: vec3f, footprint: f32) -> f32 {
   return line;
 }
 
-fn shade(p: vec3f, n: vec3f, rd: vec3f, t: f32, albedo: vec3f) -> vec4f {
+// Lambert diffuse and a normalised Blinn-Phong lobe from the key light, with the environment
+// as fill (its irradiance, or the sky gradient's) and as reflection (blurrier for rougher
+// surfaces). finish: x roughness, y metalness; a metal has no diffuse and a specular tinted by its colour.
+fn shade(p: vec3f, n: vec3f, rd: vec3f, t: f32, albedo: vec3f, finish: vec2f) -> vec4f {
   // w: the field evaluations the shadow and the occlusion took.
   let l = normalize(frame.lightDirection.xyz);
+  let roughness = clamp(finish.x, 0.02, 1.0);
+  let metalness = clamp(finish.y, 0.0, 1.0);
   var evals = 0.0;
   var diffuse = max(dot(n, l), 0.0);
   var shadow = 1.0;
   if (diffuse > 0.0 && frame.shading.x > 0.0) {
-    let s = softShadow(p + n * 0.002 * max(t, 1.0), l, frame.shading.x);
+    let lift = max(0.002 * max(t, 1.0), 3.0 * frame.march.z * (frame.footprint.x * t + frame.footprint.y));
+    let s = softShadow(p + n * lift, l, frame.shading.x);
     shadow = s.x;
     evals += s.y;
   }
@@ -281,11 +325,26 @@ fn shade(p: vec3f, n: vec3f, rd: vec3f, t: f32, albedo: vec3f) -> vec4f {
     evals += ${AO_TAPS}.0;
   }
   let sun = vec3f(1.0, 0.95, 0.88);
+  let f0 = mix(vec3f(0.04), albedo, metalness);
+  let nv = clamp(dot(n, -rd), 0.0, 1.0);
+  // Shininess 768 (mirror-like) .. 3 (chalk); 48 at the default roughness 0.5.
+  let shininess = 3.0 * exp2(8.0 * (1.0 - roughness));
   let hv = normalize(l - rd);
-  let specular = pow(max(dot(n, hv), 0.0), 48.0) * 0.3 * diffuse * shadow;
-  let skyFill = (0.5 + 0.5 * n.y) * 0.3 * frame.background.rgb * ao;
-  let bounce = clamp(0.5 - 0.5 * n.y, 0.0, 1.0) * 0.05 * vec3f(0.6, 0.55, 0.5) * ao;
-  let color = albedo * (diffuse * shadow * sun + skyFill + bounce + 0.03 * ao) + specular * sun;
+  let lobe = pow(max(dot(n, hv), 0.0), shininess) * (shininess + 8.0) / 56.0;
+  let specular = f0 * 7.5 * lobe * diffuse * shadow;
+  var fill: vec3f;
+  if (frame.environment.x > 0.5) {
+    fill = irradianceAt(n) * frame.environment.y * ao;
+  } else {
+    let skyFill = (0.5 + 0.5 * n.y) * 0.3 * frame.background.rgb;
+    let bounce = clamp(0.5 - 0.5 * n.y, 0.0, 1.0) * 0.05 * vec3f(0.6, 0.55, 0.5);
+    fill = (skyFill + bounce) * frame.environment.y * ao;
+  }
+  // Schlick's Fresnel, damped for rough surfaces (they reflect less at grazing angles).
+  let fresnel = f0 + (max(vec3f(1.0 - roughness), f0) - f0) * pow(1.0 - nv, 5.0);
+  let reflected = environmentAt(reflect(rd, n), roughness * frame.environment.z) * frame.environment.y;
+  let diffuseColor = albedo * (1.0 - metalness);
+  let color = diffuseColor * (diffuse * shadow * sun + fill + 0.03 * ao) + specular * sun + fresnel * reflected * ao * (0.25 + 0.75 * metalness);
   return vec4f(color * frame.shading.z, evals);
 }
 
@@ -350,7 +409,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
     if (debugView == 8 && hit.exhausted) {
       return vec4f(1.0, 0.85, 0.0, 1.0);
     }
-    if (debugView == 1 || debugView == 3 || debugView == 4 || debugView == 5 || debugView == 6) {
+    if (debugView == 1 || debugView == 3 || debugView == 4 || debugView == 5 || debugView == 6 || debugView == 10) {
       return vec4f(0.0, 0.0, 0.0, 1.0);
     }
     return vec4f(linearToSrgb(sky(rd)), 1.0);
@@ -372,8 +431,11 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
     color = vec3f(exp(-0.15 * hit.t));
   } else if (debugView == 6) {
     color = vec3f(ambientOcclusion(p, n));
+  } else if (debugView == 10) {
+    // Roughness in red, metalness in green, lit a little so shapes still read.
+    color = vec3f(sample.finish.x, sample.finish.y, 0.1) * (0.55 + 0.45 * max(dot(n, -rd), 0.0));
   } else {
-    let lit = shade(p, n, rd, hit.t, sample.color);
+    let lit = shade(p, n, rd, hit.t, sample.color, sample.finish);
     color = lit.rgb;
     if (debugView == 9) {
       return vec4f(heat((hit.steps + 4.0 + lit.w) / maxCost), 1.0);

@@ -8,9 +8,10 @@
  */
 import type { CompiledScene } from '../codegen/index.ts';
 import {
-  FRAME_HIGHLIGHT_OFFSET, FRAME_OVERLAY_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET,
-  HIGHLIGHT_RANGES, meshWgsl, raymarchWgsl,
+  FRAME_ENVIRONMENT_OFFSET, FRAME_FOOTPRINT_OFFSET, FRAME_HIGHLIGHT_OFFSET, FRAME_IRRADIANCE_OFFSET, FRAME_OVERLAY_OFFSET,
+  FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES, meshWgsl, raymarchWgsl,
 } from './raymarchShader.ts';
+import { uploadEnvironment, type EnvironmentMap, type EnvironmentTexture } from './environment.ts';
 
 /** The depth buffer the raymarch writes and reference meshes test against. */
 export const DEPTH_FORMAT: GPUTextureFormat = 'depth24plus';
@@ -50,6 +51,31 @@ export function invert4(m: ArrayLike<number>): Float32Array {
   return new Float32Array(inv.map((x) => x / det));
 }
 
+/**
+ * How big a pixel is at distance t along the centre ray: [per unit of t,
+ * constant, 0, 0]. A perspective camera's grows with t, an orthographic
+ * camera's does not. From the inverse view-projection and the canvas width.
+ */
+export function pixelFootprint(invViewProj: ArrayLike<number>, width: number): [number, number, number, number] {
+  const m = invViewProj;
+  const at = (x: number, z: number): [number, number, number] => {
+    const v = [0, 1, 2, 3].map((r) => m[r]! * x + m[8 + r]! * z + m[12 + r]!);
+    return [v[0]! / v[3]!, v[1]! / v[3]!, v[2]! / v[3]!];
+  };
+  const ray = (x: number) => {
+    const near = at(x, -1), far = at(x, 1);
+    const d = far.map((f, i) => f - near[i]!);
+    const len = Math.hypot(...d) || 1;
+    return { origin: near, direction: d.map((c) => c / len) };
+  };
+  const a = ray(0), b = ray(2 / Math.max(1, width));
+  const spread = Math.hypot(...a.direction.map((c, i) => c - b.direction[i]!));
+  const offset = Math.hypot(...a.origin.map((c, i) => c - b.origin[i]!));
+  const sane = (x: number) => (Number.isFinite(x) ? x : 0);
+  // A perspective ray's origin is on the near plane, where the spread already shows: count it from there.
+  return [sane(spread), sane(spread > 1e-9 ? 0 : offset), 0, 0];
+}
+
 export interface ShaderMessage {
   readonly line: number;
   readonly column: number;
@@ -74,6 +100,7 @@ export interface CameraUniforms {
 export interface MarchSettings {
   readonly maxSteps: number;
   readonly maxDistance: number;
+  /** Hit threshold in pixels: the field below this fraction of the pixel's footprint is a hit. */
   readonly hitEpsilon: number;
   readonly lightDirection: readonly [number, number, number];
   readonly background: readonly [number, number, number];
@@ -89,6 +116,8 @@ export interface MarchSettings {
   readonly exposure?: number;
   /** Fog density towards the sky (0: none). Default 0.0008. */
   readonly fog?: number;
+  /** Multiplies the environment's light (the image set by `setEnvironment`, or the gradient sky). Default 1. */
+  readonly environmentIntensity?: number;
   /** World-space grid lines over any view, every `gridSpacing` units. */
   readonly grid?: boolean;
   readonly gridSpacing?: number;
@@ -110,7 +139,8 @@ interface Program {
   readonly module: GPUShaderModule;
   readonly pipeline: GPURenderPipeline;
   readonly values: GPUBuffer;
-  readonly bindGroup: GPUBindGroup;
+  /** Remade when the environment texture changes. */
+  bindGroup: GPUBindGroup;
   /** The picking pipeline, built on the first pick. */
   pick?: Promise<{ pipeline: GPUComputePipeline; bindGroup: GPUBindGroup }>;
 }
@@ -160,6 +190,8 @@ export class PipelineCache {
       entries: [
         { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
         { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
+        { binding: 3, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'float' } },
+        { binding: 4, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
       ],
     });
     this.pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.bindGroupLayout] });
@@ -246,6 +278,8 @@ export class Renderer {
   private building: Promise<void> = Promise.resolve();
   private readonly pickIo: GPUBuffer;
   private readonly pickRead: GPUBuffer;
+  private environment: EnvironmentTexture;
+  private readonly environmentSampler: GPUSampler;
   private picking: Promise<unknown> = Promise.resolve();
 
   /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
@@ -258,6 +292,12 @@ export class Renderer {
     this.frameBuffer = device.createBuffer({ size: FRAME_UNIFORM_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });
     this.pickRead = device.createBuffer({ size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST, label: 'pick readback' });
+    this.environment = uploadEnvironment(device, null);
+    // Round the world in u; clamped at the poles in v.
+    this.environmentSampler = device.createSampler({
+      addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear',
+    });
+    this.frameData[FRAME_ENVIRONMENT_OFFSET + 1] = 1;
     this.setHighlight([]);
   }
 
@@ -317,13 +357,7 @@ export class Renderer {
         usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST,
         label: 'scene values',
       });
-      const bindGroup = this.device.createBindGroup({
-        layout: this.cache.bindGroupLayout,
-        entries: [
-          { binding: 0, resource: { buffer: this.frameBuffer } },
-          { binding: 1, resource: { buffer: values } },
-        ],
-      });
+      const bindGroup = this.drawBindGroup(values);
       const old = this.current;
       this.current = { key: scene.structureKey, module, pipeline, values, bindGroup };
       this.pendingKey = null;
@@ -340,6 +374,39 @@ export class Renderer {
       }
       throw e;
     }
+  }
+
+  private drawBindGroup(values: GPUBuffer): GPUBindGroup {
+    return this.device.createBindGroup({
+      layout: this.cache.bindGroupLayout,
+      entries: [
+        { binding: 0, resource: { buffer: this.frameBuffer } },
+        { binding: 1, resource: { buffer: values } },
+        { binding: 3, resource: this.environment.texture.createView() },
+        { binding: 4, resource: this.environmentSampler },
+      ],
+    });
+  }
+
+  /**
+   * Lights the scene with an environment image (background, reflections and
+   * diffuse light), or with the background colour's gradient when null. A
+   * texture and uniforms: no rebuild.
+   */
+  setEnvironment(map: EnvironmentMap | null): void {
+    const old = this.environment;
+    this.environment = uploadEnvironment(this.device, map);
+    old.texture.destroy();
+    this.frameData[FRAME_ENVIRONMENT_OFFSET] = map ? 1 : 0;
+    this.frameData[FRAME_ENVIRONMENT_OFFSET + 2] = this.environment.lastLevel;
+    this.frameData.set(map ? map.irradiance : new Float32Array(36), FRAME_IRRADIANCE_OFFSET);
+    if (this.current) this.current.bindGroup = this.drawBindGroup(this.current.values);
+    this.requestRender();
+  }
+
+  /** Whether an environment image lights the scene. */
+  get hasEnvironment(): boolean {
+    return this.frameData[FRAME_ENVIRONMENT_OFFSET] === 1;
   }
 
   /** Writes runtime values for the program with `key` (current or being built). */
@@ -426,6 +493,7 @@ export class Renderer {
     this.frameData.set([s.maxSteps, s.maxDistance, s.hitEpsilon, s.debugView], 32);
     const shadows = s.shadows ?? true, ao = s.ambientOcclusion ?? true;
     this.frameData.set([shadows ? Math.max(0.5, s.shadowSoftness ?? 8) : 0, ao ? Math.max(0, s.aoStrength ?? 1) : 0, s.exposure ?? 1, s.fog ?? 0.0008], FRAME_SHADING_OFFSET);
+    this.frameData[FRAME_ENVIRONMENT_OFFSET + 1] = s.environmentIntensity ?? 1;
     const slice = s.slice ?? { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
     this.frameData.set([s.grid ? 1 : 0, s.gridSpacing ?? 1, slice.spacing, 0], FRAME_OVERLAY_OFFSET);
     const len = Math.hypot(...slice.normal) || 1;
@@ -481,6 +549,7 @@ export class Renderer {
     const w = this.canvas.width;
     const h = this.canvas.height;
     this.frameData.set([w, h, 1 / w, 1 / h], 28);
+    this.frameData.set(pixelFootprint(this.frameData.subarray(0, 16), w), FRAME_FOOTPRINT_OFFSET);
     this.device.queue.writeBuffer(this.frameBuffer, 0, this.frameData);
   }
 
@@ -597,6 +666,7 @@ export class Renderer {
     this.depth?.destroy();
     this.pickIo.destroy();
     this.pickRead.destroy();
+    this.environment.texture.destroy();
     this.context.unconfigure();
   }
 

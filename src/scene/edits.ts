@@ -59,6 +59,23 @@ export function setColor(doc: SceneDocument, id: string, color: Vec3): EditResul
   });
 }
 
+/**
+ * Sets a node's roughness and/or metalness (each 0..1; a value, no rebuild).
+ * A combiner has none of its own: it passes its children's through.
+ */
+export function setFinish(doc: SceneDocument, id: string, finish: { roughness?: number; metalness?: number }): EditResult {
+  return withNode(doc, id, (n) => {
+    for (const [key, label] of [['roughness', 'Roughness'], ['metalness', 'Metalness']] as const) {
+      const v = finish[key];
+      if (v === undefined) continue;
+      if (!Number.isFinite(v)) return `${label} must be a number, got ${String(v)}`;
+      if (v < 0 || v > 1) return `${label} must be between 0 and 1, got ${v}`;
+    }
+    if (getOp(n.kind).category === 'combiner') return `${n.name} is a combiner: its children's finishes show through it`;
+    return { ...n, material: { ...n.material, ...finish } };
+  });
+}
+
 /** Changes render settings (values only: no rebuild); a value out of range is refused with its reason. */
 export function setRender(doc: SceneDocument, changes: Partial<RenderSettings>): EditResult {
   const r = validateRender({ ...doc.render, ...changes });

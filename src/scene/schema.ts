@@ -6,7 +6,7 @@
  * tree depth, non-zero directions) and names the JSON path of each problem.
  */
 import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../ops/index.ts';
-import { CURRENT_VERSION, FORMAT } from './types.ts';
+import { CURRENT_VERSION, ENVIRONMENTS, FORMAT } from './types.ts';
 
 type Schema = Record<string, unknown>;
 const num = (min?: number, max?: number): Schema => ({ type: 'number', ...(min !== undefined && { minimum: min }), ...(max !== undefined && { maximum: max }) });
@@ -54,10 +54,11 @@ export function sceneSchema(): Schema {
       render: {
         type: 'object', additionalProperties: false,
         properties: {
-          maxSteps: num(1, 2048), maxDistance: num(0.1, 1e5), hitEpsilon: num(1e-7, 0.1),
+          maxSteps: num(1, 2048), maxDistance: num(0.1, 1e5), hitEpsilon: num(0.01, 4),
           lightDirection: vec3(), background: vec3(0, 1),
           shadows: { type: 'boolean' }, shadowSoftness: num(2, 64), ambientOcclusion: { type: 'boolean' }, aoStrength: num(0, 1),
           exposure: num(0.05, 20), fog: num(0, 1),
+          environment: { enum: [...ENVIRONMENTS] }, environmentIntensity: num(0, 8),
         },
       },
     },
@@ -74,7 +75,10 @@ export function sceneSchema(): Schema {
             type: 'object', additionalProperties: false, required: ['position', 'rotation', 'scale'],
             properties: { position: vec3(), rotation: vec3(), scale: num(1e-4, 1e4) },
           },
-          material: { type: 'object', additionalProperties: false, required: ['color'], properties: { color: vec3(0, 1) } },
+          material: {
+            type: 'object', additionalProperties: false, required: ['color'],
+            properties: { color: vec3(0, 1), roughness: num(0, 1), metalness: num(0, 1) },
+          },
           params: { type: 'object' },
           modifiers: { type: 'array', items: { $ref: '#/$defs/modifier' } },
           children: { type: 'array', items: { $ref: '#/$defs/node' } },

@@ -1,5 +1,5 @@
 /**
- * The scene document, format "isoform-scene" version 3 (docs/scene-format.md).
+ * The scene document, format "isoform-scene" version 4 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
  */
 import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
@@ -7,7 +7,7 @@ import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 3;
+export const CURRENT_VERSION = 4;
 
 export interface Transform {
   readonly position: Vec3;
@@ -20,6 +20,21 @@ export interface Transform {
 export interface Material {
   /** Linear RGB in 0..1. On a combiner it tints its children's colours. */
   readonly color: Vec3;
+  /**
+   * Microsurface roughness 0 (mirror) .. 1 (chalk); absent: 0.5 (version 4).
+   * A combiner passes its children's through; smooth blends mix them.
+   */
+  readonly roughness?: number;
+  /** 0: a dielectric (plastic, stone), 1: a metal tinted by its colour; absent: 0 (version 4). */
+  readonly metalness?: number;
+}
+
+export const DEFAULT_ROUGHNESS = 0.5;
+export const DEFAULT_METALNESS = 0;
+
+/** A material's roughness and metalness, absent ones at their defaults. */
+export function finishOf(m: Material): readonly [number, number] {
+  return [m.roughness ?? DEFAULT_ROUGHNESS, m.metalness ?? DEFAULT_METALNESS];
 }
 
 /** One entry of a node's modifier stack; entries apply in order to the node's own field. */
@@ -60,7 +75,11 @@ export interface CameraState {
 export interface RenderSettings {
   readonly maxSteps: number;
   readonly maxDistance: number;
-  /** Hit threshold as a fraction of the distance travelled (scaled by distance). */
+  /**
+   * Hit threshold in pixels: a ray hits where the field is below this
+   * fraction of its pixel's footprint there (version 4; version 3 had a
+   * fraction of the distance travelled).
+   */
   readonly hitEpsilon: number;
   /** Direction towards the key light. */
   readonly lightDirection: Vec3;
@@ -75,7 +94,19 @@ export interface RenderSettings {
   readonly exposure: number;
   /** Fog density towards the sky with distance squared (0: none). Version 3. */
   readonly fog: number;
+  /**
+   * What lights the scene from all around and fills the background: `sky`, a
+   * gradient of the background colour, or an equirectangular image shipped
+   * with the editor (`studio`). Version 4.
+   */
+  readonly environment: Environment;
+  /** Multiplies the environment's light (not the background). Version 4. */
+  readonly environmentIntensity: number;
 }
+
+/** The environments a document may name; each but `sky` is `public/environments/<name>.png`. */
+export const ENVIRONMENTS = ['sky', 'studio'] as const;
+export type Environment = typeof ENVIRONMENTS[number];
 
 export interface SceneDocument {
   readonly format: typeof FORMAT;
@@ -92,6 +123,7 @@ export const identityTransform: Transform = Object.freeze({
 export const defaultCamera: CameraState = { position: [3.2, 2.4, 4.2], target: [0, 0.4, 0], fov: 45, projection: 'perspective' };
 
 export const defaultRender: RenderSettings = {
-  maxSteps: 128, maxDistance: 60, hitEpsilon: 0.0005, lightDirection: [0.5, 0.8, 0.3], background: [0.62, 0.7, 0.8],
+  maxSteps: 128, maxDistance: 60, hitEpsilon: 0.3, lightDirection: [0.5, 0.8, 0.3], background: [0.62, 0.7, 0.8],
   shadows: true, shadowSoftness: 8, ambientOcclusion: true, aoStrength: 1, exposure: 1, fog: 0.0008,
+  environment: 'sky', environmentIntensity: 1,
 };

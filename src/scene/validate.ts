@@ -8,7 +8,7 @@ import type { ParamDecl, ParamValue } from '../ops/index.ts';
 import { migrate } from './migrate.ts';
 import { checkParamValue, describe, isFiniteNumber } from './paramCheck.ts';
 import {
-  CURRENT_VERSION, FORMAT, defaultCamera, defaultRender,
+  CURRENT_VERSION, ENVIRONMENTS, FORMAT, defaultCamera, defaultRender,
   type CameraState, type Material, type ModifierEntry, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from './types.ts';
 
@@ -87,9 +87,14 @@ function checkTransform(c: Checker, v: unknown, path: string): Transform | null 
 function checkMaterial(c: Checker, v: unknown, path: string): Material | null {
   const o = c.object(v, path);
   if (!o) return null;
-  c.unknownKeys(o, ['color'], path);
+  c.unknownKeys(o, ['color', 'roughness', 'metalness'], path);
   const color = c.vec3(o.color, `${path}.color`, 0, 1);
-  return color ? Object.freeze({ color }) : null;
+  const roughness = o.roughness === undefined ? undefined : c.number(o.roughness, `${path}.roughness`, 0, 1);
+  const metalness = o.metalness === undefined ? undefined : c.number(o.metalness, `${path}.metalness`, 0, 1);
+  if (!color || roughness === null || metalness === null) return null;
+  return Object.freeze({
+    color, ...(roughness === undefined ? {} : { roughness }), ...(metalness === undefined ? {} : { metalness }),
+  });
 }
 
 const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children', 'hidden'];
@@ -204,7 +209,7 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
   c.unknownKeys(o, keys, path);
   const maxSteps = o.maxSteps === undefined ? defaultRender.maxSteps : c.number(o.maxSteps, `${path}.maxSteps`, 1, 2048);
   const maxDistance = o.maxDistance === undefined ? defaultRender.maxDistance : c.number(o.maxDistance, `${path}.maxDistance`, 0.1, 1e5);
-  const hitEpsilon = o.hitEpsilon === undefined ? defaultRender.hitEpsilon : c.number(o.hitEpsilon, `${path}.hitEpsilon`, 1e-7, 0.1);
+  const hitEpsilon = o.hitEpsilon === undefined ? defaultRender.hitEpsilon : c.number(o.hitEpsilon, `${path}.hitEpsilon`, 0.01, 4);
   const lightDirection = o.lightDirection === undefined ? defaultRender.lightDirection : c.vec3(o.lightDirection, `${path}.lightDirection`);
   const background = o.background === undefined ? defaultRender.background : c.vec3(o.background, `${path}.background`, 0, 1);
   const flag = (k: 'shadows' | 'ambientOcclusion'): boolean | null => {
@@ -213,11 +218,18 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
     c.fail(`${path}.${k}`, `must be true or false, got ${describe(o[k])}`);
     return null;
   };
-  const num = (k: 'shadowSoftness' | 'aoStrength' | 'exposure' | 'fog', min: number, max: number): number | null =>
+  const num = (k: 'shadowSoftness' | 'aoStrength' | 'exposure' | 'fog' | 'environmentIntensity', min: number, max: number): number | null =>
     (o[k] === undefined ? defaultRender[k] : c.number(o[k], `${path}.${k}`, min, max));
   const shadows = flag('shadows'), ambientOcclusion = flag('ambientOcclusion');
   const shadowSoftness = num('shadowSoftness', 2, 64), aoStrength = num('aoStrength', 0, 1);
   const exposure = num('exposure', 0.05, 20), fog = num('fog', 0, 1);
+  let environment: RenderSettings['environment'] | null = defaultRender.environment;
+  if (o.environment !== undefined) {
+    environment = ENVIRONMENTS.includes(o.environment as never) ? o.environment as RenderSettings['environment'] : null;
+    if (environment === null) c.fail(`${path}.environment`, `must be one of ${ENVIRONMENTS.map((e) => `"${e}"`).join(', ')}, got ${describe(o.environment)}`);
+  }
+  const environmentIntensity = num('environmentIntensity', 0, 8);
+  if (environment === null || environmentIntensity === null) return null;
   if (maxSteps === null || maxDistance === null || hitEpsilon === null || !lightDirection || !background) return null;
   if (shadows === null || ambientOcclusion === null || shadowSoftness === null || aoStrength === null || exposure === null || fog === null) return null;
   if (lightDirection.every((x) => x === 0)) {
@@ -226,7 +238,7 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
   }
   return Object.freeze({
     maxSteps: Math.round(maxSteps), maxDistance, hitEpsilon, lightDirection, background,
-    shadows, shadowSoftness, ambientOcclusion, aoStrength, exposure, fog,
+    shadows, shadowSoftness, ambientOcclusion, aoStrength, exposure, fog, environment, environmentIntensity,
   });
 }
 

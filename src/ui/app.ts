@@ -8,9 +8,11 @@ import { compileIfChanged, exportShader, nodeBounds, packValues, type CompiledSc
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
   addModifier, addNode, copyNodes, setHidden, shownScene, soloScene, walk, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
-  countNodes, typecheckScene, valueDiagnostics, withFreshIds, type SceneDocument, type SceneNode,
+  countNodes, setRender, typecheckScene, valueDiagnostics, withFreshIds, type Environment, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
-import { AO_TAPS, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type ReferenceMesh } from '../renderer/index.ts';
+import {
+  AO_TAPS, loadEnvironment, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
+} from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { downloadText, h } from './dom.ts';
@@ -27,6 +29,7 @@ import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
 import { Toolbar } from './toolbar.ts';
 import { ViewportCamera } from './viewport.ts';
+import { lightHandle, sliceAxis, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewHandles.ts';
 
 export interface AppElements {
   readonly toolbar: HTMLElement;
@@ -46,13 +49,15 @@ export class App {
   gizmo: Gizmo | null = null;
   /** The selected node's parameter handles (null without WebGL, like the gizmo). */
   handles: ParamHandles | null = null;
+  /** The light's and the slice plane's handles (null without WebGL). */
+  viewHandles: ViewHandles | null = null;
   compiled: CompiledScene | null = null;
   /** The document as drawn: the solo view of it while one is on (hidden nodes drop out in codegen). */
   private rendered: SceneDocument;
   private debugView = 0;
   /** View state (not in the document): the grid overlay and the distance-slice plane. */
   private grid = false;
-  private slice = { axis: 'z' as 'x' | 'y' | 'z', offset: 0, spacing: 0.1 };
+  private slice: SlicePlane = { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
   /** Test hook: the next structural build gets this appended to its WGSL. */
   private diagnosticsKey = '';
   /** Bounding-sphere culling in the generated shader (`?cull` in the URL; off by default, see codegen). */
@@ -94,9 +99,11 @@ export class App {
     this.camera.controls.addEventListener('end', () => this.setInteracting(false));
     this.camera.onChange = () => {
       this.renderer?.setCamera(this.camera.uniforms());
-      this.gizmo?.render();
+      if (this.viewHandles) this.viewHandles.place();
+      else this.gizmo?.render();
     };
     this.store.subscribe((e) => {
+      if (e === 'document' || e === 'opened') this.viewHandles?.place();
       if (e === 'document') this.sync();
       if (e === 'selection') this.pushHighlight();
       if (e === 'solo') this.sync();
@@ -106,6 +113,7 @@ export class App {
     // After the subscription above, so it draws the code of the compile that edit made.
     this.code = new CodePanel(el.viewport, this.store, () => this.compiled);
     this.renderPanel = new RenderPanel(el.viewport, this.store);
+    this.renderPanel.onToggle = () => this.showViewHandles();
     this.projectionButton = h('button', { class: 'gizmo-button', title: 'Perspective or orthographic (O)', 'aria-label': 'Projection' }, 'Persp');
     this.projectionButton.addEventListener('click', () => this.toggleProjection());
     this.gridButton = h('button', { class: 'gizmo-button', title: 'World grid over the picture (G)', 'aria-pressed': 'false' }, 'Grid');
@@ -194,33 +202,79 @@ export class App {
     }
     if (this.slicePanel) this.slicePanel.hidden = view !== 7;
     this.pushSettings();
+    this.showViewHandles();
   }
 
-  /** The distance-slice controls: which axis the plane faces, where it is, the contour spacing. */
+  /** What the light and slice handles read and write. */
+  private readonly viewHandleHost: ViewHandleHost = {
+    target: () => this.camera.controls.target.clone(),
+    distance: () => this.camera.camera.position.distanceTo(this.camera.controls.target),
+    lightDirection: () => [...this.store.doc.render.lightDirection] as [number, number, number],
+    setLightDirection: (d) => { this.store.apply('Render: light direction', (doc) => setRender(doc, { lightDirection: d }), 'render:lightDirection'); },
+    commit: () => this.store.commit(),
+    slice: () => this.slice,
+    setSlice: (change) => this.setSlice(change),
+  };
+
+  /** The sun while the Render panel is open, the slice plane's dots in the slice view. */
+  private showViewHandles(): void {
+    this.viewHandles?.set([
+      ...(this.renderPanel.open ? [lightHandle(this.viewHandleHost)] : []),
+      ...(this.debugView === 7 ? sliceHandles(this.viewHandleHost) : []),
+    ]);
+  }
+
+  /** The distance-slice controls: which axis the plane faces (or tilted, by its handle), where it is, the contour spacing. */
   private buildSlicePanel(): HTMLElement {
     const axis = h('select', { 'aria-label': 'Slice plane facing' },
-      ...(['x', 'y', 'z'] as const).map((a) => h('option', { value: a, selected: a === this.slice.axis }, `${a.toUpperCase()} axis`)));
-    const offset = h('input', { type: 'range', min: -3, max: 3, step: 0.01, value: this.slice.offset, 'aria-label': 'Slice plane offset' }) as HTMLInputElement;
+      ...(['x', 'y', 'z'] as const).map((a) => h('option', { value: a }, `${a.toUpperCase()} axis`)),
+      h('option', { value: 'tilted', disabled: '' }, 'Tilted'));
+    const offset = h('input', { type: 'range', min: -3, max: 3, step: 0.01, 'aria-label': 'Slice plane offset' }) as HTMLInputElement;
     const offsetText = h('output', {}, '0');
     const spacing = h('select', { 'aria-label': 'Contour spacing' },
       ...[0.05, 0.1, 0.25, 0.5].map((s) => h('option', { value: s, selected: s === this.slice.spacing }, `contours ${s}`)));
-    axis.addEventListener('change', () => { this.slice.axis = axis.value as 'x' | 'y' | 'z'; this.pushSettings(); });
-    offset.addEventListener('input', () => {
-      this.slice.offset = Number(offset.value);
-      offsetText.textContent = this.slice.offset.toFixed(2);
-      this.pushSettings();
+    axis.addEventListener('change', () => {
+      const a = axis.value as 'x' | 'y' | 'z';
+      this.setSlice({ normal: [a === 'x' ? 1 : 0, a === 'y' ? 1 : 0, a === 'z' ? 1 : 0] });
     });
-    spacing.addEventListener('change', () => { this.slice.spacing = Number(spacing.value); this.pushSettings(); });
+    offset.addEventListener('input', () => this.setSlice({ offset: Number(offset.value) }));
+    spacing.addEventListener('change', () => this.setSlice({ spacing: Number(spacing.value) }));
+    this.showSlice = () => {
+      axis.value = sliceAxis(this.slice.normal);
+      offset.value = String(this.slice.offset);
+      offsetText.textContent = this.slice.offset.toFixed(2);
+    };
     this.slicePanel = h('div', { class: 'slice-panel', role: 'group', 'aria-label': 'Distance slice', hidden: '' },
       h('span', {}, 'Slice'), axis, offset, offsetText, spacing);
+    this.showSlice();
     return this.slicePanel;
   }
 
-  /** Moves the slice plane (for scripts and tests). */
-  setSlice(axis: 'x' | 'y' | 'z', offset: number, spacing = this.slice.spacing): void {
-    this.slice = { axis, offset, spacing };
-    this.pushSettings();
+  private showSlice: () => void = () => {};
+
+  /** The distance slice's plane now (view state, not in the document). */
+  get slicePlane(): SlicePlane {
+    return this.slice;
   }
+
+  /**
+   * Moves the slice plane: any of its unit normal (normalised here), its
+   * offset along it and the contour spacing. The panel and the handles follow.
+   */
+  setSlice(change: Partial<SlicePlane>): void {
+    const normal = change.normal ?? this.slice.normal;
+    const len = Math.hypot(...normal);
+    if (!(len > 1e-9) || ![...normal, change.offset ?? 0, change.spacing ?? 1].every(Number.isFinite)) return;
+    this.slice = {
+      normal: normal.map((c) => c / len) as [number, number, number],
+      offset: change.offset ?? this.slice.offset,
+      spacing: change.spacing ?? this.slice.spacing,
+    };
+    this.showSlice();
+    this.pushSettings();
+    this.viewHandles?.place();
+  }
+
   /** The strip over the top of the viewport: gizmo modes on the left, code and debug view on the right. */
   private readonly overlayBar: HTMLElement;
 
@@ -245,6 +299,10 @@ export class App {
     if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
     else {
       const gizmo = this.gizmo;
+      // Before the parameter handles: a press on the sun or the slice plane's dots is theirs.
+      this.viewHandles = new ViewHandles(this.el.viewport, this.el.canvas, () => this.camera.camera, gizmo.scene, () => gizmo.render());
+      this.viewHandles.onDragging = (on) => this.setInteracting(on);
+      this.showViewHandles();
       this.handles = new ParamHandles(this.el.viewport, this.el.canvas, () => this.camera.camera, this.store, this.flatOf, gizmo.scene,
         () => gizmo.render(), () => gizmo.controls.dragging);
       this.handles.onDragging = (on) => this.setInteracting(on);
@@ -275,6 +333,7 @@ export class App {
     };
     renderer.paused = document.hidden;
     this.renderer = renderer;
+    this.environmentShown = null;
     this.diagnostics.setStatus(gpu.adapterInfo);
     void gpu.device.lost.then((info) => this.recoverDevice(renderer, info));
   }
@@ -347,11 +406,37 @@ export class App {
 
   private pushSettings(): void {
     const r = this.store.doc.render;
-    const s = this.slice;
-    const normal: [number, number, number] = [s.axis === 'x' ? 1 : 0, s.axis === 'y' ? 1 : 0, s.axis === 'z' ? 1 : 0];
-    this.renderer?.setSettings({
-      ...r, debugView: this.debugView, grid: this.grid, gridSpacing: 0.5,
-      slice: { normal, offset: s.offset, spacing: s.spacing },
+    this.renderer?.setSettings({ ...r, debugView: this.debugView, grid: this.grid, gridSpacing: 0.5, slice: this.slice });
+    this.showEnvironment(r.environment);
+  }
+
+  /** The environment on the renderer now (null: none set yet, as after a new device). */
+  private environmentShown: Environment | null = null;
+  private readonly environmentMaps = new Map<Environment, Promise<EnvironmentMap>>();
+
+  /**
+   * Puts the document's environment on the renderer: the gradient at once,
+   * an image once loaded (each loaded once). A missing image keeps the
+   * gradient and says why.
+   */
+  private showEnvironment(name: Environment): void {
+    const renderer = this.renderer;
+    if (!renderer || name === this.environmentShown) return;
+    this.environmentShown = name;
+    if (name === 'sky') {
+      renderer.setEnvironment(null);
+      return;
+    }
+    let map = this.environmentMaps.get(name);
+    if (!map) {
+      map = loadEnvironment(`${import.meta.env.BASE_URL}environments/${name}.png`);
+      this.environmentMaps.set(name, map);
+      map.catch(() => this.environmentMaps.delete(name));
+    }
+    map.then((m) => {
+      if (this.renderer === renderer && this.environmentShown === name) renderer.setEnvironment(m);
+    }, (e: unknown) => {
+      this.store.say({ kind: 'error', text: `The environment "${name}" could not be loaded (${(e as Error).message}); the sky gradient lights the scene instead.` });
     });
   }
 

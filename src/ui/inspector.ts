@@ -7,8 +7,8 @@
  */
 import { getModifier, getOp, modifierKinds, opsInCategory, type ParamDecl, type ParamValue } from '../ops/index.ts';
 import {
-  addModifier, changeKind, findNode, moveModifier, removeModifier, renameNode, setColor, setModifierParam, setParam, setTransform,
-  typecheckScene, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
+  addModifier, changeKind, findNode, moveModifier, removeModifier, renameNode, setColor, setFinish, setModifierParam, setParam, setTransform,
+  finishOf, typecheckScene, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from '../scene/index.ts';
 import { h } from './dom.ts';
 import { colorField, numberField, selectField, textField, vec3Field, type Field } from './fields.ts';
@@ -92,6 +92,14 @@ export class Inspector {
       label: op.category === 'combiner' ? 'Tint' : 'Colour', value: node.material.color,
       onInput: (v) => edit('Colour', (d) => setColor(d, id, v), `${id}:color`), onCommit: commit,
     }), (n) => n.material.color);
+    if (op.category !== 'combiner') {
+      add(numberField({ label: 'Roughness', value: finishOf(node.material)[0], step: 0.01, range: [0, 1],
+        help: '0: a mirror-like polish, 1: chalk. Smooth blends mix it with their neighbours.',
+        onInput: (v) => edit('Roughness', (d) => setFinish(d, id, { roughness: v }), `${id}:roughness`), onCommit: commit }), (n) => finishOf(n.material)[0]);
+      add(numberField({ label: 'Metalness', value: finishOf(node.material)[1], step: 0.01, range: [0, 1],
+        help: '0: plastic, stone, paint; 1: a metal, whose reflections take its colour.',
+        onInput: (v) => edit('Metalness', (d) => setFinish(d, id, { metalness: v }), `${id}:metalness`), onCommit: commit }), (n) => finishOf(n.material)[1]);
+    }
   }
 
   /**

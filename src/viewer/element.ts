@@ -19,7 +19,9 @@
  */
 import { compileIfChanged, packValues, type CompiledScene } from '../codegen/index.ts';
 import { findParam, getOp } from '../ops/index.ts';
-import { DEBUG_VIEWS, PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type Gpu } from '../renderer/index.ts';
+import {
+  DEBUG_VIEWS, loadEnvironment, PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type Gpu,
+} from '../renderer/index.ts';
 import {
   findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
@@ -58,6 +60,19 @@ function sharedGpu(): Promise<Shared> {
   return shared;
 }
 
+/** Environment images by URL, each fetched once for the page. */
+const environments = new Map<string, Promise<EnvironmentMap>>();
+
+function environmentMap(url: string): Promise<EnvironmentMap> {
+  let map = environments.get(url);
+  if (!map) {
+    map = loadEnvironment(url);
+    environments.set(url, map);
+    map.catch(() => environments.delete(url));
+  }
+  return map;
+}
+
 /** What the page's viewers have built: for tests, benchmarks and the curious. */
 export async function viewerStats(): Promise<{ pipelines: number; viewers: number }> {
   const s = await shared;
@@ -88,7 +103,7 @@ function styleSheet(): CSSStyleSheet | null {
 let sheet: CSSStyleSheet | null | undefined;
 
 export class IsoformViewer extends HTMLElement {
-  static readonly observedAttributes = ['src', 'camera-orbit', 'auto-rotate', 'interaction', 'debug-view', 'render-scale', 'loading', 'alt', 'poster'];
+  static readonly observedAttributes = ['src', 'camera-orbit', 'auto-rotate', 'interaction', 'debug-view', 'render-scale', 'loading', 'alt', 'poster', 'environment-src'];
 
   private readonly canvas: HTMLCanvasElement;
   private readonly posterImg: HTMLImageElement;
@@ -249,6 +264,7 @@ export class IsoformViewer extends HTMLElement {
     this.spinFrame = 0;
     this.renderer?.destroy();
     this.renderer = null;
+    this.environmentShown = null;
     this.compiled = null;
     this.started = false;
     this.loaded = false;
@@ -272,6 +288,7 @@ export class IsoformViewer extends HTMLElement {
       case 'alt': case 'interaction': this.syncAccessibility(); break;
       case 'loading': if (this.loading === 'eager' && this.isConnected) this.start(); break;
       case 'poster': this.showPoster(!this.loaded); break;
+      case 'environment-src': this.environmentShown = null; this.pushSettings(); break;
     }
   }
 
@@ -370,6 +387,7 @@ export class IsoformViewer extends HTMLElement {
 
   private deviceLost(message: string): void {
     this.renderer = null;
+    this.environmentShown = null;
     this.compiled = null;
     this.loaded = false;
     this.emitError('device-lost', `The GPU device was lost (${message}).`, true);
@@ -420,6 +438,30 @@ export class IsoformViewer extends HTMLElement {
   private pushSettings(): void {
     if (!this.renderer || !this.doc) return;
     this.renderer.setSettings({ ...this.doc.render, debugView: VIEWS[this.debugView] ?? 0 });
+    this.showEnvironment();
+  }
+
+  /** The environment image's URL on the renderer ('' for the gradient sky; null: not set yet). */
+  private environmentShown: string | null = null;
+
+  /**
+   * The document's environment: an image is fetched from \`environment-src\`
+   * or, by default, \`environments/<name>.png\` beside this script. One that
+   * cannot be had is an \`error\` event (type fetch); the gradient sky stays.
+   */
+  private showEnvironment(): void {
+    const renderer = this.renderer, name = this.doc?.render.environment ?? 'sky';
+    if (!renderer) return;
+    const url = name === 'sky' ? '' : this.getAttribute('environment-src') ?? new URL(`environments/${name}.png`, import.meta.url).href;
+    if (url === this.environmentShown) return;
+    this.environmentShown = url;
+    if (!url) {
+      renderer.setEnvironment(null);
+      return;
+    }
+    environmentMap(url).then((m) => {
+      if (this.renderer === renderer && this.environmentShown === url) renderer.setEnvironment(m);
+    }, (e: unknown) => this.emitError('fetch', `the environment "${name}" could not be loaded: ${(e as Error).message}`, false));
   }
 
   /** Turns the view while `auto-rotate` is on, the viewer visible and nobody dragging it. */

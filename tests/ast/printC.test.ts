@@ -74,6 +74,9 @@ describe('GLSL and HLSL printing', () => {
         if (Math.abs(s.d - w.d) > 1e-4 * Math.max(1, Math.abs(w.d)) || s.id !== w.id) {
           problems.push(`${name} at ${points[i]}: GLSL ${s.d} (id ${s.id}), WGSL ${w.d} (id ${w.id})`);
         }
+        if (s.finish.some((f, k) => Math.abs(f - w.finish[k]!) > 1e-4)) {
+          problems.push(`${name} at ${points[i]}: GLSL finish ${s.finish}, WGSL finish ${w.finish}`);
+        }
       });
     }
     expect(problems.slice(0, 5)).toEqual([]);

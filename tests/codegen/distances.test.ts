@@ -80,8 +80,8 @@ describe('transforms', () => {
 describe('combiners', () => {
   const two = (kind: NodeSpec['kind'], k?: number) => makeDoc({
     kind, id: 'n1', params: k === undefined ? {} : { k }, children: [
-      { kind: 'sphere', id: 'n2', params: { radius: 0.5 }, position: [-0.3, 0, 0], color: [1, 0, 0] },
-      { kind: 'sphere', id: 'n3', params: { radius: 0.5 }, position: [0.3, 0, 0], color: [0, 0, 1] },
+      { kind: 'sphere', id: 'n2', params: { radius: 0.5 }, position: [-0.3, 0, 0], color: [1, 0, 0], roughness: 0.1, metalness: 1 },
+      { kind: 'sphere', id: 'n3', params: { radius: 0.5 }, position: [0.3, 0, 0], color: [0, 0, 1], roughness: 0.9 },
     ],
   });
   const da = (p: V) => len(sub(p, [-0.3, 0, 0])) - 0.5;
@@ -113,6 +113,19 @@ describe('combiners', () => {
     expect(mid!.d).toBeCloseTo(da([0, 0, 0]) - k, 4);
     expect(mid!.color[0]).toBeCloseTo(0.5, 3);
     expect(mid!.color[2]).toBeCloseTo(0.5, 3);
+    // The finish blends with the same weight: half the polished metal, half the rough paint.
+    expect(mid!.finish[0]).toBeCloseTo(0.5, 3);
+    expect(mid!.finish[1]).toBeCloseTo(0.5, 3);
+    // Away from the seam each side keeps its own, in both value sources.
+    const narrow = two('smoothUnion', 0.05);
+    for (const values of ['buffer', 'inline'] as const) {
+      const cc = compileScene(narrow, { values });
+      const [left, right] = await evaluateScene(cc.wgsl, packValues(narrow, cc.layout), [[-0.9, 0, 0], [0.9, 0, 0]]);
+      expect(left!.finish[0]).toBeCloseTo(0.1, 3);
+      expect(left!.finish[1]).toBeCloseTo(1, 3);
+      expect(right!.finish[0]).toBeCloseTo(0.9, 3);
+      expect(right!.finish[1]).toBeCloseTo(0, 3);
+    }
   });
 
   it('smooth intersection and subtraction', async () => {
@@ -132,6 +145,13 @@ describe('combiners', () => {
     expect(c.pickIds[left!.id - 1]).toBe('n2');
     expect(left!.color).toEqual([1, 0, 0]);
     expect(c.pickIds[right!.id - 1]).toBe('n3');
+    // A hard union takes the whole sample, finish included; a default finish is 0.5 rough, not metal.
+    expect(left!.finish[0]).toBeCloseTo(0.1, 5);
+    expect(right!.finish[0]).toBeCloseTo(0.9, 5);
+    const plain = makeDoc({ kind: 'sphere', id: 'n1' });
+    const pc = compileScene(plain);
+    const [p0] = await evaluateScene(pc.wgsl, packValues(plain, pc.layout), [[0, 0, 0]]);
+    expect(p0!.finish).toEqual([0.5, 0]);
   });
 });
 

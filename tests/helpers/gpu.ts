@@ -132,6 +132,8 @@ export interface EvaluatedSample {
   d: number;
   color: [number, number, number];
   id: number;
+  /** Roughness, metalness. */
+  finish: [number, number];
 }
 
 /** A node function to evaluate: its name and whether it takes a 2D point (p.xy). */
@@ -156,7 +158,7 @@ export async function evaluateNodes(
 @group(0) @binding(3) var<storage, read_write> results: array<vec4f>;
 fn evalCase(c: u32, p: vec3f) -> Sample {
 ${branches}
-  return Sample(0.0, vec3f(0.0), 0u);
+  return Sample(0.0, vec3f(0.0), 0u, vec2f(0.0));
 }
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) gid: vec3u) {
@@ -164,7 +166,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
   if (i >= ${total}u) { return; }
   let s = evalCase(i / ${perCase}u, points[i].xyz);
   results[i * 2u] = vec4f(s.d, s.color);
-  results[i * 2u + 1u] = vec4f(f32(s.id), 0.0, 0.0, 0.0);
+  results[i * 2u + 1u] = vec4f(f32(s.id), s.finish, 0.0);
 }
 `;
   const buffers = [{ binding: 2, data: points.flatMap((ps) => ps.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0])) }];
@@ -172,7 +174,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
   const out = await compute({ code, buffers, workgroups: Math.ceil(total / 64), resultBinding: 3, resultBytes: total * 32 });
   return calls.map((_, c) => points[c]!.map((_, i) => {
     const o = (c * perCase + i) * 8;
-    return { d: out[o]!, color: [out[o + 1]!, out[o + 2]!, out[o + 3]!] as [number, number, number], id: out[o + 4]! };
+    return { d: out[o]!, color: [out[o + 1]!, out[o + 2]!, out[o + 3]!] as [number, number, number], id: out[o + 4]!, finish: [out[o + 5]!, out[o + 6]!] as [number, number] };
   }));
 }
 
@@ -270,12 +272,13 @@ out vec4 result;
 void main() {
   ivec2 at = ivec2(gl_FragCoord.xy);
   Sample s = sceneSample(texelFetch(points, ivec2(at.x, 0), 0).xyz);
-  result = at.y == 0 ? vec4(s.d, s.color) : vec4(float(s.id), 0.0, 0.0, 0.0);
+  result = at.y == 0 ? vec4(s.d, s.color) : vec4(float(s.id), s.finish, 0.0);
 }`;
   const n = points.length;
   const out = await drawFragment(fragment, n, 2, { points, float: true });
   return points.map((_, i) => ({
     d: out[i * 4]!, color: [out[i * 4 + 1]!, out[i * 4 + 2]!, out[i * 4 + 3]!] as [number, number, number], id: out[(n + i) * 4]!,
+    finish: [out[(n + i) * 4 + 1]!, out[(n + i) * 4 + 2]!] as [number, number],
   }));
 }
 

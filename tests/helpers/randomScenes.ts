@@ -33,6 +33,11 @@ function randomScene(seed: number, nextMod: () => string, next: Record<string, (
       rotation: [r() * 360, r() * 360, r() * 360].map((x) => (r() < 0.5 ? 0 : x)) as [number, number, number],
       scale: 0.5 + r(), modifiers: [],
     };
+    if (op.category !== 'combiner') {
+      // A finish from the id, not from r(), so the rest of each scene stays as it was.
+      spec.roughness = ((id * 37) % 100) / 100;
+      spec.metalness = id % 3 === 0 ? 1 : 0;
+    }
     if (op.category === 'combiner') {
       // A spine: one child goes on down, the others are leaves, so depth grows without the node count exploding.
       const n = Math.min(op.signature.maxChildren ?? 3, 2 + Math.floor(r() * 2));

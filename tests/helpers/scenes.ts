@@ -11,6 +11,8 @@ export interface NodeSpec {
   rotation?: [number, number, number];
   scale?: number;
   color?: [number, number, number];
+  roughness?: number;
+  metalness?: number;
   children?: NodeSpec[];
   modifiers?: { kind: string; params?: Record<string, ParamValue> }[];
 }
@@ -19,7 +21,10 @@ export function nodeJson(s: NodeSpec): Record<string, unknown> {
   return {
     id: s.id, kind: s.kind, name: s.name ?? s.id,
     transform: { position: s.position ?? [0, 0, 0], rotation: s.rotation ?? [0, 0, 0], scale: s.scale ?? 1 },
-    material: { color: s.color ?? (getOp(s.kind).category === 'combiner' ? [1, 1, 1] : [0.5, 0.5, 0.5]) },
+    material: {
+      color: s.color ?? (getOp(s.kind).category === 'combiner' ? [1, 1, 1] : [0.5, 0.5, 0.5]),
+      ...(s.roughness === undefined ? {} : { roughness: s.roughness }), ...(s.metalness === undefined ? {} : { metalness: s.metalness }),
+    },
     params: { ...defaultParams(getOp(s.kind)), ...s.params },
     modifiers: (s.modifiers ?? []).map((m) => ({ kind: m.kind, params: m.params ?? {} })),
     children: (s.children ?? []).map(nodeJson),

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addNode, changeKind, createDefaultScene, deleteNode, emptyHistory, findNode, groupNodes, makeNode, moveNode, record, redo, seal,
-  setColor, setParam, setTransform, undo, walk, type SceneDocument,
+  setColor, setFinish, setParam, setTransform, undo, validateDocument, walk, type SceneDocument,
 } from '../../src/scene/index.ts';
 
 const deepFreezeCheck = (v: unknown) => JSON.stringify(v);
@@ -31,6 +31,21 @@ describe('edits are pure', () => {
     expect(deleteNode(doc, 'n1')).toEqual({ ok: false, error: 'the scene root cannot be deleted' });
     expect(addNode(doc, 'n4', makeNode(doc, 'sphere')).ok).toBe(false);
     expect(changeKind(doc, 'n4', 'union').ok).toBe(false);
+    expect(deepFreezeCheck(doc)).toBe(snapshot);
+  });
+
+  it('sets a primitive\'s roughness and metalness, which survive a save and load; a combiner has none of its own', () => {
+    const r = setFinish(doc, 'n4', { roughness: 0.1, metalness: 1 });
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(findNode(r.doc.root, 'n4')!.material).toEqual({ color: findNode(doc.root, 'n4')!.material.color, roughness: 0.1, metalness: 1 });
+    const loaded = validateDocument(JSON.parse(JSON.stringify(r.doc)));
+    expect(loaded.ok && findNode(loaded.doc.root, 'n4')!.material).toEqual(findNode(r.doc.root, 'n4')!.material);
+    expect(setFinish(doc, 'n4', { roughness: 1.5 })).toEqual({ ok: false, error: 'Roughness must be between 0 and 1, got 1.5' });
+    expect(setFinish(doc, 'n4', { metalness: Number.NaN })).toEqual({ ok: false, error: 'Metalness must be a number, got NaN' });
+    expect(setFinish(doc, 'n1', { roughness: 0.2 }).ok).toBe(false);
+    const bad = validateDocument({ ...JSON.parse(JSON.stringify(doc)), root: { ...JSON.parse(JSON.stringify(doc.root)), material: { color: [1, 1, 1], roughness: 2 } } });
+    expect(!bad.ok && bad.errors).toEqual([{ path: 'root.material.roughness', message: expect.stringMatching(/at most 1|above the maximum 1/) }]);
     expect(deepFreezeCheck(doc)).toBe(snapshot);
   });
 

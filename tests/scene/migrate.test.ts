@@ -19,15 +19,21 @@ describe('migrate', () => {
     expect(migrate(doc, 3, history)).toBe(doc);
   });
 
-  it('brings versions 1 and 2 to 3 unchanged (2 added the optional hidden flag, 3 optional render settings), and the loader refuses versions it does not know', () => {
-    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 3, root: { id: 'n1' } });
-    for (const old of [1, 2]) {
+  it('brings versions 1 to 3 to 4 (2 added the optional hidden flag, 3 optional render settings, 4 finishes, environments and a hit threshold in pixels), and the loader refuses versions it does not know', () => {
+    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 4, root: { id: 'n1' } });
+    for (const old of [1, 2, 3]) {
       const r = validateDocument({ ...defaultSceneJson, version: old, render: { maxSteps: 100 }, camera: { position: [1, 2, 3], target: [0, 0, 0], fov: 40 } });
-      expect(r.ok && r.doc.version).toBe(3);
+      expect(r.ok && r.doc.version).toBe(4);
       expect(r.ok && r.doc.render).toMatchObject({ maxSteps: 100, shadows: true, ambientOcclusion: true, exposure: 1 });
       expect(r.ok && r.doc.camera.projection).toBe('perspective');
     }
-    for (const [version, message] of [[4, /version 4, made by a newer Isoform; this one reads versions up to 3/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
+    // Version 3's threshold was a fraction of the distance: 0.0005 is about a third of a pixel of a 45 degree view 600 pixels high.
+    const v3 = validateDocument({ ...defaultSceneJson, version: 3, render: { hitEpsilon: 0.0005 } });
+    expect(v3.ok && v3.doc.render.hitEpsilon).toBeCloseTo(0.362, 3);
+    expect(v3.ok && v3.doc.render.environment).toBe('sky');
+    const tiny = validateDocument({ ...defaultSceneJson, version: 3, render: { hitEpsilon: 1e-7 } });
+    expect(tiny.ok && tiny.doc.render.hitEpsilon).toBe(0.01);
+    for (const [version, message] of [[5, /version 5, made by a newer Isoform; this one reads versions up to 4/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
       const r = validateDocument({ ...defaultSceneJson, version });
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.errors).toEqual([{ path: 'version', message: expect.stringMatching(message) }]);

@@ -1,7 +1,7 @@
 /**
- * Shared combiner helpers. Each works on `Sample`s so colour and id follow the
- * distance: the hard ones pick a whole sample, the smooth ones blend colours
- * with the same weight as the distance.
+ * Shared combiner helpers. Each works on `Sample`s so colour, finish and id
+ * follow the distance: the hard ones pick a whole sample, the smooth ones blend
+ * colours and finishes with the same weight as the distance.
  */
 import {
   construct, div, float, gt, ident, if_, intrinsic, let_, lt, member, mul, neg, param, ret, sub, types as t, vec2,
@@ -26,7 +26,7 @@ export const opIntersection = helperFn('opIntersection', [sampleStruct], sampleP
 ], 'Intersection: the farther of two samples (bound).');
 
 export const opSubtraction = helperFn('opSubtraction', [sampleStruct], sampleParams, sampleType, [
-  let_('cut', sampleType, construct(sampleType, neg(d(b)), member(b, 'color'), member(b, 'id'))),
+  let_('cut', sampleType, construct(sampleType, neg(d(b)), member(b, 'color'), member(b, 'id'), member(b, 'finish'))),
   if_(gt(d(ident('cut')), d(a)), [ret(ident('cut'))]),
   ret(a),
 ], 'Subtraction: a with b carved out; the cut takes b\'s colour (bound).');
@@ -37,8 +37,9 @@ export const blendSamples = helperFn('blendSamples', [sampleStruct], [...sampleP
     member(ident('dw'), 'x'),
     intrinsic('mix', member(a, 'color'), member(b, 'color'), member(ident('dw'), 'y')),
     intrinsic('select', gt(member(ident('dw'), 'y'), float(0.5)), member(b, 'id'), member(a, 'id')),
+    intrinsic('mix', member(a, 'finish'), member(b, 'finish'), member(ident('dw'), 'y')),
   )),
-], 'Blended sample: colour mixed with the blend weight; the id of the heavier side.');
+], 'Blended sample: colour and finish mixed with the blend weight; the id of the heavier side.');
 
 /** Smallest box containing all boxes; unbounded if any is. */
 export function unionBounds(boxes: readonly (Aabb | null)[], grow = 0): Aabb | null {

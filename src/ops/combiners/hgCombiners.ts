@@ -14,9 +14,9 @@ import { unionBounds } from './blend.ts';
 const pickSample = wgslHelper('A sample with distance d and the colour and id of whichever of a, b is nearer to its own surface.', `
 fn pickSample(a: Sample, b: Sample, d: f32) -> Sample {
   if (abs(a.d) <= abs(b.d)) {
-    return Sample(d, a.color, a.id);
+    return Sample(d, a.color, a.id, a.finish);
   }
-  return Sample(d, b.color, b.id);
+  return Sample(d, b.color, b.id, b.finish);
 }`, [sampleStruct]);
 
 // hg_sdf's chamfer plane (a + b - r) √½, and the columns' rotated p.x, fall √2

@@ -5,9 +5,9 @@ import { sampleStruct } from '../sample.ts';
 import type { CombinerOp } from '../types.ts';
 import { unionBounds } from './blend.ts';
 
-const opMorph = wgslHelper('Linear morph from a (t = 0) to b (t = 1); colour mixes with the same t.', `
+const opMorph = wgslHelper('Linear morph from a (t = 0) to b (t = 1); colour and finish mix with the same t.', `
 fn opMorph(a: Sample, b: Sample, t: f32) -> Sample {
-  return Sample(mix(a.d, b.d, t), mix(a.color, b.color, t), select(a.id, b.id, t > 0.5));
+  return Sample(mix(a.d, b.d, t), mix(a.color, b.color, t), select(a.id, b.id, t > 0.5), mix(a.finish, b.finish, t));
 }`, [sampleStruct]);
 
 export const morph: CombinerOp = {

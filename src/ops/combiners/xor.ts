@@ -8,9 +8,9 @@ const opXor = wgslHelper('Exclusive or: inside exactly one of a and b; the surfa
 fn opXor(a: Sample, b: Sample) -> Sample {
   let d: f32 = max(min(a.d, b.d), -max(a.d, b.d));
   if (abs(a.d) < abs(b.d)) {
-    return Sample(d, a.color, a.id);
+    return Sample(d, a.color, a.id, a.finish);
   }
-  return Sample(d, b.color, b.id);
+  return Sample(d, b.color, b.id, b.finish);
 }`, [sampleStruct]);
 
 export const xor: CombinerOp = {

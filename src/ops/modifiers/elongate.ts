@@ -17,7 +17,7 @@ export const elongate = modifier({
     return `
       let q: ${V} = abs(p) - extent${sw};
       let s: Sample = ${ctx.inner}(sign(p) * max(q, ${V}(0.0)));
-      return Sample(s.d + min(${maxq}, 0.0), s.color, s.id);`;
+      return Sample(s.d + min(${maxq}, 0.0), s.color, s.id, s.finish);`;
   },
   bounds: (p, b) => grow(b, p.extent as readonly number[]),
 });

@@ -14,6 +14,6 @@ export const extrude = modifier({
   emit: (ctx) => `
     let s: Sample = ${ctx.inner}(p.xy);
     let w: vec2f = vec2f(s.d, abs(p.z) - halfHeight);
-    return Sample(min(max(w.x, w.y), 0.0) + length(max(w, vec2f(0.0))), s.color, s.id);`,
+    return Sample(min(max(w.x, w.y), 0.0) + length(max(w, vec2f(0.0))), s.color, s.id, s.finish);`,
   bounds: (p, b) => (b ? { min: [b.min[0], b.min[1], -(p.halfHeight as number)], max: [b.max[0], b.max[1], p.halfHeight as number] } : null),
 });

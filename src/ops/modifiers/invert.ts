@@ -12,6 +12,6 @@ export const invert = modifier({
   signature: { input: anyField, output: 'same' },
   emit: (ctx) => `
     let s: Sample = ${ctx.inner}(p);
-    return Sample(-s.d, s.color, s.id);`,
+    return Sample(-s.d, s.color, s.id, s.finish);`,
   bounds: () => null,
 });

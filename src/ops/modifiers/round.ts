@@ -13,6 +13,6 @@ export const round = modifier({
   signature: { input: anyField, output: 'same' },
   emit: (ctx) => `
     let s: Sample = ${ctx.inner}(p);
-    return Sample(s.d - radius, s.color, s.id);`,
+    return Sample(s.d - radius, s.color, s.id, s.finish);`,
   bounds: (p, b) => grow(b, p.radius as number),
 });

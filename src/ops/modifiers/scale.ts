@@ -13,7 +13,7 @@ export const scale = modifier({
   signature: { input: anyField, output: 'same' },
   emit: (ctx) => `
     let s: Sample = ${ctx.inner}(p / factor);
-    return Sample(s.d * factor, s.color, s.id);`,
+    return Sample(s.d * factor, s.color, s.id, s.finish);`,
   bounds: (p, b) => {
     if (!b) return null;
     const f = p.factor as number;

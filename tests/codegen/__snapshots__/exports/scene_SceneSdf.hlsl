@@ -1,4 +1,4 @@
-// Scene: Unity Shader Graph Custom Function, exported from Isoform (isoform-scene v3).
+// Scene: Unity Shader Graph Custom Function, exported from Isoform (isoform-scene v4).
 
 #ifndef ISOFORM_SCENE_SCENESDF_INCLUDED
 #define ISOFORM_SCENE_SCENESDF_INCLUDED
@@ -35,13 +35,15 @@ struct Sample {
   float d;
   float3 color;
   uint id;
+  float2 finish;
 };
 
-Sample make_Sample(float d, float3 color, uint id) {
+Sample make_Sample(float d, float3 color, uint id, float2 finish) {
   Sample r;
   r.d = d;
   r.color = color;
   r.id = id;
+  r.finish = finish;
   return r;
 }
 
@@ -79,9 +81,9 @@ float2 sminQuadratic(float a, float b, float k0) {
   return float2(b - s, 1.0 - m);
 }
 
-// Blended sample: colour mixed with the blend weight; the id of the heavier side.
+// Blended sample: colour and finish mixed with the blend weight; the id of the heavier side.
 Sample blendSamples(Sample a, Sample b, float2 dw) {
-  return make_Sample(dw.x, lerp(a.color, b.color, dw.y), (dw.y > 0.5 ? b.id : a.id));
+  return make_Sample(dw.x, lerp(a.color, b.color, dw.y), (dw.y > 0.5 ? b.id : a.id), lerp(a.finish, b.finish, dw.y));
 }
 
 // Smooth union, quadratic kernel, blend thickness k.
@@ -108,14 +110,14 @@ Sample ground_n2(float3 p_parent) {
   float3 p = p_parent;
   float3 normal = n2_normal;
   float height = n2_height;
-  return make_Sample(sdPlane(p, normal, height), n2_color, 2u);
+  return make_Sample(sdPlane(p, normal, height), n2_color, 2u, float2(0.5, 0.0));
 }
 
 // Sphere "Ball"
 Sample ball_n4(float3 p_parent) {
   float3 p = p_parent - n4_position;
   float radius = n4_radius;
-  return make_Sample(sdSphere(p, radius), n4_color, 4u);
+  return make_Sample(sdSphere(p, radius), n4_color, 4u, float2(0.5, 0.0));
 }
 
 // Round box "Block"
@@ -123,7 +125,7 @@ Sample block_n5(float3 p_parent) {
   float3 p = mul(p_parent - n5_position, n5_rotation);
   float3 halfExtents = n5_halfExtents;
   float radius = n5_radius;
-  return make_Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u);
+  return make_Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u, float2(0.5, 0.0));
 }
 
 // Smooth union "Blob"
@@ -132,7 +134,7 @@ Sample blob_n3(float3 p_parent) {
   float k = n3_k;
   Sample s = ball_n4(p);
   s = opSmoothUnionQuadratic(s, block_n5(p), k);
-  return make_Sample(s.d, s.color * n3_color, s.id);
+  return make_Sample(s.d, s.color * n3_color, s.id, s.finish);
 }
 
 // Torus "Ring"
@@ -140,7 +142,7 @@ Sample ring_n6(float3 p_parent) {
   float3 p = p_parent - n6_position;
   float majorRadius = n6_majorRadius;
   float minorRadius = n6_minorRadius;
-  return make_Sample(sdTorus(p, majorRadius, minorRadius), n6_color, 6u);
+  return make_Sample(sdTorus(p, majorRadius, minorRadius), n6_color, 6u, float2(0.5, 0.0));
 }
 
 // Union "Scene"
@@ -149,7 +151,7 @@ Sample scene_n1(float3 p_parent) {
   Sample s = ground_n2(p);
   s = opUnion(s, blob_n3(p));
   s = opUnion(s, ring_n6(p));
-  return make_Sample(s.d, s.color * n1_color, s.id);
+  return make_Sample(s.d, s.color * n1_color, s.id, s.finish);
 }
 
 // The whole scene at p: distance, colour and the picking id of the nearest primitive.
