@@ -4,7 +4,8 @@
  *  - editor (Chromium): median frame time at a fixed size for standard scenes, and the time from
  *    a structural edit to the first frame drawn with the new pipeline;
  *  - picking (Chromium): click-to-node latency of a viewport pick (the first builds the pick pipeline);
- *  - lighting (Chromium): frame time with shadows and occlusion off and on, and at the reduced
+ *  - lighting (Chromium): frame time with shadows and occlusion off and on, with the studio
+ *    environment image against the sky gradient, and at the reduced
  *    resolution used while the camera moves against full resolution.
  */
 import { spawn } from 'node:child_process';
@@ -140,6 +141,8 @@ async function benchLighting(browser: Awaited<ReturnType<typeof chromium.launch>
     const h = (window as any).__isoform; // eslint-disable-line
     h.load(JSON.parse(text as string));
     await h.idle();
+    // An environment image arrives after the load; time the frames lit by it.
+    while (JSON.parse(text as string).render.environment === 'studio' && !h.app.renderer.hasEnvironment) await new Promise((r) => setTimeout(r, 20));
     if (moving) h.app.setInteracting(true);
     await new Promise((r) => requestAnimationFrame(r));
     const c = h.app.renderer.canvas as HTMLCanvasElement;
@@ -155,6 +158,8 @@ async function benchLighting(browser: Awaited<ReturnType<typeof chromium.launch>
   console.log(`  shadows and occlusion off    ${ms(off.frame)} (canvas ${off.size})`);
   console.log(`  shadows on, occlusion off    ${ms(shadows.frame)} (${(shadows.frame / off.frame).toFixed(2)}x)`);
   console.log(`  shadows and occlusion on     ${ms(both.frame)} (${(both.frame / off.frame).toFixed(2)}x)`);
+  const studio = await frame({ shadows: true, ambientOcclusion: true, environment: 'studio' }, false);
+  console.log(`  both on, studio environment  ${ms(studio.frame)} (${(studio.frame / both.frame).toFixed(2)}x the sky gradient)`);
   const moving = await frame({}, true);
   console.log(`  while moving (canvas ${moving.size}) ${ms(moving.frame)}: ${(both.frame / moving.frame).toFixed(2)}x faster than full resolution`);
   await page.close();

@@ -11,7 +11,7 @@ import { PNG } from 'pngjs';
 import { canvasShot, idle, luminanceSpread, onScreen, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
 
 const views = [
-  ['shaded', 0], ['albedo', 3], ['normals', 1], ['ids', 4], ['steps', 2], ['cost', 9], ['depth', 5], ['ao', 6], ['slice', 7], ['overstep', 8],
+  ['shaded', 0], ['albedo', 3], ['normals', 1], ['ids', 4], ['steps', 2], ['cost', 9], ['depth', 5], ['ao', 6], ['slice', 7], ['overstep', 8], ['finish', 10],
 ] as const;
 const app = 'window.__isoform.app';
 const canvasSize = (page: Page) => page.evaluate(() => {

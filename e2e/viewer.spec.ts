@@ -185,6 +185,19 @@ test('scripting: a new document swaps the scene; orbiting fires camera-change; d
   await page.evaluate(() => { (document.getElementById('first') as Viewer & { debugView: string }).debugView = 'normals'; });
   await expect.poll(async () => pixelDifference(shaded, await shot(page, 'first'))).toBeGreaterThan(0.1);
   expect((await stats(page)).pipelines).toBe(pipelines);
+  // A scene lit by the studio image fetches it from beside the viewer's script, with no error.
+  const image = page.waitForResponse((res) => /\/viewer\/environments\/studio\.png$/.test(res.url()));
+  const errors = await page.evaluate(async () => {
+    const v = document.getElementById('second') as Viewer;
+    const seen: string[] = [];
+    v.addEventListener('error', (e) => seen.push((e as unknown as CustomEvent).detail.message));
+    const loaded = new Promise((done) => v.addEventListener('load', done, { once: true }));
+    v.document = await (await fetch('/examples/materials.json')).json();
+    await loaded;
+    return seen;
+  });
+  expect((await image).status()).toBe(200);
+  expect(errors).toEqual([]);
 });
 
 test('without WebGPU a viewer shows its fallback and the reason, and nothing throws into the page', async ({ page }) => {

@@ -35,7 +35,7 @@ export interface ViewerErrorDetail {
   readonly message: string;
 }
 
-/** `debug-view` values: the renderer's views by their ids (shaded, albedo, normals, ids, steps, cost, depth, ao, slice, overstep). */
+/** `debug-view` values: the renderer's views by their ids (shaded, albedo, normals, ids, steps, cost, depth, ao, slice, overstep, finish). */
 const VIEWS: Record<string, number> = Object.fromEntries(DEBUG_VIEWS.map((v) => [v.id, v.value]));
 
 // --- one device and one pipeline cache for every viewer on the page
@@ -59,6 +59,14 @@ function sharedGpu(): Promise<Shared> {
   }
   return shared;
 }
+
+/**
+ * This script's own address, for the environment images beside it: a classic
+ * script (the IIFE build) is \`document.currentScript\` while it first runs; a
+ * module knows \`import.meta.url\`.
+ */
+const scriptBase: string = (typeof document !== 'undefined' && (document.currentScript as HTMLScriptElement | null)?.src)
+  || (import.meta as { url?: string }).url || (typeof document !== 'undefined' ? document.baseURI : '');
 
 /** Environment images by URL, each fetched once for the page. */
 const environments = new Map<string, Promise<EnvironmentMap>>();
@@ -452,7 +460,7 @@ export class IsoformViewer extends HTMLElement {
   private showEnvironment(): void {
     const renderer = this.renderer, name = this.doc?.render.environment ?? 'sky';
     if (!renderer) return;
-    const url = name === 'sky' ? '' : this.getAttribute('environment-src') ?? new URL(`environments/${name}.png`, import.meta.url).href;
+    const url = name === 'sky' ? '' : this.getAttribute('environment-src') ?? new URL(`environments/${name}.png`, scriptBase).href;
     if (url === this.environmentShown) return;
     this.environmentShown = url;
     if (!url) {
