@@ -16,6 +16,7 @@ import {
   type HandleDecl, type HandleVec, type ParamDecl, type ParamValues,
 } from '../ops/index.ts';
 import { findNode, setModifierParam, setParam, type SceneNode } from '../scene/index.ts';
+import { nearestOnScreen, pointerRay, toScreen } from './overlay.ts';
 import { h, roundDragged } from './dom.ts';
 import { worldMatrix, type FlatOf } from './gizmo.ts';
 import type { Store } from './store.ts';
@@ -217,32 +218,17 @@ export class ParamHandles {
   }
 
   private toScreen(p: Vector3): Vector2 {
-    const rect = this.canvas.getBoundingClientRect();
-    const v = p.clone().project(this.cameraOf());
-    return new Vector2(rect.left + ((v.x + 1) / 2) * rect.width, rect.top + ((1 - v.y) / 2) * rect.height);
+    return toScreen(p, this.cameraOf(), this.canvas);
   }
 
   /** The handle under a client point, or -1. */
   private hit(x: number, y: number): number {
-    let best = -1, bestD = HIT_PX;
-    this.live.forEach((l, i) => {
-      const s = this.toScreen(l.world);
-      const d = Math.hypot(s.x - x, s.y - y);
-      if (d <= bestD) {
-        best = i;
-        bestD = d;
-      }
-    });
-    return best;
+    return nearestOnScreen(this.live.map((l) => l.world), x, y, HIT_PX, this.cameraOf(), this.canvas);
   }
 
   /** The pointer's ray in world space. */
   private ray(x: number, y: number): Ray {
-    const rect = this.canvas.getBoundingClientRect();
-    const ndc = new Vector2(((x - rect.left) / rect.width) * 2 - 1, 1 - ((y - rect.top) / rect.height) * 2);
-    const origin = new Vector3(ndc.x, ndc.y, -1).unproject(this.cameraOf());
-    const far = new Vector3(ndc.x, ndc.y, 1).unproject(this.cameraOf());
-    return new Ray(origin, far.sub(origin).normalize());
+    return pointerRay(x, y, this.cameraOf(), this.canvas);
   }
 
   private onDown(e: PointerEvent): void {

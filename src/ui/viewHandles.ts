@@ -13,6 +13,7 @@ import {
   BufferGeometry, CanvasTexture, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Plane, Ray, Sprite, SpriteMaterial, Vector2, Vector3,
   type Camera,
 } from 'three';
+import { nearestOnScreen, pointerRay, toScreen } from './overlay.ts';
 import { h } from './dom.ts';
 
 export type Vec3 = [number, number, number];
@@ -160,32 +161,17 @@ export class ViewHandles {
   }
 
   private toScreen(p: Vector3): Vector2 {
-    const rect = this.canvas.getBoundingClientRect();
-    const v = p.clone().project(this.cameraOf());
-    return new Vector2(rect.left + ((v.x + 1) / 2) * rect.width, rect.top + ((1 - v.y) / 2) * rect.height);
+    return toScreen(p, this.cameraOf(), this.canvas);
   }
 
+  /** The handle under a client point, or -1. */
   private hit(x: number, y: number): number {
-    let best = -1, bestD = HIT_PX;
-    this.handles.forEach((hd, i) => {
-      const p = hd.position();
-      if (!p) return;
-      const s = this.toScreen(p);
-      const d = Math.hypot(s.x - x, s.y - y);
-      if (d <= bestD) {
-        best = i;
-        bestD = d;
-      }
-    });
-    return best;
+    return nearestOnScreen(this.handles.map((hd) => hd.position()), x, y, HIT_PX, this.cameraOf(), this.canvas);
   }
 
+  /** The pointer's ray in world space. */
   private ray(x: number, y: number): Ray {
-    const rect = this.canvas.getBoundingClientRect();
-    const ndc = new Vector2(((x - rect.left) / rect.width) * 2 - 1, 1 - ((y - rect.top) / rect.height) * 2);
-    const origin = new Vector3(ndc.x, ndc.y, -1).unproject(this.cameraOf());
-    const far = new Vector3(ndc.x, ndc.y, 1).unproject(this.cameraOf());
-    return new Ray(origin, far.sub(origin).normalize());
+    return pointerRay(x, y, this.cameraOf(), this.canvas);
   }
 
   private onDown(e: PointerEvent): void {
