@@ -101,6 +101,11 @@ export function index(target: Expr, at: Expr | number): Expr {
   return freeze({ kind: 'index', target, index: typeof at === 'number' ? int(at) : at });
 }
 
+/** Reinterprets the bits of `value` as `type`. */
+export function bitcast(type: Type, value: Expr): Expr {
+  return freeze({ kind: 'bitcast', type, value });
+}
+
 // ---------------------------------------------------------------- statements
 
 export function let_(name: string, type: Type, init: Expr): Stmt {
@@ -121,6 +126,11 @@ export function ret(value: Expr | null = null): Stmt {
 
 export function if_(cond: Expr, then: Stmt[], otherwise: Stmt[] = []): Stmt {
   return freeze({ kind: 'if', cond, then: freeze(then), else: freeze(otherwise) });
+}
+
+/** `for (counter = from; counter < to; counter++) { body }`. */
+export function for_(counter: string, type: Type, from: Expr, to: Expr, body: Stmt[]): Stmt {
+  return freeze({ kind: 'for', counter, type, from, to, body: freeze(body) });
 }
 
 export function exprStmt(expr: Expr): Stmt {

@@ -33,7 +33,7 @@ export const intrinsicNames = [
   'abs', 'min', 'max', 'clamp', 'mix', 'step', 'smoothstep',
   'length', 'dot', 'cross', 'normalize', 'sqrt', 'inverseSqrt',
   'sin', 'cos', 'tan', 'atan2', 'acos', 'asin', 'exp', 'log', 'pow',
-  'floor', 'ceil', 'fract', 'round', 'trunc', 'sign', 'select',
+  'floor', 'ceil', 'fract', 'round', 'trunc', 'sign', 'select', 'all', 'any',
   // matrix * vector: an operator in WGSL and GLSL, mul() in HLSL (matrices are built from columns).
   'mulMatVec',
 ] as const;
@@ -50,7 +50,9 @@ export type Expr =
   | { readonly kind: 'call'; readonly callee: string; readonly args: readonly Expr[] }
   | { readonly kind: 'construct'; readonly type: Type; readonly args: readonly Expr[] }
   | { readonly kind: 'member'; readonly target: Expr; readonly member: string }
-  | { readonly kind: 'index'; readonly target: Expr; readonly index: Expr };
+  | { readonly kind: 'index'; readonly target: Expr; readonly index: Expr }
+  /** The bits of `value` read as `type` (same size): a u32 stored in an f32 buffer slot. */
+  | { readonly kind: 'bitcast'; readonly type: Type; readonly value: Expr };
 
 export type Stmt =
   | { readonly kind: 'let'; readonly name: string; readonly type: Type; readonly init: Expr }
@@ -59,6 +61,8 @@ export type Stmt =
   | { readonly kind: 'return'; readonly value: Expr | null }
   | { readonly kind: 'if'; readonly cond: Expr; readonly then: readonly Stmt[]; readonly else: readonly Stmt[] }
   | { readonly kind: 'exprStmt'; readonly expr: Expr }
+  /** A counted loop: `counter` (of `type`, i32 or u32) runs from `from` while below `to`, by one. */
+  | { readonly kind: 'for'; readonly counter: string; readonly type: Type; readonly from: Expr; readonly to: Expr; readonly body: readonly Stmt[] }
   | { readonly kind: 'comment'; readonly text: string };
 
 export interface Param {

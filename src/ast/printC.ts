@@ -36,6 +36,8 @@ export interface CTarget {
   readonly constKeyword: string;
   /** Bindings (buffers) have no spelling in exported modules: they must be inlined first. */
   readonly bindingError: string;
+  /** The function that reinterprets bits as the element type (`floatBitsToUint`, `asuint`). */
+  readonly bitcast: Readonly<Record<ScalarName, string>>;
   /** Words the target reserves that generated names must not use. */
   readonly reserved: ReadonlySet<string>;
 }
@@ -57,6 +59,12 @@ export function printCType(t: CTarget, type: Type): string {
     default:
       return assertNever(type);
   }
+}
+
+function elementOf(type: Type): ScalarName {
+  if (type.kind === 'scalar') return type.name;
+  if (type.kind === 'vec') return type.elem;
+  throw new Error(`cannot reinterpret bits as ${type.kind}`);
 }
 
 function precedenceOf(t: CTarget, e: Expr): number {
@@ -125,6 +133,8 @@ export function printCExpr(t: CTarget, e: Expr): string {
       if (e.type.kind === 'vec' && e.args.length === 1 && t.vectorSplat) return t.vectorSplat(printCType(t, e.type), args);
       return `${printCType(t, e.type)}(${args})`;
     }
+    case 'bitcast':
+      return `${t.bitcast[elementOf(e.type)]}(${printCExpr(t, e.value)})`;
     case 'member':
     case 'index': {
       const target = wrapped(e.target, postfixPrecedence);
@@ -160,6 +170,13 @@ function printStmt(t: CTarget, s: Stmt, depth: number, out: string[]): void {
     case 'exprStmt':
       out.push(`${pad}${printCExpr(t, s.expr)};`);
       return;
+    case 'for': {
+      const c = checkName(t, s.counter);
+      out.push(`${pad}for (${printCType(t, s.type)} ${c} = ${printCExpr(t, s.from)}; ${c} < ${printCExpr(t, s.to)}; ${c}++) {`);
+      for (const x of s.body) printStmt(t, x, depth + 1, out);
+      out.push(`${pad}}`);
+      return;
+    }
     case 'comment':
       for (const line of s.text.split('\n')) out.push(`${pad}// ${line}`);
       return;

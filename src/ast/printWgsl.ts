@@ -29,6 +29,7 @@ const intrinsics: Readonly<Record<Intrinsic, IntrinsicSpelling>> = {
   round: { name: 'round' }, trunc: { name: 'trunc' }, sign: { name: 'sign' },
   // Neutral order is (condition, ifTrue, ifFalse); WGSL wants (ifFalse, ifTrue, condition).
   select: { name: 'select', order: [2, 1, 0] },
+  all: { name: 'all' }, any: { name: 'any' },
   mulMatVec: { name: '*', infix: '*' },
 };
 
@@ -107,6 +108,8 @@ export function printWgslExpr(e: Expr): string {
       return `${e.callee}(${e.args.map(printWgslExpr).join(', ')})`;
     case 'construct':
       return `${printWgslType(e.type)}(${e.args.map(printWgslExpr).join(', ')})`;
+    case 'bitcast':
+      return `bitcast<${printWgslType(e.type)}>(${printWgslExpr(e.value)})`;
     case 'member':
     case 'index': {
       const t = printWgslExpr(e.target);
@@ -145,6 +148,13 @@ function printStmt(s: Stmt, depth: number, out: string[]): void {
     case 'exprStmt':
       out.push(`${pad}${printWgslExpr(s.expr)};`);
       return;
+    case 'for': {
+      const one = s.type.kind === 'scalar' && s.type.name === 'u32' ? '1u' : '1';
+      out.push(`${pad}for (var ${s.counter}: ${printWgslType(s.type)} = ${printWgslExpr(s.from)}; ${s.counter} < ${printWgslExpr(s.to)}; ${s.counter} = ${s.counter} + ${one}) {`);
+      for (const t of s.body) printStmt(t, depth + 1, out);
+      out.push(`${pad}}`);
+      return;
+    }
     case 'comment':
       for (const line of s.text.split('\n')) out.push(`${pad}// ${line}`);
       return;
