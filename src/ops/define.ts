@@ -33,6 +33,8 @@ interface PrimitiveSpec {
   /** Arguments after the point, in the helper's order. */
   readonly args: (ctx: EmitContext) => Expr[];
   readonly bounds: (params: ParamValues) => Aabb | null;
+  /** The field does not change when the point turns about the node origin. */
+  readonly isotropic?: boolean;
 }
 
 function define(spec: PrimitiveSpec, dim: 2 | 3): PrimitiveOp {

@@ -2,4 +2,5 @@
 export * from './types.ts';
 export * from './registry.ts';
 export { sampleStruct, sampleType } from './sample.ts';
+export { wgslHelper } from './helper.ts';
 export * from './handles.ts';

@@ -135,9 +135,37 @@ export interface PrimitiveOp extends OpBase {
   readonly emit: (ctx: PrimitiveEmitContext) => Expr;
   /** Local-frame bounds (z = 0 for 2D), or null when unbounded (a plane). */
   readonly bounds: (params: ParamValues) => Aabb | null;
+  /**
+   * The field does not change when the point turns about the node origin (a
+   * sphere, a circle), so codegen applies no rotation.
+   */
+  readonly isotropic?: boolean;
+  /**
+   * For an unbounded field that is linear in the point (a plane): its value at
+   * a local point, so the field's range over a box is its range over the corners.
+   * Region pruning uses it; other unbounded fields are never pruned.
+   */
+  readonly linearField?: (params: ParamValues, p: readonly [number, number, number]) => number;
 }
 
-/** A combiner folds its children's samples left to right. */
+/**
+ * How a combiner's children may be gathered into loops, one loop per group of
+ * children that share a structure (codegen/plan.ts):
+ *  - `any`: every child folds into an accumulator that starts at `identity`
+ *    (`outside`: nothing there, +far; `inside`: everything, -far), and the
+ *    children are folded group by group (groups in a fixed order, members in
+ *    document order). For min and max (union, intersection) the order does not
+ *    matter; for the blends it is the order that defines the result.
+ *  - `afterFirst`: the first child is the base, the rest fold onto it as with `any`
+ *    (the subtractions: cutting is order-free).
+ *  - `positional`: each child has its own place (morph's two children).
+ */
+export type ChildGrouping =
+  | { readonly kind: 'any'; readonly identity: 'outside' | 'inside' }
+  | { readonly kind: 'afterFirst' }
+  | { readonly kind: 'positional' };
+
+/** A combiner folds its children's samples, group by group (see `ChildGrouping`). */
 export interface CombinerOp extends OpBase {
   readonly category: 'combiner';
   /** Children and result share one field type, 3D or 2D (`same`). */
@@ -147,11 +175,17 @@ export interface CombinerOp extends OpBase {
   /** Combines the accumulated sample with the next child's (both `Sample`). */
   readonly combine: (ctx: EmitContext, acc: Expr, next: Expr) => Expr;
   /**
-   * Culling: a child whose bounding sphere is at least this far away (given the
-   * accumulated sample `acc`) cannot change the result, so its evaluation is
-   * skipped. Absent or null: every child is always evaluated.
+   * The same fold step on distances alone (both f32): what `combine` gives as
+   * `.d`, with no colour, id or finish work, for distance queries.
    */
-  readonly cullBeyond?: (ctx: EmitContext, acc: Expr) => Expr | null;
+  readonly combineDistance: (ctx: EmitContext, acc: Expr, next: Expr) => Expr;
+  readonly grouping: ChildGrouping;
+  /**
+   * How far above the accumulated distance a child can still change the fold
+   * (0 for min: a farther child never matters; null: everywhere, as for the
+   * exponential blend). Absent: unknown, so nothing is pruned below this combiner.
+   */
+  readonly reach?: (params: ParamValues) => number | null;
   /** Bounds of the result from the children's bounds (null = unbounded). */
   readonly bounds: (params: ParamValues, children: readonly (Aabb | null)[]) => Aabb | null;
 }

@@ -4,7 +4,7 @@
  * are built from the union by negation, as hg_sdf does. Colours are taken
  * whole from the child nearer to its own surface.
  */
-import { call, type Requirement } from '../../ast/index.ts';
+import { call, neg, type Expr, type Requirement } from '../../ast/index.ts';
 import { wgslHelper } from '../helper.ts';
 import { blendParam, numberParam } from '../params.ts';
 import { sampleStruct } from '../sample.ts';
@@ -120,6 +120,14 @@ function combiner(family: Family, mode: Mode, exactness: Exactness): CombinerOp 
       if (family !== 'chamfer') args.push(ctx.param('steps'));
       return call(req.name, ...args);
     },
+    combineDistance: (ctx: EmitContext, acc: Expr, next: Expr) => {
+      const f = distanceHelpers[family];
+      ctx.require(f);
+      const extra = family === 'chamfer' ? [] : [ctx.param('steps')];
+      if (mode === 'union') return call(f.name, acc, next, ctx.param('r'), ...extra);
+      return neg(call(f.name, neg(acc), mode === 'intersection' ? neg(next) : next, ctx.param('r'), ...extra));
+    },
+    grouping: mode === 'subtraction' ? { kind: 'afterFirst' } : { kind: 'any', identity: mode === 'union' ? 'outside' : 'inside' },
     bounds: (p, children) => (mode === 'subtraction' ? children[0] ?? null : unionBounds(children, p.r as number)),
   };
 }

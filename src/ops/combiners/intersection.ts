@@ -1,4 +1,4 @@
-import { call } from '../../ast/index.ts';
+import { call, intrinsic } from '../../ast/index.ts';
 import type { CombinerOp } from '../types.ts';
 import { intersectionBounds, opIntersection } from './blend.ts';
 
@@ -15,5 +15,7 @@ export const intersection: CombinerOp = {
     ctx.require(opIntersection);
     return call('opIntersection', acc, next);
   },
+  combineDistance: (_ctx, acc, next) => intrinsic('max', acc, next),
+  grouping: { kind: 'any', identity: 'inside' },
   bounds: (_params, children) => intersectionBounds(children),
 };

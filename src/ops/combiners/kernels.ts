@@ -15,10 +15,7 @@ fn ${name}(a: f32, b: f32, k0: f32) -> vec2f {
   let k: f32 = max(k0, 1e-6) * ${scale};
   let h: f32 = max(k - abs(a - b), 0.0) / k;
   ${body}
-  if (a < b) {
-    return vec2f(a - s, m);
-  }
-  return vec2f(b - s, 1.0 - m);
+  return select(vec2f(b - s, 1.0 - m), vec2f(a - s, m), a < b);
 }`);
 
 export const kernels: Readonly<Record<KernelName, Requirement>> = {
@@ -37,17 +34,16 @@ fn sminExponential(a: f32, b: f32, k0: f32) -> vec2f {
   let e: f32 = exp(-abs(a - b) / k * 0.6931471806);
   let d: f32 = min(a, b) - k * log(1.0 + e) * 1.442695041;
   let m: f32 = e / (1.0 + e);
-  if (a < b) {
-    return vec2f(d, m);
-  }
-  return vec2f(d, 1.0 - m);
+  return select(vec2f(d, 1.0 - m), vec2f(d, m), a < b);
 }`),
   root: wgslHelper('Root smooth minimum, k = blend thickness; y is the weight of b.', `
 fn sminRoot(a: f32, b: f32, k0: f32) -> vec2f {
   let k: f32 = max(k0, 1e-6) * 2.0;
   let x: f32 = b - a;
   let q: f32 = sqrt(x * x + k * k);
-  return vec2f(0.5 * (a + b - q), 0.5 * (1.0 - x / q));
+  // (a + b - q) / 2 written as min(a, b) - k^2 / (2 (q + |x|)): the same value without
+  // cancellation when one side is far (an accumulator starting at the far identity).
+  return vec2f(min(a, b) - 0.5 * k * k / (q + abs(x)), 0.5 * (1.0 - x / q));
 }`),
   circularGeometric: wgslHelper('Circular-geometric smooth minimum (a true rounded fillet), k = blend thickness; y is the weight of b.', `
 fn sminCircularGeometric(a: f32, b: f32, k0: f32) -> vec2f {

@@ -1,4 +1,4 @@
-import { call } from '../../ast/index.ts';
+import { call, intrinsic } from '../../ast/index.ts';
 import { wgslHelper } from '../helper.ts';
 import { numberParam } from '../params.ts';
 import { sampleStruct } from '../sample.ts';
@@ -23,5 +23,7 @@ export const morph: CombinerOp = {
     ctx.require(opMorph);
     return call('opMorph', acc, next, ctx.param('t'));
   },
+  combineDistance: (ctx, acc, next) => intrinsic('mix', acc, next, ctx.param('t')),
+  grouping: { kind: 'positional' },
   bounds: (_params, children) => unionBounds(children),
 };

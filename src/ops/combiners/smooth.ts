@@ -2,7 +2,7 @@
  * The smooth combiners: union, intersection and subtraction blended with a
  * selectable smooth-minimum kernel (k = blend thickness for every kernel).
  */
-import { add, call, float, intrinsic, member, mul, type Expr, type Requirement } from '../../ast/index.ts';
+import { call, member, neg, type Expr, type Requirement } from '../../ast/index.ts';
 import { wgslHelper } from '../helper.ts';
 import { blendParam } from '../params.ts';
 import { sampleStruct } from '../sample.ts';
@@ -32,28 +32,35 @@ function sampleHelper(mode: Mode, kernel: Requirement): Requirement {
 }
 
 function smoothCombine(mode: Mode) {
-  return (ctx: EmitContext, acc: ReturnType<typeof call>, next: ReturnType<typeof call>) => {
+  return (ctx: EmitContext, acc: Expr, next: Expr) => {
     const req = sampleHelper(mode, kernelFor(ctx.option('kernel')));
     ctx.require(req);
     return call(req.name, acc, next, ctx.param('k'));
   };
 }
 
+/** The same blends on distances: smin(a, b), -smin(-a, -b), -smin(-a, b). */
+function smoothDistance(mode: Mode) {
+  return (ctx: EmitContext, acc: Expr, next: Expr): Expr => {
+    const kernel = kernelFor(ctx.option('kernel'));
+    ctx.require(kernel);
+    if (mode === 'Union') return member(call(kernel.name, acc, next, ctx.param('k')), 'x');
+    return neg(member(call(kernel.name, neg(acc), mode === 'Intersection' ? neg(next) : next, ctx.param('k')), 'x'));
+  };
+}
+
 /**
- * How far a smooth union's blend reaches: a child whose distance exceeds the
- * current one by more than this leaves the result unchanged (polynomial
- * kernels have h = 0 there). Exponential and root kernels reach everywhere.
+ * How far above the accumulated distance a child still changes a smooth
+ * union, per unit of k: the polynomial kernels have h = 0 beyond it, the
+ * circular-geometric one beyond k / (√2 - 1); the exponential and root
+ * kernels reach everywhere.
  */
-const reach: Record<string, number | null> = {
-  quadratic: 4, cubic: 6, quartic: 16 / 3, circular: 1 / (1 - Math.SQRT1_2), exponential: null, root: null,
+const reachPerK: Record<string, number | null> = {
+  quadratic: 4, cubic: 6, quartic: 16 / 3, circular: 1 / (1 - Math.SQRT1_2), circularGeometric: 1 / (Math.SQRT2 - 1), exponential: null, root: null,
 };
-function smoothUnionCull(ctx: EmitContext, acc: Expr): Expr | null {
-  const kernel = ctx.option('kernel') as string;
-  const d = member(acc, 'd');
-  // Circular-geometric: b matters only below max(a, k') with k' = k / (√2 - 1).
-  if (kernel === 'circularGeometric') return intrinsic('max', d, mul(ctx.param('k'), float(1 / (Math.SQRT2 - 1))));
-  const r = reach[kernel];
-  return r == null ? null : add(d, mul(ctx.param('k'), float(r)));
+function smoothReach(params: ParamValues): number | null {
+  const r = reachPerK[params.kernel as string];
+  return r == null ? null : r * (params.k as number);
 }
 
 // Measured (tests/ops/claims.test.ts): every kernel keeps the field 1-Lipschitz
@@ -77,7 +84,9 @@ export const smoothUnion: CombinerOp = {
   exactnessFor: kernelExactness,
   citation,
   combine: smoothCombine('Union'),
-  cullBeyond: smoothUnionCull,
+  combineDistance: smoothDistance('Union'),
+  grouping: { kind: 'any', identity: 'outside' },
+  reach: smoothReach,
   // The blend adds up to k where the children meet.
   bounds: (params, children) => unionBounds(children, params.k as number),
 };
@@ -94,6 +103,8 @@ export const smoothIntersection: CombinerOp = {
   exactnessFor: kernelExactness,
   citation,
   combine: smoothCombine('Intersection'),
+  combineDistance: smoothDistance('Intersection'),
+  grouping: { kind: 'any', identity: 'inside' },
   bounds: (_params, children) => unionBounds(children),
 };
 
@@ -109,5 +120,7 @@ export const smoothSubtraction: CombinerOp = {
   exactnessFor: kernelExactness,
   citation,
   combine: smoothCombine('Subtraction'),
+  combineDistance: smoothDistance('Subtraction'),
+  grouping: { kind: 'afterFirst' },
   bounds: (params, children) => unionBounds(children.slice(0, 1), params.k as number),
 };

@@ -1,4 +1,4 @@
-import { call } from '../../ast/index.ts';
+import { call, intrinsic, neg } from '../../ast/index.ts';
 import type { CombinerOp } from '../types.ts';
 import { opSubtraction } from './blend.ts';
 
@@ -15,5 +15,7 @@ export const subtraction: CombinerOp = {
     ctx.require(opSubtraction);
     return call('opSubtraction', acc, next);
   },
+  combineDistance: (_ctx, acc, next) => intrinsic('max', acc, neg(next)),
+  grouping: { kind: 'afterFirst' },
   bounds: (_params, children) => children[0] ?? null,
 };

@@ -1,4 +1,4 @@
-import { call, member } from '../../ast/index.ts';
+import { call, intrinsic } from '../../ast/index.ts';
 import type { CombinerOp } from '../types.ts';
 import { opUnion, unionBounds } from './blend.ts';
 
@@ -15,7 +15,9 @@ export const union: CombinerOp = {
     ctx.require(opUnion);
     return call('opUnion', acc, next);
   },
-  bounds: (_params, children) => unionBounds(children),
+  combineDistance: (_ctx, acc, next) => intrinsic('min', acc, next),
+  grouping: { kind: 'any', identity: 'outside' },
   // A child farther than the nearest surface so far cannot be the nearest.
-  cullBeyond: (_ctx, acc) => member(acc, 'd'),
+  reach: () => 0,
+  bounds: (_params, children) => unionBounds(children),
 };

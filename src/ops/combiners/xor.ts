@@ -1,4 +1,4 @@
-import { call } from '../../ast/index.ts';
+import { call, intrinsic, neg } from '../../ast/index.ts';
 import { wgslHelper } from '../helper.ts';
 import { sampleStruct } from '../sample.ts';
 import type { CombinerOp } from '../types.ts';
@@ -26,5 +26,7 @@ export const xor: CombinerOp = {
     ctx.require(opXor);
     return call('opXor', acc, next);
   },
+  combineDistance: (_ctx, acc, next) => intrinsic('max', intrinsic('min', acc, next), neg(intrinsic('max', acc, next))),
+  grouping: { kind: 'any', identity: 'outside' },
   bounds: (_params, children) => unionBounds(children),
 };

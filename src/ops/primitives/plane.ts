@@ -29,4 +29,9 @@ export const plane: PrimitiveOp = {
     return call('sdPlane', ctx.p, ctx.param('normal'), ctx.param('height'));
   },
   bounds: () => null,
+  linearField: (params, p) => {
+    const n = params.normal as readonly number[];
+    const len = Math.hypot(n[0]!, n[1]!, n[2]!) || 1;
+    return (p[0] * n[0]! + p[1] * n[1]! + p[2] * n[2]!) / len - (params.height as number);
+  },
 };

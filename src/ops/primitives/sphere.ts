@@ -20,6 +20,7 @@ export const sphere: PrimitiveOp = {
     ctx.require(sdSphere);
     return call('sdSphere', ctx.p, ctx.param('radius'));
   },
+  isotropic: true,
   bounds: (params) => {
     const r = params.radius as number;
     return { min: [-r, -r, -r], max: [r, r, r] };

@@ -18,5 +18,6 @@ export const circle = primitive2d({
   citation: iq('sdCircle', '2d'),
   helper,
   args: (ctx) => [ctx.param('radius')],
+  isotropic: true,
   bounds: (p) => { const r = num(p, 'radius'); return flatBox(r, r); },
 });
