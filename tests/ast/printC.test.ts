@@ -7,7 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { printGlsl, printHlsl } from '../../src/ast/index.ts';
-import { compileScene, lowerScene, packValues } from '../../src/codegen/index.ts';
+import { compileScene, lowerScene } from '../../src/codegen/index.ts';
 import { createDefaultScene, validateDocument, type SceneDocument } from '../../src/scene/index.ts';
 import { glslErrors, hlslErrors } from '../helpers/glslang.ts';
 import { evaluateGlsl, evaluateScene } from '../helpers/gpu.ts';
@@ -65,8 +65,9 @@ describe('GLSL and HLSL printing', () => {
     for (const [name, doc] of scenes.slice(0, 8)) {
       const r = rng(name.length);
       const points = Array.from({ length: 256 }, () => [r() * 8 - 4, r() * 3 - 1, r() * 8 - 4] as [number, number, number]);
-      const c = compileScene(doc);
-      const want = await evaluateScene(c.wgsl, packValues(doc, c.layout), points);
+      // The same module printed twice: the export's AST as WGSL and as GLSL.
+      const c = compileScene(doc, { values: 'inline' });
+      const want = await evaluateScene(c.wgsl, new Float32Array(4), points);
       const got = await evaluateGlsl(printGlsl(lowerScene(doc, { values: 'inline' }).ast), points);
       got.forEach((s, i) => {
         const w = want[i]!;

@@ -20,12 +20,21 @@ describe('compileScene', () => {
     expect(compileScene(doc).wgsl).toMatchSnapshot();
   });
 
-  it('emits one function per node, named after the node, and the entry points', () => {
+  it('emits a distance and a sample function per plan, the entry points, and each helper once', () => {
     const { wgsl, functionNames } = compileScene(doc);
-    for (const id of ['n1', 'n2', 'n3', 'n4', 'n5', 'n6']) expect(wgsl).toContain(`fn ${functionNames.get(id)}(p_parent: vec3f) -> Sample`);
-    expect(functionNames.get('n4')).toBe('sphere_n4');
+    for (const id of ['n1', 'n2', 'n3', 'n4', 'n5', 'n6']) {
+      const fn = functionNames.get(id)!;
+      expect(fn).toMatch(/_d$/);
+      expect(wgsl).toContain(`fn ${fn}(p: vec3f, rec: u32) -> f32`);
+      expect(wgsl).toContain(`fn ${fn.replace(/_d$/, '_s')}(p: vec3f, rec: u32) -> Sample`);
+    }
+    expect(functionNames.get('n4')).toBe('sphere_0_d');
     expect(wgsl).toContain('fn sceneDistance(p: vec3f) -> f32');
     expect(wgsl).toContain('fn sceneSample(p: vec3f) -> Sample');
+    // The distance path does no colour work.
+    const start = wgsl.indexOf('fn smoothUnion_0_d(');
+    const distance = wgsl.slice(start, wgsl.indexOf('\n}\n', start));
+    expect(distance).not.toMatch(/Sample|color|finish/);
     // Each helper once, even though two nodes use sdBox (round box calls it).
     expect(wgsl.match(/fn sdBox\(/g)).toHaveLength(1);
     expect(wgsl.indexOf('fn sdBox(')).toBeLessThan(wgsl.indexOf('fn sdRoundBox('));
@@ -76,7 +85,7 @@ describe('structure and values', () => {
 
   for (const [what, edited] of runtimeEdits) {
     it(`changing ${what} keeps the key and the WGSL byte for byte, and changes the packed values`, () => {
-      expect(structureKey(edited)).toBe(base.structureKey);
+      expect(structureKey(edited)).toBe(base.shape);
       expect(compileScene(edited).wgsl).toBe(base.wgsl);
       const before = packValues(doc, base.layout);
       const after = packValues(edited, base.layout);
@@ -87,8 +96,8 @@ describe('structure and values', () => {
   const structuralEdits: [string, SceneDocument][] = [
     ['a kind (sphere -> box)', ok(changeKind(doc, 'n4', 'box'))],
     ['a combiner (smooth union -> union)', ok(changeKind(doc, 'n3', 'union'))],
-    ['an added node', ok(addNode(doc, 'n1', makeNode(doc, 'capsule')))],
-    ['a deleted node', ok(deleteNode(doc, 'n6'))],
+    ['an added node of a kind its parent has none of', ok(addNode(doc, 'n1', makeNode(doc, 'capsule')))],
+    ['a deleted node, the last of its kind in its parent', ok(deleteNode(doc, 'n6'))],
     ['an added modifier', ok(addModifier(doc, 'n4', 'twist'))],
     ['a removed modifier', ok(removeModifier(doc, 'n6', 0))],
     ['the order of modifiers', ok(moveModifier(doc, 'n6', 0, 1))],
@@ -97,7 +106,7 @@ describe('structure and values', () => {
   ];
   for (const [what, edited] of structuralEdits) {
     it(`changing ${what} changes the key and the WGSL`, () => {
-      expect(structureKey(edited)).not.toBe(base.structureKey);
+      expect(structureKey(edited)).not.toBe(base.shape);
       expect(compileScene(edited).wgsl).not.toBe(base.wgsl);
     });
   }

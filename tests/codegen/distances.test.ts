@@ -3,7 +3,7 @@
  * (in Chromium) and are compared with the formulas written out in JS.
  */
 import { describe, expect, it } from 'vitest';
-import { compileScene, packValues } from '../../src/codegen/index.ts';
+import { compileScene, packValues, PRUNE_MIN } from '../../src/codegen/index.ts';
 import type { SceneDocument } from '../../src/scene/index.ts';
 import { evaluateNodes, evaluateScene } from '../helpers/gpu.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
@@ -155,23 +155,32 @@ describe('combiners', () => {
   });
 });
 
-describe('bounding-sphere culling', () => {
-  it('(an option) skips far children of a union without changing any distance, colour or id', async () => {
-    const spots: [string, V][] = [['sphere', [-2, 0, 0]], ['box', [2, 0, 0]], ['torus', [0, 0, 2]], ['cylinder', [0, 0, -2]], ['octahedron', [0, 2, 0]], ['cone', [0, -2, 0]]];
-    const children = spots.map(([kind, at], i) => ({ kind: kind as NodeSpec['kind'], id: `n${i + 2}`, position: at, rotation: [10 * i, 20, 0] as V, scale: 0.8 + 0.1 * i }));
-    const doc = makeDoc({ kind: 'union', id: 'n1', children });
-    const c = compileScene(doc, { cull: true });
-    expect(compileScene(doc).wgsl).not.toMatch(/if \(length/);
-    expect(c.wgsl).toMatch(/if \(length\(p - values\[\d+\]\.xyz\) - values\[\d+\]\.w < s\.d\) \{/);
-    const u = compileScene(doc);
-    const r = rng(7);
-    const pts = Array.from({ length: 256 }, () => [r() * 6 - 3, r() * 6 - 3, r() * 6 - 3] as V);
-    const values = packValues(doc, c.layout);
-    const [a, b] = [await evaluateScene(c.wgsl, values, pts), await evaluateScene(u.wgsl, values, pts)];
+describe('region pruning', () => {
+  it('a pruned union gives the distance, colour and id of the whole fold, inside its grid and out', async () => {
+    const kinds: NodeSpec['kind'][] = ['sphere', 'box', 'torus', 'cylinder', 'octahedron', 'roundBox'];
+    const r = rng(11);
+    const children: NodeSpec[] = [{ kind: 'plane', id: 'ground', position: [0, -1.5, 0] }];
+    for (let i = 0; i < 2 * PRUNE_MIN; i++) {
+      children.push({
+        kind: kinds[i % kinds.length]!, id: `c${i}`, position: [r() * 8 - 4, r() * 2 - 1, r() * 8 - 4],
+        rotation: [r() * 90, r() * 90, 0], scale: 0.5 + r() * 0.5, color: [r(), r(), r()],
+      });
+    }
+    // A subtree child (smooth union) and a rotated, scaled union frame above them all.
+    children.push({ kind: 'smoothUnion', id: 'blob', position: [1, 1, 1], children: [
+      { kind: 'sphere', id: 'b1', position: [-0.3, 0, 0] }, { kind: 'sphere', id: 'b2', position: [0.3, 0, 0] }] });
+    const doc = makeDoc({ kind: 'union', id: 'n1', rotation: [0, 20, 0], scale: 1.2, children });
+    const live = compileScene(doc);
+    expect(live.wgsl).toContain('cellTable');
+    const exported = compileScene(doc, { values: 'inline' });
+    expect(exported.wgsl).not.toContain('cellTable');
+    const pts = Array.from({ length: 512 }, () => [r() * 14 - 7, r() * 6 - 3, r() * 14 - 7] as V);
+    const values = packValues(doc, live.layout);
+    const [a, b] = [await evaluateScene(live.wgsl, values, pts), await evaluateScene(exported.wgsl, new Float32Array(4), pts)];
     a.forEach((s, i) => {
-      expect(s.d, `at ${pts[i]}`).toBeCloseTo(b[i]!.d, 5);
-      expect(s.color).toEqual(b[i]!.color);
-      expect(s.id).toBe(b[i]!.id);
+      expect(s.d, `at ${pts[i]}`).toBeCloseTo(b[i]!.d, 4);
+      expect(s.id, `at ${pts[i]}`).toBe(b[i]!.id);
+      s.color.forEach((c, k) => expect(c).toBeCloseTo(b[i]!.color[k]!, 5));
     });
   });
 });
@@ -185,10 +194,10 @@ describe('smooth kernels are normalised', () => {
       kind: 'smoothUnion', id: `s${i}`, params: { k, kernel }, position: [i * 3, 0, 0],
       children: [{ kind: 'sphere', id: `a${i}`, params: { radius: 0.5 } }, { kind: 'sphere', id: `b${i}`, params: { radius: 0.5 } }],
     })) });
-    const c = compileScene(doc);
+    const c = compileScene(doc, { nodeEntries: true });
     const r = rng(3);
     const pts = kernels.map(() => Array.from({ length: 64 }, () => [r() * 2 - 1, r() * 2 - 1, r() * 2 - 1]));
-    const calls = kernels.map((_, i) => ({ fn: c.functionNames.get(`s${i}`)!, dim: 3 as const }));
+    const calls = kernels.map((_, i) => ({ fn: c.nodeEntries.get(`s${i}`)!, dim: 3 as const }));
     const shifted = pts.map((ps, i) => ps.map((p) => [p[0]! + i * 3, p[1]!, p[2]!]));
     const got = await evaluateNodes(c.wgsl, packValues(doc, c.layout), calls, shifted);
     kernels.forEach((kernel, i) => got[i]!.forEach((s, j) => {

@@ -170,7 +170,13 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
 }
 `;
   const buffers = [{ binding: 2, data: points.flatMap((ps) => ps.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0])) }];
-  if (sceneWgsl.includes('> values:')) buffers.push({ binding: 1, data: Array.from(values) });
+  // The live module's values array has a fixed size: the buffer bound must hold all of it.
+  const capacity = /values: array<vec4f, (\d+)>/.exec(sceneWgsl);
+  if (capacity) {
+    const padded = new Float32Array(Number(capacity[1]) * 4);
+    padded.set(values.subarray(0, padded.length));
+    buffers.push({ binding: 1, data: Array.from(padded) });
+  }
   const out = await compute({ code, buffers, workgroups: Math.ceil(total / 64), resultBinding: 3, resultBytes: total * 32 });
   return calls.map((_, c) => points[c]!.map((_, i) => {
     const o = (c * perCase + i) * 8;

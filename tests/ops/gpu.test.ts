@@ -7,6 +7,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
+import { getOp } from '../../src/ops/index.ts';
 import { evaluateNodes } from '../helpers/gpu.ts';
 import { makeDoc } from '../helpers/scenes.ts';
 import { combinerCases, modifierCases, primitiveCases, rng, type OpCase } from './cases.ts';
@@ -30,9 +31,14 @@ function pointsIn(c: OpCase, seed: number): number[][] {
 }
 
 async function runCases(cases: OpCase[]) {
-  const doc = makeDoc({ kind: 'union', id: 'n1', children: cases.map((c) => c.node) });
-  const compiled = compileScene(doc);
-  const calls = cases.map((c) => ({ fn: compiled.functionNames.get(c.node.id)!, dim: c.node.kind === 'union' || c.dim === 3 ? 3 as const : 2 as const }));
+  // 2D shapes sit in a union whose extrusion makes it 3D: its core, where they are evaluated, is 2D.
+  const flat = cases.every((c) => c.dim === 2 && getOp(c.node.kind).category === 'primitive2d');
+  const doc = makeDoc({
+    kind: 'union', id: 'n1',
+    children: flat ? [{ kind: 'union', id: 'flat', modifiers: [{ kind: 'extrude' }], children: cases.map((c) => c.node) }] : cases.map((c) => c.node),
+  });
+  const compiled = compileScene(doc, { nodeEntries: true });
+  const calls = cases.map((c) => ({ fn: compiled.nodeEntries.get(c.node.id)!, dim: c.node.kind === 'union' || c.dim === 3 ? 3 as const : 2 as const }));
   // A 2D primitive's node function takes the point's xy.
   cases.forEach((c, i) => { if (c.dim === 2) calls[i] = { ...calls[i]!, dim: 2 }; });
   const points = cases.map((c, i) => pointsIn(c, 1000 + i));

@@ -40,11 +40,6 @@ float sdPlane(vec3 p, vec3 n, float h) {
   return dot(p, normalize(n)) - h;
 }
 
-// Sphere of radius r at the origin (exact).
-float sdSphere(vec3 p, float r) {
-  return length(p) - r;
-}
-
 // Box with half-extents b at the origin (exact).
 float sdBox(vec3 p, vec3 b) {
   vec3 q = abs(p) - b;
@@ -57,16 +52,18 @@ float sdRoundBox(vec3 p, vec3 b, float r) {
   return sdBox(p, b - vec3(rr)) - rr;
 }
 
+// Sphere of radius r at the origin (exact).
+float sdSphere(vec3 p, float r) {
+  return length(p) - r;
+}
+
 // Quadratic smooth minimum, k = blend thickness; y is the weight of b.
 vec2 sminQuadratic(float a, float b, float k0) {
   float k = max(k0, 0.000001) * 4.0;
   float h = max(k - abs(a - b), 0.0) / k;
   float s = h * h * k * 0.25;
   float m = h * 0.5;
-  if (a < b) {
-    return vec2(a - s, m);
-  }
-  return vec2(b - s, 1.0 - m);
+  return (a < b ? vec2(a - s, m) : vec2(b - s, 1.0 - m));
 }
 
 // Blended sample: colour and finish mixed with the blend weight; the id of the heavier side.
@@ -93,6 +90,14 @@ Sample opUnion(Sample a, Sample b) {
   return a;
 }
 
+// Plane "Ground": distance
+float ground_n2_d(vec3 p_parent) {
+  vec3 p = p_parent;
+  vec3 normal = n2_normal;
+  float height = n2_height;
+  return sdPlane(p, normal, height);
+}
+
 // Plane "Ground"
 Sample ground_n2(vec3 p_parent) {
   vec3 p = p_parent;
@@ -101,11 +106,12 @@ Sample ground_n2(vec3 p_parent) {
   return Sample(sdPlane(p, normal, height), n2_color, 2u, vec2(0.5, 0.0));
 }
 
-// Sphere "Ball"
-Sample ball_n4(vec3 p_parent) {
-  vec3 p = p_parent - n4_position;
-  float radius = n4_radius;
-  return Sample(sdSphere(p, radius), n4_color, 4u, vec2(0.5, 0.0));
+// Round box "Block": distance
+float block_n5_d(vec3 p_parent) {
+  vec3 p = n5_rotation * (p_parent - n5_position);
+  vec3 halfExtents = n5_halfExtents;
+  float radius = n5_radius;
+  return sdRoundBox(p, halfExtents, radius);
 }
 
 // Round box "Block"
@@ -116,13 +122,44 @@ Sample block_n5(vec3 p_parent) {
   return Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u, vec2(0.5, 0.0));
 }
 
+// Sphere "Ball": distance
+float ball_n4_d(vec3 p_parent) {
+  vec3 p = p_parent - n4_position;
+  float radius = n4_radius;
+  return sdSphere(p, radius);
+}
+
+// Sphere "Ball"
+Sample ball_n4(vec3 p_parent) {
+  vec3 p = p_parent - n4_position;
+  float radius = n4_radius;
+  return Sample(sdSphere(p, radius), n4_color, 4u, vec2(0.5, 0.0));
+}
+
+// Smooth union "Blob": distance
+float blob_n3_d(vec3 p_parent) {
+  vec3 p = p_parent;
+  float k = n3_k;
+  float s = block_n5_d(p);
+  s = sminQuadratic(s, ball_n4_d(p), k).x;
+  return s;
+}
+
 // Smooth union "Blob"
 Sample blob_n3(vec3 p_parent) {
   vec3 p = p_parent;
   float k = n3_k;
-  Sample s = ball_n4(p);
-  s = opSmoothUnionQuadratic(s, block_n5(p), k);
+  Sample s = block_n5(p);
+  s = opSmoothUnionQuadratic(s, ball_n4(p), k);
   return Sample(s.d, s.color * n3_color, s.id, s.finish);
+}
+
+// Torus "Ring": distance
+float ring_n6_d(vec3 p_parent) {
+  vec3 p = p_parent - n6_position;
+  float majorRadius = n6_majorRadius;
+  float minorRadius = n6_minorRadius;
+  return sdTorus(p, majorRadius, minorRadius);
 }
 
 // Torus "Ring"
@@ -131,6 +168,15 @@ Sample ring_n6(vec3 p_parent) {
   float majorRadius = n6_majorRadius;
   float minorRadius = n6_minorRadius;
   return Sample(sdTorus(p, majorRadius, minorRadius), n6_color, 6u, vec2(0.5, 0.0));
+}
+
+// Union "Scene": distance
+float scene_n1_d(vec3 p_parent) {
+  vec3 p = p_parent;
+  float s = ground_n2_d(p);
+  s = min(s, blob_n3_d(p));
+  s = min(s, ring_n6_d(p));
+  return s;
 }
 
 // Union "Scene"
@@ -149,5 +195,5 @@ Sample sceneSample(vec3 p) {
 
 // Signed distance from p to the scene.
 float sceneDistance(vec3 p) {
-  return sceneSample(p).d;
+  return scene_n1_d(p);
 }

@@ -40,11 +40,6 @@ fn sdPlane(p: vec3f, n: vec3f, h: f32) -> f32 {
   return dot(p, normalize(n)) - h;
 }
 
-// Sphere of radius r at the origin (exact).
-fn sdSphere(p: vec3f, r: f32) -> f32 {
-  return length(p) - r;
-}
-
 // Box with half-extents b at the origin (exact).
 fn sdBox(p: vec3f, b: vec3f) -> f32 {
   let q = abs(p) - b;
@@ -57,16 +52,18 @@ fn sdRoundBox(p: vec3f, b: vec3f, r: f32) -> f32 {
   return sdBox(p, b - vec3f(rr)) - rr;
 }
 
+// Sphere of radius r at the origin (exact).
+fn sdSphere(p: vec3f, r: f32) -> f32 {
+  return length(p) - r;
+}
+
 // Quadratic smooth minimum, k = blend thickness; y is the weight of b.
 fn sminQuadratic(a: f32, b: f32, k0: f32) -> vec2f {
   let k = max(k0, 0.000001) * 4.0;
   let h = max(k - abs(a - b), 0.0) / k;
   let s = h * h * k * 0.25;
   let m = h * 0.5;
-  if (a < b) {
-    return vec2f(a - s, m);
-  }
-  return vec2f(b - s, 1.0 - m);
+  return select(vec2f(b - s, 1.0 - m), vec2f(a - s, m), a < b);
 }
 
 // Blended sample: colour and finish mixed with the blend weight; the id of the heavier side.
@@ -93,6 +90,14 @@ fn opUnion(a: Sample, b: Sample) -> Sample {
   return a;
 }
 
+// Plane "Ground": distance
+fn ground_n2_d(p_parent: vec3f) -> f32 {
+  let p = p_parent;
+  let normal = n2_normal;
+  let height = n2_height;
+  return sdPlane(p, normal, height);
+}
+
 // Plane "Ground"
 fn ground_n2(p_parent: vec3f) -> Sample {
   let p = p_parent;
@@ -101,11 +106,12 @@ fn ground_n2(p_parent: vec3f) -> Sample {
   return Sample(sdPlane(p, normal, height), n2_color, 2u, vec2f(0.5, 0.0));
 }
 
-// Sphere "Ball"
-fn ball_n4(p_parent: vec3f) -> Sample {
-  let p = p_parent - n4_position;
-  let radius = n4_radius;
-  return Sample(sdSphere(p, radius), n4_color, 4u, vec2f(0.5, 0.0));
+// Round box "Block": distance
+fn block_n5_d(p_parent: vec3f) -> f32 {
+  let p = n5_rotation * (p_parent - n5_position);
+  let halfExtents = n5_halfExtents;
+  let radius = n5_radius;
+  return sdRoundBox(p, halfExtents, radius);
 }
 
 // Round box "Block"
@@ -116,13 +122,44 @@ fn block_n5(p_parent: vec3f) -> Sample {
   return Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u, vec2f(0.5, 0.0));
 }
 
+// Sphere "Ball": distance
+fn ball_n4_d(p_parent: vec3f) -> f32 {
+  let p = p_parent - n4_position;
+  let radius = n4_radius;
+  return sdSphere(p, radius);
+}
+
+// Sphere "Ball"
+fn ball_n4(p_parent: vec3f) -> Sample {
+  let p = p_parent - n4_position;
+  let radius = n4_radius;
+  return Sample(sdSphere(p, radius), n4_color, 4u, vec2f(0.5, 0.0));
+}
+
+// Smooth union "Blob": distance
+fn blob_n3_d(p_parent: vec3f) -> f32 {
+  let p = p_parent;
+  let k = n3_k;
+  var s: f32 = block_n5_d(p);
+  s = sminQuadratic(s, ball_n4_d(p), k).x;
+  return s;
+}
+
 // Smooth union "Blob"
 fn blob_n3(p_parent: vec3f) -> Sample {
   let p = p_parent;
   let k = n3_k;
-  var s: Sample = ball_n4(p);
-  s = opSmoothUnionQuadratic(s, block_n5(p), k);
+  var s: Sample = block_n5(p);
+  s = opSmoothUnionQuadratic(s, ball_n4(p), k);
   return Sample(s.d, s.color * n3_color, s.id, s.finish);
+}
+
+// Torus "Ring": distance
+fn ring_n6_d(p_parent: vec3f) -> f32 {
+  let p = p_parent - n6_position;
+  let majorRadius = n6_majorRadius;
+  let minorRadius = n6_minorRadius;
+  return sdTorus(p, majorRadius, minorRadius);
 }
 
 // Torus "Ring"
@@ -131,6 +168,15 @@ fn ring_n6(p_parent: vec3f) -> Sample {
   let majorRadius = n6_majorRadius;
   let minorRadius = n6_minorRadius;
   return Sample(sdTorus(p, majorRadius, minorRadius), n6_color, 6u, vec2f(0.5, 0.0));
+}
+
+// Union "Scene": distance
+fn scene_n1_d(p_parent: vec3f) -> f32 {
+  let p = p_parent;
+  var s: f32 = ground_n2_d(p);
+  s = min(s, blob_n3_d(p));
+  s = min(s, ring_n6_d(p));
+  return s;
 }
 
 // Union "Scene"
@@ -149,5 +195,5 @@ fn sceneSample(p: vec3f) -> Sample {
 
 // Signed distance from p to the scene.
 fn sceneDistance(p: vec3f) -> f32 {
-  return sceneSample(p).d;
+  return scene_n1_d(p);
 }

@@ -1,0 +1,226 @@
+/**
+ * Packing a document's values into the layout of a program plan (plan.ts):
+ * every node's composed frame and parameters, its material and pick id, each
+ * group's static slots and extras, and the pruning grids of pruned unions.
+ * Runs on every value edit; never changes the code.
+ */
+import { getModifier, getOp, type Aabb, type PrimitiveOp } from '../ops/index.ts';
+import { finishOf, shownScene, walk, type SceneDocument, type SceneNode } from '../scene/index.ts';
+import {
+  applyFrame2, applyFrame3, boxToAnchor, compose2, compose3, frame2Of, frame3Of, identity2, identity3, quatConjugate, unapplyFrame3,
+  type Frame2, type Frame3,
+} from './frames.ts';
+import { buildGrid, type GridMember } from './grid.ts';
+import { Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
+
+export interface ValueLayout {
+  readonly plan: ProgramPlan;
+  /** vec4 slots the shader's values array holds (the buffer's size). */
+  readonly slotCount: number;
+}
+
+export class LayoutMismatchError extends Error {
+  override readonly name = 'LayoutMismatchError';
+}
+
+/** Node ids by pick id - 1: the shown tree, depth first (a node and its descendants are consecutive). */
+export function pickIdsOf(doc: SceneDocument): string[] {
+  const ids: string[] = [];
+  walk(shownScene(doc).root, (n) => { ids.push(n.id); });
+  return ids;
+}
+
+/** A growable values buffer with a u32 view of the same bytes. */
+class Writer {
+  f32: Float32Array;
+  u32: Uint32Array;
+  top: number;
+
+  constructor(slots: number) {
+    this.f32 = new Float32Array(Math.max(64, slots * 2) * 4);
+    this.u32 = new Uint32Array(this.f32.buffer);
+    this.top = slots;
+  }
+
+  alloc(slots: number): number {
+    const at = this.top;
+    this.top += slots;
+    if (this.top * 4 > this.f32.length) {
+      const next = new Float32Array(Math.max(this.top * 2, 64) * 4);
+      next.set(this.f32);
+      this.f32 = next;
+      this.u32 = new Uint32Array(next.buffer);
+    }
+    return at;
+  }
+}
+
+const finite = (b: Aabb | null): Aabb | null => (b && [...b.min, ...b.max].every(Number.isFinite) ? b : null);
+
+/** Bounds of nodes in their own frames, and the facts pruning needs, for one document. */
+export class Bounds {
+  private readonly own = new Map<string, Aabb | null>();
+
+  constructor(private readonly shapes: Shapes) {}
+
+  /** A node's bounds in its own frame (before its transform), through its modifiers; null when unbounded. */
+  local(n: SceneNode): Aabb | null {
+    if (this.own.has(n.id)) return this.own.get(n.id)!;
+    const op = getOp(n.kind);
+    const ty = this.shapes.typeOf(n);
+    let b = op.category === 'combiner'
+      ? op.bounds(n.params, ty.children.map((c) => this.inParent(c)))
+      : op.bounds(n.params);
+    for (const m of ty.modifiers) {
+      const entry = n.modifiers[m.index]!;
+      b = getModifier(entry.kind).bounds(entry.params, finite(b));
+    }
+    const out = finite(b);
+    this.own.set(n.id, out);
+    return out;
+  }
+
+  /** A node's bounds in its parent's frame. */
+  inParent(n: SceneNode): Aabb | null {
+    const b = this.local(n);
+    if (!b) return null;
+    const flat = this.shapes.typeOf(n).output === 'sdf2';
+    return flat ? boxToAnchor(b, (p) => applyFrame2(frame2Of(n.transform), p)) : boxToAnchor(b, (p) => applyFrame3(frame3Of(n.transform), p));
+  }
+
+  /** The field never exceeds the distance to a non-empty shape inside its box. */
+  upperSafe(n: SceneNode): boolean {
+    const op = getOp(n.kind);
+    const ty = this.shapes.typeOf(n);
+    if ((op.exactnessFor?.(n.params) ?? op.exactness) === 'approximate') return false;
+    if (ty.modifiers.some((m) => getModifier(n.modifiers[m.index]!.kind).exactness === 'approximate')) return false;
+    if (op.category !== 'combiner') return true;
+    return (n.kind === 'union' || n.kind === 'smoothUnion') && ty.children.length > 0 && ty.children.every((c) => this.upperSafe(c));
+  }
+}
+
+/** Every node's bounds in its own frame (null: unbounded), as the pruning grid sees them. */
+export function nodeBounds(doc: SceneDocument): Map<string, Aabb | null> {
+  const shown = shownScene(doc);
+  const bounds = new Bounds(new Shapes(shown));
+  const out = new Map<string, Aabb | null>();
+  walk(shown.root, (n) => { out.set(n.id, bounds.local(n)); });
+  return out;
+}
+
+/** Where a node's record is, and the plan it follows. */
+export interface NodePlace {
+  readonly plan: NodePlan;
+  readonly slot: number;
+}
+
+/**
+ * Packs `doc`'s values for a program built with `layout`. Throws
+ * LayoutMismatchError when the document does not have the plan's shape, or
+ * needs more room than the program's values array has.
+ */
+export function packValues(input: SceneDocument, layout: ValueLayout): Float32Array {
+  return packDocument(input, layout, false).values;
+}
+
+/** packValues, and with `places` where each node's record went. */
+export function packDocument(input: SceneDocument, layout: ValueLayout, places: boolean): { values: Float32Array; nodes: Map<string, NodePlace> } {
+  const nodes = new Map<string, NodePlace>();
+  const doc = shownScene(input);
+  const shapes = new Shapes(doc);
+  const shape = shapes.shape();
+  if (shape !== layout.plan.shape) throw new LayoutMismatchError('layout does not match the document: its structure differs');
+  const bounds = new Bounds(shapes);
+  const pickId = new Map(pickIdsOf(doc).map((id, i) => [id, i + 1]));
+  const w = new Writer(layout.plan.root.recordSlots);
+
+  const pack = (n: SceneNode, plan: NodePlan, base: number, anchor: Frame3 | Frame2): void => {
+    if (places) nodes.set(n.id, { plan, slot: base });
+    const ty = shapes.typeOf(n);
+    const three = plan.dim === 3;
+    const f3 = three ? compose3(anchor as Frame3, frame3Of(n.transform)) : null;
+    const f2 = three ? null : compose2(anchor as Frame2, frame2Of(n.transform));
+    const s = f3 ? f3.s : f2!.s;
+    const { f32, u32 } = w;
+    for (const f of plan.fields) {
+      const at = (base + f.slot) * 4 + f.comp;
+      let v: number | readonly number[];
+      if (f.key === 'position') v = f3 ? f3.t : f2!.t;
+      else if (f.key === 'rotation') v = f3 ? quatConjugate(f3.q) : [Math.cos(f2!.angle), Math.sin(f2!.angle)];
+      else if (f.key === 'scale') v = s;
+      else if (f.key.startsWith('m') && /^m\d+\./.test(f.key)) {
+        const dot = f.key.indexOf('.');
+        const entry = n.modifiers[ty.modifiers[Number(f.key.slice(1, dot))]!.index]!;
+        v = entry.params[f.key.slice(dot + 1)] as number | readonly number[];
+      } else v = n.params[f.key] as number | readonly number[];
+      const k = f.scaled ? s : 1;
+      if (typeof v === 'number') f32[at] = v * k;
+      else for (let i = 0; i < f.size; i++) f32[at + i] = (v[i] ?? 0) * k;
+    }
+    const m = (base + plan.material) * 4;
+    const [roughness, metalness] = finishOf(n.material);
+    f32[m] = n.material.color[0]; f32[m + 1] = n.material.color[1]; f32[m + 2] = n.material.color[2];
+    u32[m + 3] = pickId.get(n.id) ?? 0;
+    f32[m + 4] = roughness; f32[m + 5] = metalness; f32[m + 6] = 0; f32[m + 7] = 0;
+    if (plan.groups.length === 0) return;
+
+    const childAnchor: Frame3 | Frame2 = plan.framed ? (plan.coreDim === 3 ? identity3 : identity2) : (f3 ?? f2!);
+    const groups = shapes.childGroups(n);
+    if (groups.length !== plan.groups.length || groups.some((g, i) => g.sig !== plan.groups[i]!.sig)) {
+      throw new LayoutMismatchError(`layout does not match the document at node "${n.id}"`);
+    }
+    const gridMembers: GridMember[] = [];
+    groups.forEach((g, gi) => {
+      const gp = plan.groups[gi]!;
+      if (gp.mode === 'single') {
+        pack(g.members[0]!, gp.member, base + gp.first, childAnchor);
+        // A lone child of a pruned union is always evaluated, and bounds the others.
+        if (plan.grid !== null) gridMembers.push({ ...gridMember(g.members[0]!, gi, 0, childAnchor as Frame3), fixed: true });
+        return;
+      }
+      const statics = Math.min(gp.staticCount, g.members.length);
+      const extras = g.members.length - statics;
+      const first = extras > 0 ? w.alloc(extras * gp.stride) : 0;
+      g.members.forEach((c, j) => {
+        pack(c, gp.member, j < statics ? base + gp.first + j * gp.stride : first + (j - statics) * gp.stride, childAnchor);
+        if (plan.grid !== null) gridMembers.push(gridMember(c, gi, j, childAnchor as Frame3));
+      });
+      const h = (base + gp.header!) * 4;
+      w.u32[h] = first; w.u32[h + 1] = extras; w.u32[h + 2] = statics; w.u32[h + 3] = 0;
+    });
+    if (plan.grid !== null) packGrid(base + plan.grid, gridMembers, groups.length);
+  };
+
+  const gridMember = (c: SceneNode, group: number, index: number, anchor: Frame3): GridMember => {
+    const frame = compose3(anchor, frame3Of(c.transform));
+    const local = bounds.local(c);
+    const op = getOp(c.kind);
+    const plain = op.category !== 'combiner' && shapes.typeOf(c).modifiers.length === 0;
+    const linear = plain && (op as PrimitiveOp).linearField
+      ? (p: readonly [number, number, number]) => frame.s * (op as PrimitiveOp).linearField!(c.params, unapplyFrame3(frame, p))
+      : null;
+    return { group, index, box: local && boxToAnchor(local, (p) => applyFrame3(frame, p)), upper: bounds.upperSafe(c), linear, fixed: false };
+  };
+
+  const packGrid = (header: number, members: GridMember[], groupCount: number): void => {
+    const grid = buildGrid(members, groupCount);
+    const words = grid.table.length + grid.lists.length;
+    const at = w.alloc(Math.ceil(words / 4));
+    const { f32, u32 } = w;
+    const tableWord = at * 4, listWord = tableWord + grid.table.length;
+    // Table entries are (list start, count): starts become absolute word indices.
+    for (let i = 0; i < grid.table.length; i += 2) {
+      u32[tableWord + i] = listWord + grid.table[i]!;
+      u32[tableWord + i + 1] = grid.table[i + 1]!;
+    }
+    u32.set(grid.lists, listWord);
+    const h = header * 4;
+    f32[h] = grid.origin[0]; f32[h + 1] = grid.origin[1]; f32[h + 2] = grid.origin[2]; f32[h + 3] = grid.cell;
+    u32[h + 4] = grid.dims[0]; u32[h + 5] = grid.dims[1]; u32[h + 6] = grid.dims[2]; u32[h + 7] = tableWord;
+    f32[h + 8] = grid.max[0]; f32[h + 9] = grid.max[1]; f32[h + 10] = grid.max[2]; f32[h + 11] = grid.margin;
+  };
+
+  pack(doc.root, layout.plan.root, 0, layout.plan.root.dim === 3 ? identity3 : identity2);
+  if (w.top > layout.slotCount) throw new LayoutMismatchError(`layout does not match the document: it needs ${w.top} value slots, the program holds ${layout.slotCount}`);
+  return { values: w.f32.slice(0, Math.max(1, w.top) * 4), nodes };
+}

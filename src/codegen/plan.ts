@@ -1,0 +1,321 @@
+/**
+ * The program plan: how a scene's structure becomes shader functions and a
+ * values layout.
+ *
+ * Children of a combiner that share a *signature* (kind, structural options,
+ * modifier stack, and for combiners the signatures of their own children,
+ * never a count or a value) form a group. The shader evaluates a group with
+ * one function. A child alone in its signature is called once, at a fixed
+ * place. A group of two or more is called for a few *static* members at fixed
+ * places in the values buffer (constant-index reads, the fastest there are;
+ * primitives only) and then in a loop over *extra* members whose place and
+ * number the buffer holds; in a union pruned by region, in a loop over the
+ * members listed for the grid cell. So the size of a group of two or more is a
+ * value: adding, duplicating or deleting one of its members is a values edit,
+ * and the module's size depends on the signatures in the scene, not on how
+ * many nodes share them.
+ *
+ * (A loop costs something even when it runs no times: SwiftShader, the CPU
+ * implementation the tests run on, executes a loop body once with every lane
+ * masked off before it looks at the condition. So a lone child gets no loop.)
+ *
+ * `structureKey` (the *shape*) is the tree of signatures, each group marked
+ * as one child or several. Any document with the shape of a plan fits it; the
+ * plan's own choices (how many static slots a group has, which unions are
+ * pruned by region, the buffer's capacity) come from the document it was
+ * built for.
+ *
+ * Each node has a *record* in the values buffer: headers of its groups (where
+ * the extras are, how many, which static slots are in use), a pruning grid for
+ * a pruned union, its frame and parameters (the distance part: everything a
+ * distance query reads), its material (colour, pick id, finish: only the
+ * sample path reads it), then its static members' records.
+ */
+import { getModifier, getOp, type CombinerOp, type ModifierKind, type OpDecl, type ParamDecl, type ParamValues } from '../ops/index.ts';
+import { typecheckScene, type NodeTyping, type SceneDocument, type SceneNode, type SceneTyping } from '../scene/index.ts';
+
+/** Most static slots a group gets; its other members are read in a loop. */
+export const STATIC_MAX = 8;
+/** A union of at least this many children is pruned by region (codegen/grid.ts). */
+export const PRUNE_MIN = 12;
+/** The smallest values capacity, in vec4 slots (64 KiB). */
+export const MIN_CAPACITY = 4096;
+
+/** A value in a record: `size` floats at component `comp` of vec4 `slot` (relative to the record). */
+export interface Field {
+  readonly key: string;
+  readonly size: 1 | 2 | 3 | 4;
+  readonly slot: number;
+  readonly comp: number;
+  /** A length folded with the node's scale when packed (codegen never scales it). */
+  readonly scaled: boolean;
+}
+
+export interface ModifierPlan {
+  readonly kind: ModifierKind;
+  /** Structural parameters, as in the documents the plan was built for. */
+  readonly options: ParamValues;
+  readonly inDim: 2 | 3;
+  readonly outDim: 2 | 3;
+}
+
+export interface GroupPlan {
+  readonly sig: string;
+  readonly member: NodePlan;
+  /**
+   * `single`: one child at a fixed place (a lone signature, a positional child);
+   * `loop`: static slots, then a loop over the extras; `pruned`: a loop over the grid cell's list.
+   */
+  readonly mode: 'single' | 'loop' | 'pruned';
+  /** Slot of the group's header (extras' first slot, extras' count, static slots in use), or null for `single`. */
+  readonly header: number | null;
+  /** Slot of the first static member's record. */
+  readonly first: number;
+  readonly staticCount: number;
+  /** Slots per member record. */
+  readonly stride: number;
+}
+
+export interface NodePlan {
+  /** Identity of the generated code: equal keys, one function. */
+  readonly key: string;
+  /** Function stem: `<fn>_d` (distance) and `<fn>_s` (sample). */
+  readonly fn: string;
+  readonly sig: string;
+  readonly op: OpDecl;
+  readonly options: ParamValues;
+  /** Dimension of the point the node's function takes (its output). */
+  readonly dim: 2 | 3;
+  /** Dimension of its own field, before modifiers. */
+  readonly coreDim: 2 | 3;
+  /** Applies its own (composed) frame: primitives, and combiners with modifiers. */
+  readonly framed: boolean;
+  /** A framed primitive without modifiers: its lengths are packed scaled, so the shader never scales. */
+  readonly foldScale: boolean;
+  /** Framed and turned (an isotropic primitive without modifiers is not). */
+  readonly rotates: boolean;
+  readonly modifiers: readonly ModifierPlan[];
+  readonly fields: readonly Field[];
+  /** Slot of the material (colour and pick id, then roughness and metalness). */
+  readonly material: number;
+  readonly groups: readonly GroupPlan[];
+  /** Slot of the pruning grid's header (three slots), for a union pruned by region. */
+  readonly grid: number | null;
+  readonly recordSlots: number;
+}
+
+export interface ProgramPlan {
+  readonly root: NodePlan;
+  /** The root's output is a 3D field (otherwise nothing is drawn). */
+  readonly included: boolean;
+  /** Every node plan, one per generated function, callee first. */
+  readonly plans: readonly NodePlan[];
+  /** The shape this plan was built for (see `shapeOf`). */
+  readonly shape: string;
+}
+
+/** A child group in a document: the members sharing one signature, in document order. */
+export interface ChildGroup {
+  readonly sig: string;
+  readonly members: readonly SceneNode[];
+  /** A positional child: always there, one member, no header. */
+  readonly positional: boolean;
+}
+
+/** A group evaluated as one fixed child: a positional one, or the only child with its signature. */
+export const isSingle = (g: ChildGroup): boolean => g.positional || g.members.length === 1;
+
+/** Signatures and groups of one document, computed once per document. */
+export class Shapes {
+  readonly typing: SceneTyping;
+  private readonly sigs = new Map<string, string>();
+  private readonly groups = new Map<string, readonly ChildGroup[]>();
+
+  constructor(readonly doc: SceneDocument) {
+    this.typing = typecheckScene(doc);
+  }
+
+  typeOf(n: SceneNode): NodeTyping {
+    return this.typing.nodes.get(n.id)!;
+  }
+
+  sig(n: SceneNode): string {
+    let s = this.sigs.get(n.id);
+    if (s !== undefined) return s;
+    const op = getOp(n.kind);
+    const ty = this.typeOf(n);
+    const mods = ty.modifiers.map((m) => {
+      const entry = n.modifiers[m.index]!;
+      return `${entry.kind}${optionsKey(getModifier(entry.kind).params, entry.params)}`;
+    }).join('|');
+    // A group of several is marked (`*`): it has a loop that a lone child does not.
+    const children = op.category === 'combiner'
+      ? `[${this.childGroups(n).map((g) => (g.positional ? `@${g.sig}` : isSingle(g) ? g.sig : `${g.sig}*`)).join(',')}]` : '';
+    s = `${n.kind}${optionsKey(op.params, n.params)}${mods ? `<${mods}>` : ''}${children}`;
+    this.sigs.set(n.id, s);
+    return s;
+  }
+
+  /** The groups of a combiner's children (those that fit), in the order the shader folds them. */
+  childGroups(n: SceneNode): readonly ChildGroup[] {
+    const cached = this.groups.get(n.id);
+    if (cached) return cached;
+    const op = getOp(n.kind) as CombinerOp;
+    const children = this.typeOf(n).children;
+    const used = op.signature.minChildren > children.length ? children.slice(0, 1) : children;
+    const out: ChildGroup[] = [];
+    const byShared = (list: readonly SceneNode[]) => {
+      const m = new Map<string, SceneNode[]>();
+      for (const c of list) {
+        const s = this.sig(c);
+        const g = m.get(s);
+        if (g) g.push(c); else m.set(s, [c]);
+      }
+      // A fixed order that does not depend on where children sit in the document.
+      return [...m.entries()].sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0)).map(([sig, members]) => ({ sig, members, positional: false }));
+    };
+    if (op.grouping.kind === 'positional') {
+      for (const c of used) out.push({ sig: this.sig(c), members: [c], positional: true });
+    } else if (op.grouping.kind === 'afterFirst') {
+      if (used.length > 0) out.push({ sig: this.sig(used[0]!), members: [used[0]!], positional: true });
+      out.push(...byShared(used.slice(1)));
+    } else {
+      out.push(...byShared(used));
+    }
+    this.groups.set(n.id, out);
+    return out;
+  }
+
+  /** The document's shape: what a program depends on, and nothing that a values edit changes. */
+  shape(): string {
+    const root = this.doc.root;
+    return `v${this.doc.version}|${this.typeOf(root).included ? '' : 'excluded:'}${this.sig(root)}`;
+  }
+}
+
+function optionsKey(decls: readonly ParamDecl[], params: ParamValues): string {
+  const options = decls.filter((p) => p.structural).map((p) => `${p.name}=${JSON.stringify(params[p.name])}`).join(',');
+  return options ? `{${options}}` : '';
+}
+
+function structuralOptions(decls: readonly ParamDecl[], params: ParamValues): ParamValues {
+  const out: Record<string, ParamValues[string]> = {};
+  for (const d of decls) if (d.structural) out[d.name] = params[d.name]!;
+  return out;
+}
+
+const dimOf = (t: 'sdf3' | 'sdf2'): 2 | 3 => (t === 'sdf3' ? 3 : 2);
+
+/** First-fit packing of fields into vec4 slots; a field never straddles two slots. */
+function packFields(items: readonly { key: string; size: 1 | 2 | 3 | 4; scaled: boolean }[], firstSlot: number): { fields: Field[]; slots: number } {
+  const used: number[] = [];
+  const fields = items.map((it) => {
+    let slot = used.findIndex((u) => u + it.size <= 4);
+    if (slot < 0) { slot = used.length; used.push(0); }
+    const comp = used[slot]!;
+    used[slot] = comp + it.size;
+    return { key: it.key, size: it.size, slot: firstSlot + slot, comp, scaled: it.scaled };
+  });
+  return { fields, slots: used.length };
+}
+
+/**
+ * Builds the plan for a document. Group members are planned together across
+ * every instance of their signature, so one plan (and one function) serves
+ * them all; a group's static slots are as many as its largest instance has
+ * members, up to STATIC_MAX, and none for a union pruned by region.
+ */
+export function planProgram(shapes: Shapes): ProgramPlan {
+  const plans = new Map<string, NodePlan>();
+  const order: NodePlan[] = [];
+  const counters = new Map<string, number>();
+
+  const build = (instances: readonly SceneNode[]): NodePlan => {
+    const n0 = instances[0]!;
+    const op = getOp(n0.kind);
+    const ty = shapes.typeOf(n0);
+    const modifiers: ModifierPlan[] = ty.modifiers.map((m) => {
+      const entry = n0.modifiers[m.index]!;
+      return { kind: entry.kind, options: structuralOptions(getModifier(entry.kind).params, entry.params), inDim: dimOf(m.input), outDim: dimOf(m.output) };
+    });
+    const dim = dimOf(ty.output);
+    const coreDim = dimOf(ty.core);
+    const combiner = op.category === 'combiner';
+    const framed = !combiner || modifiers.length > 0;
+    const foldScale = framed && !combiner && modifiers.length === 0;
+    const rotates = framed && !(modifiers.length === 0 && !combiner && op.isotropic === true);
+
+    // Groups: the same for every instance (they share a signature), members pooled.
+    const groupSpecs: { sig: string; single: boolean; members: SceneNode[]; most: number }[] = [];
+    if (combiner) {
+      for (const inst of instances) {
+        shapes.childGroups(inst).forEach((g, gi) => {
+          const spec = groupSpecs[gi] ??= { sig: g.sig, single: isSingle(g), members: [], most: 0 };
+          spec.members.push(...g.members);
+          spec.most = Math.max(spec.most, g.members.length);
+        });
+      }
+    }
+    // A union of many children loops over its grid cell's members, group by group; a lone child stays
+    // at its fixed place (always evaluated, as a loop would be at least once), and can still bound the others.
+    const total = Math.max(0, ...instances.map((inst) => (combiner ? shapes.typeOf(inst).children.length : 0)));
+    const pruned = combiner && coreDim === 3 && (op as CombinerOp).grouping.kind === 'any' && (op as CombinerOp).reach?.(n0.params) === 0
+      && total >= PRUNE_MIN && groupSpecs.some((g) => !g.single);
+
+    let slot = 0;
+    const headers = groupSpecs.map((g) => (g.single ? null : slot++));
+    const grid = pruned ? slot : null;
+    if (pruned) slot += 3;
+
+    const items: { key: string; size: 1 | 2 | 3 | 4; scaled: boolean }[] = [];
+    if (framed) {
+      items.push({ key: 'position', size: dim === 3 ? 3 : 2, scaled: false });
+      if (rotates) items.push({ key: 'rotation', size: dim === 3 ? 4 : 2, scaled: false });
+      if (!foldScale) items.push({ key: 'scale', size: 1, scaled: false });
+    }
+    const scaleParams = foldScale || !framed;
+    for (const p of op.params) {
+      if (p.structural) continue;
+      items.push({ key: p.name, size: p.type === 'vec3' ? 3 : 1, scaled: scaleParams && p.unit === 'length' });
+    }
+    modifiers.forEach((m, j) => {
+      for (const p of getModifier(m.kind).params) {
+        if (!p.structural) items.push({ key: `m${j}.${p.name}`, size: p.type === 'vec3' ? 3 : 1, scaled: false });
+      }
+    });
+    const packed = packFields(items, slot);
+    slot += packed.slots;
+    const material = slot;
+    slot += 2;
+    const groups: GroupPlan[] = groupSpecs.map((g, gi) => {
+      const member = build(g.members);
+      const mode = g.single ? 'single' : pruned ? 'pruned' : 'loop';
+      // A subtree in a group is evaluated at one place in its parent, the loop: every static slot would
+      // be one more copy of it, nested copies multiply, and drivers inline each.
+      const staticCount = mode === 'single' ? 1 : mode === 'pruned' || member.op.category === 'combiner' ? 0 : Math.min(STATIC_MAX, g.most);
+      const first = slot;
+      slot += staticCount * member.recordSlots;
+      return { sig: g.sig, member, mode, header: headers[gi]!, first, staticCount, stride: member.recordSlots } as GroupPlan;
+    });
+
+    const key = JSON.stringify([
+      n0.kind, structuralOptions(op.params, n0.params), modifiers, dim, coreDim, framed, foldScale, rotates,
+      packed.fields.map((f) => [f.key, f.slot, f.comp, f.scaled]), material, grid,
+      groups.map((g) => [g.member.key, g.mode, g.header, g.first, g.staticCount]),
+    ]);
+    const existing = plans.get(key);
+    if (existing) return existing;
+    const count = counters.get(n0.kind) ?? 0;
+    counters.set(n0.kind, count + 1);
+    const plan: NodePlan = {
+      key, fn: `${n0.kind}_${count}`, sig: shapes.sig(n0), op, options: structuralOptions(op.params, n0.params),
+      dim, coreDim, framed, foldScale, rotates, modifiers, fields: packed.fields, material, groups, grid, recordSlots: slot,
+    };
+    plans.set(key, plan);
+    order.push(plan);
+    return plan;
+  };
+
+  const root = build([shapes.doc.root]);
+  return { root, included: shapes.typeOf(shapes.doc.root).included, plans: order, shape: shapes.shape() };
+}

@@ -1,0 +1,121 @@
+/**
+ * Groups: children of one combiner that share a signature are evaluated by one
+ * function, their number is a value, and the fold order is defined by the
+ * groups (codegen/plan.ts).
+ */
+import { describe, expect, it } from 'vitest';
+import { compileScene, packValues, prepareScene, STATIC_MAX, structureKey } from '../../src/codegen/index.ts';
+import { addNode, deleteNode, duplicateNodes, makeNode, setTransform, type EditResult, type SceneDocument } from '../../src/scene/index.ts';
+import { evaluateScene } from '../helpers/gpu.ts';
+import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
+import { smin } from '../reference/combiners.ts';
+import { primitives3d } from '../reference/primitives3d.ts';
+import { rng } from '../ops/cases.ts';
+
+type V = [number, number, number];
+const ok = (r: EditResult): SceneDocument => {
+  if (!r.ok) throw new Error(r.error);
+  return r.doc;
+};
+/** The module without the line that sizes its values array (the one thing the number of nodes may change). */
+const code = (wgsl: string) => wgsl.replace(/array<vec4f, \d+>/, 'array<vec4f, N>');
+
+function field(n: number, kind: 'union' | 'smoothUnion' = 'union'): SceneDocument {
+  const r = rng(n);
+  const children: NodeSpec[] = [{ kind: 'box', id: 'b0', position: [0, -1, 0] }];
+  for (let i = 0; i < n; i++) children.push({ kind: 'sphere', id: `s${i}`, position: [r() * 6 - 3, r() * 2, r() * 6 - 3], params: { radius: 0.2 + 0.3 * r() }, color: [r(), r(), r()] });
+  return makeDoc({ kind: 'union', id: 'root', children: [{ kind, id: 'g', children }] });
+}
+
+async function sameField(a: { wgsl: string; values: Float32Array }, b: { wgsl: string; values: Float32Array }, points: V[]): Promise<void> {
+  const [x, y] = [await evaluateScene(a.wgsl, a.values, points), await evaluateScene(b.wgsl, b.values, points)];
+  x.forEach((s, i) => {
+    expect(s.d, `at ${points[i]}`).toBeCloseTo(y[i]!.d, 5);
+    expect(s.id, `at ${points[i]}`).toBe(y[i]!.id);
+    s.color.forEach((c, k) => expect(c).toBeCloseTo(y[i]!.color[k]!, 5));
+  });
+}
+
+const randomPoints = (seed: number, count = 128): V[] => {
+  const r = rng(seed);
+  return Array.from({ length: count }, () => [r() * 8 - 4, r() * 4 - 1.5, r() * 8 - 4] as V);
+};
+
+describe('groups of one signature', () => {
+  it('share one function, so the module does not grow with their number', () => {
+    // Up to STATIC_MAX members get static slots (and a union of PRUNE_MIN is pruned): past that, nothing changes.
+    const base = compileScene(field(30));
+    for (const n of [3, 300, 3000]) expect(structureKey(field(n))).toBe(base.shape);
+    for (const n of [300, 3000]) expect(code(compileScene(field(n)).wgsl)).toBe(code(base.wgsl));
+    expect(base.wgsl.match(/fn sphere_\d+_d\(/g)).toHaveLength(1);
+    expect(compileScene(field(3)).wgsl.match(/fn sphere_\d+_d\(/g)).toHaveLength(1);
+  });
+
+  for (const kind of ['union', 'smoothUnion'] as const) {
+    it(`in a ${kind}: adding, duplicating and deleting members keep the program and draw what a fresh compile draws`, async () => {
+      const base = field(4, kind);
+      const program = compileScene(base);
+      const edits: [string, SceneDocument][] = [
+        ['an added sphere', ok(addNode(base, 'g', { ...makeNode(base, 'sphere'), transform: { position: [1, 0.5, 1], rotation: [0, 0, 0], scale: 1 } }))],
+        ['a duplicated sphere, moved', ok(setTransform(ok(duplicateNodes(base, ['s1'])), 's1', { position: [-1, 0, 0] }))],
+        ['a deleted sphere', ok(deleteNode(base, 's2'))],
+        [`${STATIC_MAX + 6} more spheres than static slots`, field(4 + STATIC_MAX + 6, kind)],
+      ];
+      for (const [what, doc] of edits) {
+        const prepared = prepareScene(doc, program);
+        expect(prepared.compiled, what).toBe(program);
+        const fresh = compileScene(doc);
+        await sameField({ wgsl: program.wgsl, values: prepared.values }, { wgsl: fresh.wgsl, values: packValues(doc, fresh.layout) }, randomPoints(what.length));
+      }
+    });
+  }
+
+  it('outgrowing the values array builds a program with more room, of the same shape', () => {
+    const small = compileScene(field(3));
+    const doc = field(3000);
+    const prepared = prepareScene(doc, small);
+    expect(prepared.compiled).not.toBe(small);
+    expect(prepared.compiled.shape).toBe(small.shape);
+    expect(prepared.compiled.layout.slotCount).toBeGreaterThan(small.layout.slotCount);
+    expect(prepared.values.length / 4).toBeLessThanOrEqual(prepared.compiled.layout.slotCount);
+  });
+});
+
+describe('fold order', () => {
+  const spec = (kind: NodeSpec['kind'], order: string[]): NodeSpec => {
+    const kids: Record<string, NodeSpec> = {
+      a: { kind: 'sphere', id: 'a', position: [-0.3, 0, 0], params: { radius: 0.5 }, color: [1, 0, 0] },
+      b: { kind: 'box', id: 'b', position: [0.2, 0.1, 0], params: { halfExtents: [0.4, 0.4, 0.4] }, color: [0, 1, 0] },
+      c: { kind: 'sphere', id: 'c', position: [0.3, -0.2, 0.1], params: { radius: 0.45 }, color: [0, 0, 1] },
+      d: { kind: 'box', id: 'd', position: [0, 0.4, -0.2], params: { halfExtents: [0.3, 0.2, 0.3] }, color: [1, 1, 0] },
+    };
+    return { kind, id: 'root', params: kind.startsWith('smooth') ? { k: 0.3 } : {}, children: order.map((k) => kids[k]!) };
+  };
+
+  for (const kind of ['union', 'intersection', 'subtraction'] as const) {
+    it(`${kind}: the children's order does not change the field (the subtraction's first child stays first)`, async () => {
+      const first = makeDoc(spec(kind, ['a', 'b', 'c', 'd']));
+      const shuffled = makeDoc(spec(kind, ['a', 'd', 'c', 'b']));
+      expect(structureKey(shuffled)).toBe(structureKey(first));
+      const c1 = compileScene(first), c2 = compileScene(shuffled);
+      const points = randomPoints(5).map((p) => p.map((x) => x / 3) as V);
+      const [x, y] = [await evaluateScene(c1.wgsl, packValues(first, c1.layout), points), await evaluateScene(c2.wgsl, packValues(shuffled, c2.layout), points)];
+      x.forEach((s, i) => expect(s.d).toBeCloseTo(y[i]!.d, 6));
+    });
+  }
+
+  it('smooth union: groups fold in signature order, members in document order, whatever the document order of groups', async () => {
+    // Groups sort by signature ("box" before "sphere"): a, b, c, d folds as b, d, a, c.
+    const doc = makeDoc(spec('smoothUnion', ['a', 'b', 'c', 'd']));
+    const c = compileScene(doc);
+    const points = randomPoints(9, 64).map((p) => p.map((x) => x / 3) as V);
+    const got = await evaluateScene(c.wgsl, packValues(doc, c.layout), points);
+    const sph = (p: V, at: V, radius: number) => primitives3d.sphere!([p[0] - at[0], p[1] - at[1], p[2] - at[2]], { radius });
+    const box = (p: V, at: V, halfExtents: V) => primitives3d.box!([p[0] - at[0], p[1] - at[1], p[2] - at[2]], { halfExtents });
+    points.forEach((p, i) => {
+      const parts = [box(p, [0.2, 0.1, 0], [0.4, 0.4, 0.4]), box(p, [0, 0.4, -0.2], [0.3, 0.2, 0.3]), sph(p, [-0.3, 0, 0], 0.5), sph(p, [0.3, -0.2, 0.1], 0.45)];
+      const want = parts.slice(1).reduce((acc, d) => smin.quadratic!(acc, d, 0.3).d, parts[0]!);
+      expect(got[i]!.d, `at ${p}`).toBeCloseTo(want, 5);
+    });
+  });
+});
