@@ -137,10 +137,12 @@ test('the ? overlay lists the shortcuts; the code panel shows the WGSL with the 
   const code = page.getByRole('region', { name: 'Generated WGSL' });
   await expect(code).toContainText('fn sceneDistance(p: vec3f) -> f32');
   await selectInOutliner(page, 'Ring');
-  await expect(code.locator('.code-line.selected').first()).toHaveText(/^fn torus_n6\(/);
-  // A structural edit shows the new code.
+  // Nodes are evaluated by their plan's functions (one per signature: the ball and the ring differ).
+  await expect(code.locator('.code-line.selected').first()).toHaveText(/^fn torus_0_d\(p: vec3f, rec: u32\)/);
+  // A structural edit shows the new code: a sphere now, evaluated by the function the ball uses.
   await page.getByLabel('Kind').selectOption('sphere');
-  await expect(code.locator('.code-line.selected').first()).toHaveText(/^fn sphere_n6\(/);
+  await expect(code.locator('.code-line.selected').first()).toHaveText(/^fn sphere_0_d\(/);
+  await expect(code).not.toContainText('fn torus_0_d(');
 });
 
 test('modifiers reorder by dragging their headings; one undo step puts them back', async ({ page }) => {

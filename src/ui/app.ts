@@ -4,7 +4,7 @@
  * codegen checks its structure key; unchanged structure only repacks values,
  * a new structure compiles and swaps the pipeline when ready.
  */
-import { compileIfChanged, exportShader, nodeBounds, packValues, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
+import { exportShader, nodeBounds, packValues, pickIdsOf, prepareScene, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
 import {
   addModifier, addNode, copyNodes, setHidden, shownScene, soloScene, walk, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
@@ -60,8 +60,8 @@ export class App {
   private slice: SlicePlane = { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
   /** Test hook: the next structural build gets this appended to its WGSL. */
   private diagnosticsKey = '';
-  /** Bounding-sphere culling in the generated shader (`?cull` in the URL; off by default, see codegen). */
-  readonly cull = new URLSearchParams(location.search).has('cull');
+  /** Node ids by pick id - 1, for the document drawn (a program draws every document of its shape). */
+  private pickIds: readonly string[] = [];
   private breakNextBuild = false;
   readonly files: SceneFiles;
   private embedDialog: EmbedDialog | null = null;
@@ -446,11 +446,16 @@ export class App {
     const doc = this.store.solo.length > 0 ? soloScene(full, this.store.solo) : full;
     this.rendered = doc;
     this.showSolo();
-    const compiled = compileIfChanged(doc, this.compiled, { cull: this.cull });
+    const { compiled, values } = prepareScene(doc, this.compiled);
     const structural = compiled !== this.compiled;
     this.compiled = compiled;
-    // Type problems come with the compile; value problems (a zero period) can appear on any edit.
-    const diagnostics = [...compiled.diagnostics, ...valueDiagnostics(full)];
+    const pickIds = pickIdsOf(doc);
+    const renumbered = pickIds.length !== this.pickIds.length || pickIds.some((id, i) => id !== this.pickIds[i]);
+    this.pickIds = pickIds;
+    // Type problems follow the document (an added node that does not fit keeps the program); value problems can appear on any edit.
+    const typing = typecheckScene(shownScene(doc));
+    this.flatNodes = new Set([...typing.nodes].filter(([, t]) => t.output === 'sdf2').map(([id]) => id));
+    const diagnostics = [...typing.diagnostics, ...valueDiagnostics(full)];
     const key = JSON.stringify(diagnostics);
     if (key !== this.diagnosticsKey) {
       this.diagnosticsKey = key;
@@ -458,8 +463,7 @@ export class App {
     }
     this.pushSettings();
     if (!this.renderer) return;
-    if (structural) this.pushHighlight();
-    const values = packValues(doc, compiled.layout);
+    if (structural || renumbered) this.pushHighlight();
     this.renderer.setScene(compiled, values).then(
       () => structural && this.diagnostics.setCompileErrors([]),
       (e: unknown) => {
@@ -478,7 +482,7 @@ export class App {
    */
   private pushHighlight(): void {
     if (!this.renderer || !this.compiled) return;
-    const ids = this.compiled.pickIds;
+    const ids = this.pickIds;
     const ranges: [number, number][] = [];
     // Count in the tree as drawn: hidden descendants have no ids.
     const drawn = shownScene(this.rendered).root;
@@ -519,7 +523,7 @@ export class App {
     this.lastPickMs = performance.now() - t0;
     this.picks++;
     if (!hit || !compiled) return null;
-    const id = hit.id > 0 ? compiled.pickIds[hit.id - 1] ?? null : null;
+    const id = hit.id > 0 ? this.pickIds[hit.id - 1] ?? null : null;
     if (additive) {
       if (id) this.store.toggleSelected(id);
     } else {
@@ -593,8 +597,11 @@ export class App {
     }
   }
 
-  /** Whether a node's frame is 2D, as the compiled layout says (the frame codegen builds). */
-  private readonly flatOf = (id: string): boolean => this.compiled?.layout.nodes.find((n) => n.id === id)?.flat ?? false;
+  /** Nodes of the drawn document whose frame is 2D (their output is a 2D field), as codegen frames them. */
+  private flatNodes: ReadonlySet<string> = new Set();
+
+  /** Whether a node's frame is 2D. */
+  private readonly flatOf = (id: string): boolean => this.flatNodes.has(id);
 
   /** Opens the Scenes dialog (set once the document library is open). */
   showScenes: (() => void) | null = null;
@@ -646,7 +653,7 @@ export class App {
     const doc = this.store.doc;
     const compiled = this.compiled;
     if (!compiled) return;
-    const bounds = nodeBounds(doc, compiled.layout);
+    const bounds = nodeBounds(doc);
     const ids = this.store.selected.length > 0 ? this.store.selected : [doc.root.id];
     const points: Vector3[] = [];
     for (const id of ids) {

@@ -17,7 +17,7 @@
  * throws into the host page: bad input fires `error` and shows the fallback
  * (the `fallback` slot, the poster, and the reason).
  */
-import { compileIfChanged, packValues, type CompiledScene } from '../codegen/index.ts';
+import { prepareScene, type CompiledScene } from '../codegen/index.ts';
 import { findParam, getOp } from '../ops/index.ts';
 import {
   DEBUG_VIEWS, loadEnvironment, PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type Gpu,
@@ -232,10 +232,10 @@ export class IsoformViewer extends HTMLElement {
       r = setParam(doc, nodeId, param, value as never);
     }
     if (!r.ok) return this.refuse(r.error);
-    const compiled = this.compiled && compileIfChanged(r.doc, this.compiled);
-    if (compiled !== this.compiled) return this.refuse(`${param} would change the shader's structure`);
+    const prepared = this.compiled && prepareScene(r.doc, this.compiled);
+    if (!prepared || prepared.compiled !== this.compiled) return this.refuse(`${param} would change the shader's structure`);
     this.doc = r.doc;
-    if (this.renderer && this.compiled) this.renderer.writeValues(this.compiled.structureKey, packValues(r.doc, this.compiled.layout));
+    if (this.renderer) this.renderer.writeValues(this.compiled.structureKey, prepared.values);
     return true;
   }
 
@@ -342,7 +342,7 @@ export class IsoformViewer extends HTMLElement {
       });
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;
-      const compiled = compileIfChanged(doc, this.compiled);
+      const { compiled, values } = prepareScene(doc, this.compiled);
       this.renderer ??= new Renderer(gpu.device, this.canvas, gpu.format, cache);
       const first = !this.doc;
       this.doc = doc;
@@ -350,7 +350,7 @@ export class IsoformViewer extends HTMLElement {
       if (first || !this.orbitAttr) this.cameraFromDocument(doc);
       this.resize();
       this.pushSettings();
-      await this.renderer.setScene(compiled, packValues(doc, compiled.layout)).catch((e: unknown) => {
+      await this.renderer.setScene(compiled, values).catch((e: unknown) => {
         throw new ViewerError('compile', e instanceof ShaderCompileError ? e.message : `the pipeline could not be built: ${(e as Error).message}`);
       });
       if (token !== this.loadToken) return;
