@@ -136,51 +136,111 @@ fn march(ro: vec3f, rd: vec3f) -> Hit {
   return result;
 }
 
-// Tetrahedron technique: four evaluations for the gradient (Quilez, "normals for an SDF").
-fn sceneNormal(p: vec3f, t: f32) -> vec3f {
-  let h = 0.0005 * max(t, 1.0);
-  let k = vec2f(1.0, -1.0);
-  return normalize(
-    k.xyy * sceneDistance(p + k.xyy * h) +
-    k.yyx * sceneDistance(p + k.yyx * h) +
-    k.yxy * sceneDistance(p + k.yxy * h) +
-    k.xxx * sceneDistance(p + k.xxx * h));
+// What one pixel asks of the field, in three loops around one call of sceneDistance each
+// (drivers inline the scene at every call site, so each site is another copy of it): the
+// march; the taps near the hit, that is the normal's four (Quilez's tetrahedron), the five
+// occlusion taps along it and, for the distance-slice view, the field on the slice plane;
+// and the soft shadow's steps towards the light (Quilez's improved technique, 2018: the
+// penumbra estimate uses the previous step to place the nearest approach).
+struct Trace {
+  hit: Hit,
+  normal: vec3f,
+  // Occlusion from the taps (1: none computed), and the shadow's light (1: lit or none computed).
+  ao: f32,
+  shadow: f32,
+  // Field evaluations the shadow and the occlusion took.
+  shadingEvals: f32,
+  // The slice view: the ray distance to the plane (-1: behind the camera or not the slice view), the field there.
+  slicePlane: f32,
+  slice: f32,
 }
 
-// Soft shadow towards the key light, Quilez's improved technique ("soft shadows in raymarched SDFs",
-// 2018): the penumbra estimate uses the previous step to place the nearest approach. x: light, y: evaluations.
-fn softShadow(ro: vec3f, rd: vec3f, k: f32) -> vec2f {
-  var res = 1.0;
-  var t = 0.02;
-  var ph = 1e10;
-  var n = 0.0;
-  for (var i = 0; i < ${SHADOW_STEPS}; i++) {
-    let h = sceneDistance(ro + rd * t);
-    n += 1.0;
-    let y = h * h / (2.0 * ph);
-    let d = sqrt(max(h * h - y * y, 0.0));
-    res = min(res, k * d / max(1e-4, t - y));
-    ph = h;
-    t += clamp(h, 0.01, 0.5);
-    if (res < 0.001 || t > 20.0) {
-      break;
+// The tetrahedron's corners: (1,-1,-1), (-1,-1,1), (-1,1,-1), (1,1,1).
+fn normalTap(i: i32) -> vec3f {
+  return vec3f(select(-1.0, 1.0, i == 0 || i == 3), select(-1.0, 1.0, i >= 2), select(-1.0, 1.0, i == 1 || i == 3));
+}
+
+// wantAo: the occlusion view; wantShading: a shaded view (shadow and occlusion as the settings say).
+fn trace(ray: Ray, wantAo: bool, wantShading: bool, sliceView: bool) -> Trace {
+  let ro = ray.origin;
+  let rd = ray.direction;
+  var tr: Trace;
+  tr.hit = march(ro, rd);
+  tr.normal = vec3f(0.0, 1.0, 0.0);
+  tr.ao = 1.0;
+  tr.shadow = 1.0;
+  tr.shadingEvals = 0.0;
+  tr.slicePlane = -1.0;
+  tr.slice = 0.0;
+  if (sliceView) {
+    // A section: the plane cuts away what is in front of it and shows the field on itself, inside and out.
+    let dn = dot(rd, frame.slice.xyz);
+    if (abs(dn) > 1e-6) {
+      let tp = (frame.slice.w - dot(ro, frame.slice.xyz)) / dn;
+      if (tp > 0.0) {
+        tr.slicePlane = tp;
+      }
     }
   }
-  res = clamp(res, 0.0, 1.0);
-  return vec2f(res * res * (3.0 - 2.0 * res), n);
-}
-
-// Ambient occlusion from five taps along the normal (Quilez): how much nearer the field is than the tap.
-fn ambientOcclusion(p: vec3f, n: vec3f) -> f32 {
-  var occ = 0.0;
-  var scale = 1.0;
-  for (var i = 0; i < ${AO_TAPS}; i++) {
-    let h = 0.01 + 0.15 * f32(i) / 4.0;
-    let d = sceneDistance(p + h * n);
-    occ += (h - d) * scale;
-    scale *= 0.9;
+  let p = ro + rd * tr.hit.t;
+  let h = 0.0005 * max(tr.hit.t, 1.0);
+  let occlusion = wantAo || (wantShading && frame.shading.y > 0.0);
+  // The taps: the slice point alone, or the normal's four and then the occlusion's.
+  var taps = select(0, 4 + select(0, ${AO_TAPS}, occlusion), tr.hit.hit);
+  if (tr.slicePlane > 0.0) {
+    taps = 1;
   }
-  return clamp(1.0 - 2.5 * occ, 0.0, 1.0);
+  var gradient = vec3f(0.0);
+  var occ = 0.0;
+  var occScale = 1.0;
+  for (var i = 0; i < taps; i++) {
+    let k = f32(i - 4);
+    let aoH = 0.01 + 0.15 * k / 4.0;
+    var q = select(p + aoH * tr.normal, p + normalTap(i) * h, i < 4);
+    if (tr.slicePlane > 0.0) {
+      q = ro + rd * tr.slicePlane;
+    }
+    let d = sceneDistance(q);
+    if (i < 4) {
+      gradient += normalTap(i) * d;
+      if (i == 3) {
+        tr.normal = normalize(gradient);
+      }
+    } else {
+      // Occlusion: how much nearer the field is than the tap (Quilez).
+      occ += (aoH - d) * occScale;
+      occScale *= 0.9;
+      tr.shadingEvals += 1.0;
+    }
+    tr.slice = d;
+  }
+  if (occlusion && tr.hit.hit) {
+    tr.ao = clamp(1.0 - 2.5 * occ, 0.0, 1.0);
+  }
+  let l = normalize(frame.lightDirection.xyz);
+  let k = frame.shading.x;
+  if (wantShading && tr.hit.hit && k > 0.0 && dot(tr.normal, l) > 0.0) {
+    let lift = max(0.002 * max(tr.hit.t, 1.0), 3.0 * frame.march.z * (frame.footprint.x * tr.hit.t + frame.footprint.y));
+    let so = p + tr.normal * lift;
+    var res = 1.0;
+    var t = 0.02;
+    var ph = 1e10;
+    for (var i = 0; i < ${SHADOW_STEPS}; i++) {
+      let d = sceneDistance(so + l * t);
+      tr.shadingEvals += 1.0;
+      let y = d * d / (2.0 * ph);
+      let e = sqrt(max(d * d - y * y, 0.0));
+      res = min(res, k * e / max(1e-4, t - y));
+      ph = d;
+      t += clamp(d, 0.01, 0.5);
+      if (res < 0.001 || t > 20.0) {
+        break;
+      }
+    }
+    let r = clamp(res, 0.0, 1.0);
+    tr.shadow = r * r * (3.0 - 2.0 * r);
+  }
+  return tr;
 }
 
 fn gradientSky(rd: vec3f) -> vec3f {
@@ -305,25 +365,13 @@ fn gridLines(p: vec3f, n: vec3f, footprint: f32) -> f32 {
 // Lambert diffuse and a normalised Blinn-Phong lobe from the key light, with the environment
 // as fill (its irradiance, or the sky gradient's) and as reflection (blurrier for rougher
 // surfaces). finish: x roughness, y metalness; a metal has no diffuse and a specular tinted by its colour.
-fn shade(p: vec3f, n: vec3f, rd: vec3f, t: f32, albedo: vec3f, finish: vec2f) -> vec4f {
-  // w: the field evaluations the shadow and the occlusion took.
+// shadow and occlusion come from the trace (1 where the settings turn them off).
+fn shade(n: vec3f, rd: vec3f, albedo: vec3f, finish: vec2f, shadow: f32, occlusion: f32) -> vec3f {
   let l = normalize(frame.lightDirection.xyz);
   let roughness = clamp(finish.x, 0.02, 1.0);
   let metalness = clamp(finish.y, 0.0, 1.0);
-  var evals = 0.0;
-  var diffuse = max(dot(n, l), 0.0);
-  var shadow = 1.0;
-  if (diffuse > 0.0 && frame.shading.x > 0.0) {
-    let lift = max(0.002 * max(t, 1.0), 3.0 * frame.march.z * (frame.footprint.x * t + frame.footprint.y));
-    let s = softShadow(p + n * lift, l, frame.shading.x);
-    shadow = s.x;
-    evals += s.y;
-  }
-  var ao = 1.0;
-  if (frame.shading.y > 0.0) {
-    ao = mix(1.0, ambientOcclusion(p, n), clamp(frame.shading.y, 0.0, 1.0));
-    evals += ${AO_TAPS}.0;
-  }
+  let diffuse = max(dot(n, l), 0.0);
+  let ao = mix(1.0, occlusion, clamp(frame.shading.y, 0.0, 1.0));
   let sun = vec3f(1.0, 0.95, 0.88);
   let f0 = mix(vec3f(0.04), albedo, metalness);
   let nv = clamp(dot(n, -rd), 0.0, 1.0);
@@ -345,7 +393,7 @@ fn shade(p: vec3f, n: vec3f, rd: vec3f, t: f32, albedo: vec3f, finish: vec2f) ->
   let reflected = environmentAt(reflect(rd, n), roughness * frame.environment.z) * frame.environment.y;
   let diffuseColor = albedo * (1.0 - metalness);
   let color = diffuseColor * (diffuse * shadow * sun + fill + 0.03 * ao) + specular * sun + fresnel * reflected * ao * (0.25 + 0.75 * metalness);
-  return vec4f(color * frame.shading.z, evals);
+  return color * frame.shading.z;
 }
 
 struct FragOut {
@@ -364,40 +412,35 @@ fn depthOf(p: vec3f) -> f32 {
 fn fs_main(in: VertexOut) -> FragOut {
   let ndc = vec2f(in.position.x * frame.resolution.z * 2.0 - 1.0, 1.0 - in.position.y * frame.resolution.w * 2.0);
   let ray = cameraRay(ndc);
+  let debugView = i32(frame.march.w);
+  // Views that only count steps, or show depth, need nothing past the hit.
+  let shaded = debugView == 0 || debugView == 8 || debugView == 9;
+  let tr = trace(ray, debugView == 6, shaded, debugView == 7);
   var out: FragOut;
-  let hit = march(ray.origin, ray.direction);
-  out.color = shadePixel(in.position.xy, ndc, ray, hit);
-  out.depth = select(1.0, depthOf(ray.origin + ray.direction * hit.t), hit.hit);
+  out.color = shadePixel(in.position.xy, ndc, ray, tr);
+  // A section's depth is its plane's; otherwise the hit's, or the far plane.
+  let shown = select(tr.hit.t, tr.slicePlane, tr.slicePlane > 0.0);
+  out.depth = select(1.0, depthOf(ray.origin + ray.direction * shown), tr.hit.hit || tr.slicePlane > 0.0);
   return out;
 }
 
-fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
+fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
   let ro = ray.origin;
   let rd = ray.direction;
+  let hit = tr.hit;
 
   let debugView = i32(frame.march.w);
   let maxCost = frame.march.x + 4.0 + ${SHADOW_STEPS}.0 + ${AO_TAPS}.0;
   if (debugView == 2) {
     return vec4f(heat(hit.steps / max(frame.march.x, 1.0)), 1.0);
   }
-  var slicePlane = -1.0;
-  if (debugView == 7) {
-    // A section: the plane cuts away what is in front of it and shows the field on itself, inside and out.
-    let dn = dot(rd, frame.slice.xyz);
-    if (abs(dn) > 1e-6) {
-      let tp = (frame.slice.w - dot(ro, frame.slice.xyz)) / dn;
-      if (tp > 0.0) {
-        slicePlane = tp;
-      }
+  if (tr.slicePlane > 0.0) {
+    let q = ro + rd * tr.slicePlane;
+    var c = distanceColor(tr.slice, frame.overlay.z);
+    if (frame.overlay.x > 0.5) {
+      c = mix(c, vec3f(0.1), 0.6 * gridLines(q, frame.slice.xyz, pixelFootprint(ndc, ray, tr.slicePlane)));
     }
-    if (slicePlane > 0.0) {
-      let q = ro + rd * slicePlane;
-      var c = distanceColor(sceneDistance(q), frame.overlay.z);
-      if (frame.overlay.x > 0.5) {
-        c = mix(c, vec3f(0.1), 0.6 * gridLines(q, frame.slice.xyz, pixelFootprint(ndc, ray, slicePlane)));
-      }
-      return vec4f(linearToSrgb(c), 1.0);
-    }
+    return vec4f(linearToSrgb(c), 1.0);
   }
   if (!hit.hit) {
     if (debugView == 9) {
@@ -415,7 +458,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
     return vec4f(linearToSrgb(sky(rd)), 1.0);
   }
   let p = ro + rd * hit.t;
-  let n = sceneNormal(p, hit.t);
+  let n = tr.normal;
   let sample = sceneSample(p);
   var color: vec3f;
   if (debugView == 1) {
@@ -430,15 +473,15 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, hit: Hit) -> vec4f {
     // Near is white, fading to black: half way at about 4.6 units, whatever the max distance.
     color = vec3f(exp(-0.15 * hit.t));
   } else if (debugView == 6) {
-    color = vec3f(ambientOcclusion(p, n));
+    color = vec3f(tr.ao);
   } else if (debugView == 10) {
     // Roughness in red, metalness in green, lit a little so shapes still read.
     color = vec3f(sample.finish.x, sample.finish.y, 0.1) * (0.55 + 0.45 * max(dot(n, -rd), 0.0));
   } else {
-    let lit = shade(p, n, rd, hit.t, sample.color, sample.finish);
-    color = lit.rgb;
+    color = shade(n, rd, sample.color, sample.finish, tr.shadow, tr.ao);
     if (debugView == 9) {
-      return vec4f(heat((hit.steps + 4.0 + lit.w) / maxCost), 1.0);
+      // The march, the normal and what shading took: the pixel's whole cost.
+      return vec4f(heat((hit.steps + 4.0 + tr.shadingEvals) / maxCost), 1.0);
     }
     if (isHighlighted(sample.id) && debugView == 0) {
       // The selection: an orange tint, strongest at the silhouette, with faint diagonal
