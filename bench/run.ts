@@ -1,31 +1,39 @@
 /**
- * `npm run bench`: prints figures, asserts nothing.
- *  - codegen (Node): lower + print time for scenes of 10, 100 and 1000 nodes, and packValues time;
- *  - editor (Chromium): median frame time at a fixed size for standard scenes, and the time from
- *    a structural edit to the first frame drawn with the new pipeline;
- *  - picking (Chromium): click-to-node latency of a viewport pick (the first builds the pick pipeline);
- *  - lighting (Chromium): frame time with shadows and occlusion off and on, with the studio
- *    environment image against the sky gradient, and at the reduced
- *    resolution used while the camera moves against full resolution.
+ * `npm run bench`: prints figures, asserts nothing. Ratios are taken within
+ * one run (these machines are shared and noisy); each timing is the fastest
+ * of several rounds.
+ *  - codegen (Node): compile and pack times and WGSL lines for scatter scenes of 16 to 1,024 primitives;
+ *  - scene S (Chromium, offscreen, 512x512): the export module and the live module beside a
+ *    hand-written WGSL module of the same scene, in the same raymarcher;
+ *  - scatter scenes (offscreen, 160x120): frame time at N = 16, 64, 256, 1,024 and each over 16,
+ *    pipeline build and first-frame (driver compile) times, beside a hand-written loop per kind;
+ *  - editor (Chromium): structural-edit latency until the new frame is done, adding a node of a kind
+ *    the union has (no build) and of a new kind (a build), at N = 16, 256, 1,024;
+ *  - picking, lighting and interaction (the editor, default scene), as before.
+ * BENCH=codegen,shaders,editor runs only the parts named.
  */
 import { spawn } from 'node:child_process';
-import { chromium } from 'playwright-core';
+import { chromium, type Browser } from 'playwright-core';
 import { compileScene, packValues } from '../src/codegen/index.ts';
-import { createDefaultScene, serializeDocument } from '../src/scene/index.ts';
+import { createDefaultScene, serializeDocument, type SceneDocument } from '../src/scene/index.ts';
 import { sceneOfSize } from '../tests/helpers/scenes.ts';
 import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
+import { differingPixels, frameUniforms, openTimingPage, timeScene, type TimingPage, type TimingRequest } from './shaderTiming.ts';
+import { scatterHandWritten, scatterScene, sceneS, sceneSHandWritten } from './scenes.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
   return s[Math.floor(s.length / 2)] ?? Number.NaN;
 };
 const ms = (x: number) => `${x.toFixed(x < 1 ? 3 : 1)} ms`;
+const ratio = (a: number, b: number) => `${(a / b).toFixed(2)}x`;
+const SIZES = [16, 64, 256, 1024];
 
 function benchCodegen(): void {
   console.log('codegen (Node, median of repeated runs)');
-  for (const n of [10, 100, 1000]) {
-    const doc = sceneOfSize(n);
-    const runs = n >= 1000 ? 15 : 60;
+  for (const n of SIZES) {
+    const doc = scatterScene(n);
+    const runs = n >= 1000 ? 9 : 25;
     const compile: number[] = [];
     const pack: number[] = [];
     let lines = 0;
@@ -38,11 +46,78 @@ function benchCodegen(): void {
       compile.push(t1 - t0);
       lines = c.wgsl.split('\n').length;
     }
-    console.log(`  ${String(n).padStart(4)} nodes: compile ${ms(median(compile))}, packValues ${ms(median(pack))}, ${lines} WGSL lines`);
+    console.log(`  ${String(n).padStart(4)} primitives: compile ${ms(median(compile))}, packValues (a drag step) ${ms(median(pack))}, ${lines} WGSL lines`);
+  }
+  const c = compileScene(sceneOfSize(1000));
+  console.log(`  1000 nodes of six kinds in one union (tests' sceneOfSize): ${c.wgsl.split('\n').length} WGSL lines`);
+}
+
+/** The fastest of `rounds` rounds for each request, the rounds interleaved so that noise hits all alike. */
+async function fastest(tp: TimingPage, requests: Record<string, TimingRequest>, rounds: number) {
+  const best = new Map<string, Awaited<ReturnType<typeof timeScene>>>();
+  for (let r = 0; r < rounds; r++) {
+    for (const [name, req] of Object.entries(requests)) {
+      const res = await timeScene(tp, req);
+      if (res.error) throw new Error(`${name}: ${res.error}`);
+      const prev = best.get(name);
+      if (!prev || res.minMs < prev.minMs) best.set(name, { ...res, buildMs: prev?.buildMs ?? res.buildMs, firstFrameMs: prev?.firstFrameMs ?? res.firstFrameMs });
+    }
+  }
+  return best;
+}
+
+const padded = (values: Float32Array, slots: number) => {
+  const out = new Float32Array(slots * 4);
+  out.set(values.subarray(0, out.length));
+  return out;
+};
+
+async function benchSceneS(tp: TimingPage): Promise<void> {
+  const W = 512, H = 512;
+  const doc = sceneS();
+  const frame = frameUniforms(doc, W, H);
+  const live = compileScene(doc);
+  const exported = compileScene(doc, { values: 'inline' });
+  const base = { frame, width: W, height: H, frames: 4 };
+  const r = await fastest(tp, {
+    hand: { ...base, sceneWgsl: sceneSHandWritten(), buffers: {} },
+    export: { ...base, sceneWgsl: exported.wgsl, buffers: {} },
+    live: { ...base, sceneWgsl: live.wgsl, buffers: { 1: padded(packValues(doc, live.layout), live.layout.slotCount) } },
+  }, 3);
+  const hand = r.get('hand')!;
+  console.log(`scene S (a plane, a rounded box and 8 spheres in one smooth union, k 0.3; ${W}x${H}, shadows and occlusion off, fastest of 3 rounds)`);
+  console.log(`  hand-written WGSL        ${ms(hand.minMs)}`);
+  for (const name of ['export', 'live'] as const) {
+    const x = r.get(name)!;
+    console.log(`  ${(name === 'export' ? 'export module (inline)' : 'live module (values buffer)').padEnd(24)} ${ms(x.minMs)}  ${ratio(x.minMs, hand.minMs)} hand-written, ${differingPixels(hand.pixels, x.pixels)} pixels differ`);
   }
 }
 
-async function benchEditor(): Promise<void> {
+async function benchScatter(tp: TimingPage): Promise<void> {
+  const W = 160, H = 120;
+  console.log(`scatter scenes (one union of a ground plane and N - 1 primitives of six kinds at constant density; ${W}x${H}, shadows and occlusion off, fastest of 2 rounds)`);
+  const rows: { n: number; live: number; hand: number; build: number; first: number; lines: number }[] = [];
+  for (const n of SIZES) {
+    const doc = scatterScene(n);
+    const frame = frameUniforms(doc, W, H);
+    const live = compileScene(doc);
+    const hand = scatterHandWritten(doc);
+    const base = { frame, width: W, height: H, frames: 3 };
+    const r = await fastest(tp, {
+      live: { ...base, sceneWgsl: live.wgsl, buffers: { 1: padded(packValues(doc, live.layout), live.layout.slotCount) } },
+      hand: { ...base, sceneWgsl: hand.wgsl, buffers: { 1: hand.values } },
+    }, 2);
+    const lv = r.get('live')!, hd = r.get('hand')!;
+    rows.push({ n, live: lv.minMs, hand: hd.minMs, build: lv.buildMs, first: lv.firstFrameMs, lines: live.wgsl.split('\n').length });
+  }
+  const base = rows[0]!;
+  for (const x of rows) {
+    console.log(`  N = ${String(x.n).padStart(4)}: live ${ms(x.live).padStart(9)} (${ratio(x.live, base.live)} N=16)   hand-written loop per kind ${ms(x.hand).padStart(9)} (${ratio(x.hand, base.hand)})   `
+      + `pipeline build ${ms(x.build)}, first frame ${ms(x.first)}, ${x.lines} WGSL lines`);
+  }
+}
+
+async function withEditor(run: (browser: Browser) => Promise<void>): Promise<void> {
   assertChromium();
   const server = spawn('npx', ['vite', 'preview', '--port', '4174', '--strictPort'], { stdio: 'ignore', detached: true });
   try {
@@ -53,62 +128,79 @@ async function benchEditor(): Promise<void> {
       await new Promise((r) => setTimeout(r, 200));
     }
     const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
-    for (const cull of [false, true]) await benchScenes(browser, cull);
-    await benchPicking(browser);
-    await benchLighting(browser);
-    await browser.close();
+    try {
+      await run(browser);
+    } finally {
+      await browser.close();
+    }
   } finally {
     if (server.pid) process.kill(-server.pid);
   }
 }
 
-/** Frame times of the bench scenes, with the shader's bounding-sphere culling off or on (`?cull`). */
-async function benchScenes(browser: Awaited<ReturnType<typeof chromium.launch>>, cull: boolean): Promise<void> {
-  {
-    const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
-    await page.goto(`http://localhost:4174/${cull ? '?cull' : ''}`);
-    await page.waitForFunction(() => '__isoform' in window);
-    const size = await page.evaluate(async () => {
-      const h = (window as any).__isoform; // eslint-disable-line
-      await h.idle();
-      const c = h.app.renderer.canvas as HTMLCanvasElement;
-      return `${c.width}x${c.height}`;
-    });
-    const adapter = await page.locator('.diag-status').textContent();
-    console.log(`editor (Chromium, ${adapter}, canvas ${size}, median of 8 frames, culling ${cull ? 'on' : 'off'})`);
-    const scenes: [string, string][] = [
-      ['default scene (6 nodes)', serializeDocument(createDefaultScene())],
-      ['10 nodes', serializeDocument(sceneOfSize(10))],
-      ['25 nodes', serializeDocument(sceneOfSize(25))],
-    ];
-    for (const [name, json] of scenes) {
-      if (page.isClosed()) break;
-      const r = await page.evaluate(async (text) => {
-        const h = (window as any).__isoform; // eslint-disable-line
-        h.load(JSON.parse(text));
-        await h.idle();
-        const swap = h.stats.lastSwapMs as number;
-        const times = (await h.timeFrames(9)).slice(1) as number[];
-        times.sort((a, b) => a - b);
-        return { frame: times[Math.floor(times.length / 2)], swap };
-      }, json).catch((e: Error) => ({ error: e.message.split('\n')[0] }));
-      if ('error' in r) {
-        console.log(`  ${name.padEnd(24)} failed: ${r.error}`);
-        continue;
-      }
-      console.log(`  ${name.padEnd(24)} frame ${ms(r.frame!)}, structural edit to first new frame ${ms(r.swap)}`);
-    }
-    await page.close();
-  }
-}
-
-/** Latency of a viewport pick, from the call to the node id, on the default and the 25-node scene. */
-async function benchPicking(browser: Awaited<ReturnType<typeof chromium.launch>>): Promise<void> {
-  const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
+/** An editor page; tsx keeps function names with a helper the page does not have. */
+async function editorPage(browser: Browser, width: number, height: number) {
+  const page = await browser.newPage({ viewport: { width, height } });
+  await page.addInitScript('globalThis.__name = (f) => f;');
   await page.goto('http://localhost:4174/');
   await page.waitForFunction(() => '__isoform' in window);
+  return page;
+}
+
+/** From the edit to the new frame finished: a node of a kind the union has (a values edit) and of a new kind (a build). */
+async function benchStructuralEdits(browser: Browser): Promise<void> {
+  const page = await editorPage(browser, 700, 420);
+  const size = await page.evaluate(async () => {
+    const h = (window as any).__isoform; // eslint-disable-line
+    await h.idle();
+    const c = h.app.renderer.canvas as HTMLCanvasElement;
+    return `${c.width}x${c.height}`;
+  });
+  console.log(`editor: structural edits until the new frame is finished (Chromium, canvas ${size}, the scatter scenes' settings, median of 3)`);
+  const rows: { n: number; present: number; presentBuilds: number; fresh: number; freshBuilds: number }[] = [];
+  for (const n of [16, 256, 1024]) {
+    const r = await page.evaluate(async (text) => {
+      const h = (window as any).__isoform; // eslint-disable-line
+      const time = async (kind: string) => {
+        h.load(JSON.parse(text));
+        await h.idle();
+        const builds = h.pipelineBuilds;
+        const t0 = performance.now();
+        h.app.store.apply('Add', (d: any) => { // eslint-disable-line
+          const node = h.edits.makeNode(d, kind);
+          return h.edits.addNode(d, d.root.id, { ...node, transform: { ...node.transform, position: [0.3, 0.6, 0.4] } });
+        });
+        await h.idle();
+        return { ms: performance.now() - t0, builds: h.pipelineBuilds - builds };
+      };
+      const out = { present: [] as number[], presentBuilds: 0, fresh: [] as number[], freshBuilds: 0 };
+      for (let i = 0; i < 3; i++) {
+        const a = await time('sphere');
+        out.present.push(a.ms);
+        out.presentBuilds = a.builds;
+        // A kind the union has none of: a new group, so a new program.
+        const b = await time(i === 0 ? 'link' : i === 1 ? 'octahedron' : 'hexPrism');
+        out.fresh.push(b.ms);
+        out.freshBuilds = b.builds;
+      }
+      return out;
+    }, serializeDocument(scatterScene(n)));
+    rows.push({ n, present: median(r.present), presentBuilds: r.presentBuilds, fresh: median(r.fresh), freshBuilds: r.freshBuilds });
+  }
+  const base = rows[0]!;
+  for (const x of rows) {
+    console.log(`  N = ${String(x.n).padStart(4)}: add a sphere (present kind) ${ms(x.present).padStart(9)}, ${x.presentBuilds} builds (${ratio(x.present, base.present)} N=16)   `
+      + `add a new kind ${ms(x.fresh).padStart(9)}, ${x.freshBuilds} build (${ratio(x.fresh, base.fresh)} N=16)`);
+  }
+  await page.close();
+}
+
+/** Latency of a viewport pick, from the call to the node id, on the default scene and a 1,024-primitive scatter. */
+async function benchPicking(browser: Browser): Promise<void> {
+  const page = await editorPage(browser, 760, 420);
   console.log('picking (Chromium, canvas centre, median of 10 after the first)');
-  for (const [name, json] of [['default scene (6 nodes)', serializeDocument(createDefaultScene())], ['25 nodes', serializeDocument(sceneOfSize(25))]] as const) {
+  const scenes: [string, SceneDocument][] = [['default scene (6 nodes)', createDefaultScene()], ['25 nodes', sceneOfSize(25)], ['scatter, 1,024 primitives', scatterScene(1024)]];
+  for (const [name, doc] of scenes) {
     const r = await page.evaluate(async (text) => {
       const h = (window as any).__isoform; // eslint-disable-line
       h.load(JSON.parse(text));
@@ -124,17 +216,15 @@ async function benchPicking(browser: Awaited<ReturnType<typeof chromium.launch>>
       }
       times.sort((a, b) => a - b);
       return { first, median: times[5]! };
-    }, json);
-    console.log(`  ${name.padEnd(24)} first pick ${ms(r.first)}, then ${ms(r.median)}`);
+    }, serializeDocument(doc));
+    console.log(`  ${name.padEnd(26)} first pick ${ms(r.first)}, then ${ms(r.median)}`);
   }
   await page.close();
 }
 
 /** Frame times of the default scene with shadows and occlusion off / on, and reduced resolution against full. */
-async function benchLighting(browser: Awaited<ReturnType<typeof chromium.launch>>): Promise<void> {
-  const page = await browser.newPage({ viewport: { width: 760, height: 420 } });
-  await page.goto('http://localhost:4174/');
-  await page.waitForFunction(() => '__isoform' in window);
+async function benchLighting(browser: Browser): Promise<void> {
+  const page = await editorPage(browser, 760, 420);
   console.log('lighting and interaction (Chromium, default scene, median of 8 frames, one run)');
   const base = JSON.parse(serializeDocument(createDefaultScene()));
   const frame = (render: Record<string, unknown>, interacting: boolean) => page.evaluate(async ([text, moving]) => {
@@ -165,5 +255,22 @@ async function benchLighting(browser: Awaited<ReturnType<typeof chromium.launch>
   await page.close();
 }
 
-benchCodegen();
-await benchEditor();
+// BENCH=codegen,shaders,editor (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor').split(','));
+if (parts.has('codegen')) benchCodegen();
+if (parts.has('shaders')) {
+  const tp = await openTimingPage();
+  try {
+    await benchSceneS(tp);
+    await benchScatter(tp);
+  } finally {
+    await tp.close();
+  }
+}
+if (parts.has('editor')) {
+  await withEditor(async (browser) => {
+    await benchStructuralEdits(browser);
+    await benchPicking(browser);
+    await benchLighting(browser);
+  });
+}

@@ -1,6 +1,6 @@
 /** Editor entry point. */
 import {
-  addModifier, createDefaultScene, createEmptyScene, deleteNode, formatErrors, openShareFragment, parseDocument, renameNode, setColor, setParam,
+  addModifier, addNode, createDefaultScene, createEmptyScene, deleteNode, duplicateNodes, formatErrors, makeNode, openShareFragment, parseDocument, renameNode, setColor, setParam,
   setTransform, SHARE_PREFIX, validateDocument,
 } from '../scene/index.ts';
 import { App } from './app.ts';
@@ -116,7 +116,7 @@ const hooks = {
   get scenes() { return scenes; },
   select: (id: string | null) => app.store.select(id),
   /** Pure document edits, for tests that drive the store directly (`app.store.apply(label, (d) => edits.setParam(d, …))`). */
-  edits: { addModifier, deleteNode, renameNode, setColor, setParam, setTransform },
+  edits: { addModifier, addNode, deleteNode, duplicateNodes, makeNode, renameNode, setColor, setParam, setTransform },
   breakNextCompile: () => app.breakNextCompile(),
   /** Replaces the document with a JSON value (benchmarks load their scenes this way). */
   load(json: unknown): void {
