@@ -311,6 +311,81 @@ function debugTour(): Json {
   }), { position: [2.6, 2.2, 3.4], target: [0, 0.4, -0.1] }, { maxSteps: 256 });
 }
 
+/** A small deterministic generator (mulberry32), so the field is the same every time. */
+function seeded(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/**
+ * A thousand primitives: 900 shapes of seven kinds scattered over a ground,
+ * and an arch of 100 linked tori over them, two by two in smooth unions. Each kind is
+ * one group, so the shader has one function per kind, and the field's union
+ * is pruned by region.
+ */
+function thousand(): Json {
+  const r = seeded(2026);
+  const round = (x: number) => Number(x.toFixed(3));
+  const palette = [[0.85, 0.33, 0.2], [0.95, 0.7, 0.25], [0.3, 0.6, 0.35], [0.25, 0.45, 0.8], [0.6, 0.35, 0.7], [0.85, 0.85, 0.8], [0.35, 0.75, 0.75]];
+  const shapes: Json[] = [];
+  const side = 30, pitch = 1;
+  for (let i = 0; i < side * side; i++) {
+    const x = ((i % side) - (side - 1) / 2) * pitch + (r() - 0.5) * 0.5;
+    const z = (Math.floor(i / side) - (side - 1) / 2) * pitch + (r() - 0.5) * 0.5;
+    const s = 0.16 + 0.16 * r();
+    const color = palette[Math.floor(r() * palette.length)]!;
+    const rot = [0, Math.round(r() * 90), 0];
+    const at = (h: number) => [round(x), round(h), round(z)];
+    const kind = i % 7;
+    shapes.push(
+      kind === 0 ? n('sphere', { name: `Ball ${i}`, at: at(s), color, params: { radius: round(s) } })
+        : kind === 1 ? n('roundBox', { name: `Block ${i}`, at: at(s * 0.8), rot, color, params: { halfExtents: [round(s), round(s * 0.8), round(s)], radius: round(s * 0.25) } })
+          : kind === 2 ? n('roundedCylinder', { name: `Drum ${i}`, at: at(s * 1.2), rot, color, params: { radius: round(s * 0.8), halfHeight: round(s * 1.2), rounding: round(s * 0.15) } })
+            : kind === 3 ? n('capsule', { name: `Pill ${i}`, at: at(s * 0.5), rot, color, params: { a: [round(-s), 0, 0], b: [round(s), 0, 0], radius: round(s * 0.5) } })
+              : kind === 4 ? n('torus', { name: `Ring ${i}`, at: at(s * 0.3), rot, color, params: { majorRadius: round(s), minorRadius: round(s * 0.3) } })
+                : kind === 5 ? n('octahedron', { name: `Gem ${i}`, at: at(s * 1.2), rot, color, params: { size: round(s * 1.2) } })
+                  : n('cappedCone', { name: `Cone ${i}`, at: at(s), rot, color, params: { halfHeight: round(s), bottomRadius: round(s * 0.8), topRadius: round(s * 0.2) } }),
+    );
+  }
+  // The arch: a parabola in the XY plane; link A lies in that plane, link B turns about the chain.
+  const links: Json[] = [];
+  const major = 0.2, minor = 0.05, pairs = 50;
+  const steel = [0.72, 0.74, 0.78];
+  const point = (u: number) => [11 * (2 * u - 1), 0.25 + 5 * (1 - (2 * u - 1) ** 2)];
+  // Sample the arch by arc length, a link every 2 (R - r).
+  const dense = Array.from({ length: 2001 }, (_, i) => point(i / 2000));
+  const lengths = [0];
+  for (let i = 1; i < dense.length; i++) lengths.push(lengths[i - 1]! + Math.hypot(dense[i]![0]! - dense[i - 1]![0]!, dense[i]![1]! - dense[i - 1]![1]!));
+  const step = lengths[lengths.length - 1]! / (2 * pairs);
+  const at = (len: number) => {
+    const i = Math.min(dense.length - 2, lengths.findIndex((l) => l >= len));
+    const [x0, y0] = dense[Math.max(0, i - 1)]!, [x1, y1] = dense[i + 1]!;
+    return { p: dense[i]!, angle: (Math.atan2(y1! - y0!, x1! - x0!) * 180) / Math.PI };
+  };
+  for (let k = 0; k < pairs; k++) {
+    const a = at((2 * k + 0.5) * step), b = at((2 * k + 1.5) * step);
+    links.push(n('smoothUnion', {
+      name: `Links ${2 * k + 1}-${2 * k + 2}`, params: { k: 0.02 }, children: [
+        n('torus', { name: `Link ${2 * k + 1}`, at: [round(a.p[0]!), round(a.p[1]!), 6], rot: [90, 0, 0], color: steel, finish: [0.25, 1], params: { majorRadius: major, minorRadius: minor } }),
+        n('torus', { name: `Link ${2 * k + 2}`, at: [round(b.p[0]!), round(b.p[1]!), 6], rot: [0, 0, round(b.angle)], color: steel, finish: [0.25, 1], params: { majorRadius: major, minorRadius: minor } }),
+      ],
+    }));
+  }
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.42, 0.44, 0.4]),
+      n('union', { name: 'Field', children: shapes }),
+      n('union', { name: 'Chain', children: links }),
+    ],
+  }), { position: [4, 6.5, 22], target: [0, 2.2, 0] }, { fog: 0.0006 });
+}
+
 /** Every example, in gallery order. */
 export function examples(): Example[] {
   const make = (id: string, title: string, description: string, build: () => Json): Example => {
@@ -330,6 +405,7 @@ export function examples(): Example[] {
     make('mechanical-part', 'Mechanical part', 'A flange with chamfered joints, a bore, a keyway and six bolt holes.', mechanicalPart),
     make('materials', 'Materials', 'Roughness from polished to chalky, plastic and metal, a gold block blended into rough paint, lit by the studio.', materials),
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
+    make('thousand', 'A thousand shapes', '900 shapes of seven kinds over a ground and an arch of 100 linked tori: one shader function per kind, pruned by region.', thousand),
   ];
 }
 

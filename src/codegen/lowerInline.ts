@@ -4,7 +4,8 @@
  * `<name>_d` gives the distance alone (what sceneDistance and so marching
  * use), `<name>` the full sample (colour, pick id, finish). Children fold in
  * the live module's order (plan.ts: groups of one signature, members in
- * document order), so an export draws what the editor draws.
+ * document order; smooth blends keep document order), so an export draws
+ * what the editor draws.
  */
 import {
   call, constDecl, construct, declComment, div, float, fnDecl, ident, int, intrinsic, let_, member, module, mul, param,

@@ -4,7 +4,10 @@
  *
  * Children of a combiner that share a *signature* (kind, structural options,
  * modifier stack, and for combiners the signatures of their own children,
- * never a count or a value) form a group. The shader evaluates a group with
+ * never a count or a value) form a group: wherever they are among its children
+ * when the fold does not depend on order (union, intersection, the cuts of a
+ * subtraction: groups then sort by signature), else runs of consecutive
+ * children, so the fold keeps document order exactly (the smooth blends). The shader evaluates a group with
  * one function. A child alone in its signature is called once, at a fixed
  * place. A group of two or more is called for a few *static* members at fixed
  * places in the values buffer (constant-index reads, the fastest there are;
@@ -164,6 +167,17 @@ export class Shapes {
     const children = this.typeOf(n).children;
     const used = op.signature.minChildren > children.length ? children.slice(0, 1) : children;
     const out: ChildGroup[] = [];
+    // Order-dependent folds: runs of consecutive children of one signature, in document order.
+    const runs = (list: readonly SceneNode[]) => {
+      const groups: ChildGroup[] = [];
+      for (const c of list) {
+        const s = this.sig(c);
+        const last = groups[groups.length - 1];
+        if (last && last.sig === s) (last.members as SceneNode[]).push(c);
+        else groups.push({ sig: s, members: [c], positional: false });
+      }
+      return groups;
+    };
     const byShared = (list: readonly SceneNode[]) => {
       const m = new Map<string, SceneNode[]>();
       for (const c of list) {
@@ -176,11 +190,14 @@ export class Shapes {
     };
     if (op.grouping.kind === 'positional') {
       for (const c of used) out.push({ sig: this.sig(c), members: [c], positional: true });
-    } else if (op.grouping.kind === 'afterFirst') {
-      if (used.length > 0) out.push({ sig: this.sig(used[0]!), members: [used[0]!], positional: true });
-      out.push(...byShared(used.slice(1)));
     } else {
-      out.push(...byShared(used));
+      const group = op.grouping.ordered ? runs : byShared;
+      if (op.grouping.kind === 'afterFirst') {
+        if (used.length > 0) out.push({ sig: this.sig(used[0]!), members: [used[0]!], positional: true });
+        out.push(...group(used.slice(1)));
+      } else {
+        out.push(...group(used));
+      }
     }
     this.groups.set(n.id, out);
     return out;

@@ -152,17 +152,18 @@ export interface PrimitiveOp extends OpBase {
  * How a combiner's children may be gathered into loops, one loop per group of
  * children that share a structure (codegen/plan.ts):
  *  - `any`: every child folds into an accumulator that starts at `identity`
- *    (`outside`: nothing there, +far; `inside`: everything, -far), and the
- *    children are folded group by group (groups in a fixed order, members in
- *    document order). For min and max (union, intersection) the order does not
- *    matter; for the blends it is the order that defines the result.
- *  - `afterFirst`: the first child is the base, the rest fold onto it as with `any`
- *    (the subtractions: cutting is order-free).
+ *    (`outside`: nothing there, +far; `inside`: everything, -far).
+ *  - `afterFirst`: the first child is the base, the rest fold onto it (the subtractions).
  *  - `positional`: each child has its own place (morph's two children).
+ * `ordered`: the fold's result depends on the children's order (a smooth
+ * blend of three is not the same in every order), so only consecutive
+ * children of one signature group, and the fold keeps document order exactly.
+ * Otherwise (min, max: union, intersection, a subtraction's cuts) children of
+ * one signature group wherever they are.
  */
 export type ChildGrouping =
-  | { readonly kind: 'any'; readonly identity: 'outside' | 'inside' }
-  | { readonly kind: 'afterFirst' }
+  | { readonly kind: 'any'; readonly identity: 'outside' | 'inside'; readonly ordered: boolean }
+  | { readonly kind: 'afterFirst'; readonly ordered: boolean }
   | { readonly kind: 'positional' };
 
 /** A combiner folds its children's samples, group by group (see `ChildGrouping`). */

@@ -104,8 +104,9 @@ describe('fold order', () => {
     });
   }
 
-  it('smooth union: groups fold in signature order, members in document order, whatever the document order of groups', async () => {
-    // Groups sort by signature ("box" before "sphere"): a, b, c, d folds as b, d, a, c.
+  it('smooth union: the fold keeps document order exactly; consecutive children of one signature form one group', async () => {
+    expect(structureKey(makeDoc(spec('smoothUnion', ['a', 'c', 'b', 'd'])))).toContain('[sphere*,box*]');
+    expect(structureKey(makeDoc(spec('smoothUnion', ['a', 'b', 'c', 'd'])))).toContain('[sphere,box,sphere,box]');
     const doc = makeDoc(spec('smoothUnion', ['a', 'b', 'c', 'd']));
     const c = compileScene(doc);
     const points = randomPoints(9, 64).map((p) => p.map((x) => x / 3) as V);
@@ -113,7 +114,7 @@ describe('fold order', () => {
     const sph = (p: V, at: V, radius: number) => primitives3d.sphere!([p[0] - at[0], p[1] - at[1], p[2] - at[2]], { radius });
     const box = (p: V, at: V, halfExtents: V) => primitives3d.box!([p[0] - at[0], p[1] - at[1], p[2] - at[2]], { halfExtents });
     points.forEach((p, i) => {
-      const parts = [box(p, [0.2, 0.1, 0], [0.4, 0.4, 0.4]), box(p, [0, 0.4, -0.2], [0.3, 0.2, 0.3]), sph(p, [-0.3, 0, 0], 0.5), sph(p, [0.3, -0.2, 0.1], 0.45)];
+      const parts = [sph(p, [-0.3, 0, 0], 0.5), box(p, [0.2, 0.1, 0], [0.4, 0.4, 0.4]), sph(p, [0.3, -0.2, 0.1], 0.45), box(p, [0, 0.4, -0.2], [0.3, 0.2, 0.3])];
       const want = parts.slice(1).reduce((acc, d) => smin.quadratic!(acc, d, 0.3).d, parts[0]!);
       expect(got[i]!.d, `at ${p}`).toBeCloseTo(want, 5);
     });

@@ -127,7 +127,7 @@ function combiner(family: Family, mode: Mode, exactness: Exactness): CombinerOp 
       if (mode === 'union') return call(f.name, acc, next, ctx.param('r'), ...extra);
       return neg(call(f.name, neg(acc), mode === 'intersection' ? neg(next) : next, ctx.param('r'), ...extra));
     },
-    grouping: mode === 'subtraction' ? { kind: 'afterFirst' } : { kind: 'any', identity: mode === 'union' ? 'outside' : 'inside' },
+    grouping: mode === 'subtraction' ? { kind: 'afterFirst', ordered: true } : { kind: 'any', identity: mode === 'union' ? 'outside' : 'inside', ordered: true },
     bounds: (p, children) => (mode === 'subtraction' ? children[0] ?? null : unionBounds(children, p.r as number)),
   };
 }

@@ -16,6 +16,6 @@ export const intersection: CombinerOp = {
     return call('opIntersection', acc, next);
   },
   combineDistance: (_ctx, acc, next) => intrinsic('max', acc, next),
-  grouping: { kind: 'any', identity: 'inside' },
+  grouping: { kind: 'any', identity: 'inside', ordered: false },
   bounds: (_params, children) => intersectionBounds(children),
 };

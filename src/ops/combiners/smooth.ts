@@ -85,7 +85,7 @@ export const smoothUnion: CombinerOp = {
   citation,
   combine: smoothCombine('Union'),
   combineDistance: smoothDistance('Union'),
-  grouping: { kind: 'any', identity: 'outside' },
+  grouping: { kind: 'any', identity: 'outside', ordered: true },
   reach: smoothReach,
   // The blend adds up to k where the children meet.
   bounds: (params, children) => unionBounds(children, params.k as number),
@@ -104,7 +104,7 @@ export const smoothIntersection: CombinerOp = {
   citation,
   combine: smoothCombine('Intersection'),
   combineDistance: smoothDistance('Intersection'),
-  grouping: { kind: 'any', identity: 'inside' },
+  grouping: { kind: 'any', identity: 'inside', ordered: true },
   bounds: (_params, children) => unionBounds(children),
 };
 
@@ -121,6 +121,6 @@ export const smoothSubtraction: CombinerOp = {
   citation,
   combine: smoothCombine('Subtraction'),
   combineDistance: smoothDistance('Subtraction'),
-  grouping: { kind: 'afterFirst' },
+  grouping: { kind: 'afterFirst', ordered: true },
   bounds: (params, children) => unionBounds(children.slice(0, 1), params.k as number),
 };

@@ -16,6 +16,6 @@ export const subtraction: CombinerOp = {
     return call('opSubtraction', acc, next);
   },
   combineDistance: (_ctx, acc, next) => intrinsic('max', acc, neg(next)),
-  grouping: { kind: 'afterFirst' },
+  grouping: { kind: 'afterFirst', ordered: false },
   bounds: (_params, children) => children[0] ?? null,
 };

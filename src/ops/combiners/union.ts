@@ -16,7 +16,7 @@ export const union: CombinerOp = {
     return call('opUnion', acc, next);
   },
   combineDistance: (_ctx, acc, next) => intrinsic('min', acc, next),
-  grouping: { kind: 'any', identity: 'outside' },
+  grouping: { kind: 'any', identity: 'outside', ordered: false },
   // A child farther than the nearest surface so far cannot be the nearest.
   reach: () => 0,
   bounds: (_params, children) => unionBounds(children),

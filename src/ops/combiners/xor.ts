@@ -27,6 +27,6 @@ export const xor: CombinerOp = {
     return call('opXor', acc, next);
   },
   combineDistance: (_ctx, acc, next) => intrinsic('max', intrinsic('min', acc, next), neg(intrinsic('max', acc, next))),
-  grouping: { kind: 'any', identity: 'outside' },
+  grouping: { kind: 'any', identity: 'outside', ordered: true },
   bounds: (_params, children) => unionBounds(children),
 };

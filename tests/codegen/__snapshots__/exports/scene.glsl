@@ -40,6 +40,11 @@ float sdPlane(vec3 p, vec3 n, float h) {
   return dot(p, normalize(n)) - h;
 }
 
+// Sphere of radius r at the origin (exact).
+float sdSphere(vec3 p, float r) {
+  return length(p) - r;
+}
+
 // Box with half-extents b at the origin (exact).
 float sdBox(vec3 p, vec3 b) {
   vec3 q = abs(p) - b;
@@ -50,11 +55,6 @@ float sdBox(vec3 p, vec3 b) {
 float sdRoundBox(vec3 p, vec3 b, float r) {
   float rr = min(r, min(b.x, min(b.y, b.z)));
   return sdBox(p, b - vec3(rr)) - rr;
-}
-
-// Sphere of radius r at the origin (exact).
-float sdSphere(vec3 p, float r) {
-  return length(p) - r;
 }
 
 // Quadratic smooth minimum, k = blend thickness; y is the weight of b.
@@ -106,6 +106,20 @@ Sample ground_n2(vec3 p_parent) {
   return Sample(sdPlane(p, normal, height), n2_color, 2u, vec2(0.5, 0.0));
 }
 
+// Sphere "Ball": distance
+float ball_n4_d(vec3 p_parent) {
+  vec3 p = p_parent - n4_position;
+  float radius = n4_radius;
+  return sdSphere(p, radius);
+}
+
+// Sphere "Ball"
+Sample ball_n4(vec3 p_parent) {
+  vec3 p = p_parent - n4_position;
+  float radius = n4_radius;
+  return Sample(sdSphere(p, radius), n4_color, 4u, vec2(0.5, 0.0));
+}
+
 // Round box "Block": distance
 float block_n5_d(vec3 p_parent) {
   vec3 p = n5_rotation * (p_parent - n5_position);
@@ -122,26 +136,12 @@ Sample block_n5(vec3 p_parent) {
   return Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u, vec2(0.5, 0.0));
 }
 
-// Sphere "Ball": distance
-float ball_n4_d(vec3 p_parent) {
-  vec3 p = p_parent - n4_position;
-  float radius = n4_radius;
-  return sdSphere(p, radius);
-}
-
-// Sphere "Ball"
-Sample ball_n4(vec3 p_parent) {
-  vec3 p = p_parent - n4_position;
-  float radius = n4_radius;
-  return Sample(sdSphere(p, radius), n4_color, 4u, vec2(0.5, 0.0));
-}
-
 // Smooth union "Blob": distance
 float blob_n3_d(vec3 p_parent) {
   vec3 p = p_parent;
   float k = n3_k;
-  float s = block_n5_d(p);
-  s = sminQuadratic(s, ball_n4_d(p), k).x;
+  float s = ball_n4_d(p);
+  s = sminQuadratic(s, block_n5_d(p), k).x;
   return s;
 }
 
@@ -149,8 +149,8 @@ float blob_n3_d(vec3 p_parent) {
 Sample blob_n3(vec3 p_parent) {
   vec3 p = p_parent;
   float k = n3_k;
-  Sample s = block_n5(p);
-  s = opSmoothUnionQuadratic(s, ball_n4(p), k);
+  Sample s = ball_n4(p);
+  s = opSmoothUnionQuadratic(s, block_n5(p), k);
   return Sample(s.d, s.color * n3_color, s.id, s.finish);
 }
 

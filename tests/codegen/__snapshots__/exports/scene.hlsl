@@ -52,6 +52,11 @@ float sdPlane(float3 p, float3 n, float h) {
   return dot(p, normalize(n)) - h;
 }
 
+// Sphere of radius r at the origin (exact).
+float sdSphere(float3 p, float r) {
+  return length(p) - r;
+}
+
 // Box with half-extents b at the origin (exact).
 float sdBox(float3 p, float3 b) {
   float3 q = abs(p) - b;
@@ -62,11 +67,6 @@ float sdBox(float3 p, float3 b) {
 float sdRoundBox(float3 p, float3 b, float r) {
   float rr = min(r, min(b.x, min(b.y, b.z)));
   return sdBox(p, b - ((float3)rr)) - rr;
-}
-
-// Sphere of radius r at the origin (exact).
-float sdSphere(float3 p, float r) {
-  return length(p) - r;
 }
 
 // Quadratic smooth minimum, k = blend thickness; y is the weight of b.
@@ -118,6 +118,20 @@ Sample ground_n2(float3 p_parent) {
   return make_Sample(sdPlane(p, normal, height), n2_color, 2u, float2(0.5, 0.0));
 }
 
+// Sphere "Ball": distance
+float ball_n4_d(float3 p_parent) {
+  float3 p = p_parent - n4_position;
+  float radius = n4_radius;
+  return sdSphere(p, radius);
+}
+
+// Sphere "Ball"
+Sample ball_n4(float3 p_parent) {
+  float3 p = p_parent - n4_position;
+  float radius = n4_radius;
+  return make_Sample(sdSphere(p, radius), n4_color, 4u, float2(0.5, 0.0));
+}
+
 // Round box "Block": distance
 float block_n5_d(float3 p_parent) {
   float3 p = mul(p_parent - n5_position, n5_rotation);
@@ -134,26 +148,12 @@ Sample block_n5(float3 p_parent) {
   return make_Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u, float2(0.5, 0.0));
 }
 
-// Sphere "Ball": distance
-float ball_n4_d(float3 p_parent) {
-  float3 p = p_parent - n4_position;
-  float radius = n4_radius;
-  return sdSphere(p, radius);
-}
-
-// Sphere "Ball"
-Sample ball_n4(float3 p_parent) {
-  float3 p = p_parent - n4_position;
-  float radius = n4_radius;
-  return make_Sample(sdSphere(p, radius), n4_color, 4u, float2(0.5, 0.0));
-}
-
 // Smooth union "Blob": distance
 float blob_n3_d(float3 p_parent) {
   float3 p = p_parent;
   float k = n3_k;
-  float s = block_n5_d(p);
-  s = sminQuadratic(s, ball_n4_d(p), k).x;
+  float s = ball_n4_d(p);
+  s = sminQuadratic(s, block_n5_d(p), k).x;
   return s;
 }
 
@@ -161,8 +161,8 @@ float blob_n3_d(float3 p_parent) {
 Sample blob_n3(float3 p_parent) {
   float3 p = p_parent;
   float k = n3_k;
-  Sample s = block_n5(p);
-  s = opSmoothUnionQuadratic(s, ball_n4(p), k);
+  Sample s = ball_n4(p);
+  s = opSmoothUnionQuadratic(s, block_n5(p), k);
   return make_Sample(s.d, s.color * n3_color, s.id, s.finish);
 }
 

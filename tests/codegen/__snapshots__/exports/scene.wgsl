@@ -40,6 +40,11 @@ fn sdPlane(p: vec3f, n: vec3f, h: f32) -> f32 {
   return dot(p, normalize(n)) - h;
 }
 
+// Sphere of radius r at the origin (exact).
+fn sdSphere(p: vec3f, r: f32) -> f32 {
+  return length(p) - r;
+}
+
 // Box with half-extents b at the origin (exact).
 fn sdBox(p: vec3f, b: vec3f) -> f32 {
   let q = abs(p) - b;
@@ -50,11 +55,6 @@ fn sdBox(p: vec3f, b: vec3f) -> f32 {
 fn sdRoundBox(p: vec3f, b: vec3f, r: f32) -> f32 {
   let rr = min(r, min(b.x, min(b.y, b.z)));
   return sdBox(p, b - vec3f(rr)) - rr;
-}
-
-// Sphere of radius r at the origin (exact).
-fn sdSphere(p: vec3f, r: f32) -> f32 {
-  return length(p) - r;
 }
 
 // Quadratic smooth minimum, k = blend thickness; y is the weight of b.
@@ -106,6 +106,20 @@ fn ground_n2(p_parent: vec3f) -> Sample {
   return Sample(sdPlane(p, normal, height), n2_color, 2u, vec2f(0.5, 0.0));
 }
 
+// Sphere "Ball": distance
+fn ball_n4_d(p_parent: vec3f) -> f32 {
+  let p = p_parent - n4_position;
+  let radius = n4_radius;
+  return sdSphere(p, radius);
+}
+
+// Sphere "Ball"
+fn ball_n4(p_parent: vec3f) -> Sample {
+  let p = p_parent - n4_position;
+  let radius = n4_radius;
+  return Sample(sdSphere(p, radius), n4_color, 4u, vec2f(0.5, 0.0));
+}
+
 // Round box "Block": distance
 fn block_n5_d(p_parent: vec3f) -> f32 {
   let p = n5_rotation * (p_parent - n5_position);
@@ -122,26 +136,12 @@ fn block_n5(p_parent: vec3f) -> Sample {
   return Sample(sdRoundBox(p, halfExtents, radius), n5_color, 5u, vec2f(0.5, 0.0));
 }
 
-// Sphere "Ball": distance
-fn ball_n4_d(p_parent: vec3f) -> f32 {
-  let p = p_parent - n4_position;
-  let radius = n4_radius;
-  return sdSphere(p, radius);
-}
-
-// Sphere "Ball"
-fn ball_n4(p_parent: vec3f) -> Sample {
-  let p = p_parent - n4_position;
-  let radius = n4_radius;
-  return Sample(sdSphere(p, radius), n4_color, 4u, vec2f(0.5, 0.0));
-}
-
 // Smooth union "Blob": distance
 fn blob_n3_d(p_parent: vec3f) -> f32 {
   let p = p_parent;
   let k = n3_k;
-  var s: f32 = block_n5_d(p);
-  s = sminQuadratic(s, ball_n4_d(p), k).x;
+  var s: f32 = ball_n4_d(p);
+  s = sminQuadratic(s, block_n5_d(p), k).x;
   return s;
 }
 
@@ -149,8 +149,8 @@ fn blob_n3_d(p_parent: vec3f) -> f32 {
 fn blob_n3(p_parent: vec3f) -> Sample {
   let p = p_parent;
   let k = n3_k;
-  var s: Sample = block_n5(p);
-  s = opSmoothUnionQuadratic(s, ball_n4(p), k);
+  var s: Sample = ball_n4(p);
+  s = opSmoothUnionQuadratic(s, block_n5(p), k);
   return Sample(s.d, s.color * n3_color, s.id, s.finish);
 }
 
