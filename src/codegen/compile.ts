@@ -28,6 +28,8 @@ export interface CompileOptions {
    * For tests that evaluate one node.
    */
   readonly nodeEntries?: boolean;
+  /** Buffer mode: prune unions by region (default). Off, every union evaluates all its children (tests compare the two). */
+  readonly prune?: boolean;
 }
 
 export interface SceneModule {
@@ -60,7 +62,7 @@ export function lowerScene(input: SceneDocument, options: CompileOptions = {}): 
   // Hidden nodes are not drawn, picked or exported: codegen never sees them.
   const doc = shownScene(input);
   const shapes = new Shapes(doc);
-  const plan = planProgram(shapes);
+  const plan = planProgram(shapes, { prune: options.prune });
   const pickIds = pickIdsOf(doc);
   const diagnostics = [...shapes.typing.diagnostics];
   const packed = packDocument(doc, { plan, slotCount: Number.MAX_SAFE_INTEGER }, true);

@@ -242,7 +242,7 @@ function packFields(items: readonly { key: string; size: 1 | 2 | 3 | 4; scaled: 
  * them all; a group's static slots are as many as its largest instance has
  * members, up to STATIC_MAX, and none for a union pruned by region.
  */
-export function planProgram(shapes: Shapes): ProgramPlan {
+export function planProgram(shapes: Shapes, options: { readonly prune?: boolean } = {}): ProgramPlan {
   const plans = new Map<string, NodePlan>();
   const order: NodePlan[] = [];
   const counters = new Map<string, number>();
@@ -276,7 +276,7 @@ export function planProgram(shapes: Shapes): ProgramPlan {
     // A union of many children loops over its grid cell's members, group by group; a lone child stays
     // at its fixed place (always evaluated, as a loop would be at least once), and can still bound the others.
     const total = Math.max(0, ...instances.map((inst) => (combiner ? shapes.typeOf(inst).children.length : 0)));
-    const pruned = combiner && coreDim === 3 && (op as CombinerOp).grouping.kind === 'any' && (op as CombinerOp).reach?.(n0.params) === 0
+    const pruned = options.prune !== false && combiner && coreDim === 3 && (op as CombinerOp).grouping.kind === 'any' && (op as CombinerOp).reach?.(n0.params) === 0
       && total >= PRUNE_MIN && groupSpecs.some((g) => !g.single);
 
     let slot = 0;

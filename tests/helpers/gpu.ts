@@ -9,6 +9,7 @@
 import { createServer, type Server } from 'node:http';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { assertChromium, chromiumArgs, chromiumPath } from '../../e2e/chromium.ts';
+import { renderOnPage } from './render.ts';
 
 export interface WgslMessage {
   readonly type: string;
@@ -39,6 +40,8 @@ async function open(api: Api): Promise<Session> {
   const port = (server.address() as { port: number }).port;
   const browser = await chromium.launch({ executablePath: chromiumPath, args: argsFor[api], headless: true });
   const page = await browser.newPage();
+  // Code compiled with kept function names calls a helper the page does not have.
+  await page.addInitScript('globalThis.__name = (f) => f;');
   await page.goto(`http://localhost:${port}/`);
   if (api === 'webgpu') {
     const ok = await page.evaluate(async () => {
@@ -303,4 +306,21 @@ ${shader}
 out vec4 shadertoyColor;
 void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
   return new Uint8Array(await drawFragment(fragment, width, height, { uniforms: { iResolution: [width, height, 1], iMouse: [0, 0, 0, 0] } }));
+}
+
+/**
+ * Draws one frame of a scene module with the editor's raymarcher, offscreen
+ * (tests/helpers/render.ts), and returns its RGBA8 pixels.
+ */
+export async function renderPicture(sceneWgsl: string, values: Float32Array, frame: Float32Array, width: number, height: number): Promise<Uint8Array> {
+  const capacity = /values: array<vec4f, (\d+)>/.exec(sceneWgsl);
+  const buffers: Record<number, Float32Array> = {};
+  if (capacity) {
+    const padded = new Float32Array(Number(capacity[1]) * 4);
+    padded.set(values.subarray(0, padded.length));
+    buffers[1] = padded;
+  }
+  const r = await renderOnPage(await page(), { sceneWgsl, buffers, frame, width, height, frames: 0 });
+  if (r.error) throw new Error(r.error);
+  return r.pixels;
 }
