@@ -228,7 +228,11 @@ fn trace(ray: Ray, wantAo: bool, wantShading: bool, sliceView: bool) -> Trace {
     for (var i = 0; i < ${SHADOW_STEPS}; i++) {
       let d = sceneDistance(so + l * t);
       tr.shadingEvals += 1.0;
-      let y = d * d / (2.0 * ph);
+      // The improved estimate assumes a 1-Lipschitz field; where the field jumps up between steps
+      // (a bound that tightens, as at the edge of a pruning grid) it would give y > d, a false black:
+      // take the classic estimate there.
+      let y0 = d * d / (2.0 * ph);
+      let y = select(0.0, y0, y0 < d);
       let e = sqrt(max(d * d - y * y, 0.0));
       res = min(res, k * e / max(1e-4, t - y));
       ph = d;
