@@ -9,6 +9,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { getModifier, getOp, isOpKind, type Aabb, type Exactness } from '../../src/ops/index.ts';
+import { primitives3d } from '../reference/primitives3d.ts';
+import { shapes2d } from '../reference/shapes2d.ts';
 import { combinerCases, combinerChildBounds, kernelCases, modifierClaimCases, primitiveCases, rng, type OpCase } from './cases.ts';
 import {
   checkBound, checkContains, checkDistance, checkGradients, checkLipschitz, randomIn, surfaceSamples, type F,
@@ -58,6 +60,41 @@ function check(c: OpCase, seed: number): string[] {
 function runAll(cases: OpCase[]): string[] {
   return cases.flatMap((c, i) => check(c, 5000 + i * 7).map((p) => `${c.label} ${JSON.stringify(c.params)}: ${p}`));
 }
+
+/**
+ * Codegen folds a primitive's scale into its length parameters (a leaf
+ * without modifiers is evaluated as f(R(p - c); s θ) instead of
+ * s f(R(p - c) / s; θ)): that is the same field only if f is homogeneous in
+ * the point and its `length` parameters, which the units must say right.
+ */
+function homogeneityProblems(c: OpCase, seed: number): string[] {
+  const op = getOp(c.kind);
+  const r = rng(seed);
+  const s = 0.3 + 2 * r();
+  const scaled = Object.fromEntries(op.params.map((d) => {
+    const v = c.params[d.name]!;
+    if (d.structural || d.unit !== 'length') return [d.name, v];
+    return [d.name, Array.isArray(v) ? (v as number[]).map((x) => x * s) : (v as number) * s];
+  }));
+  const folded = (p: readonly number[]) => (c.dim === 3
+    ? primitives3d[c.kind]!([p[0]!, p[1]!, p[2]!], scaled) : shapes2d[c.kind]!([p[0]!, p[1]!], scaled));
+  for (let i = 0; i < 40; i++) {
+    const p = randomIn(c.region, c.dim, r).map((x) => x * s);
+    const want = s * c.reference(p.map((x) => x / s));
+    const got = folded(p);
+    if (Math.abs(got - want) > 1e-6 * Math.max(1, Math.abs(want))) {
+      return [`${c.label}: scale ${s.toFixed(3)}: folded ${got}, scaled ${want} at ${p.map((x) => x.toFixed(3))}`];
+    }
+  }
+  return [];
+}
+
+describe('primitives are homogeneous in the point and their lengths (what scale folding needs)', () => {
+  it('3D primitives and 2D shapes', () => {
+    const cases = [...primitiveCases('primitive'), ...primitiveCases('primitive2d')];
+    expect(cases.flatMap((c, i) => homogeneityProblems(c, 900 + i))).toEqual([]);
+  });
+});
 
 describe('declared exactness and bounds hold', () => {
   it('3D primitives', () => {
