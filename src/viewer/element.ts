@@ -17,7 +17,7 @@
  * throws into the host page: bad input fires `error` and shows the fallback
  * (the `fallback` slot, the poster, and the reason).
  */
-import { prepareScene, type CompiledScene } from '../codegen/index.ts';
+import { prepareScene, type CompiledScene } from '../codegen/live.ts';
 import { findParam, getOp } from '../ops/index.ts';
 import {
   DEBUG_VIEWS, loadEnvironment, PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type Gpu,
