@@ -53,6 +53,7 @@ export function sceneSHandWritten(): string {
   const dist = spheres.map(([c, r]) => `  d = smin(d, length(p - ${v(c)}) - ${f(r)}, K).x;`).join('\n');
   const samples = spheres.map(([c, r, color], i) => `  s = blend(s, length(p - ${v(c)}) - ${f(r)}, ${v(color)}, ${i + 4}u);`).join('\n');
   return `struct Sample { d: f32, color: vec3f, id: u32, finish: vec2f }
+var<private> fieldCost: f32;
 const K = 0.3;
 // Quadratic smooth minimum, k the blend thickness: (distance, weight of b).
 fn smin(a: f32, b: f32, k0: f32) -> vec2f {
@@ -166,6 +167,7 @@ export function scatterHandWritten(doc: SceneDocument): { wgsl: string; values: 
   }
   const size = Math.max(64, records.length / 4);
   const wgsl = `struct Sample { d: f32, color: vec3f, id: u32, finish: vec2f }
+var<private> fieldCost: f32;
 @group(0) @binding(1) var<storage, read> prims: array<vec4f, ${size}>;
 fn qrot(q: vec4f, v: vec3f) -> vec3f {
   let t = 2.0 * cross(q.xyz, v);

@@ -171,6 +171,10 @@ export function bindingDecl(
   return freeze({ kind: 'binding', name, space, group, binding, type });
 }
 
+export function privateDecl(name: string, type: Type): Decl {
+  return freeze({ kind: 'private', name, type });
+}
+
 export function declComment(text: string): Decl {
   return freeze({ kind: 'comment', text });
 }

@@ -98,7 +98,9 @@ export type Decl =
       readonly binding: number;
       readonly type: Type;
     }
-  | { readonly kind: 'comment'; readonly text: string };
+  | { readonly kind: 'comment'; readonly text: string }
+  /** A module-level variable private to each invocation (a counter), starting at zero. */
+  | { readonly kind: 'private'; readonly name: string; readonly type: Type };
 
 export interface Module {
   readonly kind: 'module';

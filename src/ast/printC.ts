@@ -32,6 +32,8 @@ export interface CTarget {
   readonly vectorSplat?: (type: string, arg: string) => string;
   /** Extra declarations after a struct (HLSL's constructor functions). */
   readonly afterStruct?: (name: string, fields: readonly { name: string; type: string }[]) => string[];
+  /** What precedes a module-level variable private to an invocation: '' in GLSL, `static ` in HLSL. */
+  readonly privateKeyword: string;
   /** Spelling of a module-level constant: `const float x = 1.0;` / `static const float x = 1.0;`. */
   readonly constKeyword: string;
   /** Bindings (buffers) have no spelling in exported modules: they must be inlined first. */
@@ -209,6 +211,9 @@ function printDecl(t: CTarget, d: Decl, out: string[]): void {
       return;
     case 'binding':
       throw new Error(t.bindingError);
+    case 'private':
+      out.push(`${t.privateKeyword}${printCType(t, d.type)} ${checkName(t, d.name)};`);
+      return;
     case 'comment':
       for (const line of d.text.split('\n')) out.push(`// ${line}`);
       return;

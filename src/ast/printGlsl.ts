@@ -36,6 +36,7 @@ export const glsl: CTarget = {
   },
   structConstructor: (name) => name,
   bitcast: { f32: 'uintBitsToFloat', i32: 'floatBitsToInt', u32: 'floatBitsToUint', bool: 'floatBitsToUint' },
+  privateKeyword: '',
   constKeyword: 'const',
   bindingError: 'GLSL output needs the values inlined (compile with values: "inline")',
   reserved,

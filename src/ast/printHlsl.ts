@@ -45,6 +45,7 @@ export const hlsl: CTarget = {
   ],
   vectorSplat: (type, arg) => `((${type})${arg})`,
   bitcast: { f32: 'asfloat', i32: 'asint', u32: 'asuint', bool: 'asuint' },
+  privateKeyword: 'static ',
   constKeyword: 'static const',
   bindingError: 'HLSL output needs the values inlined (compile with values: "inline")',
   reserved,

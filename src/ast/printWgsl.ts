@@ -195,6 +195,9 @@ function printDecl(d: Decl, out: string[]): void {
     case 'comment':
       for (const line of d.text.split('\n')) out.push(`// ${line}`);
       return;
+    case 'private':
+      out.push(`var<private> ${d.name}: ${printWgslType(d.type)};`);
+      return;
     default:
       assertNever(d);
   }

@@ -2,4 +2,4 @@
 export * from './renderer.ts';
 export * from './gpu.ts';
 export * from './environment.ts';
-export { raymarchWgsl, FRAME_UNIFORM_BYTES, DEBUG_VIEWS, SHADOW_STEPS, AO_TAPS } from './raymarchShader.ts';
+export { raymarchWgsl, FRAME_UNIFORM_BYTES, DEBUG_VIEWS, SHADOW_STEPS, AO_TAPS, COST_VIEW_PRIMITIVES } from './raymarchShader.ts';

@@ -27,7 +27,7 @@ export const DEBUG_VIEWS = [
   { value: 1, id: 'normals', label: 'Normals' },
   { value: 4, id: 'ids', label: 'Primitive id' },
   { value: 2, id: 'steps', label: 'Step count' },
-  { value: 9, id: 'cost', label: 'Cost (field evaluations)' },
+  { value: 9, id: 'cost', label: 'Cost (primitives evaluated)' },
   { value: 5, id: 'depth', label: 'Depth' },
   { value: 6, id: 'ao', label: 'Ambient occlusion' },
   { value: 7, id: 'slice', label: 'Distance slice' },
@@ -38,6 +38,11 @@ export const DEBUG_VIEWS = [
 /** Field evaluations a pixel can cost at most: the march, the normal, the shadow and the occlusion taps. */
 export const SHADOW_STEPS = 64;
 export const AO_TAPS = 5;
+/**
+ * The cost view counts primitives evaluated (the scene module's `fieldCost`), on a log scale
+ * up to this many per field evaluation at the most field evaluations a pixel can take.
+ */
+export const COST_VIEW_PRIMITIVES = 16;
 
 /** The `Frame` uniform block, shared by the raymarcher and the mesh pass. */
 const frameStruct = /* wgsl */ `
@@ -148,8 +153,6 @@ struct Trace {
   // Occlusion from the taps (1: none computed), and the shadow's light (1: lit or none computed).
   ao: f32,
   shadow: f32,
-  // Field evaluations the shadow and the occlusion took.
-  shadingEvals: f32,
   // The slice view: the ray distance to the plane (-1: behind the camera or not the slice view), the field there.
   slicePlane: f32,
   slice: f32,
@@ -169,7 +172,6 @@ fn trace(ray: Ray, wantAo: bool, wantShading: bool, sliceView: bool) -> Trace {
   tr.normal = vec3f(0.0, 1.0, 0.0);
   tr.ao = 1.0;
   tr.shadow = 1.0;
-  tr.shadingEvals = 0.0;
   tr.slicePlane = -1.0;
   tr.slice = 0.0;
   if (sliceView) {
@@ -210,7 +212,6 @@ fn trace(ray: Ray, wantAo: bool, wantShading: bool, sliceView: bool) -> Trace {
       // Occlusion: how much nearer the field is than the tap (Quilez).
       occ += (aoH - d) * occScale;
       occScale *= 0.9;
-      tr.shadingEvals += 1.0;
     }
     tr.slice = d;
   }
@@ -227,7 +228,6 @@ fn trace(ray: Ray, wantAo: bool, wantShading: bool, sliceView: bool) -> Trace {
     var ph = 1e10;
     for (var i = 0; i < ${SHADOW_STEPS}; i++) {
       let d = sceneDistance(so + l * t);
-      tr.shadingEvals += 1.0;
       // The improved estimate assumes a 1-Lipschitz field; where the field jumps up between steps
       // (a bound that tightens, as at the edge of a pruning grid) it would give y > d, a false black:
       // take the classic estimate there.
@@ -414,6 +414,7 @@ fn depthOf(p: vec3f) -> f32 {
 // The picture and its depth: meshes drawn after the march (reference meshes) are hidden where the field is nearer.
 @fragment
 fn fs_main(in: VertexOut) -> FragOut {
+  fieldCost = 0.0;
   let ndc = vec2f(in.position.x * frame.resolution.z * 2.0 - 1.0, 1.0 - in.position.y * frame.resolution.w * 2.0);
   let ray = cameraRay(ndc);
   let debugView = i32(frame.march.w);
@@ -435,6 +436,8 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
 
   let debugView = i32(frame.march.w);
   let maxCost = frame.march.x + 4.0 + ${SHADOW_STEPS}.0 + ${AO_TAPS}.0;
+  // The cost view: primitives evaluated for this pixel, log scale (the legend draws the same).
+  let cost = log2(1.0 + fieldCost) / log2(1.0 + maxCost * ${COST_VIEW_PRIMITIVES}.0);
   if (debugView == 2) {
     return vec4f(heat(hit.steps / max(frame.march.x, 1.0)), 1.0);
   }
@@ -448,7 +451,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
   }
   if (!hit.hit) {
     if (debugView == 9) {
-      return vec4f(heat(hit.steps / maxCost), 1.0);
+      return vec4f(heat(cost), 1.0);
     }
     if (debugView == 8 && hit.overstep) {
       return vec4f(1.0, 0.1, 0.1, 1.0);
@@ -485,7 +488,7 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
     color = shade(n, rd, sample.color, sample.finish, tr.shadow, tr.ao);
     if (debugView == 9) {
       // The march, the normal and what shading took: the pixel's whole cost.
-      return vec4f(heat((hit.steps + 4.0 + tr.shadingEvals) / maxCost), 1.0);
+      return vec4f(heat(cost), 1.0);
     }
     if (isHighlighted(sample.id) && debugView == 0) {
       // The selection: an orange tint, strongest at the silhouette, with faint diagonal

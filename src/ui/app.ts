@@ -11,7 +11,7 @@ import {
   countNodes, setRender, typecheckScene, valueDiagnostics, withFreshIds, type Environment, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import {
-  AO_TAPS, loadEnvironment, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
+  AO_TAPS, COST_VIEW_PRIMITIVES, loadEnvironment, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
 } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
@@ -193,11 +193,13 @@ export class App {
     this.legend.hidden = !counts;
     if (counts) {
       const r = this.store.doc.render;
-      const max = view === 2 ? r.maxSteps : r.maxSteps + 4 + SHADOW_STEPS + AO_TAPS;
+      // Steps on a linear scale; the cost in primitives evaluated on a log scale (as the shader draws it).
+      const max = view === 2 ? r.maxSteps : (r.maxSteps + 4 + SHADOW_STEPS + AO_TAPS) * COST_VIEW_PRIMITIVES;
+      const mid = view === 2 ? Math.round(max / 2) : Math.round(Math.sqrt(1 + max) - 1);
       this.legend.replaceChildren(
-        h('span', { class: 'legend-title' }, view === 2 ? 'Steps' : 'Field evaluations'),
+        h('span', { class: 'legend-title' }, view === 2 ? 'Steps' : 'Primitives evaluated (log)'),
         h('span', { class: 'legend-ramp', 'aria-hidden': 'true' }),
-        h('span', { class: 'legend-scale' }, h('span', {}, '0'), h('span', {}, String(Math.round(max / 2))), h('span', {}, String(max))),
+        h('span', { class: 'legend-scale' }, h('span', {}, '0'), h('span', {}, String(mid)), h('span', {}, String(max))),
       );
     }
     if (this.slicePanel) this.slicePanel.hidden = view !== 7;
