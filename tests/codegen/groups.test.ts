@@ -81,6 +81,29 @@ describe('groups of one signature', () => {
   });
 });
 
+describe('frames composed on the CPU', () => {
+  it('a combiner moved, turned and scaled keeps its blend: its lengths are scaled with its frame, its counts are not', async () => {
+    const pair = (kind: NodeSpec['kind'], id: string, params: Record<string, number>): NodeSpec => ({
+      kind, id, params, position: [0, 0, 0], rotation: [10, 35, 0], scale: 1.7, children: [
+        { kind: 'sphere', id: `${id}a`, position: [-0.25, 0, 0], params: { radius: 0.35 } },
+        { kind: 'box', id: `${id}b`, position: [0.25, 0.05, 0], params: { halfExtents: [0.3, 0.3, 0.3] } },
+      ],
+    });
+    const doc = makeDoc({ kind: 'union', id: 'root', scale: 0.8, position: [0.1, 0.2, 0], children: [
+      { ...pair('smoothUnion', 's', { k: 0.2 }), position: [-2, 0, 0] },
+      pair('chamferUnion', 'c', { r: 0.15 }),
+      { ...pair('stairsUnion', 't', { r: 0.2, steps: 3 }), position: [2, 0, 0] },
+    ] });
+    const live = compileScene(doc);
+    const exported = compileScene(doc, { values: 'inline' });
+    // Points where the two children meet, in each pair's blend.
+    const r = rng(21);
+    const points = [-2, 0, 2].flatMap((x0) => Array.from({ length: 40 }, () => [x0 * 0.8 + 0.1 + (r() - 0.5) * 0.6, 0.2 + (r() - 0.5) * 0.8, (r() - 0.5) * 0.8] as V));
+    const [a, b] = [await evaluateScene(live.wgsl, packValues(doc, live.layout), points), await evaluateScene(exported.wgsl, new Float32Array(4), points)];
+    a.forEach((s, i) => expect(s.d, `at ${points[i]}`).toBeCloseTo(b[i]!.d, 4));
+  });
+});
+
 describe('fold order', () => {
   const spec = (kind: NodeSpec['kind'], order: string[]): NodeSpec => {
     const kids: Record<string, NodeSpec> = {

@@ -2,7 +2,8 @@
  * A property test: random scene trees (depth at least 4, every op and
  * modifier used somewhere, random valid parameters and transforms, now and
  * then a modifier that does not type-check) always give a module that Tint
- * accepts, in both value modes, and never a NaN at sample points.
+ * accepts, in both value modes, never a NaN at sample points, and the same
+ * numbers in both.
  */
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
@@ -33,6 +34,16 @@ describe('random scene trees', () => {
       const samples = await evaluateScene(c.wgsl, packValues(doc, c.layout), points);
       const bad = samples.findIndex((x) => !Number.isFinite(x.d) || x.color.some((v) => !Number.isFinite(v)));
       if (bad >= 0) problems.push(`scene ${s}: ${JSON.stringify(samples[bad])} at ${points[bad]}`);
+      // The live module (frames composed on the CPU, groups, scale folded into lengths) computes what
+      // the export module (each node's own frame, one function per node, constants) computes.
+      const whole = compileScene(doc, { prune: false });
+      const [live, exported] = [await evaluateScene(whole.wgsl, packValues(doc, whole.layout), points), await evaluateScene(compileScene(doc, { values: 'inline' }).wgsl, new Float32Array(4), points)];
+      live.forEach((x, i) => {
+        const want = exported[i]!;
+        if (Math.abs(x.d - want.d) > 2e-3 * Math.max(1, Math.abs(want.d)) || (Math.abs(want.d) < 1 && x.id !== want.id)) {
+          problems.push(`scene ${s} at ${points[i]}: live ${x.d} (id ${x.id}), export ${want.d} (id ${want.id})`);
+        }
+      });
     }
     expect(problems).toEqual([]);
     const unused = [...opKinds, ...modifierKinds].filter((k) => !used.has(k));
