@@ -81,7 +81,8 @@ async function benchSceneS(tp: TimingPage): Promise<void> {
   const base = { frame, width: W, height: H, frames: 4 };
   const r = await fastest(tp, {
     hand: { ...base, sceneWgsl: sceneSHandWritten(), buffers: {} },
-    export: { ...base, sceneWgsl: exported.wgsl, buffers: {} },
+    // The raymarcher's cost view reads the live module's counter; an export has none.
+    export: { ...base, sceneWgsl: `var<private> fieldCost: f32;\n${exported.wgsl}`, buffers: {} },
     live: { ...base, sceneWgsl: live.wgsl, buffers: { 1: padded(packValues(doc, live.layout), live.layout.slotCount) } },
   }, 3);
   const hand = r.get('hand')!;
