@@ -14,7 +14,7 @@ import {
 } from '../ast/index.ts';
 import { getModifier, sampleStruct, sampleType, wgslHelper, type CombinerOp, type EmitContext, type PrimitiveOp } from '../ops/index.ts';
 import { distanceForm, INNER, renameCalls } from './distanceForm.ts';
-import type { Field, NodePlan, ProgramPlan } from './plan.ts';
+import { FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, type Field, type NodePlan, type ProgramPlan } from './plan.ts';
 
 /** Distance returned where there is nothing (an empty combiner), and the fold identities. */
 export const FAR = 1e9;
@@ -62,7 +62,7 @@ function loadFields(fields: readonly Field[], local: (f: Field) => string | null
 }
 
 const isModifierKey = (key: string) => /^m\d+\./.test(key);
-const frameKeys = new Set(['position', 'rotation', 'scale']);
+const frameKeys = new Set([FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE]);
 
 function farSample(d: Expr): Expr {
   return construct(sampleType, d, construct(t.vec3f, float(0)), u(0), construct(t.vec2f, float(0.5), float(0)));
@@ -200,19 +200,19 @@ export function lowerLive(
   /** The local point of a framed node: its composed frame undone (rotation, translation, scale). */
   const localPoint = (p: NodePlan, field: (key: string) => Expr): Expr => {
     const keys = new Set(p.fields.map((f) => f.key));
-    let q: Expr = sub(ident('p'), field('position'));
-    if (keys.has('rotation')) {
+    let q: Expr = sub(ident('p'), field(FRAME_POSITION));
+    if (keys.has(FRAME_ROTATION)) {
       if (p.dim === 3) {
         reqs.add(qrot);
-        q = call('qrot', field('rotation'), q);
+        q = call('qrot', field(FRAME_ROTATION), q);
       } else {
         // cs = (cos a, sin a): the inverse turn.
-        const cs = field('rotation');
+        const cs = field(FRAME_ROTATION);
         q = construct(t.vec2f, add(mul(member(cs, 'x'), member(ident('d2'), 'x')), mul(member(cs, 'y'), member(ident('d2'), 'y'))),
           sub(mul(member(cs, 'x'), member(ident('d2'), 'y')), mul(member(cs, 'y'), member(ident('d2'), 'x'))));
       }
     }
-    if (keys.has('scale')) q = div(q, field('scale'));
+    if (keys.has(FRAME_SCALE)) q = div(q, field(FRAME_SCALE));
     return q;
   };
 
@@ -233,7 +233,7 @@ export function lowerLive(
       const frameFields = p.fields.filter((f) => frameKeys.has(f.key));
       if (p.modifiers.length === 0) {
         const loads = loadFields([...frameFields, ...own], (f) => (frameKeys.has(f.key) ? null : f.key));
-        const frame = p.dim === 2 && p.fields.some((f) => f.key === 'rotation') ? [let_('d2', t.vec2f, sub(ident('p'), loads.expr('position')))] : [];
+        const frame = p.dim === 2 && p.fields.some((f) => f.key === FRAME_ROTATION) ? [let_('d2', t.vec2f, sub(ident('p'), loads.expr(FRAME_POSITION)))] : [];
         const body = [...loads.stmts, ...frame, let_('q', vecT(p.dim), localPoint(p, loads.expr)), ...core(p, mode, ident('q'))];
         fns.push(fnDecl(name, params(p.dim), ret_, body, doc));
         continue;
@@ -259,8 +259,8 @@ export function lowerLive(
         inner = wrapper;
       });
       const loads = loadFields(frameFields, () => null);
-      const frame = p.dim === 2 && p.fields.some((f) => f.key === 'rotation') ? [let_('d2', t.vec2f, sub(ident('p'), loads.expr('position')))] : [];
-      const scale = loads.expr('scale');
+      const frame = p.dim === 2 && p.fields.some((f) => f.key === FRAME_ROTATION) ? [let_('d2', t.vec2f, sub(ident('p'), loads.expr(FRAME_POSITION)))] : [];
+      const scale = loads.expr(FRAME_SCALE);
       const body: Stmt[] = [...loads.stmts, ...frame, let_('q', vecT(p.dim), localPoint(p, loads.expr))];
       if (mode === 'd') body.push(ret(mul(call(inner, ident('q'), rec), scale)));
       else {

@@ -11,7 +11,7 @@ import {
   type Frame2, type Frame3,
 } from './frames.ts';
 import { buildGrid, type GridMember } from './grid.ts';
-import { Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
+import { FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
 
 export interface ValueLayout {
   readonly plan: ProgramPlan;
@@ -145,9 +145,9 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     for (const f of plan.fields) {
       const at = (base + f.slot) * 4 + f.comp;
       let v: number | readonly number[];
-      if (f.key === 'position') v = f3 ? f3.t : f2!.t;
-      else if (f.key === 'rotation') v = f3 ? quatConjugate(f3.q) : [Math.cos(f2!.angle), Math.sin(f2!.angle)];
-      else if (f.key === 'scale') v = s;
+      if (f.key === FRAME_POSITION) v = f3 ? f3.t : f2!.t;
+      else if (f.key === FRAME_ROTATION) v = f3 ? quatConjugate(f3.q) : [Math.cos(f2!.angle), Math.sin(f2!.angle)];
+      else if (f.key === FRAME_SCALE) v = s;
       else if (f.key.startsWith('m') && /^m\d+\./.test(f.key)) {
         const dot = f.key.indexOf('.');
         const entry = n.modifiers[ty.modifiers[Number(f.key.slice(1, dot))]!.index]!;

@@ -44,6 +44,11 @@ export const PRUNE_MIN = 12;
 /** The smallest values capacity, in vec4 slots (64 KiB). */
 export const MIN_CAPACITY = 4096;
 
+/** Keys of a node's frame fields: no parameter can have these names. */
+export const FRAME_POSITION = '@position';
+export const FRAME_ROTATION = '@rotation';
+export const FRAME_SCALE = '@scale';
+
 /** A value in a record: `size` floats at component `comp` of vec4 `slot` (relative to the record). */
 export interface Field {
   readonly key: string;
@@ -286,9 +291,9 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
 
     const items: { key: string; size: 1 | 2 | 3 | 4; scaled: boolean }[] = [];
     if (framed) {
-      items.push({ key: 'position', size: dim === 3 ? 3 : 2, scaled: false });
-      if (rotates) items.push({ key: 'rotation', size: dim === 3 ? 4 : 2, scaled: false });
-      if (!foldScale) items.push({ key: 'scale', size: 1, scaled: false });
+      items.push({ key: FRAME_POSITION, size: dim === 3 ? 3 : 2, scaled: false });
+      if (rotates) items.push({ key: FRAME_ROTATION, size: dim === 3 ? 4 : 2, scaled: false });
+      if (!foldScale) items.push({ key: FRAME_SCALE, size: 1, scaled: false });
     }
     const scaleParams = foldScale || !framed;
     for (const p of op.params) {
