@@ -5,6 +5,7 @@
  * plane.
  */
 import { getOp, type PrimitiveOp } from '../src/ops/index.ts';
+import { rng } from '../scripts/random.ts';
 import { validateDocument, type SceneDocument } from '../src/scene/index.ts';
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
 
@@ -86,18 +87,6 @@ ${samples}
 `;
 }
 
-/** A small deterministic generator (mulberry32). */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 export const scatterKinds = ['sphere', 'box', 'roundBox', 'torus', 'capsule', 'cylinder'] as const;
 
 /**
@@ -107,7 +96,7 @@ export const scatterKinds = ['sphere', 'box', 'roundBox', 'torus', 'capsule', 'c
  * first rows as n grows, as in a real scene that grows.
  */
 export function scatterScene(n: number, seed = 7): SceneDocument {
-  const rnd = random(seed);
+  const rnd = rng(seed);
   const side = Math.sqrt(1.6 * Math.max(1, n - 1));
   const children: Json[] = [node('ground', 'plane', { normal: [0, 1, 0], height: 0 }, [0, 0, 0], [0.3, 0.32, 0.35])];
   for (let i = 0; i < n - 1; i++) {

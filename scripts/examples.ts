@@ -8,6 +8,7 @@
 import { defaultSceneJson } from '../src/scene/defaultScene.ts';
 import { galleryDocument } from '../src/cli/opsDoc.ts';
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
+import { rng } from './random.ts';
 
 type Json = Record<string, unknown>;
 type Vec = [number, number, number];
@@ -311,18 +312,6 @@ function debugTour(): Json {
   }), { position: [2.6, 2.2, 3.4], target: [0, 0.4, -0.1] }, { maxSteps: 256 });
 }
 
-/** A small deterministic generator (mulberry32), so the field is the same every time. */
-function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 /**
  * A thousand primitives: 900 shapes of seven kinds scattered over a ground,
  * and an arch of 100 linked tori over them, two by two in smooth unions. Each kind is
@@ -330,7 +319,7 @@ function seeded(seed: number): () => number {
  * is pruned by region.
  */
 function thousand(): Json {
-  const r = seeded(2026);
+  const r = rng(2026);
   const round = (x: number) => Number(x.toFixed(3));
   const palette = [[0.85, 0.33, 0.2], [0.95, 0.7, 0.25], [0.3, 0.6, 0.35], [0.25, 0.45, 0.8], [0.6, 0.35, 0.7], [0.85, 0.85, 0.8], [0.35, 0.75, 0.75]];
   const shapes: Json[] = [];

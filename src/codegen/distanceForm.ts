@@ -30,7 +30,7 @@ export function distanceForm(body: readonly Stmt[], inner: string, extra: readon
   const e = (x: Expr): Expr => {
     switch (x.kind) {
       case 'call':
-        if (x.callee === from) return call(inner, ...x.args.map(e), ...extra);
+        if (x.callee === INNER) return call(inner, ...x.args.map(e), ...extra);
         if (x.callee === 'opUnion') return intrinsic('min', e(x.args[0]!), e(x.args[1]!));
         return call(x.callee, ...x.args.map(e));
       case 'construct':
@@ -48,36 +48,20 @@ export function distanceForm(body: readonly Stmt[], inner: string, extra: readon
         return mapExpr(x, (y) => (y === x ? null : e(y)));
     }
   };
-  const from = INNER;
-  const s = (st: Stmt): Stmt => {
-    switch (st.kind) {
-      case 'let':
-      case 'var': {
-        const type = isSample(st.type) ? t.f32 : st.type;
-        if (isSample(st.type)) samples.add(st.name);
-        return st.kind === 'let' ? let_(st.name, type, e(st.init)) : var_(st.name, type, e(st.init));
-      }
-      case 'assign': {
-        const target = st.target.kind === 'member' && st.target.target.kind === 'ident' && samples.has(st.target.target.name)
-          ? (st.target.member === 'd' ? ident(st.target.target.name) : fail(`it writes .${st.target.member}`))
-          : e(st.target);
-        return assign(target, e(st.value));
-      }
-      case 'return':
-        return ret(st.value && e(st.value));
-      case 'if':
-        return if_(e(st.cond), st.then.map(s), st.else.map(s));
-      case 'for':
-        return for_(st.counter, st.type, e(st.from), e(st.to), st.body.map(s));
-      case 'exprStmt':
-        return exprStmt(e(st.expr));
-      case 'comment':
-        return st;
-      default:
-        return assertNever(st);
+  // Statements as `mapStmt` rebuilds them, but for Sample locals and writes to their `.d`.
+  const own = (st: Stmt): Stmt | null => {
+    if (st.kind === 'let' || st.kind === 'var') {
+      if (!isSample(st.type)) return null;
+      samples.add(st.name);
+      return st.kind === 'let' ? let_(st.name, t.f32, e(st.init)) : var_(st.name, t.f32, e(st.init));
     }
+    if (st.kind === 'assign' && st.target.kind === 'member' && st.target.target.kind === 'ident' && samples.has(st.target.target.name)) {
+      if (st.target.member !== 'd') fail(`it writes .${st.target.member}`);
+      return assign(ident(st.target.target.name), e(st.value));
+    }
+    return null;
   };
-  return body.map(s);
+  return body.map((st) => mapStmt(st, e, own));
 }
 
 /**
@@ -115,7 +99,11 @@ function mapExpr(x: Expr, f: (y: Expr) => Expr | null): Expr {
   }
 }
 
-function mapStmt(st: Stmt, e: (x: Expr) => Expr): Stmt {
+/** Rebuilds `st` with `e` applied to its expressions; `own` may rebuild a statement itself (null: the usual way). */
+function mapStmt(st: Stmt, e: (x: Expr) => Expr, own: (st: Stmt) => Stmt | null = () => null): Stmt {
+  const mine = own(st);
+  if (mine) return mine;
+  const m = (x: Stmt) => mapStmt(x, e, own);
   switch (st.kind) {
     case 'let':
       return let_(st.name, st.type, e(st.init));
@@ -126,9 +114,9 @@ function mapStmt(st: Stmt, e: (x: Expr) => Expr): Stmt {
     case 'return':
       return ret(st.value && e(st.value));
     case 'if':
-      return if_(e(st.cond), st.then.map((x) => mapStmt(x, e)), st.else.map((x) => mapStmt(x, e)));
+      return if_(e(st.cond), st.then.map(m), st.else.map(m));
     case 'for':
-      return for_(st.counter, st.type, e(st.from), e(st.to), st.body.map((x) => mapStmt(x, e)));
+      return for_(st.counter, st.type, e(st.from), e(st.to), st.body.map(m));
     case 'exprStmt':
       return exprStmt(e(st.expr));
     case 'comment':

@@ -13,18 +13,10 @@ import { modifiers, type Field } from '../reference/modifiers.ts';
 import { primitives3d } from '../reference/primitives3d.ts';
 import { shapes2d } from '../reference/shapes2d.ts';
 import { boxDist, type V2, type V3 } from '../reference/vec.ts';
+import { rng } from '../../scripts/random.ts';
 
-/** A small deterministic PRNG (mulberry32), so failures reproduce. */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** The shared deterministic PRNG, so failures reproduce. */
+export { rng };
 
 /** A random valid value for a parameter: within its slider range and hard limits. */
 export function randomValue(decl: ParamDecl, r: () => number): ParamValue {
