@@ -4,11 +4,10 @@
  * export lowering, so the viewer element ships none of it.
  */
 import { printWgsl, type Module } from '../ast/index.ts';
-import { shownScene, type Diagnostic, type SceneDocument } from '../scene/index.ts';
+import { shownScene, type Diagnostic, type SceneDocument, type SceneTyping } from '../scene/index.ts';
 import { lowerLive } from './lowerLive.ts';
 import { LayoutMismatchError, packDocument, packValues, pickIdsOf, type NodePlace, type ValueLayout } from './pack.ts';
 import { MIN_CAPACITY, planProgram, Shapes, type ProgramPlan } from './plan.ts';
-import { structureKey } from './structure.ts';
 
 export interface CompileOptions {
   /** `buffer` (default): values from the storage buffer; `inline`: named constants. */
@@ -61,21 +60,21 @@ export function capacityFor(slots: number): number {
 }
 
 /** What both lowerings start from: the shown document, its shapes, the plan, and where each node's record goes. */
-export function planScene(input: SceneDocument, options: CompileOptions = {}): {
+export function planScene(input: SceneDocument, options: CompileOptions = {}, known?: Shapes): {
   doc: SceneDocument; shapes: Shapes; plan: ProgramPlan; layout: ValueLayout; places: Map<string, NodePlace>; pickIds: string[]; diagnostics: Diagnostic[];
 } {
   // Hidden nodes are not drawn, picked or exported: codegen never sees them.
-  const doc = shownScene(input);
-  const shapes = new Shapes(doc);
+  const shapes = known ?? new Shapes(shownScene(input));
+  const doc = shapes.doc;
   const plan = planProgram(shapes, { prune: options.prune });
-  const packed = packDocument(doc, { plan, slotCount: Number.MAX_SAFE_INTEGER }, true);
+  const packed = packDocument(doc, { plan, slotCount: Number.MAX_SAFE_INTEGER }, true, shapes);
   const layout: ValueLayout = { plan, slotCount: capacityFor(packed.values.length / 4) };
   return { doc, shapes, plan, layout, places: packed.nodes, pickIds: pickIdsOf(doc), diagnostics: [...shapes.typing.diagnostics] };
 }
 
 /** The live module's AST for a document. */
-export function lowerLiveScene(input: SceneDocument, options: CompileOptions = {}): SceneModule {
-  const { plan, layout, places, pickIds, diagnostics } = planScene(input, options);
+export function lowerLiveScene(input: SceneDocument, options: CompileOptions = {}, known?: Shapes): SceneModule {
+  const { plan, layout, places, pickIds, diagnostics } = planScene(input, options, known);
   const live = lowerLive(plan, layout.slotCount, options.valuesGroup ?? 0, options.valuesBinding ?? 1, options.nodeEntries ? places : null);
   const functionNames = new Map<string, string>();
   for (const [id, at] of places) functionNames.set(id, live.functionOf.get(at.plan.key)!);
@@ -102,19 +101,21 @@ export function printScene(lowered: SceneModule): CompiledScene {
  * The program to draw `doc` with and its values. The program on screen
  * (`previous`) is kept whenever the document fits it: the same shape, and
  * room in its values array. Callers tell by identity (`compiled ===
- * previous`) that no pipeline needs building.
+ * previous`) that no pipeline needs building. `typing` is the shown
+ * document's type check, done once here for every use of this edit.
  */
-export function prepareScene(doc: SceneDocument, previous: CompiledScene | null, options: CompileOptions = {}): { compiled: CompiledScene; values: Float32Array } {
-  if (previous && previous.shape === structureKey(doc)) {
+export function prepareScene(doc: SceneDocument, previous: CompiledScene | null, options: CompileOptions = {}): { compiled: CompiledScene; values: Float32Array; typing: SceneTyping } {
+  const shapes = new Shapes(shownScene(doc));
+  if (previous && previous.shape === shapes.shape()) {
     try {
-      return { compiled: previous, values: packValues(doc, previous.layout) };
+      return { compiled: previous, values: packValues(doc, previous.layout, shapes), typing: shapes.typing };
     } catch (e) {
       if (!(e instanceof LayoutMismatchError)) throw e;
       // Outgrew the program's values array: build one with more room.
     }
   }
-  const compiled = printScene(lowerLiveScene(doc, options));
-  return { compiled, values: packValues(doc, compiled.layout) };
+  const compiled = printScene(lowerLiveScene(doc, options, shapes));
+  return { compiled, values: packValues(doc, compiled.layout, shapes), typing: shapes.typing };
 }
 
 /**

@@ -119,15 +119,18 @@ export interface NodePlace {
  * LayoutMismatchError when the document does not have the plan's shape, or
  * needs more room than the program's values array has.
  */
-export function packValues(input: SceneDocument, layout: ValueLayout): Float32Array {
-  return packDocument(input, layout, false).values;
+export function packValues(input: SceneDocument, layout: ValueLayout, shapes?: Shapes): Float32Array {
+  return packDocument(input, layout, false, shapes).values;
 }
 
-/** packValues, and with `places` where each node's record went. */
-export function packDocument(input: SceneDocument, layout: ValueLayout, places: boolean): { values: Float32Array; nodes: Map<string, NodePlace> } {
+/**
+ * packValues, and with `places` where each node's record went. `shapes`: the
+ * shown document's, when the caller has them already.
+ */
+export function packDocument(input: SceneDocument, layout: ValueLayout, places: boolean, known?: Shapes): { values: Float32Array; nodes: Map<string, NodePlace> } {
   const nodes = new Map<string, NodePlace>();
-  const doc = shownScene(input);
-  const shapes = new Shapes(doc);
+  const doc = known?.doc ?? shownScene(input);
+  const shapes = known ?? new Shapes(doc);
   const shape = shapes.shape();
   if (shape !== layout.plan.shape) throw new LayoutMismatchError('layout does not match the document: its structure differs');
   const bounds = new Bounds(shapes);

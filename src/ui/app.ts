@@ -448,14 +448,13 @@ export class App {
     const doc = this.store.solo.length > 0 ? soloScene(full, this.store.solo) : full;
     this.rendered = doc;
     this.showSolo();
-    const { compiled, values } = prepareScene(doc, this.compiled);
+    const { compiled, values, typing } = prepareScene(doc, this.compiled);
     const structural = compiled !== this.compiled;
     this.compiled = compiled;
     const pickIds = pickIdsOf(doc);
     const renumbered = pickIds.length !== this.pickIds.length || pickIds.some((id, i) => id !== this.pickIds[i]);
     this.pickIds = pickIds;
     // Type problems follow the document (an added node that does not fit keeps the program); value problems can appear on any edit.
-    const typing = typecheckScene(shownScene(doc));
     this.flatNodes = new Set([...typing.nodes].filter(([, t]) => t.output === 'sdf2').map(([id]) => id));
     const diagnostics = [...typing.diagnostics, ...valueDiagnostics(full)];
     const key = JSON.stringify(diagnostics);
