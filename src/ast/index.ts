@@ -7,3 +7,6 @@ export { formatFloat } from './precedence.ts';
 export { parseFunctions, WgslParseError } from './parse.ts';
 export { printGlsl, printGlslExpr, printGlslType } from './printGlsl.ts';
 export { printHlsl, printHlslExpr, printHlslType } from './printHlsl.ts';
+export { renameIdentifiers, identifiersOf } from './rename.ts';
+export { commentLines, printComment, LINE_BREAKS } from './comment.ts';
+export { glslReserved, hlslReserved, wgslReserved, reservedInAnyTarget, reservedPatterns, MAX_IDENTIFIER_LENGTH } from './reserved.ts';

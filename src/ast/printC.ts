@@ -7,6 +7,7 @@
 import { binary } from './factory.ts';
 import type { Decl, Expr, Intrinsic, Module, ScalarName, Stmt, Type } from './nodes.ts';
 import { assertNever } from './nodes.ts';
+import { printComment } from './comment.ts';
 import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, unaryPrecedence } from './precedence.ts';
 
 export interface IntrinsicSpelling {
@@ -40,8 +41,10 @@ export interface CTarget {
   readonly bindingError: string;
   /** The function that reinterprets bits as the element type (`floatBitsToUint`, `asuint`). */
   readonly bitcast: Readonly<Record<ScalarName, string>>;
-  /** Words the target reserves that generated names must not use. */
+  /** Words the target reserves that generated names must not use (reserved.ts). */
   readonly reserved: ReadonlySet<string>;
+  /** Prefixes or infixes the target reserves (`gl_`, `__`). */
+  readonly reservedPattern: RegExp;
 }
 
 const indentUnit = '  ';
@@ -88,7 +91,7 @@ function precedenceOf(t: CTarget, e: Expr): number {
 }
 
 function checkName(t: CTarget, name: string): string {
-  if (t.reserved.has(name)) throw new Error(`"${name}" is a reserved word in ${t.name}; rename it in the op or scene`);
+  if (t.reserved.has(name) || t.reservedPattern.test(name)) throw new Error(`"${name}" is reserved in ${t.name}; rename it in the op`);
   return name;
 }
 
@@ -180,7 +183,7 @@ function printStmt(t: CTarget, s: Stmt, depth: number, out: string[]): void {
       return;
     }
     case 'comment':
-      for (const line of s.text.split('\n')) out.push(`${pad}// ${line}`);
+      out.push(...printComment(s.text, pad, true));
       return;
     default:
       assertNever(s);
@@ -190,7 +193,7 @@ function printStmt(t: CTarget, s: Stmt, depth: number, out: string[]): void {
 function printDecl(t: CTarget, d: Decl, out: string[]): void {
   switch (d.kind) {
     case 'fn': {
-      if (d.doc) for (const line of d.doc.split('\n')) out.push(`// ${line}`);
+      if (d.doc) out.push(...printComment(d.doc, '', true));
       const params = d.params.map((p) => `${printCType(t, p.type)} ${checkName(t, p.name)}`).join(', ');
       out.push(`${d.returnType ? printCType(t, d.returnType) : 'void'} ${checkName(t, d.name)}(${params}) {`);
       for (const s of d.body) printStmt(t, s, 1, out);
@@ -206,7 +209,7 @@ function printDecl(t: CTarget, d: Decl, out: string[]): void {
       return;
     }
     case 'const':
-      if (d.doc) for (const line of d.doc.split('\n')) out.push(`// ${line}`);
+      if (d.doc) out.push(...printComment(d.doc, '', true));
       out.push(`${t.constKeyword} ${printCType(t, d.type)} ${checkName(t, d.name)} = ${printCExpr(t, d.value)};`);
       return;
     case 'binding':
@@ -215,7 +218,7 @@ function printDecl(t: CTarget, d: Decl, out: string[]): void {
       out.push(`${t.privateKeyword}${printCType(t, d.type)} ${checkName(t, d.name)};`);
       return;
     case 'comment':
-      for (const line of d.text.split('\n')) out.push(`// ${line}`);
+      out.push(...printComment(d.text, '', true));
       return;
     default:
       assertNever(d);

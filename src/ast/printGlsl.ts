@@ -4,17 +4,10 @@
  */
 import { printCExpr, printCModule, printCType, type CTarget } from './printC.ts';
 import type { Expr, Module, Type } from './nodes.ts';
+import { glslReserved, reservedPatterns } from './reserved.ts';
 
 const vectorPrefix = { f32: '', i32: 'i', u32: 'u', bool: 'b' } as const;
 
-// Keywords of GLSL ES 3.00 (current and reserved) that are plausible identifiers.
-const reserved = new Set([
-  'input', 'output', 'sample', 'smooth', 'flat', 'filter', 'active', 'common', 'partition', 'half', 'fixed', 'long', 'short',
-  'double', 'unsigned', 'namespace', 'using', 'class', 'union', 'enum', 'typedef', 'template', 'this', 'resource', 'goto',
-  'inline', 'noinline', 'volatile', 'public', 'static', 'extern', 'external', 'interface', 'sizeof', 'cast', 'lowp', 'mediump',
-  'highp', 'precision', 'invariant', 'layout', 'centroid', 'in', 'out', 'inout', 'uniform', 'attribute', 'varying', 'texture',
-  'patch', 'subroutine', 'buffer', 'shared', 'coherent', 'restrict', 'readonly', 'writeonly', 'sampler', 'image', 'discard',
-]);
 
 export const glsl: CTarget = {
   name: 'GLSL',
@@ -39,7 +32,8 @@ export const glsl: CTarget = {
   privateKeyword: '',
   constKeyword: 'const',
   bindingError: 'GLSL output needs the values inlined (compile with values: "inline")',
-  reserved,
+  reserved: glslReserved,
+  reservedPattern: reservedPatterns.glsl,
 };
 
 export const printGlsl = (m: Module): string => printCModule(glsl, m);

@@ -6,16 +6,10 @@
  */
 import { printCExpr, printCModule, printCType, type CTarget } from './printC.ts';
 import type { Expr, Module, Type } from './nodes.ts';
+import { hlslReserved, reservedPatterns } from './reserved.ts';
 
 const scalar = { f32: 'float', i32: 'int', u32: 'uint', bool: 'bool' } as const;
 
-// Keywords of HLSL that are plausible identifiers.
-const reserved = new Set([
-  'point', 'line', 'triangle', 'lineadj', 'triangleadj', 'sample', 'half', 'texture', 'sampler', 'matrix', 'vector', 'string',
-  'in', 'out', 'inout', 'linear', 'centroid', 'nointerpolation', 'noperspective', 'precise', 'shared', 'groupshared', 'static',
-  'uniform', 'volatile', 'register', 'packoffset', 'pass', 'technique', 'compile', 'dword', 'snorm', 'unorm', 'row_major',
-  'column_major', 'export', 'extern', 'inline', 'namespace', 'cbuffer', 'tbuffer', 'discard', 'interface', 'class',
-]);
 
 export const hlsl: CTarget = {
   name: 'HLSL',
@@ -48,7 +42,8 @@ export const hlsl: CTarget = {
   privateKeyword: 'static ',
   constKeyword: 'static const',
   bindingError: 'HLSL output needs the values inlined (compile with values: "inline")',
-  reserved,
+  reserved: hlslReserved,
+  reservedPattern: reservedPatterns.hlsl,
 };
 
 export const printHlsl = (m: Module): string => printCModule(hlsl, m);

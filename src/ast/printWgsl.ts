@@ -4,6 +4,8 @@
  */
 import type { Decl, Expr, Intrinsic, Module, ScalarName, Stmt, Type } from './nodes.ts';
 import { assertNever } from './nodes.ts';
+import { printComment } from './comment.ts';
+import { reservedPatterns, wgslReserved } from './reserved.ts';
 import { binary } from './factory.ts';
 import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, unaryPrecedence } from './precedence.ts';
 
@@ -81,7 +83,7 @@ export function printWgslExpr(e: Expr): string {
     case 'bool':
       return e.value ? 'true' : 'false';
     case 'ident':
-      return e.name;
+      return checkName(e.name);
     case 'binary': {
       const p = binaryPrecedence[e.op];
       const side = (child: Expr, right: boolean): string => {
@@ -105,7 +107,7 @@ export function printWgslExpr(e: Expr): string {
       return `${spelling.name}(${args.map(printWgslExpr).join(', ')})`;
     }
     case 'call':
-      return `${e.callee}(${e.args.map(printWgslExpr).join(', ')})`;
+      return `${checkName(e.callee)}(${e.args.map(printWgslExpr).join(', ')})`;
     case 'construct':
       return `${printWgslType(e.type)}(${e.args.map(printWgslExpr).join(', ')})`;
     case 'bitcast':
@@ -121,14 +123,19 @@ export function printWgslExpr(e: Expr): string {
   }
 }
 
+function checkName(name: string): string {
+  if (wgslReserved.has(name) || reservedPatterns.wgsl.test(name)) throw new Error(`"${name}" is reserved in WGSL; rename it in the op`);
+  return name;
+}
+
 function printStmt(s: Stmt, depth: number, out: string[]): void {
   const pad = indentUnit.repeat(depth);
   switch (s.kind) {
     case 'let':
-      out.push(`${pad}let ${s.name} = ${printWgslExpr(s.init)};`);
+      out.push(`${pad}let ${checkName(s.name)} = ${printWgslExpr(s.init)};`);
       return;
     case 'var':
-      out.push(`${pad}var ${s.name}: ${printWgslType(s.type)} = ${printWgslExpr(s.init)};`);
+      out.push(`${pad}var ${checkName(s.name)}: ${printWgslType(s.type)} = ${printWgslExpr(s.init)};`);
       return;
     case 'assign':
       out.push(`${pad}${printWgslExpr(s.target)} = ${printWgslExpr(s.value)};`);
@@ -149,6 +156,7 @@ function printStmt(s: Stmt, depth: number, out: string[]): void {
       out.push(`${pad}${printWgslExpr(s.expr)};`);
       return;
     case 'for': {
+      checkName(s.counter);
       const one = s.type.kind === 'scalar' && s.type.name === 'u32' ? '1u' : '1';
       out.push(`${pad}for (var ${s.counter}: ${printWgslType(s.type)} = ${printWgslExpr(s.from)}; ${s.counter} < ${printWgslExpr(s.to)}; ${s.counter} = ${s.counter} + ${one}) {`);
       for (const t of s.body) printStmt(t, depth + 1, out);
@@ -156,7 +164,7 @@ function printStmt(s: Stmt, depth: number, out: string[]): void {
       return;
     }
     case 'comment':
-      for (const line of s.text.split('\n')) out.push(`${pad}// ${line}`);
+      out.push(...printComment(s.text, pad, false));
       return;
     default:
       assertNever(s);
@@ -164,39 +172,39 @@ function printStmt(s: Stmt, depth: number, out: string[]): void {
 }
 
 function docLines(doc: string | null, out: string[]): void {
-  if (doc) for (const line of doc.split('\n')) out.push(`// ${line}`);
+  if (doc) out.push(...printComment(doc, '', false));
 }
 
 function printDecl(d: Decl, out: string[]): void {
   switch (d.kind) {
     case 'fn': {
       docLines(d.doc, out);
-      const params = d.params.map((p) => `${p.name}: ${printWgslType(p.type)}`).join(', ');
+      const params = d.params.map((p) => `${checkName(p.name)}: ${printWgslType(p.type)}`).join(', ');
       const ret = d.returnType ? ` -> ${printWgslType(d.returnType)}` : '';
-      out.push(`fn ${d.name}(${params})${ret} {`);
+      out.push(`fn ${checkName(d.name)}(${params})${ret} {`);
       for (const s of d.body) printStmt(s, 1, out);
       out.push('}');
       return;
     }
     case 'struct':
-      out.push(`struct ${d.name} {`);
+      out.push(`struct ${checkName(d.name)} {`);
       for (const f of d.fields) out.push(`${indentUnit}${f.name}: ${printWgslType(f.type)},`);
       out.push('}');
       return;
     case 'const':
       docLines(d.doc, out);
-      out.push(`const ${d.name}: ${printWgslType(d.type)} = ${printWgslExpr(d.value)};`);
+      out.push(`const ${checkName(d.name)}: ${printWgslType(d.type)} = ${printWgslExpr(d.value)};`);
       return;
     case 'binding': {
       const space = d.space === 'uniform' ? 'uniform' : 'storage, read';
-      out.push(`@group(${d.group}) @binding(${d.binding}) var<${space}> ${d.name}: ${printWgslType(d.type)};`);
+      out.push(`@group(${d.group}) @binding(${d.binding}) var<${space}> ${checkName(d.name)}: ${printWgslType(d.type)};`);
       return;
     }
     case 'comment':
-      for (const line of d.text.split('\n')) out.push(`// ${line}`);
+      out.push(...printComment(d.text, '', false));
       return;
     case 'private':
-      out.push(`var<private> ${d.name}: ${printWgslType(d.type)};`);
+      out.push(`var<private> ${checkName(d.name)}: ${printWgslType(d.type)};`);
       return;
     default:
       assertNever(d);

@@ -39,11 +39,24 @@ function load(path: string | undefined, io: Io): SceneDocument | null {
     io.err(formatErrors(r.errors).split('\n').map((l) => `${path}: ${l}`).join('\n'));
     return null;
   }
+  for (const n of r.notices) io.err(`${path}: notice: ${n}`);
   return r.doc;
 }
 
-/** Runs the CLI; returns the exit code. */
+/**
+ * Runs the CLI; returns the exit code. A failure inside Isoform on a valid
+ * document is a bug: it is reported in one line (exit 3), never as a stack trace.
+ */
 export function runCli(args: readonly string[], io: Io): number {
+  try {
+    return runCommand(args, io);
+  } catch (e) {
+    io.err(`isoform: internal error: ${(e as Error).message ?? String(e)} (this is a bug in Isoform; please report it with the file)`);
+    return 3;
+  }
+}
+
+function runCommand(args: readonly string[], io: Io): number {
   const [command, ...rest] = args;
   const flags = new Set(rest.filter((a) => a.startsWith('--')));
   const valued = new Set(['--target', '--to', '--out']);

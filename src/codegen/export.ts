@@ -9,9 +9,10 @@
  *   unity      a Shader Graph Custom Function file: `SceneSdf_float` / `SceneSdf_half`
  *   wgsl       the standalone WGSL module
  */
-import { printGlsl, printHlsl, printWgsl } from '../ast/index.ts';
+import { printComment, printGlsl, printHlsl, printWgsl } from '../ast/index.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { lowerScene } from './compile.ts';
+import { nameHint } from './names.ts';
 
 export const exportTargets = ['shadertoy', 'glsl', 'hlsl', 'unity', 'wgsl'] as const;
 export type ExportTarget = (typeof exportTargets)[number];
@@ -26,14 +27,12 @@ export interface ExportedShader {
 const fmt = (x: number): string => (Number.isInteger(x) ? `${x}.0` : String(Number(x.toFixed(6))));
 const vec3 = (v: readonly number[]): string => `vec3(${v.map(fmt).join(', ')})`;
 
-/** The name for files and guards: the root node's name, or "scene". */
-function baseName(doc: SceneDocument): string {
-  const s = doc.root.name.replace(/[^A-Za-z0-9]+/g, '_').replace(/^_+|_+$/g, '').toLowerCase();
-  return s === '' || /^[0-9]/.test(s) ? 'scene' : s;
-}
+/** The name for files and guards: the root node's name as an identifier hint, or "scene". */
+const baseName = (doc: SceneDocument): string => nameHint(doc.root.name, 'scene');
 
-const banner = (doc: SceneDocument, what: string, comment = '//') =>
-  `${comment} ${doc.root.name}: ${what}, exported from Isoform (isoform-scene v${doc.version}).`;
+/** The first line: the root's name, through the target's comment printer (a name is data, never code). */
+const banner = (doc: SceneDocument, what: string, preprocessor: boolean) =>
+  printComment(`${doc.root.name}: ${what}, exported from Isoform (isoform-scene v${doc.version}).`, '', preprocessor).join('\n');
 
 function shadertoy(doc: SceneDocument): string {
   const scene = printGlsl(lowerScene(doc, { values: 'inline' }).ast);
@@ -42,7 +41,7 @@ function shadertoy(doc: SceneDocument): string {
   const distance = Math.hypot(...offset);
   const yaw = Math.atan2(offset[0]!, offset[2]!);
   const pitch = Math.asin(offset[1]! / distance);
-  return `${banner(doc, 'Shadertoy image shader (paste into the Image tab; drag to orbit)')}
+  return `${banner(doc, 'Shadertoy image shader (paste into the Image tab; drag to orbit)', true)}
 
 ${scene}
 // ---------------------------------------------------------------- view
@@ -139,12 +138,12 @@ export function exportShader(doc: SceneDocument, target: ExportTarget): Exported
     case 'glsl':
       return {
         target, fileName: `${name}.glsl`,
-        text: `${banner(doc, 'GLSL ES 3.00 scene module (sceneDistance, sceneSample)')}\n\n${printGlsl(lowerScene(doc, { values: 'inline' }).ast)}`,
+        text: `${banner(doc, 'GLSL ES 3.00 scene module (sceneDistance, sceneSample)', true)}\n\n${printGlsl(lowerScene(doc, { values: 'inline' }).ast)}`,
       };
     case 'hlsl':
       return {
         target, fileName: `${name}.hlsl`,
-        text: `${banner(doc, 'HLSL scene include (sceneDistance, sceneSample)')}\n\n${guarded(doc, printHlsl(lowerScene(doc, { values: 'inline' }).ast), 'HLSL')}`,
+        text: `${banner(doc, 'HLSL scene include (sceneDistance, sceneSample)', true)}\n\n${guarded(doc, printHlsl(lowerScene(doc, { values: 'inline' }).ast), 'HLSL')}`,
       };
     case 'unity': {
       const module = printHlsl(lowerScene(doc, { values: 'inline' }).ast);
@@ -162,13 +161,13 @@ void SceneSdf_half(half3 p, out half Distance, out half3 Color) {
 }`;
       return {
         target, fileName: `${name}_SceneSdf.hlsl`,
-        text: `${banner(doc, 'Unity Shader Graph Custom Function')}\n\n${guarded(doc, `${module}\n${entry}`, 'SCENESDF')}`,
+        text: `${banner(doc, 'Unity Shader Graph Custom Function', true)}\n\n${guarded(doc, `${module}\n${entry}`, 'SCENESDF')}`,
       };
     }
     case 'wgsl':
       return {
         target, fileName: `${name}.wgsl`,
-        text: `${banner(doc, 'WGSL scene module (sceneDistance, sceneSample)')}\n\n${printWgsl(lowerScene(doc, { values: 'inline' }).ast)}`,
+        text: `${banner(doc, 'WGSL scene module (sceneDistance, sceneSample)', false)}\n\n${printWgsl(lowerScene(doc, { values: 'inline' }).ast)}`,
       };
   }
 }

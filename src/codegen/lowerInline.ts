@@ -18,13 +18,9 @@ import { distanceForm, INNER, renameCalls } from './distanceForm.ts';
 import { FAR } from './lowerLive.ts';
 import { pickIdsOf } from './pack.ts';
 import type { Shapes } from './plan.ts';
+import { NodeNames } from './names.ts';
 
 const DEG = Math.PI / 180;
-
-function identifierPart(name: string): string {
-  const s = name.replace(/[^A-Za-z0-9]+/g, '_').replace(/^_+|_+$/g, '').toLowerCase();
-  return s === '' || /^[0-9]/.test(s) ? `node${s}` : s;
-}
 
 /**
  * A constant as it reads best: eight significant digits (beyond f32's seven)
@@ -74,15 +70,15 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes): InlineModule {
   const pickId = new Map(pickIdsOf(doc).map((id, i) => [id, i + 1]));
   const constsByNode = new Map<string, Decl[]>();
   const vecOf = (f: FieldType) => (f === 'sdf3' ? t.vec3f : t.vec2f);
+  const names = new NodeNames();
 
   const lowerNode = (n: SceneNode): string => {
     const own: Decl[] = [];
     constsByNode.set(n.id, own);
     const ty = shapes.typeOf(n);
     const op = getOp(n.kind);
-    const name = `${identifierPart(n.name)}_${n.id}`;
-    functionNames.set(n.id, name);
-    const constName = (field: string) => `${n.id}_${field.replace('.', '_')}`;
+    const name = names.of(n);
+    const constName = (field: string) => names.constant(n, field);
 
     /** `let` statements binding parameters to their named constants. */
     const paramLets = (decls: readonly ParamDecl[], values: Readonly<Record<string, unknown>>, prefix: string): Stmt[] =>
@@ -117,15 +113,15 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes): InlineModule {
     } else {
       // Children in the live module's order; those that do not fit still get functions, uncalled.
       const ordered = shapes.childGroups(n).flatMap((g) => g.members);
-      const names = ordered.map(lowerNode);
+      const childNames = ordered.map(lowerNode);
       for (const c of n.children) if (!ordered.includes(c)) lowerNode(c);
-      if (names.length === 0) {
+      if (childNames.length === 0) {
         coreD = [ret(float(FAR))];
         coreS = [ret(construct(sampleType, float(FAR), color, int(0, true), construct(t.vec2f, float(DEFAULT_ROUGHNESS), float(DEFAULT_METALNESS))))];
       } else {
         const fold = (suffix: string, type: typeof t.f32, step: (a: Expr, b: Expr) => Expr): Stmt[] => [
-          var_('s', type, call(`${names[0]}${suffix}`, ident('p'))),
-          ...names.slice(1).map((c) => assign(ident('s'), step(ident('s'), call(`${c}${suffix}`, ident('p'))))),
+          var_('s', type, call(`${childNames[0]}${suffix}`, ident('p'))),
+          ...childNames.slice(1).map((c) => assign(ident('s'), step(ident('s'), call(`${c}${suffix}`, ident('p'))))),
         ];
         coreD = [...fold('_d', t.f32, (a, b) => op.combineDistance(ctx, a, b)), ret(ident('s'))];
         const s = ident('s');
@@ -224,5 +220,10 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes): InlineModule {
     const [first, ...rest] = group as [Decl & { kind: 'const' }, ...Decl[]];
     consts.push(constDecl(first.name, first.type, first.value, `${n.name} (${getOp(n.kind).label}, ${n.id})`), ...rest);
   }
-  return { ast: module([...header, ...consts, ...helpers, ...fns, ...entry]), functionNames };
+  const ast = names.resolve(module([...header, ...consts, ...helpers, ...fns, ...entry]), (n) => n.kind.toLowerCase());
+  for (const [id, n] of byId) {
+    const fn = names.spelledFor(n);
+    if (fn !== undefined) functionNames.set(id, fn);
+  }
+  return { ast, functionNames };
 }

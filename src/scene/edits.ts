@@ -4,7 +4,8 @@
  * wrong; the old document is never modified and is kept on failure.
  */
 import { defaultParams, findParam, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
-import { checkParamValue } from './paramCheck.ts';
+import { checkParamValue, rangeProblem } from './paramCheck.ts';
+import { nameProblem } from './limits.ts';
 import { findNode, findParent, mapNode, nextNodeId } from './tree.ts';
 import { identityTransform, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
 import { validateRender } from './validate.ts';
@@ -37,7 +38,8 @@ export function setParam(doc: SceneDocument, id: string, name: string, value: Pa
 
 function checkVec3(label: string, v: Vec3): string | null {
   if (v.length !== 3 || !v.every((c) => Number.isFinite(c))) return `${label} must be 3 finite numbers`;
-  return null;
+  const problem = v.map((c) => rangeProblem(c, undefined, undefined)).find((p) => p !== null);
+  return problem ? `${label}: ${problem}` : null;
 }
 
 /** Replaces some fields of a node's transform. */
@@ -100,7 +102,11 @@ export function setHidden(doc: SceneDocument, ids: readonly string[], hidden: bo
 }
 
 export function renameNode(doc: SceneDocument, id: string, name: string): EditResult {
-  return withNode(doc, id, (n) => (name.trim() === '' ? 'A name cannot be empty' : { ...n, name: name.trim() }));
+  const trimmed = name.trim();
+  if (trimmed === '') return fail('A name cannot be empty');
+  const problem = nameProblem(trimmed);
+  if (problem) return fail(`The name ${problem}`);
+  return withNode(doc, id, (n) => ({ ...n, name: trimmed }));
 }
 
 /**

@@ -3,8 +3,11 @@
  * into version v+1. A new format version adds one step here and never edits
  * an old one.
  */
+import { MAX_ID_LENGTH, nameProblem, NUMBER_LIMIT, repairName } from './limits.ts';
+
 type Json = Record<string, unknown>;
-export type MigrationSteps = Readonly<Record<number, (doc: Json) => Json>>;
+/** A step; `note` records a change the person should hear about (a name repaired, a number clamped). */
+export type MigrationSteps = Readonly<Record<number, (doc: Json, note: (message: string) => void) => Json>>;
 
 const steps: MigrationSteps = {
   // Version 2 added the optional `hidden` flag on nodes: a version-1 node is shown, which is what its absence means.
@@ -21,7 +24,57 @@ const steps: MigrationSteps = {
     const pixels = Math.min(4, Math.max(0.01, Number((render.hitEpsilon / PIXEL_PER_DISTANCE).toPrecision(3))));
     return { ...doc, render: { ...render, hitEpsilon: pixels } };
   },
+  // Version 5 says what names and numbers may be (limits.ts): names printable and at most 200
+  // characters, ids at most 64, numbers within ±1e6. An older file that breaks this is repaired.
+  4: (doc, note) => repairLimits(doc, note),
 };
+
+const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);
+
+/** Clamps every number beyond ±NUMBER_LIMIT in a JSON value, counting them. */
+function clampNumbers(v: unknown, count: { n: number }): unknown {
+  if (typeof v === 'number') {
+    if (Math.abs(v) <= NUMBER_LIMIT || Number.isNaN(v)) return v;
+    count.n++;
+    return Math.sign(v) * NUMBER_LIMIT;
+  }
+  if (Array.isArray(v)) return v.map((x) => clampNumbers(x, count));
+  if (isObject(v)) return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, clampNumbers(x, count)]));
+  return v;
+}
+
+function repairLimits(doc: Json, note: (message: string) => void): Json {
+  const count = { n: 0 };
+  const clamped = clampNumbers(doc, count) as Json;
+  if (count.n > 0) note(`${count.n} ${count.n === 1 ? 'number was' : 'numbers were'} beyond ±${NUMBER_LIMIT} and ${count.n === 1 ? 'was' : 'were'} brought within it`);
+  let names = 0;
+  let ids = 0;
+  const used = new Set<string>();
+  const collect = (n: unknown): void => {
+    if (!isObject(n)) return;
+    if (typeof n.id === 'string') used.add(n.id);
+    if (Array.isArray(n.children)) n.children.forEach(collect);
+  };
+  collect(clamped.root);
+  let fresh = 0;
+  const freshId = (): string => {
+    do fresh++; while (used.has(`n${fresh}`));
+    used.add(`n${fresh}`);
+    return `n${fresh}`;
+  };
+  const fix = (n: unknown): unknown => {
+    if (!isObject(n)) return n;
+    const out: Json = { ...n };
+    if (typeof n.name === 'string' && nameProblem(n.name)) { out.name = repairName(n.name); names++; }
+    if (typeof n.id === 'string' && n.id.length > MAX_ID_LENGTH) { out.id = freshId(); ids++; }
+    if (Array.isArray(n.children)) out.children = n.children.map(fix);
+    return out;
+  };
+  const root = fix(clamped.root);
+  if (names > 0) note(`${names} ${names === 1 ? 'name held' : 'names held'} control characters or ran past 200 characters and ${names === 1 ? 'was' : 'were'} cleaned`);
+  if (ids > 0) note(`${ids} ${ids === 1 ? 'id was' : 'ids were'} longer than ${MAX_ID_LENGTH} characters and ${ids === 1 ? 'was' : 'were'} replaced`);
+  return { ...clamped, root };
+}
 
 /** A pixel's footprint per unit of distance in a 45 degree view 600 pixels high: 2 tan(22.5 degrees) / 600. */
 const PIXEL_PER_DISTANCE = (2 * Math.tan(Math.PI / 8)) / 600;
@@ -30,8 +83,8 @@ const PIXEL_PER_DISTANCE = (2 * Math.tan(Math.PI / 8)) / 600;
  * Runs every step from `fromVersion` up to the version the steps end at, in
  * order, and sets `version` after each; `table` is for tests.
  */
-export function migrate(doc: Json, fromVersion: number, table: MigrationSteps = steps): Json {
+export function migrate(doc: Json, fromVersion: number, table: MigrationSteps = steps, notes: string[] = []): Json {
   let out = doc;
-  for (let v = fromVersion; table[v]; v++) out = { ...table[v]!(out), version: v + 1 };
+  for (let v = fromVersion; table[v]; v++) out = { ...table[v]!(out, (m) => notes.push(m)), version: v + 1 };
   return out;
 }

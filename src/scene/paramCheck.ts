@@ -1,5 +1,6 @@
 /** Checks one parameter value against its declaration; returns a reason or null. */
 import type { ParamDecl } from '../ops/index.ts';
+import { numberRange } from './limits.ts';
 
 function isFiniteNumber(v: unknown): v is number {
   return typeof v === 'number' && Number.isFinite(v);
@@ -13,9 +14,11 @@ function describe(v: unknown): string {
   return typeof v === 'object' ? 'an object' : `a ${typeof v}`;
 }
 
-function rangeProblem(v: number, min: number | undefined, max: number | undefined): string | null {
-  if (min !== undefined && v < min) return `${v} is below the minimum ${min}`;
-  if (max !== undefined && v > max) return `${v} is above the maximum ${max}`;
+/** Within the declared range, and always within ±NUMBER_LIMIT (limits.ts). */
+function rangeProblem(v: number, declaredMin: number | undefined, declaredMax: number | undefined): string | null {
+  const [min, max] = numberRange(declaredMin, declaredMax);
+  if (v < min) return `${v} is below the minimum ${min}`;
+  if (v > max) return `${v} is above the maximum ${max}`;
   return null;
 }
 
@@ -48,4 +51,4 @@ export function checkParamValue(decl: ParamDecl, value: unknown): string | null 
   }
 }
 
-export { isFiniteNumber, describe };
+export { isFiniteNumber, describe, rangeProblem };

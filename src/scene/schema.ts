@@ -7,9 +7,14 @@
  */
 import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../ops/index.ts';
 import { CURRENT_VERSION, ENVIRONMENTS, FORMAT } from './types.ts';
+import { FORBIDDEN_NAME_CHARS, MAX_ID_LENGTH, MAX_NAME_LENGTH, numberRange } from './limits.ts';
 
 type Schema = Record<string, unknown>;
-const num = (min?: number, max?: number): Schema => ({ type: 'number', ...(min !== undefined && { minimum: min }), ...(max !== undefined && { maximum: max }) });
+/** A number: its declared range, always within ±NUMBER_LIMIT. */
+const num = (min?: number, max?: number): Schema => {
+  const [lo, hi] = numberRange(min, max);
+  return { type: 'number', minimum: lo, maximum: hi };
+};
 const vec3 = (min?: number, max?: number): Schema => ({ type: 'array', items: num(min, max), minItems: 3, maxItems: 3 });
 
 function paramSchema(p: ParamDecl): Schema {
@@ -17,7 +22,7 @@ function paramSchema(p: ParamDecl): Schema {
   switch (p.type) {
     case 'float': return { ...num(p.min, p.max), ...described };
     case 'vec3': return { ...vec3(p.min, p.max), ...described };
-    case 'int': return { type: 'integer', minimum: p.min, maximum: p.max, ...described };
+    case 'int': return { type: 'integer', minimum: numberRange(p.min, p.max)[0], maximum: numberRange(p.min, p.max)[1], ...described };
     case 'enum': return { enum: p.options.map((o) => o.value), ...described };
     case 'bool': return { type: 'boolean', ...described };
   }
@@ -68,9 +73,12 @@ export function sceneSchema(): Schema {
         additionalProperties: false,
         required: ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children'],
         properties: {
-          id: { type: 'string', pattern: '^[A-Za-z][A-Za-z0-9_]*$', description: 'Unique in the document; never changes.' },
+          id: { type: 'string', pattern: '^[A-Za-z][A-Za-z0-9_]*$', maxLength: MAX_ID_LENGTH, description: 'Unique in the document; never changes.' },
           kind: { enum: nodes.map((o) => o.kind) },
-          name: { type: 'string' },
+          name: {
+            type: 'string', maxLength: MAX_NAME_LENGTH, pattern: `^[^${FORBIDDEN_NAME_CHARS.source.slice(1, -1)}]*$`,
+            description: 'Printable text: no control characters, line or paragraph separators, bidi controls or lone surrogates.',
+          },
           transform: {
             type: 'object', additionalProperties: false, required: ['position', 'rotation', 'scale'],
             properties: { position: vec3(), rotation: vec3(), scale: num(1e-4, 1e4) },

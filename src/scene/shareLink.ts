@@ -35,7 +35,7 @@ export function shareFragment(doc: SceneDocument): ShareResult {
 }
 
 export type OpenedLink =
-  | { readonly ok: true; readonly doc: SceneDocument }
+  | { readonly ok: true; readonly doc: SceneDocument; readonly notices: readonly string[] }
   | { readonly ok: false; readonly error: string };
 
 /** Reads a `#scene=...` fragment back into a validated document. */
@@ -49,5 +49,5 @@ export function openShareFragment(fragment: string): OpenedLink {
     return { ok: false, error: 'This link\'s scene is damaged (it may have been cut short when it was copied)' };
   }
   const r = parseDocument(text);
-  return r.ok ? { ok: true, doc: r.doc } : { ok: false, error: `This link's scene is not valid: ${formatErrors(r.errors)}` };
+  return r.ok ? { ok: true, doc: r.doc, notices: r.notices } : { ok: false, error: `This link's scene is not valid: ${formatErrors(r.errors)}` };
 }

@@ -1,5 +1,5 @@
 /**
- * The scene document, format "isoform-scene" version 4 (docs/scene-format.md).
+ * The scene document, format "isoform-scene" version 5 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
  */
 import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
@@ -7,7 +7,7 @@ import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 4;
+export const CURRENT_VERSION = 5;
 
 export interface Transform {
   readonly position: Vec3;

@@ -6,7 +6,8 @@
 import { defaultParams, findParam, getModifier, getOp, isModifierKind, isOpKind, modifierKinds, opKinds } from '../ops/index.ts';
 import type { ParamDecl, ParamValue } from '../ops/index.ts';
 import { migrate } from './migrate.ts';
-import { checkParamValue, describe, isFiniteNumber } from './paramCheck.ts';
+import { checkParamValue, describe, isFiniteNumber, rangeProblem } from './paramCheck.ts';
+import { MAX_ID_LENGTH, nameProblem } from './limits.ts';
 import {
   CURRENT_VERSION, ENVIRONMENTS, FORMAT, defaultCamera, defaultRender,
   type CameraState, type Material, type ModifierEntry, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3,
@@ -18,11 +19,21 @@ export interface ValidationError {
 }
 
 export type ValidationResult =
-  | { readonly ok: true; readonly doc: SceneDocument }
+  /** `notices`: what migrating an older file changed beyond its version (names cleaned, numbers clamped). */
+  | { readonly ok: true; readonly doc: SceneDocument; readonly notices: readonly string[] }
   | { readonly ok: false; readonly errors: readonly ValidationError[] };
 
 /** Longest node chain accepted; deeper trees would overflow the shader compiler anyway. */
 export const MAX_DEPTH = 64;
+
+/**
+ * Text from the document as it appears in a message: JSON-quoted (so control
+ * characters show as escapes, never reach a terminal raw) and shortened.
+ */
+export const quote = (s: string): string => JSON.stringify(s.length > 40 ? `${s.slice(0, 40)}...` : s);
+
+/** A path step for a key: `.key` where it is a plain word, `["..."]` otherwise. */
+export const keyPath = (path: string, key: string): string => (/^[A-Za-z_][A-Za-z0-9_]{0,63}$/.test(key) ? `${path}.${key}` : `${path}[${quote(key)}]`);
 
 class Checker {
   readonly errors: ValidationError[] = [];
@@ -45,9 +56,9 @@ class Checker {
       this.fail(path, `must be a finite number, got ${describe(v)}`);
       return null;
     }
-    if (min !== undefined && v < min) this.fail(path, `${v} is below the minimum ${min}`);
-    else if (max !== undefined && v > max) this.fail(path, `${v} is above the maximum ${max}`);
-    else return v;
+    const problem = rangeProblem(v, min, max);
+    if (problem === null) return v;
+    this.fail(path, problem);
     return null;
   }
 
@@ -69,7 +80,7 @@ class Checker {
   }
 
   unknownKeys(o: Record<string, unknown>, allowed: readonly string[], path: string): void {
-    for (const k of Object.keys(o)) if (!allowed.includes(k)) this.fail(`${path}.${k}`, 'is not a known field');
+    for (const k of Object.keys(o)) if (!allowed.includes(k)) this.fail(keyPath(path, k), 'is not a known field');
   }
 }
 
@@ -109,16 +120,22 @@ function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNo
   c.unknownKeys(o, nodeFields, path);
   const id = c.string(o.id, `${path}.id`);
   if (id !== null) {
-    if (!/^[A-Za-z][A-Za-z0-9_]*$/.test(id)) c.fail(`${path}.id`, `"${id}" must start with a letter and use only letters, digits and _`);
+    if (!/^[A-Za-z][A-Za-z0-9_]*$/.test(id)) c.fail(`${path}.id`, `${quote(id)} must start with a letter and use only letters, digits and _`);
+    else if (id.length > MAX_ID_LENGTH) c.fail(`${path}.id`, `is ${id.length} characters long; an id holds at most ${MAX_ID_LENGTH}`);
     const other = c.ids.get(id);
-    if (other) c.fail(`${path}.id`, `"${id}" is already used by ${other}`);
+    if (other) c.fail(`${path}.id`, `${quote(id)} is already used by ${other}`);
     else c.ids.set(id, path);
   }
   const kind = c.string(o.kind, `${path}.kind`);
   if (kind !== null && !isOpKind(kind)) {
-    c.fail(`${path}.kind`, `unknown op kind "${kind}" (known: ${opKinds.join(', ')})`);
+    c.fail(`${path}.kind`, `unknown op kind ${quote(kind)} (known: ${opKinds.join(', ')})`);
   }
-  const name = c.string(o.name, `${path}.name`);
+  let name = c.string(o.name, `${path}.name`);
+  const badName = name === null ? null : nameProblem(name);
+  if (badName) {
+    c.fail(`${path}.name`, badName);
+    name = null;
+  }
   if (o.hidden !== undefined && typeof o.hidden !== 'boolean') c.fail(`${path}.hidden`, `must be true or false, got ${describe(o.hidden)}`);
   const transform = checkTransform(c, o.transform, `${path}.transform`);
   const material = checkMaterial(c, o.material, `${path}.material`);
@@ -136,7 +153,7 @@ function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNo
     const mkind = c.string(mo.kind, `${mpath}.kind`);
     if (mkind === null) return;
     if (!isModifierKind(mkind)) {
-      c.fail(`${mpath}.kind`, `unknown modifier kind "${mkind}" (known: ${modifierKinds.join(', ')})`);
+      c.fail(`${mpath}.kind`, `unknown modifier kind ${quote(mkind)} (known: ${modifierKinds.join(', ')})`);
       return;
     }
     const mparams = checkParams(c, mo.params ?? {}, getModifier(mkind).params, `${mpath}.params`, mkind);
@@ -174,7 +191,7 @@ function checkParams(
   for (const [pname, pvalue] of Object.entries(p)) {
     const decl = findParam({ params: decls }, pname);
     if (!decl) {
-      c.fail(`${path}.${pname}`, `is not a parameter of ${kind} (it has: ${decls.map((x) => x.name).join(', ') || 'none'})`);
+      c.fail(keyPath(path, pname), `is not a parameter of ${kind} (it has: ${decls.map((x) => x.name).join(', ') || 'none'})`);
       continue;
     }
     const problem = checkParamValue(decl, pvalue);
@@ -258,7 +275,7 @@ export function validateDocument(input: unknown): ValidationResult {
   const top = c.object(input, '$');
   if (!top) return { ok: false, errors: c.errors };
   if (top.format !== FORMAT) {
-    return { ok: false, errors: [{ path: 'format', message: `must be "${FORMAT}", got ${JSON.stringify(top.format) ?? 'nothing'}: this is not an Isoform scene` }] };
+    return { ok: false, errors: [{ path: 'format', message: `must be "${FORMAT}", got ${typeof top.format === 'string' ? quote(top.format) : describe(top.format)}: this is not an Isoform scene` }] };
   }
   const version = top.version;
   if (!Number.isInteger(version) || (version as number) < 1) {
@@ -271,8 +288,9 @@ export function validateDocument(input: unknown): ValidationResult {
     };
   }
   let migrated: Record<string, unknown>;
+  const notices: string[] = [];
   try {
-    migrated = migrate(top, version as number);
+    migrated = migrate(top, version as number, undefined, notices);
   } catch (e) {
     return { ok: false, errors: [{ path: 'version', message: `this version-${version} file could not be brought up to version ${CURRENT_VERSION}: ${(e as Error).message}` }] };
   }
@@ -281,7 +299,7 @@ export function validateDocument(input: unknown): ValidationResult {
   const camera = checkCamera(c, migrated.camera, 'camera');
   const render = checkRender(c, migrated.render, 'render');
   if (c.errors.length > 0 || !root || !camera || !render) return { ok: false, errors: c.errors };
-  return { ok: true, doc: Object.freeze({ format: FORMAT, version: CURRENT_VERSION, root, camera, render }) };
+  return { ok: true, doc: Object.freeze({ format: FORMAT, version: CURRENT_VERSION, root, camera, render }), notices };
 }
 
 /** Parses JSON text and validates it; a syntax error is reported like any other problem. */
@@ -298,6 +316,11 @@ export function parseDocument(text: string): ValidationResult {
 /** Serialises a document as stable, indented JSON. */
 export function serializeDocument(doc: SceneDocument): string {
   return `${JSON.stringify(doc, null, 2)}\n`;
+}
+
+/** What a migration repaired, as a clause for a status message ('' when nothing). */
+export function noticeText(notices: readonly string[]): string {
+  return notices.length === 0 ? '' : `. It was made by an older Isoform and repaired: ${notices.join('; ')}`;
 }
 
 /** One line per error, for CLI and UI messages. */

@@ -6,7 +6,7 @@
  * document as it was and says why. The document is "dirty" from its first
  * edit after opening or saving until the next save; leaving then asks first.
  */
-import { formatErrors, parseDocument, serializeDocument, type SceneDocument } from '../scene/index.ts';
+import { formatErrors, noticeText, parseDocument, serializeDocument, type SceneDocument } from '../scene/index.ts';
 import type { Store } from './store.ts';
 import { downloadText } from './dom.ts';
 
@@ -112,7 +112,7 @@ export class SceneFiles {
     this.handle = handle;
     this.fileName = file.name;
     this.store.load(r.doc, file.name.replace(/(\.isoform)?\.json$/i, ''), 'file');
-    this.store.say({ kind: 'info', text: `Opened ${file.name}` });
+    this.store.say({ kind: 'info', text: `Opened ${file.name}${noticeText(r.notices)}` });
     return true;
   }
 

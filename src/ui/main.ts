@@ -1,6 +1,6 @@
 /** Editor entry point. */
 import {
-  addModifier, addNode, createDefaultScene, createEmptyScene, deleteNode, duplicateNodes, formatErrors, makeNode, openShareFragment, parseDocument, renameNode, setColor, setParam,
+  addModifier, addNode, createDefaultScene, createEmptyScene, deleteNode, duplicateNodes, formatErrors, makeNode, noticeText, openShareFragment, parseDocument, renameNode, setColor, setParam,
   setTransform, SHARE_PREFIX, validateDocument,
 } from '../scene/index.ts';
 import { App } from './app.ts';
@@ -95,7 +95,7 @@ async function openSharedLink(library: DocumentLibrary | null): Promise<void> {
   }
   const previous = library?.openKey ? app.store.name : null;
   app.store.load(r.doc, 'Shared scene', 'link');
-  app.store.say({ kind: 'info', text: `Opened the scene from the link${previous ? `; your previous work is kept in Scenes as "${previous}"` : ''}` });
+  app.store.say({ kind: 'info', text: `Opened the scene from the link${previous ? `; your previous work is kept in Scenes as "${previous}"` : ''}${noticeText(r.notices)}` });
 }
 
 let scenes: ScenesDialog | null = null;

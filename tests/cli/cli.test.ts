@@ -25,7 +25,7 @@ describe('isoform validate', () => {
   it('accepts a valid scene', () => {
     const r = run('validate', file('ok.json', defaultSceneJson));
     expect(r.code).toBe(0);
-    expect(r.out).toMatch(/valid isoform-scene v4/);
+    expect(r.out).toMatch(/valid isoform-scene v5/);
   });
 
   it('lists errors with JSON paths and exits 1', () => {

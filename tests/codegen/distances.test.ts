@@ -8,6 +8,7 @@ import type { SceneDocument } from '../../src/scene/index.ts';
 import { evaluateNodes, evaluateScene } from '../helpers/gpu.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
 import { rng } from '../ops/cases.ts';
+import { smin } from '../reference/combiners.ts';
 
 type V = [number, number, number];
 const len = (v: readonly number[]) => Math.hypot(...v);
@@ -204,9 +205,27 @@ describe('smooth kernels are normalised', () => {
       const d = Math.hypot(...pts[i]![j]!) - 0.5;
       if (kernel !== 'circularGeometric') expect(s.d, `${kernel} at ${pts[i]![j]}`).toBeCloseTo(d - k, 4);
     }));
-    // The circular-geometric kernel is not a function of a - b alone: it drops by exactly k only where a = b = 0.
+    // The circular-geometric kernel is not a function of a - b alone: where a = b = 0 it drops by √2 k (Quilez's normalisation).
     const onSurface = [[0.5, 0, 0], [0, 0.5, 0], [0, 0, -0.5], [0.3, 0.4, 0]].map((p) => [p[0]! + 18, p[1]!, p[2]!]);
     const [geo] = await evaluateNodes(c.wgsl, packValues(doc, c.layout), [calls[6]!], [onSurface]);
-    geo!.forEach((s) => expect(s.d).toBeCloseTo(-k, 4));
+    geo!.forEach((s) => expect(s.d).toBeCloseTo(-Math.SQRT2 * k, 4));
+  });
+
+  it('every kernel crosses zero where a = b = k, as Quilez publishes them', async () => {
+    // Two planes x = 0 and y = 0 in a smooth union: at (k, k, 0) both children are k, and every normalised kernel gives 0.
+    const kernels = ['quadratic', 'cubic', 'quartic', 'exponential', 'root', 'circular', 'circularGeometric'];
+    const k = 0.25;
+    const doc = makeDoc({ kind: 'union', id: 'n1', children: kernels.map((kernel, i) => ({
+      kind: 'smoothUnion', id: `s${i}`, params: { k, kernel }, position: [0, 0, i * 10],
+      children: [{ kind: 'plane', id: `a${i}`, params: { normal: [1, 0, 0], height: 0 } }, { kind: 'plane', id: `b${i}`, params: { normal: [0, 1, 0], height: 0 } }],
+    })) });
+    const c = compileScene(doc, { nodeEntries: true });
+    const calls = kernels.map((_, i) => ({ fn: c.nodeEntries.get(`s${i}`)!, dim: 3 as const }));
+    const got = await evaluateNodes(c.wgsl, packValues(doc, c.layout), calls, kernels.map((_, i) => [[k, k, i * 10], [2 * k, k, i * 10]]));
+    kernels.forEach((kernel, i) => {
+      expect(got[i]![0]!.d, `${kernel} at a = b = k`).toBeCloseTo(0, 5);
+      // And it agrees with the reference form away from the crossing.
+      expect(got[i]![1]!.d, `${kernel} at a = 2k, b = k`).toBeCloseTo(smin[kernel]!(2 * k, k, k).d, 5);
+    });
   });
 });

@@ -23,7 +23,7 @@ export const smin: Record<string, (a: number, b: number, k: number) => Combined>
     return { d: 0.5 * (a + b - s), w: 0.5 * (1 - x / s) };
   },
   circularGeometric: (a, b, k) => {
-    const kk = k / (Math.SQRT2 - 1);
+    const kk = k / (1 - Math.SQRT1_2);
     const wa = Math.max(kk - a, 0), wb = Math.max(kk - b, 0);
     const d = Math.max(kk, Math.min(a, b)) - Math.hypot(wa, wb);
     const w = wa > 0 && wb > 0 ? wb / (wa + wb) : b < a ? 1 : 0;

@@ -19,11 +19,12 @@ describe('migrate', () => {
     expect(migrate(doc, 3, history)).toBe(doc);
   });
 
-  it('brings versions 1 to 3 to 4 (2 added the optional hidden flag, 3 optional render settings, 4 finishes, environments and a hit threshold in pixels), and the loader refuses versions it does not know', () => {
-    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 4, root: { id: 'n1' } });
-    for (const old of [1, 2, 3]) {
+  it('brings versions 1 to 4 to 5 (2 added the optional hidden flag, 3 optional render settings, 4 finishes, environments and a hit threshold in pixels, 5 limits on names and numbers), and the loader refuses versions it does not know', () => {
+    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 5, root: { id: 'n1' } });
+    for (const old of [1, 2, 3, 4]) {
       const r = validateDocument({ ...defaultSceneJson, version: old, render: { maxSteps: 100 }, camera: { position: [1, 2, 3], target: [0, 0, 0], fov: 40 } });
-      expect(r.ok && r.doc.version).toBe(4);
+      expect(r.ok && r.doc.version).toBe(5);
+      expect(r.ok && r.notices).toEqual([]);
       expect(r.ok && r.doc.render).toMatchObject({ maxSteps: 100, shadows: true, ambientOcclusion: true, exposure: 1 });
       expect(r.ok && r.doc.camera.projection).toBe('perspective');
     }

@@ -1,7 +1,9 @@
 /**
  * Smooth-minimum kernels from Quilez's "smooth minimum" article, each
- * normalised so k is the blend thickness: the most the result drops below
- * min(a, b), reached where a = b. Each returns vec2(distance, weight of b),
+ * normalised as he publishes them, so k is the blend thickness: every kernel
+ * gives 0 where a = b = k (two planes at right angles are filled to k from
+ * both), and all but the circular-geometric one drop by exactly k below
+ * min(a, b) where a = b (that one drops by √2 k there). Each returns vec2(distance, weight of b),
  * the weight being ∂smin/∂b, so colours blend exactly as the distance does.
  */
 import type { Requirement } from '../../ast/index.ts';
@@ -47,7 +49,7 @@ fn sminRoot(a: f32, b: f32, k0: f32) -> vec2f {
 }`),
   circularGeometric: wgslHelper('Circular-geometric smooth minimum (a true rounded fillet), k = blend thickness; y is the weight of b.', `
 fn sminCircularGeometric(a: f32, b: f32, k0: f32) -> vec2f {
-  let k: f32 = max(k0, 1e-6) * 2.414213562;
+  let k: f32 = max(k0, 1e-6) * 3.414213562;
   let w: vec2f = max(vec2f(k) - vec2f(a, b), vec2f(0.0));
   let d: f32 = max(k, min(a, b)) - length(w);
   let m: f32 = select(select(0.0, 1.0, b < a), w.y / (w.x + w.y), w.x > 0.0 && w.y > 0.0);

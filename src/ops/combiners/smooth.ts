@@ -52,11 +52,11 @@ function smoothDistance(mode: Mode) {
 /**
  * How far above the accumulated distance a child still changes a smooth
  * union, per unit of k: the polynomial kernels have h = 0 beyond it, the
- * circular-geometric one beyond k / (√2 - 1); the exponential and root
+ * circular and circular-geometric ones beyond k / (1 - √½); the exponential and root
  * kernels reach everywhere.
  */
 const reachPerK: Record<string, number | null> = {
-  quadratic: 4, cubic: 6, quartic: 16 / 3, circular: 1 / (1 - Math.SQRT1_2), circularGeometric: 1 / (Math.SQRT2 - 1), exponential: null, root: null,
+  quadratic: 4, cubic: 6, quartic: 16 / 3, circular: 1 / (1 - Math.SQRT1_2), circularGeometric: 1 / (1 - Math.SQRT1_2), exponential: null, root: null,
 };
 function smoothReach(params: ParamValues): number | null {
   const r = reachPerK[params.kernel as string];

@@ -1,0 +1,90 @@
+/**
+ * Identifiers made from a document. Every name the export module gives a
+ * node's functions and constants is built here, from the node's id, with its
+ * name only as a hint (ASCII letters and digits, lower case, capped), so no
+ * text a document holds can become code. Lowering writes a placeholder per
+ * node (`NodeNames.of`) and appends fixed suffixes (`_d`, `_shape`, `_m0`) or
+ * a constant's field (`constant`); `resolve` then picks, node by node in
+ * document order, the first spelling whose every name is free: not used by
+ * anything else in the module (helpers, parameters, locals of any op), not
+ * taken by an earlier node, and reserved in no target. A clash adds `_2`,
+ * `_3`, ... to the node's id part. So the module is collision-free by
+ * construction, and the same module prints to WGSL, GLSL and HLSL.
+ */
+import { identifiersOf, renameIdentifiers, reservedInAnyTarget, type Module } from '../ast/index.ts';
+import type { SceneNode } from '../scene/index.ts';
+
+const OPEN = '\u0001';
+const CLOSE = '\u0002';
+const PLACEHOLDER = /^\u0001(\d+)\u0002(.*)$/s;
+/** Longest hint taken from a name, and longest id part. */
+const HINT_LENGTH = 20;
+const ID_LENGTH = 24;
+
+/** A name as an identifier hint: ASCII letters and digits in lower case, words joined by one `_`. */
+export function nameHint(name: string, fallback: string): string {
+  const ascii = name.normalize('NFKD').replace(/[\u0300-\u036f]/g, '');
+  const s = ascii.replace(/[^A-Za-z0-9]+/g, '_').toLowerCase().slice(0, HINT_LENGTH).replace(/^_+|_+$/g, '');
+  if (s === '') return fallback;
+  return /^[0-9]/.test(s) ? `n${s}` : s;
+}
+
+const idPart = (id: string): string => id.replace(/_+/g, '_').slice(0, ID_LENGTH).replace(/_+$/, '') || 'n';
+
+export class NodeNames {
+  private readonly nodes: SceneNode[] = [];
+  private readonly index = new Map<SceneNode, number>();
+  private resolved: ReadonlyMap<string, string> | null = null;
+
+  /** The node's placeholder: the base of its function names (append `_d`, `_shape`, ...). */
+  of(n: SceneNode): string {
+    let i = this.index.get(n);
+    if (i === undefined) { i = this.nodes.push(n) - 1; this.index.set(n, i); }
+    return `${OPEN}${i}${CLOSE}`;
+  }
+
+  /** The placeholder of one of the node's constants (`radius`, `m0.radius`, `position`). */
+  constant(n: SceneNode, field: string): string {
+    return `${this.of(n)}:${field.replace(/\./g, '_')}`;
+  }
+
+  /** Gives every placeholder in the module its final spelling. */
+  resolve(m: Module, kindHint: (n: SceneNode) => string): Module {
+    const all = identifiersOf(m);
+    const taken = new Set<string>();
+    const byNode = new Map<number, Set<string>>();
+    for (const name of all) {
+      const hit = PLACEHOLDER.exec(name);
+      if (!hit) taken.add(name);
+      else {
+        const i = Number(hit[1]);
+        if (!byNode.has(i)) byNode.set(i, new Set());
+        byNode.get(i)!.add(hit[2]!);
+      }
+    }
+    const spelling = new Map<string, string>();
+    for (const [i, rests] of [...byNode].sort((a, b) => a[0] - b[0])) {
+      const n = this.nodes[i]!;
+      const hint = nameHint(n.name, kindHint(n));
+      const id = idPart(n.id);
+      for (let k = 1; ; k++) {
+        const tag = k === 1 ? id : `${id}_${k}`;
+        const names = [...rests].map((rest) => [rest, rest.startsWith(':') ? `${tag}_${rest.slice(1)}` : `${hint}_${tag}${rest}`] as const);
+        const free = names.every(([, s]) => !taken.has(s) && !reservedInAnyTarget(s)) && new Set(names.map(([, s]) => s)).size === names.length;
+        if (free) {
+          for (const [rest, s] of names) { taken.add(s); spelling.set(`${OPEN}${i}${CLOSE}${rest}`, s); }
+          break;
+        }
+        if (k > 10_000) throw new Error(`no free identifier for node ${n.id}`);
+      }
+    }
+    this.resolved = spelling;
+    return renameIdentifiers(m, (name) => spelling.get(name) ?? name);
+  }
+
+  /** The final name of a node's sample function, after `resolve`; undefined for a node never lowered. */
+  spelledFor(n: SceneNode): string | undefined {
+    const i = this.index.get(n);
+    return i === undefined ? undefined : this.resolved?.get(`${OPEN}${i}${CLOSE}`);
+  }
+}
