@@ -63,7 +63,7 @@ export const hlslReserved = words(`
   triangleadj TriangleStream uint uniform unorm unsigned vector vertexfragment VertexShader void volatile while
   auto catch char const_cast delete dynamic_cast enum explicit friend goto long mutable new operator private protected public
   reinterpret_cast short signed sizeof static_cast template this throw try typename union using virtual
-  lerp mul frac rsqrt
+  lerp mul frac rsqrt sampler1D sampler2D sampler3D samplerCUBE sampler_state SamplerCUBE
 `);
 
 /** Prefixes and infixes each target keeps for itself (GLSL: `gl_`, and `__` anywhere; WGSL and HLSL: a leading `__`). */

@@ -26,10 +26,17 @@ export function nameHint(name: string, fallback: string): string {
   const ascii = name.normalize('NFKD').replace(/[\u0300-\u036f]/g, '');
   const s = ascii.replace(/[^A-Za-z0-9]+/g, '_').toLowerCase().slice(0, HINT_LENGTH).replace(/^_+|_+$/g, '');
   if (s === '') return fallback;
-  return /^[0-9]/.test(s) ? `n${s}` : s;
+  return /^[0-9]/.test(s) ? `n${s}` : safeStart(s);
 }
 
-const idPart = (id: string): string => id.replace(/_+/g, '_').slice(0, ID_LENGTH).replace(/_+$/, '') || 'n';
+/**
+ * Names start with the hint or the id part, so neither may start with a
+ * reserved prefix (GLSL's `gl_`; the others' `__` and `_X` cannot occur, as
+ * both start with a letter and hold no `__`): a suffix would never cure that.
+ */
+const safeStart = (s: string): string => (/^gl(_|$)/.test(s) ? `n${s}` : s);
+
+const idPart = (id: string): string => safeStart(id.replace(/_+/g, '_').slice(0, ID_LENGTH).replace(/_+$/, '') || 'n');
 
 export class NodeNames {
   private readonly nodes: SceneNode[] = [];

@@ -12,6 +12,7 @@ import {
   FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES, meshWgsl, raymarchWgsl,
 } from './raymarchShader.ts';
 import { uploadEnvironment, type EnvironmentMap, type EnvironmentTexture } from './environment.ts';
+import { PresentationError } from './gpu.ts';
 
 /** The depth buffer the raymarch writes and reference meshes test against. */
 export const DEPTH_FORMAT: GPUTextureFormat = 'depth24plus';
@@ -285,9 +286,13 @@ export class Renderer {
   /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
   constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat, cache?: PipelineCache) {
     const context = canvas.getContext('webgpu');
-    if (!context) throw new Error('could not get a WebGPU context from the canvas');
+    if (!context) throw new PresentationError('the canvas gave no WebGPU context');
     this.context = context;
-    context.configure({ device, format, alphaMode: 'opaque' });
+    try {
+      context.configure({ device, format, alphaMode: 'opaque' });
+    } catch (e) {
+      throw new PresentationError(`configuring the canvas failed: ${(e as Error).message.replace(/\.$/, '')}`);
+    }
     this.cache = cache ?? new PipelineCache(device, format);
     this.frameBuffer = device.createBuffer({ size: FRAME_UNIFORM_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });

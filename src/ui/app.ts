@@ -11,7 +11,7 @@ import {
   countNodes, setRender, typecheckScene, valueDiagnostics, withFreshIds, type Environment, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import {
-  AO_TAPS, COST_VIEW_PRIMITIVES, loadEnvironment, Renderer, requestGpu, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
+  AO_TAPS, COST_VIEW_PRIMITIVES, loadEnvironment, Renderer, requestGpu, PresentationError, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
 } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
@@ -285,7 +285,7 @@ export class App {
     try {
       await this.attachGpu();
     } catch (e) {
-      const text = e instanceof WebGpuUnavailableError ? e.message : `WebGPU failed to start: ${(e as Error).message}`;
+      const text = e instanceof WebGpuUnavailableError || e instanceof PresentationError ? e.message : `WebGPU failed to start: ${(e as Error).message}`;
       this.showViewportMessage(text);
       return;
     }
@@ -348,11 +348,27 @@ export class App {
   private async recoverDevice(lost: Renderer, info: GPUDeviceLostInfo): Promise<void> {
     if (this.renderer !== lost) return;
     this.deviceLosses++;
-    const why = info.message || info.reason || 'no reason given';
-    try {
-      await this.attachGpu();
-    } catch (e) {
-      this.showViewportMessage(`The GPU device was lost (${why}) and a new one could not be had: ${(e as Error).message}. Your document is kept; reload the page to try again.`);
+    const why = (info.message || info.reason || 'no reason given').replace(/\.$/, '');
+    // A driver reset takes a moment: ask again with growing waits, for about four seconds in all.
+    const waits = [0, 250, 500, 1000, 2000];
+    let failure: unknown = null;
+    for (const wait of waits) {
+      if (wait > 0) await new Promise((r) => setTimeout(r, wait));
+      try {
+        await this.attachGpu();
+        failure = null;
+        break;
+      } catch (e) {
+        failure = e;
+        if (e instanceof PresentationError) break;
+      }
+    }
+    if (failure) {
+      const seconds = waits.reduce((a, b) => a + b, 0) / 1000;
+      const reason = failure instanceof PresentationError ? failure.message
+        : `Isoform asked the browser for a new one ${waits.length} times over ${seconds} seconds; the last answer: ${
+          (failure instanceof WebGpuUnavailableError ? failure.reason : (failure as Error).message).replace(/\.$/, '')}.`;
+      this.showViewportMessage(`The GPU device was lost (${why}). ${reason} Your document is kept; reload the page, or restart the browser, to try again.`);
       return;
     }
     this.resize();

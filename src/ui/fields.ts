@@ -60,8 +60,12 @@ export function numberField(o: NumberOptions): Field<number> {
     : null;
   const shell = fieldShell(o.label, id, o.help, !!o.structural, ...(slider ? [slider, input] : [input]));
   let current = o.value;
+  // The value when the person started typing: an entry that does not parse whole, or that the
+  // document refuses, puts this back, so a rejected entry leaves the document as it was.
+  let committed = o.value;
+  input.addEventListener('focus', () => { committed = current; });
 
-  const propose = (v: number, fromText: boolean): void => {
+  const propose = (v: number, fromText: boolean): string | null => {
     const problem = o.onInput(v);
     shell.showError(problem);
     if (problem === null) {
@@ -69,11 +73,20 @@ export function numberField(o: NumberOptions): Field<number> {
       if (!fromText) input.value = formatNumber(v);
       if (slider && fromText) slider.value = String(v);
     }
+    return problem;
+  };
+  const refuse = (message: string): void => {
+    if (current !== committed) propose(committed, true);
+    shell.showError(message);
   };
   input.addEventListener('input', () => {
     const r = evaluateExpression(input.value);
-    if (r.ok) propose(r.value, true);
-    else shell.showError(`"${input.value}" is not a number (${r.error})`);
+    if (!r.ok) refuse(`"${input.value}" is not a number (${r.error})`);
+    else if (!Number.isFinite(r.value)) refuse(`"${input.value}" is not a finite number`);
+    else {
+      const problem = propose(r.value, true);
+      if (problem !== null) refuse(problem);
+    }
   });
   input.addEventListener('change', () => o.onCommit());
   input.addEventListener('blur', () => {
@@ -137,18 +150,27 @@ export function vec3Field(o: Vec3Options): Field<readonly number[]> {
     'aria-label': `${o.label} ${axis}`, spellcheck: 'false',
   }));
   const shell = fieldShell(o.label, id, o.help, false, ...inputs);
+  // As in numberField: a refused entry puts back the value from before the person started typing.
+  let committed = current;
+  const refuse = (message: string): void => {
+    if (current.some((c, k) => c !== committed[k]) && o.onInput(committed) === null) current = committed;
+    shell.showError(message);
+  };
   inputs.forEach((input, i) => {
+    input.addEventListener('focus', () => { committed = [...current] as [number, number, number]; });
     input.addEventListener('input', () => {
-      const v = parseNumber(input.value);
-      if (!Number.isFinite(v)) {
-        shell.showError(`"${input.value}" is not a number`);
+      const r = evaluateExpression(input.value);
+      if (!r.ok || !Number.isFinite(r.value)) {
+        refuse(`"${input.value}" is not ${r.ok ? 'a finite number' : 'a number'}`);
         return;
       }
       const next = [...current] as [number, number, number];
-      next[i] = v;
+      next[i] = r.value;
       const problem = o.onInput(next);
-      shell.showError(problem);
-      if (problem === null) current = next;
+      if (problem === null) {
+        current = next;
+        shell.showError(null);
+      } else refuse(problem);
     });
     input.addEventListener('change', () => o.onCommit());
   });

@@ -8,6 +8,14 @@
  * link, an example, a new scene) starts a new entry, so nothing already kept
  * is overwritten; an entry that no longer validates stays as it is and is
  * reported, never replaced.
+ *
+ * One entry, one editing tab: a tab holds a Web Lock on the entry it saves
+ * into, and a second tab that opens the same entry is told so (`elsewhere`)
+ * and saves nothing until the person takes a copy. Where Web Locks are
+ * missing, every write first checks that the entry is still what this tab
+ * last read or wrote; if another tab wrote it since, this tab's work goes to a
+ * new entry ("… (copy)") and `onConflict` says so. A write that fails (the
+ * storage quota) is reported through `onError`; the document stays in memory.
  */
 import { openDB, type IDBPDatabase, type IDBPTransaction } from 'idb';
 import { parseDocument, formatErrors, serializeDocument, type SceneDocument } from '../scene/index.ts';
@@ -39,11 +47,12 @@ export interface LibraryEntry {
 
 export type Restored =
   | { readonly kind: 'none' }
-  | { readonly kind: 'restored'; readonly doc: SceneDocument; readonly name: string; readonly savedAt: number }
+  /** `elsewhere`: another tab has this entry open for editing; this one must not save into it. */
+  | { readonly kind: 'restored'; readonly doc: SceneDocument; readonly name: string; readonly savedAt: number; readonly elsewhere: boolean }
   | { readonly kind: 'unreadable'; readonly message: string; readonly name: string };
 
 export type Opened =
-  | { readonly ok: true; readonly doc: SceneDocument; readonly name: string }
+  | { readonly ok: true; readonly doc: SceneDocument; readonly name: string; readonly elsewhere: boolean }
   | { readonly ok: false; readonly error: string };
 
 const storage = {
@@ -61,6 +70,12 @@ const storage = {
     }
   },
 };
+
+interface LockManagerLike {
+  request(name: string, options: { ifAvailable: boolean }, callback: (lock: unknown) => Promise<void> | undefined): Promise<unknown>;
+}
+const locks = (): LockManagerLike | null => (navigator as unknown as { locks?: LockManagerLike }).locks ?? null;
+const lockName = (key: string) => `isoform:document:${key}`;
 
 function newKey(): string {
   const random = typeof crypto.randomUUID === 'function' ? crypto.randomUUID() : `${Math.random()}`.slice(2);
@@ -84,12 +99,21 @@ export class DocumentLibrary {
   private lastWritten: { key: string; json: string; name: string } | null = null;
   private lastThumbnailAt = 0;
   private _openKey: string | null;
+  /** The savedAt of the open entry as this tab last read or wrote it (a later one means another tab wrote it). */
+  private knownSavedAt: number | null = null;
+  private releaseLock: (() => void) | null = null;
+  /** True while another tab edits the open entry: nothing is saved. */
+  private _readOnly = false;
   /** Resolves when the last requested write is done (tests wait on it). */
   settled: Promise<void> = Promise.resolve();
   /** Draws the scene list's picture of the open document (a data URL), or null when there is none to take. */
   thumbnailer: (() => string | null) | null = null;
   /** Called after an entry is written, renamed or removed. */
   onChange: (() => void) | null = null;
+  /** Called when another tab had written the open entry, with the name of the copy this tab's work went to. */
+  onConflict: ((copyName: string) => void) | null = null;
+  /** Called when a write fails (storage full or refused), with the browser's reason. */
+  onError: ((reason: string) => void) | null = null;
 
   private constructor(private readonly db: IDBPDatabase, private readonly delayMs: number) {
     this._openKey = storage.get();
@@ -112,6 +136,42 @@ export class DocumentLibrary {
     } catch {
       return null;
     }
+  }
+
+  /** Whether this tab only shows the open entry (another tab edits it). */
+  get readOnly(): boolean {
+    return this._readOnly;
+  }
+
+  /**
+   * Holds the entry's lock while this tab edits it; false when another tab
+   * holds it. Browsers without Web Locks always get true (the write check
+   * in `flush` still keeps both tabs' work).
+   */
+  private claim(key: string): Promise<boolean> {
+    this.releaseLock?.();
+    this.releaseLock = null;
+    const manager = locks();
+    if (!manager) return Promise.resolve(true);
+    return new Promise((resolve) => {
+      manager.request(lockName(key), { ifAvailable: true }, (lock) => {
+        if (!lock) {
+          resolve(false);
+          return undefined;
+        }
+        resolve(true);
+        return new Promise<void>((release) => { this.releaseLock = release; });
+      }).catch(() => resolve(true));
+    });
+  }
+
+  /**
+   * The open entry becomes this tab's to edit, as a copy of what it shows
+   * (the read-only view's "Edit a copy"): a new entry under `name`.
+   */
+  copyOpen(doc: SceneDocument, name: string): Promise<void> {
+    this._readOnly = false;
+    return this.begin(doc, name);
   }
 
   /** The entry the open document saves into; null until its first save. */
@@ -143,7 +203,10 @@ export class DocumentLibrary {
       return { kind: 'unreadable', message: formatErrors(r.errors), name };
     }
     this.lastWritten = { key: stored.key, json: stored.json, name };
-    return { kind: 'restored', doc: r.doc, name, savedAt: stored.savedAt };
+    this.knownSavedAt = stored.savedAt;
+    const mine = await this.claim(stored.key);
+    this._readOnly = !mine;
+    return { kind: 'restored', doc: r.doc, name, savedAt: stored.savedAt, elsewhere: !mine };
   }
 
   /** Reads an entry to open it; it becomes the one the open document saves into. */
@@ -154,10 +217,15 @@ export class DocumentLibrary {
     const name = stored.name ?? stored.key;
     const r = parseDocument(stored.json);
     if (!r.ok) return { ok: false, error: `"${name}" cannot be read: ${formatErrors(r.errors)}` };
-    this.setOpen(key);
+    const mine = await this.claim(key);
+    this._readOnly = !mine;
+    // A read-only view leaves the entry this browser reopens as it was.
+    if (mine) this.setOpen(key);
+    else this._openKey = key;
     this.lastWritten = { key, json: stored.json, name };
+    this.knownSavedAt = stored.savedAt;
     this.lastThumbnailAt = stored.thumbnail ? Date.now() : 0;
-    return { ok: true, doc: r.doc, name };
+    return { ok: true, doc: r.doc, name, elsewhere: !mine };
   }
 
   /**
@@ -169,7 +237,11 @@ export class DocumentLibrary {
    */
   begin(doc: SceneDocument, name: string): Promise<void> {
     void this.flush();
-    this.setOpen(newKey());
+    this._readOnly = false;
+    const key = newKey();
+    this.setOpen(key);
+    this.knownSavedAt = null;
+    void this.claim(key);
     this.lastThumbnailAt = 0;
     this.schedule(doc, name);
     return this.flush(false);
@@ -178,7 +250,7 @@ export class DocumentLibrary {
   /** Draws a new thumbnail for the open entry (after the scene it shows is on screen). */
   updateThumbnail(): Promise<void> {
     const key = this._openKey;
-    if (!key || !this.thumbnailer) return this.settled;
+    if (!key || !this.thumbnailer || this._readOnly) return this.settled;
     void this.flush(false);
     const thumbnail = this.thumbnailer();
     if (!thumbnail) return this.settled;
@@ -194,7 +266,11 @@ export class DocumentLibrary {
 
   /** Schedules a save of the open document (debounced). */
   schedule(doc: SceneDocument, name: string): void {
-    if (!this._openKey) this.setOpen(newKey());
+    if (this._readOnly) return;
+    if (!this._openKey) {
+      this.setOpen(newKey());
+      this.knownSavedAt = null;
+    }
     this.pending = { key: this._openKey!, doc, name };
     if (this.timer) clearTimeout(this.timer);
     this.timer = setTimeout(() => void this.flush(), this.delayMs);
@@ -219,9 +295,28 @@ export class DocumentLibrary {
     const thumbnail = withThumbnail && now - this.lastThumbnailAt > 3000 ? this.thumbnailer?.() ?? null : null;
     if (thumbnail) this.lastThumbnailAt = now;
     this.settled = this.settled.then(async () => {
-      const old = (await this.db.get(STORE, p.key)) as StoredDocument | undefined;
-      const record: StoredDocument = { key: p.key, name: p.name, json, savedAt: now, thumbnail: thumbnail ?? old?.thumbnail ?? null };
-      await this.db.put(STORE, record);
+      let key = p.key;
+      let name = p.name;
+      let old = (await this.db.get(STORE, key)) as StoredDocument | undefined;
+      if (old && old.savedAt !== this.knownSavedAt && key === this._openKey) {
+        // Another tab wrote this entry since this tab read it: keep both, this tab's as a copy.
+        key = newKey();
+        name = `${p.name} (copy)`;
+        old = undefined;
+        this.setOpen(key);
+        void this.claim(key);
+        this.onConflict?.(name);
+      }
+      const record: StoredDocument = { key, name, json, savedAt: now, thumbnail: thumbnail ?? old?.thumbnail ?? null };
+      try {
+        await this.db.put(STORE, record);
+      } catch (e) {
+        this.lastWritten = null;
+        const error = e as DOMException;
+        this.onError?.(error.name === 'QuotaExceededError' ? 'the browser\'s storage for this site is full' : `${error.name ?? 'Error'}: ${error.message}`);
+        return;
+      }
+      if (key === this._openKey) this.knownSavedAt = now;
       this.onChange?.();
     }).then(() => undefined, () => undefined);
     return this.settled;
@@ -235,6 +330,7 @@ export class DocumentLibrary {
     if (!stored) return;
     await this.db.put(STORE, { ...stored, name: trimmed });
     if (this.lastWritten?.key === key) this.lastWritten = { ...this.lastWritten, name: trimmed };
+    if (key === this._openKey) this.knownSavedAt = stored.savedAt;
     this.onChange?.();
   }
 

@@ -1,9 +1,10 @@
 /** Editor entry point. */
 import {
   addModifier, addNode, createDefaultScene, createEmptyScene, deleteNode, duplicateNodes, formatErrors, makeNode, noticeText, openShareFragment, parseDocument, renameNode, setColor, setParam,
-  setTransform, SHARE_PREFIX, validateDocument,
+  serializeDocument, setTransform, SHARE_PREFIX, validateDocument, type SceneDocument,
 } from '../scene/index.ts';
 import { App } from './app.ts';
+import { h, downloadText } from './dom.ts';
 import { DocumentLibrary } from './library.ts';
 import { fetchExample, ScenesDialog } from './scenes.ts';
 import { startOffline } from './offline.ts';
@@ -25,6 +26,40 @@ const app = new App({
   message: q('.viewport-message'),
 }, createDefaultScene());
 
+const READ_ONLY_REASON = 'This scene is open in another tab, so it is read-only here: choose "Edit a copy" to change it';
+
+/**
+ * The bar over the viewport of a tab that shows a scene another tab edits:
+ * it says so and offers a copy to edit. Gone once another document is opened.
+ */
+function showReadOnlyBar(library: DocumentLibrary): void {
+  document.querySelector('.read-only-bar')?.remove();
+  const copy = h('button', { type: 'button', class: 'primary' }, 'Edit a copy');
+  const bar = h('div', { class: 'read-only-bar', role: 'status' },
+    h('span', {}, 'This scene is open in another tab. You are viewing it read-only; nothing you do here is saved over it.'), copy);
+  copy.addEventListener('click', () => {
+    const name = `${app.store.name} (copy)`;
+    const doc = app.store.doc;
+    bar.remove();
+    app.store.load(doc, name, 'library');
+    void library.copyOpen(doc, name);
+    app.store.say({ kind: 'info', text: `Editing a copy, "${name}"; the other tab keeps the original` });
+  });
+  document.querySelector('.viewport')?.prepend(bar);
+  const off = app.store.subscribe((e) => {
+    if (e === 'opened' && !app.store.readOnly) {
+      bar.remove();
+      off();
+    }
+  });
+}
+
+function openReadOnly(library: DocumentLibrary, doc: SceneDocument, name: string): void {
+  app.store.load(doc, name, 'library');
+  app.store.setReadOnly(READ_ONLY_REASON);
+  showReadOnlyBar(library);
+}
+
 /**
  * Brings back the document that was open last (if any), then keeps every
  * document in the library: the open one saves into its entry on each change,
@@ -38,7 +73,8 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
     openEntry: async (key) => {
       if (!library) return;
       const r = await library.load(key);
-      if (r.ok) app.store.load(r.doc, r.name, 'library');
+      if (r.ok && r.elsewhere) openReadOnly(library, r.doc, r.name);
+      else if (r.ok) app.store.load(r.doc, r.name, 'library');
       else app.store.say({ kind: 'error', text: `${r.error}. The open document is unchanged.` });
     },
     openExample: async (ex) => {
@@ -66,11 +102,24 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
     return null;
   }
   const r = await library.restore();
-  if (r.kind === 'restored') app.store.load(r.doc, r.name, 'library');
+  if (r.kind === 'restored' && r.elsewhere) openReadOnly(library, r.doc, r.name);
+  else if (r.kind === 'restored') app.store.load(r.doc, r.name, 'library');
   else if (r.kind === 'unreadable') {
     app.store.say({ kind: 'error', text: `The autosaved scene "${r.name}" could not be read: ${r.message}. It is kept, unchanged, in Scenes; starting from the default scene.` });
   }
   library.thumbnailer = () => app.thumbnail();
+  library.onConflict = (copyName) => {
+    app.store.rename(copyName);
+    app.store.say({ kind: 'error', text: `This scene was changed in another tab since this one opened it. Nothing was overwritten: your changes here are kept as "${copyName}".` });
+  };
+  library.onError = (reason) => {
+    const keep = h('button', { type: 'button' }, 'Download the scene');
+    keep.addEventListener('click', () => downloadText(`${app.store.name.replace(/[^A-Za-z0-9 _-]+/g, '').trim() || 'scene'}.json`, serializeDocument(app.store.doc), 'application/json'));
+    app.store.say({ kind: 'error', text: `Autosave failed (${reason}). Your work is still here in this tab; download it to keep it.` });
+    document.querySelector('.autosave-failed')?.remove();
+    const bar = h('div', { class: 'read-only-bar autosave-failed', role: 'alert' }, h('span', {}, `Autosave failed: ${reason}.`), keep);
+    document.querySelector('.viewport')?.prepend(bar);
+  };
   app.store.subscribe((e) => {
     if (e === 'opened') {
       if (app.store.source !== 'library') void library.begin(app.store.doc, app.store.name);

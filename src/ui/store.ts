@@ -33,6 +33,7 @@ export class Store {
   private _name: string;
   private _source: OpenSource;
   private _solo: readonly string[] = [];
+  private _readOnly: string | null = null;
 
   constructor(doc: SceneDocument, name = 'Untitled scene') {
     this._doc = doc;
@@ -50,9 +51,29 @@ export class Store {
     return this._source;
   }
 
+  /**
+   * Why the document cannot be changed here (it is open for editing in
+   * another tab), or null. Set by the document library; cleared when another
+   * document is opened.
+   */
+  get readOnly(): string | null {
+    return this._readOnly;
+  }
+
+  setReadOnly(reason: string | null): void {
+    this._readOnly = reason;
+    this.emit('name');
+  }
+
+  private refused(): boolean {
+    if (this._readOnly === null) return false;
+    this.say({ kind: 'error', text: this._readOnly });
+    return true;
+  }
+
   rename(name: string): void {
     const trimmed = name.trim();
-    if (!trimmed || trimmed === this._name) return;
+    if (!trimmed || trimmed === this._name || this.refused()) return;
     this._name = trimmed;
     this.emit('name');
   }
@@ -97,6 +118,7 @@ export class Store {
    * one undo step. Returns the error message when the edit is refused.
    */
   apply(label: string, edit: (doc: SceneDocument) => EditResult, key: string | null = null): string | null {
+    if (this.refused()) return this._readOnly;
     const result = edit(this._doc);
     if (!result.ok) {
       this.say({ kind: 'error', text: `${label}: ${result.error}` });
@@ -117,6 +139,7 @@ export class Store {
   }
 
   undo(): void {
+    if (this.refused()) return;
     const r = undo(this.history, this._doc);
     if (!r) return;
     this.history = r.history;
@@ -124,6 +147,7 @@ export class Store {
   }
 
   redo(): void {
+    if (this.refused()) return;
     const r = redo(this.history, this._doc);
     if (!r) return;
     this.history = r.history;
@@ -152,6 +176,7 @@ export class Store {
     this._doc = doc;
     this._name = name.trim() || 'Untitled scene';
     this._source = source;
+    this._readOnly = null;
     this.emit('opened');
     this.emit('document');
     this.emit('name');

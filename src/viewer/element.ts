@@ -20,7 +20,7 @@
 import { prepareScene, type CompiledScene } from '../codegen/live.ts';
 import { findParam, getOp } from '../ops/index.ts';
 import {
-  DEBUG_VIEWS, loadEnvironment, PipelineCache, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type Gpu,
+  DEBUG_VIEWS, loadEnvironment, PipelineCache, PresentationError, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type Gpu,
 } from '../renderer/index.ts';
 import {
   findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
@@ -338,7 +338,7 @@ export class IsoformViewer extends HTMLElement {
       const checked = validateDocument(json);
       if (!checked.ok) throw new ViewerError('invalid', `the scene is not valid: ${formatErrors(checked.errors)}`);
       const { gpu, cache } = await sharedGpu().catch((e: unknown) => {
-        throw new ViewerError('webgpu', e instanceof WebGpuUnavailableError ? e.message : `WebGPU failed to start: ${(e as Error).message}`);
+        throw new ViewerError('webgpu', e instanceof WebGpuUnavailableError || e instanceof PresentationError ? e.message : `WebGPU failed to start: ${(e as Error).message}`);
       });
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;

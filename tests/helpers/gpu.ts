@@ -55,7 +55,7 @@ async function open(api: Api): Promise<Session> {
   return { browser, page, server };
 }
 
-function page(api: Api = 'webgpu'): Promise<Page> {
+export function page(api: Api = 'webgpu'): Promise<Page> {
   let s = sessions.get(api);
   if (!s) { s = open(api); sessions.set(api, s); }
   return s.then((x) => x.page);

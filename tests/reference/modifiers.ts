@@ -25,12 +25,15 @@ export const modifiers: Record<string, Ref> = {
   twist: (f, p, q) => {
     const a = n(q, 'amount') * DEG * p[1]!;
     const c = Math.cos(a), s = Math.sin(a);
-    return f([c * p[0]! - s * p[2]!, p[1]!, s * p[0]! + c * p[2]!]);
+    const d = f([c * p[0]! - s * p[2]!, p[1]!, s * p[0]! + c * p[2]!]);
+    const g = Math.abs(n(q, 'amount') * DEG) * (Math.hypot(p[0]!, p[2]!) + Math.abs(d));
+    return (d * 2) / (g + Math.sqrt(g * g + 4));
   },
   bend: (f, p, q) => {
     const a = n(q, 'amount') * DEG * p[0]!;
     const c = Math.cos(a), s = Math.sin(a);
-    return f([c * p[0]! - s * p[1]!, s * p[0]! + c * p[1]!, p[2]!]);
+    const d = f([c * p[0]! - s * p[1]!, s * p[0]! + c * p[1]!, p[2]!]);
+    return d / (1 + Math.abs(n(q, 'amount') * DEG) * (Math.hypot(p[0]!, p[1]!) + Math.abs(d)));
   },
   repeat: (f, p, q) => {
     const s = v(q, 'period');
