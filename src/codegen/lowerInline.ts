@@ -12,11 +12,11 @@ import {
   parseFunctions, ret, RequirementSet, sub, types as t, var_, assign,
   type Decl, type Expr, type Module, type Stmt,
 } from '../ast/index.ts';
-import { getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
+import { extentOf, getModifier, getOp, sampleStruct, sampleType, type EmitContext, type FieldType, type ParamDecl } from '../ops/index.ts';
 import { DEFAULT_METALNESS, DEFAULT_ROUGHNESS, finishOf, walk, type SceneDocument, type SceneNode } from '../scene/index.ts';
 import { distanceForm, INNER, renameCalls } from './distanceForm.ts';
 import { FAR } from './lowerLive.ts';
-import { pickIdsOf } from './pack.ts';
+import { Bounds, pickIdsOf } from './pack.ts';
 import type { Shapes } from './plan.ts';
 import { NodeNames } from './names.ts';
 
@@ -71,6 +71,7 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes): InlineModule {
   const constsByNode = new Map<string, Decl[]>();
   const vecOf = (f: FieldType) => (f === 'sdf3' ? t.vec3f : t.vec2f);
   const names = new NodeNames();
+  const bounds = new Bounds(shapes);
 
   const lowerNode = (n: SceneNode): string => {
     const own: Decl[] = [];
@@ -174,10 +175,18 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes): InlineModule {
     fns.push(fnDecl(`${name}_shape_d`, [param('p', vecOf(ty.core))], t.f32, [...lets, ...coreD], `${doc}: its own field, distance`));
     fns.push(fnDecl(`${name}_shape`, [param('p', vecOf(ty.core))], sampleType, [...lets, ...coreS], `${doc}: its own field`));
     let innerD = `${name}_shape_d`, innerS = `${name}_shape`;
-    for (const m of ty.modifiers) {
+    for (const [j, m] of ty.modifiers.entries()) {
       const entry = n.modifiers[m.index]!;
       const mod = getModifier(entry.kind);
       const mlets = paramLets(mod.params, entry.params, `m${m.index}.`);
+      if (mod.readsExtent) {
+        // The box its result lies in, from the document's values (as the live module packs it).
+        const e = extentOf(bounds.afterModifier(n, j));
+        for (const [key, v] of [['extentMin', e.min], ['extentMax', e.max]] as const) {
+          own.push(constDecl(constName(`m${m.index}.${key}`), t.vec3f, constLiteral('vec3', v), null));
+          mlets.push(let_(key, t.vec3f, ident(constName(`m${m.index}.${key}`))));
+        }
+      }
       const source = mod.emit({
         dim: m.input === 'sdf3' ? 3 : 2,
         inner: INNER,

@@ -4,7 +4,7 @@
  * group's static slots and extras, and the pruning grids of pruned unions.
  * Runs on every value edit; never changes the code.
  */
-import { getModifier, getOp, type Aabb, type PrimitiveOp } from '../ops/index.ts';
+import { extentOf, getModifier, getOp, type Aabb, type PrimitiveOp } from '../ops/index.ts';
 import { finishOf, shownScene, walk, type SceneDocument, type SceneNode } from '../scene/index.ts';
 import {
   applyFrame2, applyFrame3, boxToAnchor, compose2, compose3, frame2Of, frame3Of, identity2, identity3, quatConjugate, unapplyFrame3,
@@ -80,6 +80,18 @@ export class Bounds {
     return out;
   }
 
+  /** A node's bounds in its own frame after modifier `stack` positions 0..j of its checked stack. */
+  afterModifier(n: SceneNode, j: number): Aabb | null {
+    const op = getOp(n.kind);
+    const ty = this.shapes.typeOf(n);
+    let b = op.category === 'combiner' ? op.bounds(n.params, ty.children.map((c) => this.inParent(c))) : op.bounds(n.params);
+    for (const m of ty.modifiers.slice(0, j + 1)) {
+      const entry = n.modifiers[m.index]!;
+      b = getModifier(entry.kind).bounds(entry.params, finite(b));
+    }
+    return finite(b);
+  }
+
   /** A node's bounds in its parent's frame. */
   inParent(n: SceneNode): Aabb | null {
     const b = this.local(n);
@@ -153,8 +165,13 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
       else if (f.key === FRAME_SCALE) v = s;
       else if (f.key.startsWith('m') && /^m\d+\./.test(f.key)) {
         const dot = f.key.indexOf('.');
-        const entry = n.modifiers[ty.modifiers[Number(f.key.slice(1, dot))]!.index]!;
-        v = entry.params[f.key.slice(dot + 1)] as number | readonly number[];
+        const j = Number(f.key.slice(1, dot));
+        const entry = n.modifiers[ty.modifiers[j]!.index]!;
+        const name = f.key.slice(dot + 1);
+        if (name === 'extentMin' || name === 'extentMax') {
+          const e = extentOf(bounds.afterModifier(n, j));
+          v = name === 'extentMin' ? e.min : e.max;
+        } else v = entry.params[name] as number | readonly number[];
       } else v = n.params[f.key] as number | readonly number[];
       const k = f.scaled ? s : 1;
       if (typeof v === 'number') f32[at] = v * k;

@@ -37,6 +37,9 @@
 import { getModifier, getOp, type CombinerOp, type ModifierKind, type OpDecl, type ParamDecl, type ParamValues } from '../ops/index.ts';
 import { typecheckScene, type NodeTyping, type SceneDocument, type SceneNode, type SceneTyping } from '../scene/index.ts';
 
+/** The values a modifier that `readsExtent` gets beside its parameters: its result's box. */
+export const EXTENT_KEYS = ['extentMin', 'extentMax'] as const;
+
 /** Most static slots a group gets; its other members are read in a loop. */
 export const STATIC_MAX = 8;
 /** A union of at least this many children is pruned by region (codegen/grid.ts). */
@@ -301,9 +304,11 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
       items.push({ key: p.name, size: p.type === 'vec3' ? 3 : 1, scaled: scaleParams && p.unit === 'length' });
     }
     modifiers.forEach((m, j) => {
-      for (const p of getModifier(m.kind).params) {
+      const mod = getModifier(m.kind);
+      for (const p of mod.params) {
         if (!p.structural) items.push({ key: `m${j}.${p.name}`, size: p.type === 'vec3' ? 3 : 1, scaled: false });
       }
+      if (mod.readsExtent) for (const key of EXTENT_KEYS) items.push({ key: `m${j}.${key}`, size: 3, scaled: false });
     });
     const packed = packFields(items, slot);
     slot += packed.slots;

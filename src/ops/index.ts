@@ -4,3 +4,4 @@ export * from './registry.ts';
 export { sampleStruct, sampleType } from './sample.ts';
 export { wgslHelper } from './helper.ts';
 export * from './handles.ts';
+export { extentOf, EXTENT_UNBOUNDED } from './modifiers/define.ts';

@@ -211,6 +211,12 @@ export interface ModifierOp {
   readonly emit: (ctx: ModifierEmitContext) => string;
   /** Bounds of the result from the input's bounds (null = unbounded). */
   readonly bounds: (params: ParamValues, inner: Aabb | null) => Aabb | null;
+  /**
+   * The wrapper reads `extentMin` and `extentMax` (vec3f): the box `bounds` gives its result, in
+   * its own frame, computed from the document's values like a parameter (±EXTENT_UNBOUNDED where
+   * there is none). Distance bounds use it far from the shape, where the box is the nearer bound.
+   */
+  readonly readsExtent?: true;
   /** Problems with runtime values that make the result meaningless (a zero period). */
   readonly check?: (params: ParamValues) => string | null;
 }

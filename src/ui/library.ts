@@ -72,7 +72,7 @@ const storage = {
 };
 
 interface LockManagerLike {
-  request(name: string, options: { ifAvailable: boolean }, callback: (lock: unknown) => Promise<void> | undefined): Promise<unknown>;
+  request(name: string, options: { ifAvailable?: boolean; signal?: AbortSignal }, callback: (lock: unknown) => Promise<void> | undefined): Promise<unknown>;
 }
 const locks = (): LockManagerLike | null => (navigator as unknown as { locks?: LockManagerLike }).locks ?? null;
 const lockName = (key: string) => `isoform:document:${key}`;
@@ -148,20 +148,22 @@ export class DocumentLibrary {
    * holds it. Browsers without Web Locks always get true (the write check
    * in `flush` still keeps both tabs' work).
    */
-  private claim(key: string): Promise<boolean> {
+  private claim(key: string, waitMs = 0): Promise<boolean> {
     this.releaseLock?.();
     this.releaseLock = null;
     const manager = locks();
     if (!manager) return Promise.resolve(true);
+    // `waitMs`: a tab that was just closed or reloaded lets go of its lock a moment after the new page asks.
+    const options = waitMs > 0 ? { signal: AbortSignal.timeout(waitMs) } : { ifAvailable: true };
     return new Promise((resolve) => {
-      manager.request(lockName(key), { ifAvailable: true }, (lock) => {
+      manager.request(lockName(key), options, (lock) => {
         if (!lock) {
           resolve(false);
           return undefined;
         }
         resolve(true);
         return new Promise<void>((release) => { this.releaseLock = release; });
-      }).catch(() => resolve(true));
+      }).catch((e: Error) => resolve(e.name !== 'TimeoutError' && e.name !== 'AbortError'));
     });
   }
 
@@ -204,7 +206,7 @@ export class DocumentLibrary {
     }
     this.lastWritten = { key: stored.key, json: stored.json, name };
     this.knownSavedAt = stored.savedAt;
-    const mine = await this.claim(stored.key);
+    const mine = await this.claim(stored.key, 1500);
     this._readOnly = !mine;
     return { kind: 'restored', doc: r.doc, name, savedAt: stored.savedAt, elsewhere: !mine };
   }
@@ -217,7 +219,7 @@ export class DocumentLibrary {
     const name = stored.name ?? stored.key;
     const r = parseDocument(stored.json);
     if (!r.ok) return { ok: false, error: `"${name}" cannot be read: ${formatErrors(r.errors)}` };
-    const mine = await this.claim(key);
+    const mine = await this.claim(key, 300);
     this._readOnly = !mine;
     // A read-only view leaves the entry this browser reopens as it was.
     if (mine) this.setOpen(key);
@@ -268,8 +270,10 @@ export class DocumentLibrary {
   schedule(doc: SceneDocument, name: string): void {
     if (this._readOnly) return;
     if (!this._openKey) {
-      this.setOpen(newKey());
+      const key = newKey();
+      this.setOpen(key);
       this.knownSavedAt = null;
+      void this.claim(key);
     }
     this.pending = { key: this._openKey!, doc, name };
     if (this.timer) clearTimeout(this.timer);

@@ -9,7 +9,7 @@ import {
 } from '../../src/ops/index.ts';
 import type { NodeSpec } from '../helpers/scenes.ts';
 import { combiners } from '../reference/combiners.ts';
-import { modifiers, type Field } from '../reference/modifiers.ts';
+import { modifiers, withExtent, type Field } from '../reference/modifiers.ts';
 import { primitives3d } from '../reference/primitives3d.ts';
 import { shapes2d } from '../reference/shapes2d.ts';
 import { boxDist, type V2, type V3 } from '../reference/vec.ts';
@@ -164,6 +164,7 @@ export function kernelCases(): OpCase[] {
 // axis for the polar one), a rectangle in 2D.
 const inner3: V3 = [0.15, 0.05, -0.05];
 const inner3Size: V3 = [0.3, 0.25, 0.2];
+const innerBox3: Aabb = { min: [inner3[0] - inner3Size[0], inner3[1] - inner3Size[1], inner3[2] - inner3Size[2]], max: [inner3[0] + inner3Size[0], inner3[1] + inner3Size[1], inner3[2] + inner3Size[2]] };
 const inner2: V2 = [0.1, 0.05];
 const inner2Size: V2 = [0.3, 0.2];
 const field3: Field = (p) => boxDist([p[0]! - inner3[0], p[1]! - inner3[1], p[2]! - inner3[2]], inner3Size);
@@ -191,7 +192,7 @@ export function modifierCases(): OpCase[] {
         out.push({
           label: `${kind} #${i}`, kind, params, dim: 3,
           node: { kind: 'union', id: id(), modifiers: [{ kind, params }], children: [child] },
-          reference: (p) => ref(inner, [...p], params),
+          reference: (p) => ref(inner, [...p], withExtent(kind, params, polar ? null : innerBox3)),
           region: around(mod.bounds(params, { min: [-0.6, -0.6, -0.6], max: [0.8, 0.6, 0.6] }), 3),
         });
       }
@@ -231,7 +232,7 @@ export function modifierClaimCases(): OpCase[] {
     return {
       label: `${kind} (defaults)`, kind, params, dim: 3,
       node: { kind: 'union', id: id(), modifiers: [{ kind, params }], children: [child] },
-      reference: (p) => ref(inner, [...p], params),
+      reference: (p) => ref(inner, [...p], withExtent(kind, params, innerBox)),
       region: around(mod.bounds(params, innerBox), 3),
       innerBounds: innerBox,
     };

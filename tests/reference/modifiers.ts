@@ -1,5 +1,5 @@
 /** CPU references for the modifiers: each wraps an inner field (a function of a 2D or 3D point). */
-import type { ParamValues } from '../../src/ops/index.ts';
+import { extentOf, getModifier, isModifierKind, type Aabb, type ParamValues } from '../../src/ops/index.ts';
 import { DEG, type Vn } from './vec.ts';
 import { fbm } from './noise.ts';
 
@@ -7,6 +7,22 @@ export type Field = (p: Vn) => number;
 type Ref = (inner: Field, p: Vn, q: ParamValues) => number;
 const n = (q: ParamValues, k: string) => q[k] as number;
 const v = (q: ParamValues, k: string) => q[k] as unknown as number[];
+
+/**
+ * The bound a modifier that reads its extent adds (twist, bend): outside its box, the larger of
+ * the field and the distance to the box. `q.extentMin` / `q.extentMax` are that box (see withExtent).
+ */
+function boxed(d: number, p: Vn, q: ParamValues): number {
+  const lo = v(q, 'extentMin'), hi = v(q, 'extentMax');
+  const far = Math.hypot(...p.map((x, i) => Math.max(lo[i]! - x, x - hi[i]!, 0)));
+  return far > 0 ? Math.max(d, far) : d;
+}
+
+/** The radius about an axis that the extent's box reaches (its corners' largest, in the two other axes). */
+const reach = (q: ParamValues, a: number, b: number): number => {
+  const lo = v(q, 'extentMin'), hi = v(q, 'extentMax');
+  return Math.hypot(Math.max(Math.abs(lo[a]!), Math.abs(hi[a]!)), Math.max(Math.abs(lo[b]!), Math.abs(hi[b]!)));
+};
 
 export const modifiers: Record<string, Ref> = {
   round: (f, p, q) => f(p) - n(q, 'radius'),
@@ -26,14 +42,16 @@ export const modifiers: Record<string, Ref> = {
     const a = n(q, 'amount') * DEG * p[1]!;
     const c = Math.cos(a), s = Math.sin(a);
     const d = f([c * p[0]! - s * p[2]!, p[1]!, s * p[0]! + c * p[2]!]);
-    const g = Math.abs(n(q, 'amount') * DEG) * (Math.hypot(p[0]!, p[2]!) + Math.abs(d));
-    return (d * 2) / (g + Math.sqrt(g * g + 4));
+    const r = Math.hypot(p[0]!, p[2]!);
+    const g = Math.abs(n(q, 'amount') * DEG) * Math.min(r + Math.abs(d), Math.max(r, reach(q, 0, 2)));
+    return boxed((d * 2) / (g + Math.sqrt(g * g + 4)), p, q);
   },
   bend: (f, p, q) => {
     const a = n(q, 'amount') * DEG * p[0]!;
     const c = Math.cos(a), s = Math.sin(a);
     const d = f([c * p[0]! - s * p[1]!, s * p[0]! + c * p[1]!, p[2]!]);
-    return d / (1 + Math.abs(n(q, 'amount') * DEG) * (Math.hypot(p[0]!, p[1]!) + Math.abs(d)));
+    const r = Math.hypot(p[0]!, p[1]!);
+    return boxed(d / (1 + Math.abs(n(q, 'amount') * DEG) * Math.min(r + Math.abs(d), Math.max(r, reach(q, 0, 1)))), p, q);
   },
   repeat: (f, p, q) => {
     const s = v(q, 'period');
@@ -76,3 +94,12 @@ export const modifiers: Record<string, Ref> = {
   },
   revolve: (f, p, q) => f([Math.hypot(p[0]!, p[2]!) - n(q, 'offset'), p[1]!]),
 };
+
+/** A modifier's parameters with the extent it reads (as the shader gets it), for an input of these bounds. */
+export function withExtent(kind: string, params: ParamValues, inner: Aabb | null): ParamValues {
+  if (!isModifierKind(kind)) return params;
+  const mod = getModifier(kind);
+  if (!mod.readsExtent) return params;
+  const e = extentOf(mod.bounds(params, inner));
+  return { ...params, extentMin: e.min, extentMax: e.max } as unknown as ParamValues;
+}

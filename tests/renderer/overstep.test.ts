@@ -9,7 +9,7 @@ import { compileScene, packValues } from '../../src/codegen/index.ts';
 import { createDefaultScene, mapNode, type SceneDocument, type SceneNode } from '../../src/scene/index.ts';
 import { renderPicture } from '../helpers/gpu.ts';
 import { frameUniforms } from '../helpers/render.ts';
-import { modifiers } from '../reference/modifiers.ts';
+import { modifiers, withExtent } from '../reference/modifiers.ts';
 import { checkBound, checkLipschitz, surfaceSamples, randomIn, type F } from '../ops/fieldChecks.ts';
 import { rng } from '../ops/cases.ts';
 
@@ -53,7 +53,8 @@ describe('twist and bend are safe to march', () => {
     const region = { min: [-1.6, -1.4, -1.6] as [number, number, number], max: [1.6, 1.8, 1.6] as [number, number, number] };
     const problems: string[] = [];
     for (const [kind, amount] of [['twist', 90], ['twist', 360], ['bend', 60], ['bend', 180]] as const) {
-      const f: F = (p) => modifiers[kind]!(box, [...p], { amount });
+      const q = withExtent(kind, { amount }, { min: [0.3, -0.3, -0.2], max: [0.9, 0.7, 0.2] });
+      const f: F = (p) => modifiers[kind]!(box, [...p], q);
       const samples = surfaceSamples(f, region, 3, 2500, 11);
       const r = rng(12);
       const queries = Array.from({ length: 150 }, () => randomIn(region, 3, r));

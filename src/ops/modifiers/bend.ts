@@ -1,5 +1,5 @@
 import { numberParam } from '../params.ts';
-import { modifier, only3d } from './define.ts';
+import { aroundZ, modifier, only3d } from './define.ts';
 
 export const bend = modifier({
   kind: 'bend',
@@ -19,7 +19,18 @@ export const bend = modifier({
     let c: f32 = cos(a);
     let s: f32 = sin(a);
     var res: Sample = ${ctx.inner}(vec3f(c * p.x - s * p.y, s * p.x + c * p.y, p.z));
-    res.d = res.d / (1.0 + abs(amount * 0.01745329252) * (length(p.xy) + abs(res.d)));
+    // As for twist: the radius about Z on the way to the surface stays below the smaller of
+    // |p.xy| + |d| and the larger of |p.xy| and the radius the result reaches (its box).
+    let r: f32 = length(p.xy);
+    let reach: f32 = length(max(abs(extentMin.xy), abs(extentMax.xy)));
+    res.d = res.d / (1.0 + abs(amount * 0.01745329252) * min(r + abs(res.d), max(r, reach)));
+    // Outside its box the distance to the box is a bound too, and far from the axis the better one.
+    let outside: vec3f = max(max(extentMin - p, p - extentMax), vec3f(0.0));
+    let far: f32 = length(outside);
+    res.d = select(res.d, max(res.d, far), far > 0.0);
     return res;`,
-  bounds: () => null,
+  // The bend turns each point about Z, so it keeps the distance from the Z axis: the result lies
+  // in the disc the input's XY extent sweeps, between the same Z planes.
+  bounds: (_p, b) => aroundZ(b),
+  readsExtent: true,
 });

@@ -26,4 +26,22 @@ export function aroundY(b: Aabb | null): Aabb | null {
   return { min: [-r, b.min[1], -r], max: [r, b.max[1], r] };
 }
 
+/** The box swept by turning `b` about Z: the XY extent becomes a disc, Z stays. */
+export function aroundZ(b: Aabb | null): Aabb | null {
+  if (!b) return null;
+  const r = Math.hypot(Math.max(Math.abs(b.min[0]), Math.abs(b.max[0])), Math.max(Math.abs(b.min[1]), Math.abs(b.max[1])));
+  return { min: [-r, -r, b.min[2]], max: [r, r, b.max[2]] };
+}
+
+/** What `extentMin` / `extentMax` hold on an axis without bounds. */
+export const EXTENT_UNBOUNDED = 1e30;
+
+/** The extent a modifier reads (`readsExtent`), from its result's bounds. */
+export function extentOf(b: Aabb | null): { min: [number, number, number]; max: [number, number, number] } {
+  const U = EXTENT_UNBOUNDED;
+  if (!b) return { min: [-U, -U, -U], max: [U, U, U] };
+  const c = (x: number) => (Number.isFinite(x) ? Math.max(-U, Math.min(U, x)) : Math.sign(x) * U);
+  return { min: b.min.map(c) as [number, number, number], max: b.max.map(c) as [number, number, number] };
+}
+
 export const modifier = (m: ModifierOp): ModifierOp => m;

@@ -19,8 +19,17 @@ export const twist = modifier({
     let c: f32 = cos(a);
     let s: f32 = sin(a);
     var res: Sample = ${ctx.inner}(vec3f(c * p.x - s * p.z, p.y, s * p.x + c * p.z));
-    let g: f32 = abs(amount * 0.01745329252) * (length(p.xz) + abs(res.d));
+    // On the way to the nearest surface the radius stays below |p.xz| + |d|, and below the larger of
+    // |p.xz| and the radius the result reaches (its box): the stretch is taken at the smaller.
+    let r: f32 = length(p.xz);
+    let reach: f32 = length(max(abs(extentMin.xz), abs(extentMax.xz)));
+    let g: f32 = abs(amount * 0.01745329252) * min(r + abs(res.d), max(r, reach));
     res.d = res.d * 2.0 / (g + sqrt(g * g + 4.0));
+    // Outside its box the distance to the box is a bound too, and far from the axis the better one.
+    let outside: vec3f = max(max(extentMin - p, p - extentMax), vec3f(0.0));
+    let far: f32 = length(outside);
+    res.d = select(res.d, max(res.d, far), far > 0.0);
     return res;`,
   bounds: (_p, b) => aroundY(b),
+  readsExtent: true,
 });
