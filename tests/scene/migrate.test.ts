@@ -34,7 +34,7 @@ describe('migrate', () => {
     expect(v3.ok && v3.doc.render.environment).toBe('sky');
     const tiny = validateDocument({ ...defaultSceneJson, version: 3, render: { hitEpsilon: 1e-7 } });
     expect(tiny.ok && tiny.doc.render.hitEpsilon).toBe(0.01);
-    for (const [version, message] of [[5, /version 5, made by a newer Isoform; this one reads versions up to 4/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
+    for (const [version, message] of [[6, /version 6, made by a newer Isoform; this one reads versions up to 5/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
       const r = validateDocument({ ...defaultSceneJson, version });
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.errors).toEqual([{ path: 'version', message: expect.stringMatching(message) }]);
