@@ -87,7 +87,15 @@ export const modifiers: Record<string, Ref> = {
   },
   scale: (f, p, q) => f(p.map((x) => x / n(q, 'factor'))) * n(q, 'factor'),
   invert: (f, p) => -f(p),
-  displace: (f, p, q) => f(p) + n(q, 'amplitude') * fbm(p as [number, number, number], n(q, 'frequency'), n(q, 'octaves'), q.noise as string),
+  displace: (f, p, q) => {
+    const value = q.noise === 'value';
+    const a = n(q, 'amplitude'), o = n(q, 'octaves');
+    const base = f(p);
+    const d = base + a * fbm(p as [number, number, number], n(q, 'frequency'), o, q.noise as string);
+    const bounded = d / (1 + a * o * n(q, 'frequency') * (value ? 3 : 6));
+    const push = a * Number(((value ? 1 : 1.2) * 2 * (1 - 0.5 ** o)).toFixed(4));
+    return d > 0 ? Math.max(bounded, base - push) : Math.min(bounded, base + push);
+  },
   extrude: (f, p, q) => {
     const w = [f([p[0]!, p[1]!]), Math.abs(p[2]!) - n(q, 'halfHeight')];
     return Math.min(Math.max(w[0]!, w[1]!), 0) + Math.hypot(Math.max(w[0]!, 0), Math.max(w[1]!, 0));

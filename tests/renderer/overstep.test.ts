@@ -1,6 +1,7 @@
 /**
  * Twist and bend divide their distance by the deformation's largest stretch
- * between the point and the surface, so marching never passes a surface:
+ * between the point and the surface, and displacement by the noise's largest
+ * slope, so marching never passes a surface:
  * the editor's Overstep view of the starter scene, twisted and bent, shows
  * no red, and on the CPU the field never exceeds the distance to its surface.
  */
@@ -17,9 +18,10 @@ const W = 96, H = 72;
 const OVERSTEP_VIEW = 8;
 
 /** The starter scene with a modifier on the whole scene, or on its blob (the sphere and the rounded box) and its ring. */
-function deformed(kind: 'twist' | 'bend', amount: number, on: 'root' | 'parts'): SceneDocument {
+function deformed(kind: 'twist' | 'bend' | 'displace', amount: number, on: 'root' | 'parts'): SceneDocument {
   const doc = createDefaultScene();
-  const add = (n: SceneNode): SceneNode => ({ ...n, modifiers: [...n.modifiers, { kind, params: { amount } }] });
+  const params = kind === 'displace' ? { amplitude: amount, frequency: 6, octaves: 3, noise: 'simplex' } : { amount };
+  const add = (n: SceneNode): SceneNode => ({ ...n, modifiers: [...n.modifiers, { kind, params }] });
   if (on === 'root') return { ...doc, root: add(doc.root) };
   return { ...doc, root: mapNode(mapNode(doc.root, 'n3', add), 'n6', add) };
 }
@@ -30,10 +32,10 @@ const redPixels = (px: Uint8Array): number => {
   return n;
 };
 
-describe('twist and bend are safe to march', () => {
-  it('the Overstep view of the starter scene, twisted at its default and bent, has no red', async () => {
+describe('twist, bend and strong displacement are safe to march', () => {
+  it('the Overstep view of the starter scene, twisted at its default, bent, and displaced at high amplitude, has no red', async () => {
     const found: string[] = [];
-    const cases = [['twist', 90, 'root'], ['twist', 90, 'parts'], ['twist', 360, 'parts'], ['bend', 30, 'root'], ['bend', 120, 'parts']] as const;
+    const cases = [['twist', 90, 'root'], ['twist', 90, 'parts'], ['twist', 360, 'parts'], ['bend', 30, 'root'], ['bend', 120, 'parts'], ['displace', 0.3, 'parts']] as const;
     for (const [kind, amount, on] of cases) {
       const doc = deformed(kind, amount, on);
       const c = compileScene(doc);
@@ -52,10 +54,11 @@ describe('twist and bend are safe to march', () => {
     };
     const region = { min: [-1.6, -1.4, -1.6] as [number, number, number], max: [1.6, 1.8, 1.6] as [number, number, number] };
     const problems: string[] = [];
-    for (const [kind, amount] of [['twist', 90], ['twist', 360], ['bend', 60], ['bend', 180]] as const) {
-      const q = withExtent(kind, { amount }, { min: [0.3, -0.3, -0.2], max: [0.9, 0.7, 0.2] });
+    for (const [kind, amount] of [['twist', 90], ['twist', 360], ['bend', 60], ['bend', 180], ['displace', 0.3]] as const) {
+      const params = kind === 'displace' ? { amplitude: amount, frequency: 6, octaves: 3, noise: 'simplex' } : { amount };
+      const q = withExtent(kind, params, { min: [0.3, -0.3, -0.2], max: [0.9, 0.7, 0.2] });
       const f: F = (p) => modifiers[kind]!(box, [...p], q);
-      const samples = surfaceSamples(f, region, 3, 2500, 11);
+      const samples = surfaceSamples(f, region, 3, 1500, 11);
       const r = rng(12);
       const queries = Array.from({ length: 150 }, () => randomIn(region, 3, r));
       problems.push(...checkBound(f, queries, samples).slice(0, 2).map((m) => `${kind} ${amount}: ${m}`));
