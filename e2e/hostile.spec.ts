@@ -149,3 +149,16 @@ test('a full storage quota is reported, the work stays in the tab, and a downloa
   const radius = await page.evaluate(() => (window as unknown as { __isoform: { doc: Doc } }).__isoform.doc.root.children.find((c) => c.name === 'Blob')!.children.find((c) => c.name === 'Ball')!.params.radius);
   expect(radius).toBe(0.4);
 });
+
+test('a device lost again right after it was restored is not retried forever: the view says presenting fails', async ({ page }) => {
+  await openEditor(page);
+  const lose = () => page.evaluate(() => (window as unknown as { __isoform: { app: { loseDevice(): void } } }).__isoform.app.loseDevice());
+  await lose();
+  await expect(page.locator('.diagnostics')).toContainText('the view was restored on a new one');
+  await idle(page);
+  await lose();
+  const message = page.locator('.viewport-message');
+  await expect(message).toContainText('lost again');
+  await expect(message).toContainText('cannot present it on this system');
+  expect(await page.evaluate(() => (window as unknown as { __isoform: { app: { deviceLosses: number } } }).__isoform.app.deviceLosses)).toBe(2);
+});

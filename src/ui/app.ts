@@ -30,6 +30,8 @@ import { Store } from './store.ts';
 import { Toolbar } from './toolbar.ts';
 import { ViewportCamera } from './viewport.ts';
 import { lightHandle, sliceAxis, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewHandles.ts';
+/** A device lost again this soon after it was attached is not a passing reset (see recoverDevice). */
+const REPEATED_LOSS_MS = 5000;
 
 export interface AppElements {
   readonly toolbar: HTMLElement;
@@ -319,8 +321,10 @@ export class App {
     await this.renderer?.whenBuilt();
   }
 
-  /** Devices lost so far (each one recovered from). */
+  /** Devices lost so far. */
   deviceLosses = 0;
+  /** When the current device was attached (performance.now()). */
+  private attachedAt = 0;
 
   /** Gets a device and makes a renderer on it; a lost device is replaced the same way. */
   private async attachGpu(): Promise<void> {
@@ -335,6 +339,7 @@ export class App {
     };
     renderer.paused = document.hidden;
     this.renderer = renderer;
+    this.attachedAt = performance.now();
     this.environmentShown = null;
     this.diagnostics.setStatus(gpu.adapterInfo);
     void gpu.device.lost.then((info) => this.recoverDevice(renderer, info));
@@ -349,6 +354,23 @@ export class App {
     if (this.renderer !== lost) return;
     this.deviceLosses++;
     const why = (info.message || info.reason || 'no reason given').replace(/\.$/, '');
+    // Lost again within seconds of being restored (or of starting): not a passing driver reset. Where a
+    // new device can still be had, computing works and showing does not (Chromium with ANGLE on a Vulkan
+    // without a surface extension loses the device at a canvas's first present): say so, and stop.
+    const soon = performance.now() - this.attachedAt < REPEATED_LOSS_MS;
+    if (soon && this.deviceLosses > 1) {
+      let computes = false;
+      try {
+        (await requestGpu()).device.destroy();
+        computes = true;
+      } catch {
+        computes = false;
+      }
+      this.showViewportMessage(computes
+        ? `The GPU device was lost again (${why}) right after it was restored, ${this.deviceLosses} times in all. WebGPU computes here but this browser cannot present it on this system, so the view stays empty; the panels, exports and the command line still work. Another browser, or Chromium without --use-angle=vulkan, may show it.`
+        : `The GPU device was lost again (${why}) right after it was restored, and no new one can be had. Your document is kept; reload the page, or restart the browser, to try again.`);
+      return;
+    }
     // A driver reset takes a moment: ask again with growing waits, for about four seconds in all.
     const waits = [0, 250, 500, 1000, 2000];
     let failure: unknown = null;

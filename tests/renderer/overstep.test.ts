@@ -7,6 +7,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
+import type { ParamValue } from '../../src/ops/index.ts';
 import { createDefaultScene, mapNode, type SceneDocument, type SceneNode } from '../../src/scene/index.ts';
 import { renderPicture } from '../helpers/gpu.ts';
 import { frameUniforms } from '../helpers/render.ts';
@@ -20,7 +21,7 @@ const OVERSTEP_VIEW = 8;
 /** The starter scene with a modifier on the whole scene, or on its blob (the sphere and the rounded box) and its ring. */
 function deformed(kind: 'twist' | 'bend' | 'displace', amount: number, on: 'root' | 'parts'): SceneDocument {
   const doc = createDefaultScene();
-  const params = kind === 'displace' ? { amplitude: amount, frequency: 6, octaves: 3, noise: 'simplex' } : { amount };
+  const params: Record<string, ParamValue> = kind === 'displace' ? { amplitude: amount, frequency: 6, octaves: 3, noise: 'simplex' } : { amount };
   const add = (n: SceneNode): SceneNode => ({ ...n, modifiers: [...n.modifiers, { kind, params }] });
   if (on === 'root') return { ...doc, root: add(doc.root) };
   return { ...doc, root: mapNode(mapNode(doc.root, 'n3', add), 'n6', add) };
@@ -55,7 +56,7 @@ describe('twist, bend and strong displacement are safe to march', () => {
     const region = { min: [-1.6, -1.4, -1.6] as [number, number, number], max: [1.6, 1.8, 1.6] as [number, number, number] };
     const problems: string[] = [];
     for (const [kind, amount] of [['twist', 90], ['twist', 360], ['bend', 60], ['bend', 180], ['displace', 0.3]] as const) {
-      const params = kind === 'displace' ? { amplitude: amount, frequency: 6, octaves: 3, noise: 'simplex' } : { amount };
+      const params: Record<string, ParamValue> = kind === 'displace' ? { amplitude: amount, frequency: 6, octaves: 3, noise: 'simplex' } : { amount };
       const q = withExtent(kind, params, { min: [0.3, -0.3, -0.2], max: [0.9, 0.7, 0.2] });
       const f: F = (p) => modifiers[kind]!(box, [...p], q);
       const samples = surfaceSamples(f, region, 3, 1500, 11);
