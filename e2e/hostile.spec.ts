@@ -104,6 +104,11 @@ test('two tabs on one scene: the second is told, shows it read-only, and a copy 
   await expect(second.locator('.diagnostics')).toContainText('read-only here');
   const radius = (p: Page) => p.evaluate(() => (window as unknown as { __isoform: { doc: Doc } }).__isoform.doc.root.children.find((c) => c.name === 'Blob')!.children.find((c) => c.name === 'Ball')!.params.radius);
   expect(await radius(second)).toBe(0.31);
+  // The read-only view follows what the editing tab saves.
+  await first.getByLabel('Radius', { exact: true }).fill('0.32');
+  await first.evaluate(() => (window as unknown as { __isoform: { flushAutosave(): Promise<void> } }).__isoform.flushAutosave());
+  await expect.poll(() => radius(second)).toBe(0.32);
+  await expect(bar).toContainText('This scene is open in another tab');
 
   await clickVisible(second, bar.getByRole('button', { name: 'Edit a copy' }));
   await expect(bar).toHaveCount(0);
@@ -118,6 +123,24 @@ test('two tabs on one scene: the second is told, shows it read-only, and a copy 
   await clickVisible(first, first.getByRole('button', { name: 'Scenes' }));
   await expect(first.getByRole('list', { name: 'Your scenes' }).getByRole('listitem')).toContainText([/Untitled scene.*open/, /Untitled scene \(copy\)/]);
   expect(await radius(first)).toBe(0.33);
+});
+
+test('when the editing tab closes, a read-only tab on its scene may edit it, with the latest saved work', async ({ context }) => {
+  const first = await context.newPage();
+  await openEditor(first);
+  await selectInOutliner(first, 'Ball');
+  await first.getByLabel('Radius', { exact: true }).fill('0.27');
+  await first.evaluate(() => (window as unknown as { __isoform: { flushAutosave(): Promise<void> } }).__isoform.flushAutosave());
+  const second = await context.newPage();
+  await openEditor(second);
+  await expect(second.locator('.read-only-bar')).toBeVisible();
+  await first.close({ runBeforeUnload: true });
+  await expect(second.locator('.read-only-bar')).toHaveCount(0);
+  await expect(second.locator('.diagnostics')).toContainText('you can edit it here now');
+  await selectInOutliner(second, 'Ball');
+  await expect(second.getByLabel('Radius', { exact: true })).toHaveValue('0.27');
+  await second.getByLabel('Radius', { exact: true }).fill('0.28');
+  await expect(second.locator('.diagnostics')).not.toContainText('read-only');
 });
 
 test('a lost device that cannot come back says what was tried, once', async ({ page }) => {

@@ -76,6 +76,7 @@ interface LockManagerLike {
 }
 const locks = (): LockManagerLike | null => (navigator as unknown as { locks?: LockManagerLike }).locks ?? null;
 const lockName = (key: string) => `isoform:document:${key}`;
+const CHANNEL = 'isoform:library';
 
 function newKey(): string {
   const random = typeof crypto.randomUUID === 'function' ? crypto.randomUUID() : `${Math.random()}`.slice(2);
@@ -120,6 +121,47 @@ export class DocumentLibrary {
     const flush = () => void this.flush(false);
     window.addEventListener('pagehide', flush);
     document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
+    // Tabs tell each other what they wrote, so a read-only view follows the tab that edits.
+    this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(CHANNEL) : null;
+    this.channel?.addEventListener('message', (e: MessageEvent<{ key?: string }>) => {
+      if (this._readOnly && e.data?.key === this._openKey) void this.readBack(e.data.key, (doc, name) => this.onChangedElsewhere?.(doc, name));
+    });
+  }
+
+  private readonly channel: BroadcastChannel | null;
+  private stopWaiting: (() => void) | null = null;
+  /** Read-only view: the editing tab saved the entry; here is what it holds now. */
+  onChangedElsewhere: ((doc: SceneDocument, name: string) => void) | null = null;
+  /** Read-only view: the editing tab let go of the entry (closed, or opened another); this tab edits it now. */
+  onFreed: ((doc: SceneDocument, name: string) => void) | null = null;
+
+  private async readBack(key: string, then: (doc: SceneDocument, name: string) => void): Promise<void> {
+    const stored = (await this.db.get(STORE, key)) as StoredDocument | undefined;
+    if (!stored) return;
+    const r = parseDocument(stored.json);
+    if (!r.ok || key !== this._openKey) return;
+    this.lastWritten = { key, json: stored.json, name: stored.name ?? key };
+    this.knownSavedAt = stored.savedAt;
+    then(r.doc, stored.name ?? key);
+  }
+
+  /** While read-only, waits for the editing tab to let go of the entry, then takes it over. */
+  private waitForRelease(key: string): void {
+    const manager = locks();
+    if (!manager) return;
+    this.stopWaiting?.();
+    const abort = new AbortController();
+    this.stopWaiting = () => abort.abort();
+    manager.request(lockName(key), { signal: abort.signal }, (lock) => {
+      if (!lock || !this._readOnly || this._openKey !== key) return undefined;
+      this._readOnly = false;
+      this.stopWaiting = null;
+      void this.readBack(key, (doc, name) => {
+        this.setOpen(key);
+        this.onFreed?.(doc, name);
+      });
+      return new Promise<void>((release) => { this.releaseLock = release; });
+    }).catch(() => undefined);
   }
 
   /** Opens the database; null when the browser offers no IndexedDB (private modes, some embeds). */
@@ -208,12 +250,15 @@ export class DocumentLibrary {
     this.knownSavedAt = stored.savedAt;
     const mine = await this.claim(stored.key, 1500);
     this._readOnly = !mine;
+    if (!mine) this.waitForRelease(stored.key);
     return { kind: 'restored', doc: r.doc, name, savedAt: stored.savedAt, elsewhere: !mine };
   }
 
   /** Reads an entry to open it; it becomes the one the open document saves into. */
   async load(key: string): Promise<Opened> {
     await this.flush();
+    this.stopWaiting?.();
+    this.stopWaiting = null;
     const stored = (await this.db.get(STORE, key)) as StoredDocument | undefined;
     if (!stored) return { ok: false, error: 'That scene is no longer stored here (deleted in another tab?)' };
     const name = stored.name ?? stored.key;
@@ -221,6 +266,7 @@ export class DocumentLibrary {
     if (!r.ok) return { ok: false, error: `"${name}" cannot be read: ${formatErrors(r.errors)}` };
     const mine = await this.claim(key, 300);
     this._readOnly = !mine;
+    if (!mine) this.waitForRelease(key);
     // A read-only view leaves the entry this browser reopens as it was.
     if (mine) this.setOpen(key);
     else this._openKey = key;
@@ -240,6 +286,8 @@ export class DocumentLibrary {
   begin(doc: SceneDocument, name: string): Promise<void> {
     void this.flush();
     this._readOnly = false;
+    this.stopWaiting?.();
+    this.stopWaiting = null;
     const key = newKey();
     this.setOpen(key);
     this.knownSavedAt = null;
@@ -321,6 +369,7 @@ export class DocumentLibrary {
         return;
       }
       if (key === this._openKey) this.knownSavedAt = now;
+      this.channel?.postMessage({ key });
       this.onChange?.();
     }).then(() => undefined, () => undefined);
     return this.settled;

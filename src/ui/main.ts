@@ -108,6 +108,13 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
     app.store.say({ kind: 'error', text: `The autosaved scene "${r.name}" could not be read: ${r.message}. It is kept, unchanged, in Scenes; starting from the default scene.` });
   }
   library.thumbnailer = () => app.thumbnail();
+  library.onChangedElsewhere = (doc, name) => {
+    if (app.store.readOnly) openReadOnly(library, doc, name);
+  };
+  library.onFreed = (doc, name) => {
+    app.store.load(doc, name, 'library');
+    app.store.say({ kind: 'info', text: `The other tab let go of "${name}": you can edit it here now` });
+  };
   library.onConflict = (copyName) => {
     app.store.rename(copyName);
     app.store.say({ kind: 'error', text: `This scene was changed in another tab since this one opened it. Nothing was overwritten: your changes here are kept as "${copyName}".` });
