@@ -9,4 +9,5 @@ export { printGlsl, printGlslExpr, printGlslType } from './printGlsl.ts';
 export { printHlsl, printHlslExpr, printHlslType } from './printHlsl.ts';
 export { renameIdentifiers, identifiersOf } from './rename.ts';
 export { commentLines, printComment, LINE_BREAKS } from './comment.ts';
-export { glslReserved, hlslReserved, wgslReserved, reservedInAnyTarget, reservedPatterns, MAX_IDENTIFIER_LENGTH } from './reserved.ts';
+export { printJs } from './printJs.ts';
+export { glslReserved, hlslReserved, jsReserved, wgslReserved, reservedInAnyTarget, reservedPatterns, MAX_IDENTIFIER_LENGTH } from './reserved.ts';

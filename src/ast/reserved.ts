@@ -66,6 +66,14 @@ export const hlslReserved = words(`
   lerp mul frac rsqrt sampler1D sampler2D sampler3D samplerCUBE sampler_state SamplerCUBE
 `);
 
+/** JavaScript (ECMAScript reserved words, strict-mode ones, and the globals a printed module uses). */
+export const jsReserved = words(`
+  break case catch class const continue debugger default delete do else enum export extends false finally for function if
+  import in instanceof new null return super switch this throw true try typeof var void while with yield let static
+  implements interface package private protected public await arguments eval undefined NaN Infinity Math Number Array
+  Object Boolean
+`);
+
 /** Prefixes and infixes each target keeps for itself (GLSL: `gl_`, and `__` anywhere; WGSL and HLSL: a leading `__`). */
 export const reservedPatterns: Readonly<Record<'wgsl' | 'glsl' | 'hlsl', RegExp>> = {
   wgsl: /^__|^_$/,
@@ -75,7 +83,7 @@ export const reservedPatterns: Readonly<Record<'wgsl' | 'glsl' | 'hlsl', RegExp>
 
 /** Whether any target reserves the name, by word or by pattern. */
 export function reservedInAnyTarget(name: string): boolean {
-  return wgslReserved.has(name) || glslReserved.has(name) || hlslReserved.has(name)
+  return wgslReserved.has(name) || glslReserved.has(name) || hlslReserved.has(name) || jsReserved.has(name)
     || Object.values(reservedPatterns).some((r) => r.test(name));
 }
 

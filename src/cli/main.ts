@@ -1,19 +1,19 @@
 /**
  * The `isoform` command: validate and compile scenes without a browser.
  *   isoform validate <scene.json>
- *   isoform compile <scene.json> [--target wgsl|glsl|hlsl] [--inline-values]
+ *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
  *   isoform ops [--json]
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { printGlsl, printHlsl } from '../ast/index.ts';
-import { compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
+import { compileJs, compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
 
 const usage = `usage:
   isoform validate <scene.json>
-  isoform compile <scene.json> [--target wgsl|glsl|hlsl] [--inline-values]
+  isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
   isoform ops [--json]`;
 
@@ -76,8 +76,8 @@ function runCommand(args: readonly string[], io: Io): number {
     case 'compile': {
       const ti = rest.indexOf('--target');
       const target = ti >= 0 ? rest[ti + 1] : 'wgsl';
-      if (target !== 'wgsl' && target !== 'glsl' && target !== 'hlsl') {
-        io.err(`unknown target "${target}": choose wgsl, glsl or hlsl`);
+      if (target !== 'wgsl' && target !== 'glsl' && target !== 'hlsl' && target !== 'js') {
+        io.err(`unknown target ${JSON.stringify(target ?? '')}: choose wgsl, glsl, hlsl or js`);
         return 2;
       }
       const unknown = [...flags].filter((f) => f !== '--target' && f !== '--inline-values');
@@ -87,7 +87,10 @@ function runCommand(args: readonly string[], io: Io): number {
       }
       const doc = load(positional[0], io);
       if (!doc) return 1;
-      if (target === 'wgsl') {
+      if (target === 'js') {
+        // An ES module exporting sceneDistance([x, y, z]) and sceneSample([x, y, z]), values inlined.
+        io.out(compileJs(doc).trimEnd());
+      } else if (target === 'wgsl') {
         io.out(compileScene(doc, { values: flags.has('--inline-values') ? 'inline' : 'buffer' }).wgsl.trimEnd());
       } else {
         // GLSL and HLSL modules stand alone: their values are always named constants.

@@ -2,6 +2,7 @@
  * Codegen's public surface: document -> { AST, plan, layout } -> WGSL text,
  * and the values packed for a program.
  */
+import { printJs } from '../ast/index.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { lowerScene, type CompileOptions } from './compile.ts';
 import { printScene, type CompiledScene } from './live.ts';
@@ -19,3 +20,12 @@ export function compileScene(doc: SceneDocument, options: CompileOptions = {}): 
 }
 
 export { exportShader, exportTargets, type ExportedShader, type ExportTarget } from './export.ts';
+
+/**
+ * The scene as a JavaScript ES module (values inlined), exporting
+ * `sceneDistance(p)` and `sceneSample(p)` with `p` an array [x, y, z]: the
+ * field on the CPU, in f32 as the GPU computes it (src/ast/printJs.ts).
+ */
+export function compileJs(doc: SceneDocument): string {
+  return printJs(lowerScene(doc, { values: 'inline' }).ast);
+}

@@ -1,6 +1,7 @@
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { runCli } from '../../src/cli/main.ts';
 import { defaultSceneJson } from '../../src/scene/index.ts';
@@ -99,6 +100,16 @@ describe('isoform compile', () => {
     expect(readFileSync(out, 'utf8')).toContain('void SceneSdf_float(float3 p, out float Distance, out float3 Color)');
     expect(run('export', p, '--to', 'msl').code).toBe(2);
     expect(run('export', p).err).toMatch(/missing --to <target>: choose shadertoy, glsl, hlsl, unity, wgsl/);
+  });
+
+  it('prints a JavaScript module that node accepts and that computes the distance', async () => {
+    const r = run('compile', file('js.json', defaultSceneJson), '--target', 'js');
+    expect(r.code).toBe(0);
+    const out = join(dir, 'scene.mjs');
+    writeFileSync(out, r.out);
+    const m = (await import(pathToFileURL(out).href)) as { sceneDistance(p: number[]): number };
+    // The ground plane is at height 0: a point 2 above it and far from the shapes is 2 away.
+    expect(m.sceneDistance([20, 2, 20])).toBeCloseTo(2, 5);
   });
 
   it('refuses unknown targets and options', () => {
