@@ -57,6 +57,41 @@ const $u32 = (x) => (x < 0 ? 0 : Math.min(Math.trunc(x), 4294967295)) >>> 0;
 const $i32 = (x) => (Number.isFinite(x) ? Math.trunc(x) | 0 : 0);
 `;
 
+/**
+ * Helpers of a known size, generated: `$add3vs(a, b)` adds scalar b to vec3 a, `$max2vv`, `$clamp3vss`,
+ * `$dot3`, `$mmv3` (mat3 x vec3), `$sw2(v, i, j)` (a swizzle). No closures and no loops: the JIT
+ * inlines them, which the generic `$map` forms above cannot be.
+ */
+function sized(): string {
+  const out: string[] = [];
+  const idx = (n: number) => Array.from({ length: n }, (_, i) => i);
+  const at = (shape: string, k: number, name: string, i: number) => (shape[k] === 'v' ? `${name}[${i}]` : name);
+  const shapes = (arity: number): string[] => (arity === 1 ? ['v'] : arity === 2 ? ['vv', 'vs', 'sv'] : ['vvv', 'vvs', 'vsv', 'vss', 'svv', 'svs', 'ssv']);
+  const args = ['a', 'b', 'c'];
+  for (const n of [2, 3, 4]) {
+    const def = (name: string, arity: number, body: (x: string[]) => string) => {
+      for (const shape of shapes(arity)) {
+        const params = args.slice(0, arity);
+        out.push(`const $${name}${n}${arity === 1 ? '' : shape} = (${params.join(', ')}) => [${idx(n).map((i) => body(params.map((p, k) => at(shape, k, p, i)))).join(', ')}];`);
+      }
+    };
+    for (const [name, op] of [['add', '+'], ['sub', '-'], ['mul', '*'], ['div', '/'], ['mod', '%']] as const) def(name, 2, ([x, y]) => `$F(${x} ${op} ${y})`);
+    for (const [name, fn] of Object.entries(componentwise)) def(name, 1, ([x]) => `$F(${fn}(${x}))`);
+    for (const [name, fn] of Object.entries(componentwise2)) def(name, 2, ([x, y]) => `$F(${fn}(${x}, ${y}))`);
+    def('neg', 1, ([x]) => `-${x}`);
+    def('clamp', 3, ([x, lo, hi]) => `$F(Math.min(Math.max(${x}, ${lo}), ${hi}))`);
+    def('mix', 3, ([x, y, t]) => `$F(${x} + $F($F(${y} - ${x}) * ${t}))`);
+    def('smoothstep', 3, ([e0, e1, x]) => `$F($smooth(${e0}, ${e1}, ${x}))`);
+    out.push(`const $dot${n} = (a, b) => ${idx(n).map((i) => `$F(a[${i}] * b[${i}])`).reduce((acc, t) => `$F(${acc} + ${t})`)};`);
+    out.push(`const $length${n} = (a) => $F(Math.sqrt($dot${n}(a, a)));`);
+    out.push(`const $normalize${n} = (a) => { const l = $length${n}(a); return [${idx(n).map((i) => `$F(a[${i}] / l)`).join(', ')}]; };`);
+    out.push(`const $splat${n} = (x) => [${idx(n).map(() => 'x').join(', ')}];`);
+    out.push(`const $sw${n} = (v, ${idx(n).map((i) => `i${i}`).join(', ')}) => [${idx(n).map((i) => `v[i${i}]`).join(', ')}];`);
+    out.push(`const $mmv${n} = (m, v) => [${idx(n).map((r) => idx(n).map((c) => `$F(m[${c}][${r}] * v[${c}])`).reduce((acc, t) => `$F(${acc} + ${t})`)).join(', ')}];`);
+  }
+  return out.join('\n');
+}
+
 /** Component-wise intrinsics: the function each component goes through. */
 const componentwise: Partial<Record<Intrinsic, string>> = {
   abs: 'Math.abs', sqrt: 'Math.sqrt', sin: 'Math.sin', cos: 'Math.cos', tan: 'Math.tan', acos: 'Math.acos', asin: 'Math.asin',
@@ -86,6 +121,11 @@ function checkName(name: string): string {
   if (jsReserved.has(name) || name.includes('$')) throw new Error(`"${name}" is reserved in JavaScript; rename it in the op`);
   return name;
 }
+
+const sizedRuntime = sized();
+const vecSize = (t: Type | null): number => (t?.kind === 'vec' ? t.size : 0);
+/** The shape letters of a sized helper: v for a vector, s for a scalar. */
+const shapeOf = (ts: readonly (Type | null)[]): string => ts.map((t) => (t?.kind === 'vec' ? 'v' : 's')).join('');
 
 class JsPrinter {
   private readonly structs = new Map<string, readonly { name: string; type: Type }[]>();
@@ -162,7 +202,12 @@ class JsPrinter {
             return vector ? `$cmp(${a}, ${b}, (x, y) => x ${op} y)` : `(${a} ${op} ${b})`;
           }
           default: {
-            if (vector) return `$${({ '+': 'add', '-': 'sub', '*': 'mul', '/': 'div', '%': 'mod' } as const)[e.op]}(${a}, ${b})`;
+            const name = ({ '+': 'add', '-': 'sub', '*': 'mul', '/': 'div', '%': 'mod' } as const)[e.op];
+            if (vector) {
+              const n = vecSize(ta) || vecSize(tb);
+              const known = (ta !== null && tb !== null) && (!isVec(ta) || !isVec(tb) || vecSize(ta) === vecSize(tb));
+              return known ? `$${name}${n}${shapeOf([ta, tb])}(${a}, ${b})` : `$${name}(${a}, ${b})`;
+            }
             if (isInt(ta) && isInt(tb)) {
               const wrap = (ta as { name: string }).name === 'u32' ? '>>> 0' : '| 0';
               if (e.op === '/') return `(Math.trunc(${a} / ${b}) ${wrap})`;
@@ -176,7 +221,8 @@ class JsPrinter {
       case 'unary': {
         const a = this.expr(e.operand, s);
         if (e.op === '!') return isVec(this.typeOf(e.operand, s)) ? `${a}.map((x) => !x)` : `(!${a})`;
-        return isVec(this.typeOf(e.operand, s)) ? `$neg(${a})` : `(-(${a}))`;
+        const tn = vecSize(this.typeOf(e.operand, s));
+        return tn ? `$neg${tn}(${a})` : `(-(${a}))`;
       }
       case 'intrinsic': return this.intrinsic(e.fn, e.args, s);
       case 'call': return `${checkName(e.callee)}(${e.args.map((x) => this.expr(x, s)).join(', ')})`;
@@ -186,7 +232,14 @@ class JsPrinter {
         switch (t.kind) {
           case 'scalar':
             return t.name === 'f32' ? `$F(Number(${args[0]}))` : t.name === 'u32' ? `$u32(${args[0]})` : t.name === 'i32' ? `$i32(${args[0]})` : `Boolean(${args[0]})`;
-          case 'vec': return `$vec(${t.size}, [${args.join(', ')}])`;
+          case 'vec': {
+            const argTypes = e.args.map((x) => this.typeOf(x, s));
+            if (argTypes.every((x) => x?.kind === 'scalar')) {
+              if (args.length === t.size) return `[${args.join(', ')}]`;
+              if (args.length === 1) return `$splat${t.size}(${args[0]})`;
+            }
+            return `$vec(${t.size}, [${args.join(', ')}])`;
+          }
           case 'mat': return `$mat(${t.cols}, ${t.rows}, [${args.join(', ')}])`;
           case 'struct': {
             const fields = this.structs.get(t.name);
@@ -203,7 +256,8 @@ class JsPrinter {
         if (t?.kind === 'vec') {
           const idx = [...e.member].map(swizzleIndex);
           if (idx.length === 1) return `${target}[${idx[0]}]`;
-          return `((v) => [${idx.map((i) => `v[${i}]`).join(', ')}])(${target})`;
+          if (e.target.kind === 'ident') return `[${idx.map((i) => `${target}[${i}]`).join(', ')}]`;
+          return `$sw${idx.length}(${target}, ${idx.join(', ')})`;
         }
         return `${target}.${checkName(e.member)}`;
       }
@@ -217,10 +271,20 @@ class JsPrinter {
     const a = args.map((x) => this.expr(x, s));
     const types = args.map((x) => this.typeOf(x, s));
     const scalar = types.every(isScalar);
+    // A vector form of known size, where every argument's type is known and the vectors agree.
+    const sizes = types.map(vecSize).filter((n) => n > 0);
+    const n = sizes.length > 0 && sizes.every((x) => x === sizes[0]) && types.every((x) => x !== null) ? sizes[0]! : 0;
+    const sizedCall = (name: string, arity: number) => `$${name}${n}${arity === 1 ? '' : shapeOf(types)}(${a.join(', ')})`;
     const one = componentwise[fn];
-    if (one) return scalar ? `$F(${one}(${a[0]}))` : `$map1(${a[0]}, ${one})`;
+    if (one) return scalar ? `$F(${one}(${a[0]}))` : n ? sizedCall(fn, 1) : `$map1(${a[0]}, ${one})`;
     const two = componentwise2[fn];
-    if (two) return scalar ? `$F(${two}(${a[0]}, ${a[1]}))` : `$map2(${a[0]}, ${a[1]}, ${two})`;
+    if (two) return scalar ? `$F(${two}(${a[0]}, ${a[1]}))` : n ? sizedCall(fn, 2) : `$map2(${a[0]}, ${a[1]}, ${two})`;
+    if (!scalar && n) {
+      if (fn === 'clamp' || fn === 'mix' || fn === 'smoothstep') return sizedCall(fn, 3);
+      if (fn === 'length' || fn === 'normalize') return `$${fn}${n}(${a[0]})`;
+      if (fn === 'dot') return `$dot${n}(${a[0]}, ${a[1]})`;
+      if (fn === 'mulMatVec' && types[0]?.kind === 'mat' && types[0].cols === types[0].rows) return `$mmv${types[0].cols}(${a[0]}, ${a[1]})`;
+    }
     switch (fn) {
       case 'clamp': return scalar ? `$F($clamp(${a.join(', ')}))` : `$map3(${a.join(', ')}, $clamp)`;
       case 'mix': return scalar ? `$F(${a[0]} + $F($F(${a[1]} - ${a[0]}) * ${a[2]}))` : `$map3(${a.join(', ')}, (x, y, t) => x + $F($F(y - x) * t))`;
@@ -332,7 +396,7 @@ class JsPrinter {
   }
 
   module(exports: readonly string[]): string {
-    const out: string[] = [runtime];
+    const out: string[] = [runtime, sizedRuntime];
     for (const d of this.m.decls) {
       this.decl(d, out);
       out.push('');

@@ -3,6 +3,7 @@
  *   isoform validate <scene.json>
  *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
+ *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--colors] [--workers N]
  *   isoform ops [--json]
  */
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -10,16 +11,22 @@ import { printGlsl, printHlsl } from '../ast/index.ts';
 import { compileJs, compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
+import { formatOf, meshFormats, meshScene, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
+import { availableParallelism } from 'node:os';
+import { workerField } from './meshWorkers.ts';
 
 const usage = `usage:
   isoform validate <scene.json>
   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
+  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--colors] [--workers N]
   isoform ops [--json]`;
 
 interface Io {
   out(text: string): void;
   err(text: string): void;
+  /** A line that replaces itself (progress on a terminal); absent: no progress shown. */
+  progress?(text: string): void;
 }
 
 function load(path: string | undefined, io: Io): SceneDocument | null {
@@ -47,13 +54,96 @@ function load(path: string | undefined, io: Io): SceneDocument | null {
  * Runs the CLI; returns the exit code. A failure inside Isoform on a valid
  * document is a bug: it is reported in one line (exit 3), never as a stack trace.
  */
-export function runCli(args: readonly string[], io: Io): number {
-  try {
-    return runCommand(args, io);
-  } catch (e) {
+export function runCli(args: readonly string[], io: Io): number | Promise<number> {
+  const internal = (e: unknown) => {
     io.err(`isoform: internal error: ${(e as Error).message ?? String(e)} (this is a bug in Isoform; please report it with the file)`);
     return 3;
+  };
+  try {
+    if (args[0] === 'mesh') return runMesh(args.slice(1), io).catch(internal);
+    return runCommand(args, io);
+  } catch (e) {
+    return internal(e);
   }
+}
+
+/** `isoform mesh`: the scene's surface as a closed, manifold mesh file. */
+async function runMesh(rest: readonly string[], io: Io): Promise<number> {
+  const valued = new Set(['--out', '--resolution', '--cell', '--bounds', '--workers']);
+  const known = new Set([...valued, '--colors', '--smooth', '--sharp']);
+  const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
+  const unknown = rest.filter((a, i) => a.startsWith('--') && !known.has(a) && !valued.has(rest[i - 1]!));
+  if (unknown.length > 0) {
+    io.err(`unknown option ${unknown.join(', ')}\n${usage}`);
+    return 2;
+  }
+  const positional = rest.filter((a, i) => !a.startsWith('--') && !valued.has(rest[i - 1]!));
+  const out = option('--out');
+  if (!out) {
+    io.err(`missing --out <file>: its extension picks the format (${meshFormats.join(', ')})\n${usage}`);
+    return 2;
+  }
+  const format = formatOf(out);
+  if (!format) {
+    io.err(`${out}: unknown mesh format; name the file .${meshFormats.join(', .')}`);
+    return 2;
+  }
+  const number = (name: string, min: number, max: number): number | null | undefined => {
+    const text = option(name);
+    if (text === undefined) return undefined;
+    const v = Number(text);
+    if (!Number.isFinite(v) || v < min || v > max) {
+      io.err(`${name} ${JSON.stringify(text)}: give a number from ${min} to ${max}`);
+      return null;
+    }
+    return v;
+  };
+  const resolution = number('--resolution', 8, 1024);
+  const cell = number('--cell', 1e-5, 1e5);
+  const workers = number('--workers', 1, 64);
+  if (resolution === null || cell === null || workers === null) return 2;
+  let bounds: Box | undefined;
+  const boundsText = option('--bounds');
+  if (boundsText !== undefined) {
+    const v = boundsText.split(',').map(Number);
+    if (v.length !== 6 || !v.every(Number.isFinite) || v[0]! >= v[3]! || v[1]! >= v[4]! || v[2]! >= v[5]!) {
+      io.err(`--bounds ${JSON.stringify(boundsText)}: give x0,y0,z0,x1,y1,z1 with each minimum below its maximum`);
+      return 2;
+    }
+    bounds = { min: [v[0]!, v[1]!, v[2]!], max: [v[3]!, v[4]!, v[5]!] };
+  }
+  const doc = load(positional[0], io);
+  if (!doc) return 1;
+  if (rest.includes('--sharp')) io.err('notice: sharp features are not extracted yet; the mesh follows the surface smoothly');
+  const pool = await workerField(compileJs(doc), Math.round(workers ?? Math.min(2, Math.max(1, availableParallelism()))));
+  let result: MeshResult;
+  try {
+    result = await meshScene(doc, {
+      bounds, resolution, cell, colors: rest.includes('--colors'), field: pool.field,
+      onProgress: (done) => io.progress?.(`meshing ${positional[0]}: ${Math.round(done * 100)} %`),
+    });
+  } catch (e) {
+    io.err(`${positional[0]}: ${(e as Error).message}`);
+    return 1;
+  } finally {
+    await pool.close();
+  }
+  const bytes = writeMesh(result.mesh, format);
+  try {
+    writeFileSync(out, bytes);
+  } catch (e) {
+    io.err(`${out}: cannot write the file: ${(e as Error).message}`);
+    return 1;
+  }
+  const { report: r, figures: f } = result;
+  const b = result.bounds;
+  io.out([
+    `${out}: ${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, ${format.toUpperCase()}, ${(bytes.byteLength / 1024).toFixed(0)} KB`,
+    `  ${f.cells.join(' x ')} cells of ${f.cellSize.toPrecision(3)} in [${b.min.map((x) => x.toFixed(3)).join(', ')}] to [${b.max.map((x) => x.toFixed(3)).join(', ')}]${result.clipped ? ' (the box cuts the shape; the mesh is closed there)' : ''}`,
+    `  ${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped; ${(result.ms / 1000).toFixed(2)} s`,
+    `  watertight: ${r.watertight ? 'yes' : 'NO'}, manifold: ${r.manifold ? 'yes' : 'NO'}, degenerate triangles: ${r.degenerate}, Euler characteristic ${r.euler}`,
+  ].join('\n'));
+  return r.watertight && r.manifold ? 0 : 1;
 }
 
 function runCommand(args: readonly string[], io: Io): number {

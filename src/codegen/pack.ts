@@ -120,6 +120,34 @@ export function nodeBounds(doc: SceneDocument): Map<string, Aabb | null> {
   return out;
 }
 
+/**
+ * The box around what can be bounded, in world coordinates: the root's own
+ * bounds, or where those are infinite (a ground plane), the union of the
+ * bounded parts, found down through combiners without modifiers. Null when
+ * nothing is bounded. Mesh export meshes within it by default.
+ */
+export function contentBounds(doc: SceneDocument): Aabb | null {
+  const shown = shownScene(doc);
+  const shapes = new Shapes(shown);
+  const bounds = new Bounds(shapes);
+  const inFrame = (n: SceneNode): Aabb | null => {
+    const own = bounds.local(n);
+    if (own) return own;
+    if (getOp(n.kind).category !== 'combiner' || shapes.typeOf(n).modifiers.length > 0) return null;
+    let out: Aabb | null = null;
+    for (const c of shapes.typeOf(n).children) {
+      const b = inFrame(c);
+      if (!b) continue;
+      const moved = shapes.typeOf(c).output === 'sdf2' ? null : boxToAnchor(b, (p) => applyFrame3(frame3Of(c.transform), p));
+      if (!moved) continue;
+      out = out ? { min: out.min.map((x, i) => Math.min(x, moved.min[i]!)) as unknown as Aabb['min'], max: out.max.map((x, i) => Math.max(x, moved.max[i]!)) as unknown as Aabb['max'] } : moved;
+    }
+    return out;
+  };
+  const b = inFrame(shown.root);
+  return b && boxToAnchor(b, (p) => applyFrame3(frame3Of(shown.root.transform), p));
+}
+
 /** Where a node's record is, and the plan it follows. */
 export interface NodePlace {
   readonly plan: NodePlan;

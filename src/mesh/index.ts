@@ -1,0 +1,91 @@
+/**
+ * Mesh export: a scene's surface as a closed, welded, 2-manifold triangle
+ * mesh (extract.ts), measured (check.ts), coloured from sceneSample, and
+ * written as STL, OBJ, PLY or GLB (writers.ts). No DOM; the field comes in
+ * as a FieldBatch, from the JavaScript target (jsField.ts) or a GPU pass.
+ */
+import { compileJs, contentBounds, nodeBounds } from '../codegen/index.ts';
+import type { SceneDocument } from '../scene/index.ts';
+import { checkMesh, type MeshReport } from './check.ts';
+import { extractSurface, type Box, type ExtractFigures, type FieldBatch } from './extract.ts';
+import { batchOf, importSceneModule, type SceneModule } from './jsField.ts';
+import type { ColoredMesh } from './writers.ts';
+
+export { extractSurface, gridFor, MeshCancelled, BRICK, BLOCK, type Box, type ExtractFigures, type FieldBatch, type Mesh } from './extract.ts';
+export { checkMesh, type MeshReport } from './check.ts';
+export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat } from './writers.ts';
+export { batchOf, importSceneModule, type SceneModule } from './jsField.ts';
+
+/** The box meshed by default: the scene's bounded content, grown by 4 % and one cell at 128 on each side. */
+export function defaultMeshBounds(doc: SceneDocument): Box | null {
+  const b = contentBounds(doc);
+  if (!b) return null;
+  const size = Math.max(...[0, 1, 2].map((a) => b.max[a]! - b.min[a]!));
+  const g = size * 0.04 + size / 128;
+  return { min: b.min.map((x) => x - g) as [number, number, number], max: b.max.map((x) => x + g) as [number, number, number] };
+}
+
+export interface MeshSceneOptions {
+  readonly bounds?: Box;
+  /** Cells along the longest side (default 128), or `cell`: the cell size in scene units. */
+  readonly resolution?: number;
+  readonly cell?: number;
+  readonly colors?: boolean;
+  /** Evaluates the field; default: the scene's JavaScript module on this thread. */
+  readonly field?: FieldBatch;
+  readonly onProgress?: (done: number) => void;
+  readonly signal?: AbortSignal;
+}
+
+export interface MeshResult {
+  readonly mesh: ColoredMesh;
+  readonly figures: ExtractFigures;
+  readonly report: MeshReport;
+  readonly bounds: Box;
+  readonly ms: number;
+  /** The box cuts something infinite (the mesh is closed where it does). */
+  readonly clipped: boolean;
+}
+
+/** Meshes a validated document. Throws with a message when no box is given and nothing is bounded. */
+export async function meshScene(doc: SceneDocument, o: MeshSceneOptions = {}): Promise<MeshResult> {
+  const t0 = performance.now();
+  // Nothing bounded (endless repetition): the box the camera looks at, as far out as the camera is.
+  const bounds = o.bounds ?? defaultMeshBounds(doc) ?? aroundTarget(doc);
+  const longest = Math.max(...[0, 1, 2].map((a) => bounds.max[a]! - bounds.min[a]!));
+  const resolution = o.cell ? Math.max(1, Math.round(longest / o.cell)) : o.resolution ?? 128;
+  let module: SceneModule | null = null;
+  const js = async () => (module ??= await importSceneModule(compileJs(doc)));
+  const field = o.field ?? batchOf(await js());
+  const { mesh, figures } = await extractSurface(field, { bounds, resolution, onProgress: o.onProgress, signal: o.signal });
+  let colors: Float32Array | undefined;
+  if (o.colors) {
+    const m = await js();
+    colors = new Float32Array(mesh.positions.length);
+    const p = [0, 0, 0];
+    for (let v = 0; v < mesh.positions.length / 3; v++) {
+      p[0] = mesh.positions[v * 3]!; p[1] = mesh.positions[v * 3 + 1]!; p[2] = mesh.positions[v * 3 + 2]!;
+      const c = m.sceneSample(p).color;
+      colors[v * 3] = c[0]!; colors[v * 3 + 1] = c[1]!; colors[v * 3 + 2] = c[2]!;
+    }
+  }
+  return {
+    mesh: { ...mesh, ...(colors ? { colors } : {}) }, figures, report: checkMesh(mesh), bounds,
+    ms: performance.now() - t0, clipped: cuts(doc, bounds),
+  };
+}
+
+
+function aroundTarget(doc: SceneDocument): Box {
+  const { position, target } = doc.camera;
+  const r = Math.max(1, Math.hypot(...position.map((c, i) => c - target[i]!)) / 2);
+  return { min: target.map((c) => c - r) as [number, number, number], max: target.map((c) => c + r) as [number, number, number] };
+}
+
+/** Whether the box cuts the shape: the scene has infinite parts, or its bounds reach past the box. */
+function cuts(doc: SceneDocument, box: Box): boolean {
+  const own = nodeBounds(doc).get(doc.root.id);
+  if (!own) return true;
+  const world = contentBounds(doc);
+  return !world || [0, 1, 2].some((a) => world.min[a]! < box.min[a]! || world.max[a]! > box.max[a]!);
+}

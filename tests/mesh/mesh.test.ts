@@ -1,0 +1,167 @@
+/**
+ * Mesh export: every mesh is closed, welded and 2-manifold (checked here and
+ * by manifold-3d as an independent judge), with no degenerate triangles, the
+ * right topology and volume, vertices on the surface; each file format loads
+ * back with three.js's loader; the command line writes them.
+ */
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import Module from 'manifold-3d';
+import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
+import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
+import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { BufferGeometry, Mesh as ThreeMesh } from 'three';
+import { describe, expect, it } from 'vitest';
+import { examples } from '../../scripts/examples.ts';
+import { runCli } from '../../src/cli/main.ts';
+import { compileJs } from '../../src/codegen/index.ts';
+import { importSceneModule, meshScene, writeMesh, type Mesh, type MeshResult } from '../../src/mesh/index.ts';
+import { validateDocument, type SceneDocument } from '../../src/scene/index.ts';
+import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
+import { randomScenes } from '../helpers/randomScenes.ts';
+
+const wasm = await Module();
+wasm.setup();
+
+/** manifold-3d's verdict: 'NoError' for a valid closed manifold. */
+function judge(m: Mesh): string {
+  try {
+    const manifold = new wasm.Manifold(new wasm.Mesh({ numProp: 3, vertProperties: m.positions, triVerts: m.indices }));
+    const status = manifold.status();
+    manifold.delete();
+    return status;
+  } catch (e) {
+    return (e as Error).message;
+  }
+}
+
+const problems = (label: string, r: MeshResult): string[] => {
+  const out: string[] = [];
+  if (r.report.triangles === 0) out.push(`${label}: no triangles`);
+  if (!r.report.watertight) out.push(`${label}: not watertight`);
+  if (!r.report.manifold) out.push(`${label}: not manifold`);
+  if (r.report.degenerate > 0) out.push(`${label}: ${r.report.degenerate} degenerate triangles`);
+  if (r.report.volume <= 0) out.push(`${label}: volume ${r.report.volume} (inside out?)`);
+  const verdict = judge(r.mesh);
+  if (verdict !== 'NoError') out.push(`${label}: manifold-3d says ${verdict}`);
+  return out;
+};
+
+const one = (spec: NodeSpec): SceneDocument => makeDoc({ kind: 'union', id: 'root', children: [spec] });
+
+describe('mesh export', () => {
+  it('meshes every example the issue names, and random scenes, closed and manifold', async () => {
+    const wanted = ['hello-sdf', 'mechanical-part', 'bunny', 'onion', 'twisted-repetition', 'lathe-and-extrude', 'organic'];
+    const found: string[] = [];
+    for (const e of examples().filter((x) => wanted.includes(x.id))) {
+      const r = validateDocument(e.doc);
+      if (!r.ok) throw new Error(`${e.id} is invalid`);
+      found.push(...problems(e.id, await meshScene(r.doc, { resolution: 40 })));
+    }
+    for (const [i, doc] of randomScenes(3, 17).entries()) {
+      found.push(...problems(`random ${i}`, await meshScene(doc, { resolution: 32, bounds: { min: [-3, -3, -3], max: [3, 3, 3] } })));
+    }
+    expect(found).toEqual([]);
+  }, 240_000);
+
+  it('a sphere: volume within 0.5 % at 128 cells, Euler characteristic 2, every vertex within 0.01 cell of the surface', async () => {
+    const r = await meshScene(one({ kind: 'sphere', id: 's', params: { radius: 1 } }), { resolution: 128 });
+    expect(Math.abs(r.report.volume / ((4 / 3) * Math.PI) - 1)).toBeLessThan(0.005);
+    expect(r.report.euler).toBe(2);
+    const h = r.figures.cellSize;
+    let worst = 0;
+    for (let v = 0; v < r.mesh.positions.length / 3; v++) {
+      worst = Math.max(worst, Math.abs(Math.hypot(r.mesh.positions[v * 3]!, r.mesh.positions[v * 3 + 1]!, r.mesh.positions[v * 3 + 2]!) - 1));
+    }
+    expect(worst / h).toBeLessThan(0.01);
+    // Mesh to surface: no triangle's centre is half a cell off (chords of a unit sphere at this size are far nearer).
+    let far = 0;
+    const p = r.mesh.positions, ix = r.mesh.indices;
+    for (let t = 0; t < ix.length / 3; t++) {
+      const c = [0, 1, 2].map((a) => (p[ix[t * 3]! * 3 + a]! + p[ix[t * 3 + 1]! * 3 + a]! + p[ix[t * 3 + 2]! * 3 + a]!) / 3);
+      far = Math.max(far, Math.abs(Math.hypot(...c) - 1));
+    }
+    expect(far / h).toBeLessThan(0.5);
+    expect(problems('sphere', r)).toEqual([]);
+  }, 120_000);
+
+  it('topology: a box 2, a torus 0, a two-holed plate -2', async () => {
+    const box = await meshScene(one({ kind: 'box', id: 'b', params: { halfExtents: [0.5, 0.3, 0.4] } }), { resolution: 48 });
+    const torus = await meshScene(one({ kind: 'torus', id: 't', params: { majorRadius: 0.6, minorRadius: 0.2 } }), { resolution: 48 });
+    const plate = await meshScene(one({ kind: 'subtraction', id: 'p', children: [
+      { kind: 'box', id: 'slab', params: { halfExtents: [1, 0.15, 0.5] } },
+      { kind: 'cylinder', id: 'h1', params: { radius: 0.2, halfHeight: 0.5 }, position: [-0.5, 0, 0] },
+      { kind: 'cylinder', id: 'h2', params: { radius: 0.2, halfHeight: 0.5 }, position: [0.5, 0, 0] },
+    ] }), { resolution: 64 });
+    expect([box.report.euler, torus.report.euler, plate.report.euler]).toEqual([2, 0, -2]);
+    expect([...problems('box', box), ...problems('torus', torus), ...problems('plate', plate)]).toEqual([]);
+  }, 120_000);
+
+  it('a ground plane is clipped to the box and closed there; colours come from the scene', async () => {
+    const doc = makeDoc({ kind: 'union', id: 'root', children: [
+      { kind: 'plane', id: 'g', color: [0.2, 0.2, 0.2] }, { kind: 'sphere', id: 's', params: { radius: 0.5 }, position: [0, 0.3, 0], color: [1, 0, 0] },
+    ] });
+    const r = await meshScene(doc, { resolution: 32, bounds: { min: [-1, -0.5, -1], max: [1, 1, 1] }, colors: true });
+    expect(r.clipped).toBe(true);
+    expect(problems('clipped ground', r)).toEqual([]);
+    const top = [...Array(r.mesh.positions.length / 3).keys()].find((v) => r.mesh.positions[v * 3 + 1]! > 0.75)!;
+    expect(r.mesh.colors![top * 3]).toBeCloseTo(1, 3);
+  }, 60_000);
+
+  it('each format loads back with three.js\'s loader, with every triangle', async () => {
+    const r = await meshScene(one({ kind: 'torus', id: 't', params: { majorRadius: 0.6, minorRadius: 0.25 } }), { resolution: 24, colors: true });
+    const n = r.report.triangles;
+    const buffer = (b: Uint8Array) => b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer;
+    const triangles = (g: BufferGeometry) => (g.index ? g.index.count : g.getAttribute('position').count) / 3;
+    expect(triangles(new STLLoader().parse(buffer(writeMesh(r.mesh, 'stl'))))).toBe(n);
+    const obj = new OBJLoader().parse(new TextDecoder().decode(writeMesh(r.mesh, 'obj')));
+    expect(triangles((obj.children[0] as ThreeMesh).geometry)).toBe(n);
+    const ply = new PLYLoader().parse(buffer(writeMesh(r.mesh, 'ply')));
+    expect(triangles(ply)).toBe(n);
+    expect(ply.getAttribute('color')).toBeTruthy();
+    const gltf = await new GLTFLoader().parseAsync(buffer(writeMesh(r.mesh, 'glb')), '');
+    let glbTriangles = 0;
+    gltf.scene.traverse((o) => { if ((o as ThreeMesh).isMesh) glbTriangles += triangles((o as ThreeMesh).geometry); });
+    expect(glbTriangles).toBe(n);
+  }, 60_000);
+
+  it('the CPU field is the scene: the JavaScript module\'s distance at a vertex is near zero', async () => {
+    const doc = one({ kind: 'roundBox', id: 'r', params: { halfExtents: [0.4, 0.3, 0.2], radius: 0.05 }, rotation: [20, 30, 0] });
+    const r = await meshScene(doc, { resolution: 48 });
+    const m = await importSceneModule(compileJs(doc));
+    let worst = 0;
+    for (let v = 0; v < r.mesh.positions.length / 3; v += 7) {
+      worst = Math.max(worst, Math.abs(m.sceneDistance([r.mesh.positions[v * 3]!, r.mesh.positions[v * 3 + 1]!, r.mesh.positions[v * 3 + 2]!])));
+    }
+    expect(worst / r.figures.cellSize).toBeLessThan(0.01);
+  }, 60_000);
+});
+
+describe('isoform mesh', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'isoform-mesh-'));
+  const run = async (...args: string[]) => {
+    const out: string[] = [];
+    const err: string[] = [];
+    const code = await runCli(args, { out: (t) => out.push(t), err: (t) => err.push(t) });
+    return { code, out: out.join('\n'), err: err.join('\n') };
+  };
+
+  it('writes an STL of an example and prints its figures', async () => {
+    const out = join(dir, 'hello.stl');
+    const r = await run('mesh', 'public/examples/hello-sdf.json', '--out', out, '--resolution', '32', '--workers', '2');
+    expect(r.code, r.err).toBe(0);
+    expect(r.out).toMatch(/triangles/);
+    expect(r.out).toMatch(/watertight: yes, manifold: yes, degenerate triangles: 0/);
+    const bytes = readFileSync(out);
+    expect(bytes.readUInt32LE(80) * 50 + 84).toBe(bytes.byteLength);
+  }, 60_000);
+
+  it('refuses bad options with a message and exit code 2', async () => {
+    expect((await run('mesh', 'public/examples/hello-sdf.json')).code).toBe(2);
+    expect((await run('mesh', 'public/examples/hello-sdf.json', '--out', join(dir, 'x.fbx'))).err).toMatch(/unknown mesh format/);
+    expect((await run('mesh', 'public/examples/hello-sdf.json', '--out', join(dir, 'x.stl'), '--bounds', '1,2,3')).code).toBe(2);
+    expect((await run('mesh', 'public/examples/hello-sdf.json', '--out', join(dir, 'x.stl'), '--resolution', 'lots')).code).toBe(2);
+  });
+});
