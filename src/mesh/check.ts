@@ -26,15 +26,14 @@ export function checkMesh(m: Mesh): MeshReport {
   const p = m.positions, ix = m.indices;
   const triangles = ix.length / 3;
   const vertices = p.length / 3;
-  // Directed edges: each must appear once, and its reverse once.
-  const directed = new Map<number, number>();
-  const key = (a: number, b: number) => a * vertices + b;
+  // Half-edges a -> b: each must appear once, and its reverse once. Typed arrays, no hashing, so
+  // millions of triangles take a moment.
+  const halfEdges = triangles * 3;
   let degenerate = 0;
   let volume = 0;
   let area = 0;
   for (let t = 0; t < triangles; t++) {
     const a = ix[t * 3]!, b = ix[t * 3 + 1]!, c = ix[t * 3 + 2]!;
-    for (const [u, v] of [[a, b], [b, c], [c, a]] as const) directed.set(key(u, v), (directed.get(key(u, v)) ?? 0) + 1);
     const ax = p[a * 3]!, ay = p[a * 3 + 1]!, az = p[a * 3 + 2]!;
     const ux = p[b * 3]! - ax, uy = p[b * 3 + 1]! - ay, uz = p[b * 3 + 2]! - az;
     const vx = p[c * 3]! - ax, vy = p[c * 3 + 1]! - ay, vz = p[c * 3 + 2]! - az;
@@ -48,39 +47,52 @@ export function checkMesh(m: Mesh): MeshReport {
       - ay * (p[b * 3]! * p[c * 3 + 2]! - p[b * 3 + 2]! * p[c * 3]!)
       + az * (p[b * 3]! * p[c * 3 + 1]! - p[b * 3 + 1]! * p[c * 3]!)) / 6;
   }
+  // Each vertex's outgoing half-edges (compressed rows): where each goes, and which half-edge it is.
+  const first = new Uint32Array(vertices + 1);
+  for (let h = 0; h < halfEdges; h++) first[ix[h]! + 1]!++;
+  for (let v = 0; v < vertices; v++) first[v + 1]! += first[v]!;
+  const fill = first.slice(0, vertices);
+  const to = new Uint32Array(halfEdges), which = new Uint32Array(halfEdges);
+  for (let h = 0; h < halfEdges; h++) {
+    const a = ix[h]!, b = ix[h - (h % 3) + ((h % 3) + 1) % 3]!;
+    const at = fill[a]!++;
+    to[at] = b;
+    which[at] = h;
+  }
+  /** The half-edge a -> b, or -1; -2 when there are several. */
+  const find = (a: number, b: number): number => {
+    let found = -1;
+    for (let i = first[a]!; i < first[a + 1]!; i++) if (to[i] === b) found = found === -1 ? which[i]! : -2;
+    return found;
+  };
   let watertight = true;
   let undirected = 0;
-  for (const [k, n] of directed) {
-    const a = Math.floor(k / vertices), b = k % vertices;
-    if (n !== 1 || directed.get(key(b, a)) !== 1) { watertight = false; }
-    if (a < b) undirected++;
-    else if (!directed.has(key(b, a))) undirected++;
+  for (let h = 0; h < halfEdges; h++) {
+    const a = ix[h]!, b = ix[h - (h % 3) + ((h % 3) + 1) % 3]!;
+    const here = find(a, b), reverse = find(b, a);
+    if (here < 0 || reverse < 0) watertight = false;
+    if (a < b || reverse === -1) undirected++;
   }
-  // One fan per vertex: walk round each vertex by its triangles' edges.
+  // One fan per vertex: a walk round it through its triangles' shared edges must reach all of them.
   let manifold = watertight;
   if (manifold) {
-    const next = new Map<number, number>(); // (vertex, from) -> to: in triangle (v, from, to) order
-    const around: number[][] = Array.from({ length: vertices }, () => []);
-    for (let t = 0; t < triangles; t++) {
-      const tri = [ix[t * 3]!, ix[t * 3 + 1]!, ix[t * 3 + 2]!];
-      for (let s = 0; s < 3; s++) {
-        const v = tri[s]!, from = tri[(s + 1) % 3]!, to = tri[(s + 2) % 3]!;
-        next.set(key(v, from), to);
-        around[v]!.push(from);
-      }
-    }
-    for (let v = 0; v < vertices && manifold; v++) {
-      const fans = around[v]!;
-      if (fans.length === 0) continue;
-      let at = fans[0]!;
+    const seen = new Uint8Array(halfEdges);
+    for (let start = 0; start < halfEdges && manifold; start++) {
+      if (seen[start]) continue;
+      const v = ix[start]!;
+      // Triangle t = (v, b, c) ends its edge c -> v at v; the triangle across that edge holds its
+      // twin v -> c, which starts the next triangle round v.
+      let h = start;
       let steps = 0;
       do {
-        const to = next.get(key(v, at));
-        if (to === undefined) { manifold = false; break; }
-        at = to;
+        seen[h] = 1;
         steps++;
-      } while (at !== fans[0] && steps <= fans.length);
-      if (steps !== fans.length) manifold = false;
+        const c = ix[h - (h % 3) + ((h % 3) + 2) % 3]!;
+        const twin = find(v, c);
+        if (twin < 0) { manifold = false; break; }
+        h = twin;
+      } while (h !== start && steps <= halfEdges);
+      if (steps !== first[v + 1]! - first[v]!) manifold = false;
     }
   }
   const used = new Set(ix);

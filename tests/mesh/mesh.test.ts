@@ -17,7 +17,7 @@ import { describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
 import { runCli } from '../../src/cli/main.ts';
 import { compileJs } from '../../src/codegen/index.ts';
-import { importSceneModule, meshScene, writeMesh, type Mesh, type MeshResult } from '../../src/mesh/index.ts';
+import { checkMesh, importSceneModule, meshScene, writeMesh, type Mesh, type MeshResult } from '../../src/mesh/index.ts';
 import { validateDocument, type SceneDocument } from '../../src/scene/index.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
 import { randomScenes } from '../helpers/randomScenes.ts';
@@ -137,6 +137,24 @@ describe('mesh export', () => {
     }
     expect(worst / r.figures.cellSize).toBeLessThan(0.01);
   }, 60_000);
+});
+
+describe('the mesh checks', () => {
+  const tet = (o: number[]) => [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]].flatMap((v) => v.map((x, i) => x + o[i]!));
+  const faces = (k: number) => [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3].map((i) => i + k);
+  it('a tetrahedron is closed and manifold; one face less is open; two sharing a corner are closed but not manifold', () => {
+    const one = checkMesh({ positions: new Float32Array(tet([0, 0, 0])), indices: new Uint32Array(faces(0)) });
+    expect([one.watertight, one.manifold, one.euler, one.degenerate]).toEqual([true, true, 2, 0]);
+    const open = checkMesh({ positions: new Float32Array(tet([0, 0, 0])), indices: new Uint32Array(faces(0).slice(3)) });
+    expect(open.watertight).toBe(false);
+    // The second tetrahedron's corner 0 is the first's corner 3: one vertex, two fans.
+    const p = new Float32Array([...tet([0, 0, 0]), ...tet([0, 0, 1]).slice(3)]);
+    // Its vertices 4, 5, 6 follow the first's four; its corner 0 is vertex 3.
+    const second = faces(3).map((i) => (i === 3 ? 3 : i));
+    const bowtie = checkMesh({ positions: p, indices: new Uint32Array([...faces(0), ...second]) });
+    // (manifold-3d accepts a pinched vertex like this one, so this check is ours alone.)
+    expect([bowtie.watertight, bowtie.manifold]).toEqual([true, false]);
+  });
 });
 
 describe('isoform mesh', () => {
