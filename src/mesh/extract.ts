@@ -76,6 +76,43 @@ const TETS: readonly (readonly [number, number, number, number])[] = [
   [0, 1, 3, 7], [0, 1, 5, 7], [0, 2, 3, 7], [0, 2, 6, 7], [0, 4, 5, 7], [0, 4, 6, 7],
 ];
 
+/**
+ * For tetrahedron t and the mask of its inside corners (bit n: its n-th corner), the triangles to
+ * emit: three (inside corner, outside corner) pairs each, flattened, in the order that faces from
+ * the inside to the outside. Built once from the tetrahedra's geometry at the edges' midpoints; the
+ * orientation holds wherever on its edges each vertex lands.
+ */
+const TET_CASES: readonly (readonly number[])[] = (() => {
+  const pos = (q: number) => [q & 1, (q >> 1) & 1, (q >> 2) & 1];
+  const out: number[][] = [];
+  for (const tet of TETS) {
+    for (let mask = 0; mask < 16; mask++) {
+      const ins = tet.filter((_, n) => (mask >> n) & 1), outs = tet.filter((_, n) => !((mask >> n) & 1));
+      const tris: [number, number][][] = [];
+      if (ins.length === 1) tris.push([[ins[0]!, outs[0]!], [ins[0]!, outs[1]!], [ins[0]!, outs[2]!]]);
+      else if (ins.length === 3) tris.push([[ins[0]!, outs[0]!], [ins[1]!, outs[0]!], [ins[2]!, outs[0]!]]);
+      else if (ins.length === 2) {
+        // A quad across the tetrahedron (its edges a-c, a-d, b-d, b-c), as two triangles.
+        const [a, b] = ins as [number, number], [c, d] = outs as [number, number];
+        tris.push([[a, c], [a, d], [b, d]], [[a, c], [b, d], [b, c]]);
+      }
+      const flat: number[] = [];
+      const centre = (qs: readonly number[]) => [0, 1, 2].map((ax) => qs.reduce((sum, q) => sum + pos(q)[ax]!, 0) / qs.length);
+      for (const tri of tris) {
+        const [p0, p1, p2] = tri.map(([p, q]) => pos(p).map((x, ax) => (x + pos(q)[ax]!) / 2)) as [number[], number[], number[]];
+        const u = p1.map((x, ax) => x - p0[ax]!), w = p2.map((x, ax) => x - p0[ax]!);
+        const n = [u[1]! * w[2]! - u[2]! * w[1]!, u[2]! * w[0]! - u[0]! * w[2]!, u[0]! * w[1]! - u[1]! * w[0]!];
+        const ci = centre(ins), co = centre(outs);
+        const outward = n[0]! * (co[0]! - ci[0]!) + n[1]! * (co[1]! - ci[1]!) + n[2]! * (co[2]! - ci[2]!) >= 0;
+        const ordered = outward ? tri : [tri[0]!, tri[2]!, tri[1]!];
+        for (const [p, q] of ordered) flat.push(p, q);
+      }
+      out.push(flat);
+    }
+  }
+  return out;
+})();
+
 /** Grid dimensions for a box and a resolution (cells along its longest side). */
 export function gridFor(bounds: Box, resolution: number): { cells: [number, number, number]; h: number } {
   const size = [0, 1, 2].map((a) => bounds.max[a]! - bounds.min[a]!);
@@ -179,67 +216,37 @@ export async function extractSurface(field: FieldBatch, o: ExtractOptions): Prom
   const edgeVa: number[] = [];
   const edgeVb: number[] = [];
   const tris: number[] = [];
-  const global = (i: number, j: number, k: number) => i + sx * (j + sy * k);
-  const cornerOffset = (q: number): [number, number, number] => [q & 1, (q >> 1) & 1, (q >> 2) & 1];
-  /** The vertex on the edge between corners p (inside) and q (outside) of cell (i, j, k). */
-  const vertex = (i: number, j: number, k: number, p: number, q: number, vp: number, vq: number): number => {
-    const op = cornerOffset(p), oq = cornerOffset(q);
-    const ga = global(i + op[0], j + op[1], k + op[2]), gb = global(i + oq[0], j + oq[1], k + oq[2]);
-    const lo = Math.min(ga, gb);
-    // The edge, by its lower sample and its direction (one of the 7 in Kuhn's triangulation).
-    const dir = (op[0] ^ oq[0]) | ((op[1] ^ oq[1]) << 1) | ((op[2] ^ oq[2]) << 2);
-    const key = lo * 8 + dir;
-    let id = vertexOf.get(key);
-    if (id === undefined) {
-      id = edgeA.length;
-      vertexOf.set(key, id);
-      edgeA.push(ga); edgeB.push(gb); edgeVa.push(vp); edgeVb.push(vq);
-    }
-    return id;
-  };
   const cellValues = new Float64Array(8);
-  /** Where the field interpolated on the edge p-q crosses zero, in the cell's own coordinates. */
-  const local = (p: number, q: number): [number, number, number] => {
-    const t = Math.min(1 - EDGE_MARGIN, Math.max(EDGE_MARGIN, cellValues[p]! / (cellValues[p]! - cellValues[q]!)));
-    const op = cornerOffset(p), oq = cornerOffset(q);
-    return [op[0] + (oq[0] - op[0]) * t, op[1] + (oq[1] - op[1]) * t, op[2] + (oq[2] - op[2]) * t];
-  };
-  /** Adds a triangle over edges (in, out), facing from the inside corners to the outside ones. */
-  const triangle = (i: number, j: number, k: number, e: readonly (readonly [number, number])[], ins: readonly number[], outs: readonly number[]) => {
-    const [a, b2, c] = e.map(([p, q]) => local(p, q)) as [[number, number, number], [number, number, number], [number, number, number]];
-    const u = [b2[0] - a[0], b2[1] - a[1], b2[2] - a[2]], w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    const n = [u[1]! * w[2]! - u[2]! * w[1]!, u[2]! * w[0]! - u[0]! * w[2]!, u[0]! * w[1]! - u[1]! * w[0]!];
-    const centre = (qs: readonly number[]) => [0, 1, 2].map((ax) => qs.reduce((sum, q) => sum + ((q >> ax) & 1), 0) / qs.length);
-    const ci = centre(ins), co = centre(outs);
-    const outward = n[0]! * (co[0]! - ci[0]!) + n[1]! * (co[1]! - ci[1]!) + n[2]! * (co[2]! - ci[2]!) >= 0;
-    const ids = e.map(([p, q]) => vertex(i, j, k, p, q, cellValues[p]!, cellValues[q]!));
-    if (outward) tris.push(ids[0]!, ids[1]!, ids[2]!);
-    else tris.push(ids[0]!, ids[2]!, ids[1]!);
-  };
+  // Each corner's offset as a global sample index step, and the edge between two corners by its lower corner.
+  const step = [0, 1, sx, 1 + sx, sx * sy, 1 + sx * sy, sx + sx * sy, 1 + sx + sx * sy];
   for (const [bi, b] of bricks.entries()) {
     const v = values.get(brickKey(b[0], b[1], b[2]))!;
     for (let k = b[2]; k < b[5]; k++) for (let j = b[1]; j < b[4]; j++) for (let i = b[0]; i < b[3]; i++) {
       let inside = 0;
+      const base = (i - b[0]) + brickSide * ((j - b[1]) + brickSide * (k - b[2]));
       for (let q = 0; q < 8; q++) {
-        const x = v[(i - b[0] + (q & 1)) + brickSide * ((j - b[1] + ((q >> 1) & 1)) + brickSide * (k - b[2] + ((q >> 2) & 1)))]!;
+        const x = v[base + (q & 1) + brickSide * (((q >> 1) & 1) + brickSide * ((q >> 2) & 1))]!;
         cellValues[q] = x;
-        if (x < 0) inside++;
+        if (x < 0) inside |= 1 << q;
       }
-      if (inside === 0 || inside === 8) continue;
-      for (const t of TETS) {
-        const ins = t.filter((q) => cellValues[q]! < 0);
-        if (ins.length === 0 || ins.length === 4) continue;
-        const outs = t.filter((q) => cellValues[q]! >= 0);
-        if (ins.length === 1) {
-          triangle(i, j, k, [[ins[0]!, outs[0]!], [ins[0]!, outs[1]!], [ins[0]!, outs[2]!]], ins, outs);
-        } else if (ins.length === 3) {
-          triangle(i, j, k, [[ins[0]!, outs[0]!], [ins[1]!, outs[0]!], [ins[2]!, outs[0]!]], ins, outs);
-        } else {
-          // Two in, two out: a quad across the tetrahedron (its edges a-c, a-d, b-d, b-c), as two triangles.
-          const [a, b2] = ins as [number, number];
-          const [c, d] = outs as [number, number];
-          triangle(i, j, k, [[a, c], [a, d], [b2, d]], ins, outs);
-          triangle(i, j, k, [[a, c], [b2, d], [b2, c]], ins, outs);
+      if (inside === 0 || inside === 255) continue;
+      const g0 = i + sx * (j + sy * k);
+      for (let t = 0; t < 6; t++) {
+        const tet = TETS[t]!;
+        const mask = (inside >> tet[0] & 1) | ((inside >> tet[1] & 1) << 1) | ((inside >> tet[2] & 1) << 2) | ((inside >> tet[3] & 1) << 3);
+        const cases = TET_CASES[t * 16 + mask]!;
+        for (let e = 0; e < cases.length; e += 2) {
+          const p = cases[e]!, q = cases[e + 1]!;
+          // The edge, by its lower sample and its direction (Kuhn's edges join corners p and q with p's bits in q's, or the reverse).
+          const lo = p < q ? p : q, hi = p < q ? q : p;
+          const key = (g0 + step[lo]!) * 8 + (lo ^ hi);
+          let id = vertexOf.get(key);
+          if (id === undefined) {
+            id = edgeA.length;
+            vertexOf.set(key, id);
+            edgeA.push(g0 + step[p]!); edgeB.push(g0 + step[q]!); edgeVa.push(cellValues[p]!); edgeVb.push(cellValues[q]!);
+          }
+          tris.push(id);
         }
       }
     }
