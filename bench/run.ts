@@ -9,8 +9,10 @@
  *    pipeline build and first-frame (driver compile) times, beside a hand-written loop per kind;
  *  - editor (Chromium): structural-edit latency until the new frame is done, adding a node of a kind
  *    the union has (no build) and of a new kind (a build), at N = 16, 256, 1,024;
- *  - picking, lighting and interaction (the editor, default scene), as before.
- * BENCH=codegen,shaders,editor runs only the parts named.
+ *  - picking, lighting and interaction (the editor, default scene), as before;
+ *  - mesh (Node): `isoform mesh` of the Hello SDF dice at 161, 256 and 512 cells (the field from the
+ *    JavaScript target in two worker threads), beside fogleman/sdf's figure for 161^3 on this machine.
+ * BENCH=codegen,shaders,editor,mesh runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -256,8 +258,35 @@ async function benchLighting(browser: Browser): Promise<void> {
   await page.close();
 }
 
-// BENCH=codegen,shaders,editor (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor').split(','));
+/** fogleman/sdf (pip `sdfcad` 0.5.2) meshing the same dice at 2^22 samples on this machine: an unwelded soup. */
+const FOGLEMAN_161 = { seconds: 1.05, triangles: 291_000 };
+
+async function benchMesh(): Promise<void> {
+  const { readFileSync } = await import('node:fs');
+  const { parseDocument } = await import('../src/scene/index.ts');
+  const { compileJs } = await import('../src/codegen/index.ts');
+  const { meshScene } = await import('../src/mesh/index.ts');
+  const { workerField } = await import('../src/cli/meshWorkers.ts');
+  const r = parseDocument(readFileSync('public/examples/hello-sdf.json', 'utf8'));
+  if (!r.ok) throw new Error('hello-sdf.json is invalid');
+  console.log('\nmesh export, Hello SDF dice (JavaScript target, 2 workers; marching tetrahedra, sparse bricks):');
+  for (const resolution of [161, 256, 512]) {
+    const pool = await workerField(compileJs(r.doc), 2);
+    try {
+      const m = await meshScene(r.doc, { resolution, field: pool.field });
+      const f = m.figures, rep = m.report;
+      console.log(`  ${resolution} cells (${f.cells.join('x')}): ${(m.ms / 1000).toFixed(2)} s, ${rep.triangles.toLocaleString('en')} triangles, `
+        + `${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped, `
+        + `watertight ${rep.watertight}, manifold ${rep.manifold}`);
+    } finally {
+      await pool.close();
+    }
+  }
+  console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
+}
+
+// BENCH=codegen,shaders,editor,mesh (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor,mesh').split(','));
 if (parts.has('codegen')) benchCodegen();
 if (parts.has('shaders')) {
   const tp = await openTimingPage();
@@ -275,3 +304,4 @@ if (parts.has('editor')) {
     await benchLighting(browser);
   });
 }
+if (parts.has('mesh')) await benchMesh();
