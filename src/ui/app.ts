@@ -27,6 +27,7 @@ import { RenderPanel } from './renderPanel.ts';
 import { loadReferenceFile } from './referenceMesh.ts';
 import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
+import { MeshDialog } from './meshDialog.ts';
 import { Toolbar } from './toolbar.ts';
 import { ViewportCamera } from './viewport.ts';
 import { lightHandle, sliceAxis, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewHandles.ts';
@@ -87,6 +88,15 @@ export class App {
       add: (kind) => this.addNode(kind),
       scenes: () => this.showScenes?.(),
       exportShader: (target) => this.exportShader(target),
+      exportMesh: () => {
+        const store = this.store;
+        this.meshDialog ??= new MeshDialog({
+          get doc() { return store.doc; },
+          get name() { return store.name; },
+          showPreview: (mesh) => { this.meshPreview = mesh; this.renderer?.setMeshes(mesh ? [...this.referenceMeshes, mesh] : this.referenceMeshes); },
+        });
+        this.meshDialog.open();
+      },
       shareLink: () => void this.shareLink(),
       embed: () => (this.embedDialog ??= new EmbedDialog(this.store)).open(),
       open: () => void this.files.open(),
@@ -151,6 +161,9 @@ export class App {
   private readonly meshInput: HTMLInputElement;
   /** Reference meshes shown with the scene (this session only). */
   private referenceMeshes: readonly ReferenceMesh[] = [];
+  /** The mesh dialog's finished mesh, drawn over the field while the dialog is open. */
+  private meshPreview: ReferenceMesh | null = null;
+  private meshDialog: MeshDialog | null = null;
 
   /** Loads a glTF or OBJ file as the reference mesh; a bad file is reported and changes nothing. */
   async importReference(file: File): Promise<void> {

@@ -25,8 +25,8 @@ export function nextDomId(prefix: string): string {
 }
 
 /** Offers text as a file download (the browser's Save dialog or downloads folder). */
-export function downloadText(fileName: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+export function downloadText(fileName: string, text: string | Uint8Array, type: string): void {
+  const url = URL.createObjectURL(new Blob([text as BlobPart], { type }));
   const a = document.createElement('a');
   a.href = url;
   a.download = fileName;

@@ -12,6 +12,8 @@ export interface ToolbarActions {
   add(kind: OpKind): void;
   scenes(): void;
   exportShader(target: ExportTarget): void;
+  /** Export → Mesh…: the mesh dialog. */
+  exportMesh(): void;
   shareLink(): void;
   embed(): void;
   open(): void;
@@ -82,9 +84,11 @@ export class Toolbar {
       title: 'Download the scene as shader code: a Shadertoy image shader, a GLSL or HLSL module, a Unity Shader Graph Custom Function, WGSL',
     },
       h('option', { value: '' }, 'Export…'),
-      ...exportChoices.map((c) => h('option', { value: c.value }, c.label)));
+      ...exportChoices.map((c) => h('option', { value: c.value }, c.label)),
+      h('option', { value: 'mesh' }, 'Mesh…'));
     exportTo.addEventListener('change', () => {
-      if (exportTo.value) actions.exportShader(exportTo.value as ExportTarget);
+      if (exportTo.value === 'mesh') actions.exportMesh();
+      else if (exportTo.value) actions.exportShader(exportTo.value as ExportTarget);
       exportTo.value = '';
     });
 

@@ -1,0 +1,54 @@
+/**
+ * The mesh dialog's worker: the whole export off the editor's thread. It
+ * takes the scene's JavaScript module and the settings, reports progress,
+ * and answers with the file's bytes, the preview's triangles and the
+ * figures; the dialog cancels by terminating it.
+ */
+import { checkMesh, extractSurface, writeMesh, type Box, type MeshFormat } from '../mesh/index.ts';
+import { batchOf, importSceneModule } from '../mesh/jsField.ts';
+
+export interface MeshJob {
+  readonly source: string;
+  readonly bounds: Box;
+  readonly resolution: number;
+  readonly format: MeshFormat;
+  readonly colors: boolean;
+}
+
+export type MeshWorkerMessage =
+  | { readonly kind: 'progress'; readonly done: number }
+  | { readonly kind: 'done'; readonly bytes: Uint8Array; readonly positions: Float32Array; readonly indices: Uint32Array;
+      readonly triangles: number; readonly vertices: number; readonly watertight: boolean; readonly manifold: boolean;
+      readonly samplesEvaluated: number; readonly samplesSkipped: number }
+  | { readonly kind: 'failed'; readonly message: string };
+
+const post = (m: MeshWorkerMessage, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
+
+self.onmessage = async (e: MessageEvent<MeshJob>) => {
+  try {
+    const job = e.data;
+    const m = await importSceneModule(job.source);
+    const { mesh, figures } = await extractSurface(batchOf(m), {
+      bounds: job.bounds, resolution: job.resolution, onProgress: (done) => post({ kind: 'progress', done }),
+    });
+    const report = checkMesh(mesh);
+    let colors: Float32Array | undefined;
+    if (job.colors) {
+      colors = new Float32Array(mesh.positions.length);
+      const p = [0, 0, 0];
+      for (let v = 0; v < mesh.positions.length / 3; v++) {
+        p[0] = mesh.positions[v * 3]!; p[1] = mesh.positions[v * 3 + 1]!; p[2] = mesh.positions[v * 3 + 2]!;
+        const c = m.sceneSample(p).color;
+        colors[v * 3] = c[0]!; colors[v * 3 + 1] = c[1]!; colors[v * 3 + 2] = c[2]!;
+      }
+    }
+    const bytes = writeMesh({ ...mesh, ...(colors ? { colors } : {}) }, job.format);
+    post({
+      kind: 'done', bytes, positions: mesh.positions, indices: mesh.indices,
+      triangles: report.triangles, vertices: report.vertices, watertight: report.watertight, manifold: report.manifold,
+      samplesEvaluated: figures.samplesEvaluated, samplesSkipped: figures.samplesSkipped,
+    }, [bytes.buffer as ArrayBuffer]);
+  } catch (err) {
+    post({ kind: 'failed', message: (err as Error).message ?? String(err) });
+  }
+};
