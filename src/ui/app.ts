@@ -179,7 +179,7 @@ export class App {
 
   setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {
     this.referenceMeshes = meshes;
-    this.renderer?.setMeshes(meshes);
+    this.renderer?.setMeshes(this.meshPreview ? [...meshes, this.meshPreview] : meshes);
     this.meshButton.textContent = meshes.length > 0 ? 'Mesh ✕' : 'Mesh…';
     this.meshButton.title = meshes.length > 0 ? 'Remove the reference mesh' : 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing';
   }
@@ -409,7 +409,7 @@ export class App {
     this.resize();
     this.pushSettings();
     this.renderer?.setCamera(this.camera.uniforms());
-    this.renderer?.setMeshes(this.referenceMeshes);
+    this.renderer?.setMeshes(this.meshPreview ? [...this.referenceMeshes, this.meshPreview] : this.referenceMeshes);
     this.pushHighlight();
     const compiled = this.compiled;
     if (compiled && this.renderer) {
