@@ -17,7 +17,8 @@
  *   shape the box cuts (a ground plane, endless repetition) is closed there.
  * - **Accurate**: each vertex starts where the line between its edge's two
  *   samples crosses zero, then moves along the edge by a few steps of false
- *   position on the field itself, clamped inside the edge.
+ *   position (Illinois) on the field itself, clamped inside the edge, until it
+   is within 1e-4 cell of the surface.
  *
  * No DOM and no GPU: the field is a function over batches of points, so a
  * caller can evaluate it with the JavaScript target (workers in Node or a
@@ -60,8 +61,8 @@ export interface ExtractFigures {
 /** Cells per brick side, and bricks per coarse block side. */
 export const BRICK = 8;
 export const BLOCK = 4;
-/** False-position steps per vertex. */
-const REFINE_STEPS = 5;
+/** False-position steps per vertex at most (most reach the surface in one or two). */
+const REFINE_STEPS = 8;
 /** A vertex stays this far (share of the edge) from either end, so no triangle degenerates. */
 const EDGE_MARGIN = 1e-3;
 
@@ -142,7 +143,8 @@ export async function extractSurface(field: FieldBatch, o: ExtractOptions): Prom
   const touchesBoundary = (x0: number, y0: number, z0: number, x1: number, y1: number, z1: number) =>
     x0 === 0 || y0 === 0 || z0 === 0 || x1 >= nx || y1 >= ny || z1 >= nz;
   /** Centres of cell ranges [c0, c1) per axis, in world units, and their half-diagonal. */
-  const regionTest = async (regions: [number, number, number, number, number, number][]): Promise<boolean[]> => {
+  const regionTest = async (regions: [number, number, number, number, number, number][]): Promise<boolean[]> => (await regionTestWithValues(regions)).live;
+  async function regionTestWithValues(regions: [number, number, number, number, number, number][]): Promise<{ live: boolean[]; d: Float32Array }> {
     const pts = new Float32Array(regions.length * 3);
     regions.forEach((r, i) => {
       pts[i * 3] = origin[0] + ((r[0] + r[3]) / 2) * h;
@@ -150,14 +152,15 @@ export async function extractSurface(field: FieldBatch, o: ExtractOptions): Prom
       pts[i * 3 + 2] = origin[2] + ((r[2] + r[5]) / 2) * h;
     });
     const d = await evalPoints(pts, regions.length);
-    return regions.map((r, i) => {
+    const live = regions.map((r, i) => {
       const half = (Math.hypot(r[3] - r[0], r[4] - r[1], r[5] - r[2]) / 2) * h * 1.0001 + 1e-6;
       if (d[i]! > half) return false;
       // Deep inside: no surface, unless the box's own faces cut it (they close the mesh).
       if (d[i]! < -half) return touchesBoundary(r[0], r[1], r[2], r[3], r[4], r[5]);
       return true;
     });
-  };
+    return { live, d };
+  }
 
   const blockCells = BRICK * BLOCK;
   const blocks: [number, number, number, number, number, number][] = [];
@@ -182,32 +185,88 @@ export async function extractSurface(field: FieldBatch, o: ExtractOptions): Prom
   const perBrick = brickSide ** 3;
   const values = new Map<number, Float32Array>();
   const brickKey = (i: number, j: number, k: number) => (Math.floor(i / BRICK) + bx * (Math.floor(j / BRICK) + by * Math.floor(k / BRICK)));
-  const BATCH = 64;
-  for (let start = 0; start < bricks.length; start += BATCH) {
-    const batch = bricks.slice(start, start + BATCH);
-    const pts = new Float32Array(batch.length * perBrick * 3);
-    let n = 0;
-    for (const b of batch) {
-      for (let c = 0; c < brickSide; c++) for (let bj = 0; bj < brickSide; bj++) for (let a = 0; a < brickSide; a++) {
-        pts[n * 3] = origin[0] + Math.min(b[0] + a, nx) * h;
-        pts[n * 3 + 1] = origin[1] + Math.min(b[1] + bj, ny) * h;
-        pts[n * 3 + 2] = origin[2] + Math.min(b[2] + c, nz) * h;
-        n++;
-      }
+  // Inside each live brick, its eight sub-bricks of SUB cells are tested the same way: only the
+  // samples of live sub-bricks are evaluated. A sample that only dead sub-bricks hold takes their
+  // sign (a dead region holds no surface, so the field keeps one sign over it) and is never on an
+  // edge that crosses the surface.
+  const SUB = BRICK / 2;
+  const subs: [number, number, number, number, number, number][] = [];
+  for (const b of bricks) {
+    for (let c = 0; c < 2; c++) for (let bj = 0; bj < 2; bj++) for (let a = 0; a < 2; a++) {
+      const x0 = Math.min(b[0] + a * SUB, b[3]), y0 = Math.min(b[1] + bj * SUB, b[4]), z0 = Math.min(b[2] + c * SUB, b[5]);
+      subs.push([x0, y0, z0, Math.min(x0 + SUB, b[3]), Math.min(y0 + SUB, b[4]), Math.min(z0 + SUB, b[5])]);
     }
-    const d = await evalPoints(pts, n);
+  }
+  const { live: liveSubs, d: subD } = await regionTestWithValues(subs);
+  check();
+  let sampled = 0;
+  const BATCH = 64;
+  const batches: Promise<void>[] = [];
+  let done = 0;
+  const runBatch = async (start: number): Promise<void> => {
+    const batch = bricks.slice(start, start + BATCH);
+    // Which of each brick's samples a live sub-brick holds, and each sample's sign otherwise.
+    const needs = batch.map((b, bi) => {
+      const need = new Uint8Array(perBrick);
+      const sign = new Float32Array(perBrick);
+      for (let sb = 0; sb < 8; sb++) {
+        const r = subs[(start + bi) * 8 + sb]!;
+        const live = liveSubs[(start + bi) * 8 + sb]!;
+        const far = (subD[(start + bi) * 8 + sb]! < 0 ? -1 : 1) * h * BRICK;
+        for (let k = r[2]; k <= r[5]; k++) for (let j = r[1]; j <= r[4]; j++) for (let i = r[0]; i <= r[3]; i++) {
+          const at = (i - b[0]) + brickSide * ((j - b[1]) + brickSide * (k - b[2]));
+          if (live) need[at] = 1;
+          else if (sign[at] === 0) sign[at] = far;
+        }
+      }
+      return { need, sign };
+    });
+    let n = 0;
+    for (const { need } of needs) for (let x = 0; x < perBrick; x++) n += need[x]!;
+    const pts = new Float32Array(n * 3);
+    let m = 0;
     batch.forEach((b, bi) => {
-      const v = d.subarray(bi * perBrick, (bi + 1) * perBrick);
-      // Samples on the box's faces are outside: the mesh closes where the box cuts the shape.
+      const need = needs[bi]!.need;
       for (let c = 0; c < brickSide; c++) for (let bj = 0; bj < brickSide; bj++) for (let a = 0; a < brickSide; a++) {
+        if (!need[a + brickSide * (bj + brickSide * c)]) continue;
+        pts[m * 3] = origin[0] + Math.min(b[0] + a, nx) * h;
+        pts[m * 3 + 1] = origin[1] + Math.min(b[1] + bj, ny) * h;
+        pts[m * 3 + 2] = origin[2] + Math.min(b[2] + c, nz) * h;
+        m++;
+      }
+    });
+    const d = await evalPoints(pts, n);
+    sampled += n;
+    let read = 0;
+    batch.forEach((b, bi) => {
+      const { need, sign } = needs[bi]!;
+      const v = new Float32Array(perBrick);
+      for (let c = 0; c < brickSide; c++) for (let bj = 0; bj < brickSide; bj++) for (let a = 0; a < brickSide; a++) {
+        const at = a + brickSide * (bj + brickSide * c);
+        let x = need[at] ? d[read++]! : sign[at]!;
+        // Samples on the box's faces are outside: the mesh closes where the box cuts the shape.
         const i = b[0] + a, j = b[1] + bj, k = b[2] + c;
-        if (i <= 0 || j <= 0 || k <= 0 || i >= nx || j >= ny || k >= nz) v[a + brickSide * (bj + brickSide * c)] = Math.max(h, Math.abs(v[a + brickSide * (bj + brickSide * c)]!));
+        if (i <= 0 || j <= 0 || k <= 0 || i >= nx || j >= ny || k >= nz) x = Math.max(h, Math.abs(x));
+        v[at] = x;
       }
       values.set(brickKey(b[0], b[1], b[2]), v);
     });
-    o.onProgress?.(0.8 * Math.min(1, (start + BATCH) / Math.max(1, bricks.length)));
-    check();
-  }
+    done += batch.length;
+    o.onProgress?.(0.8 * Math.min(1, done / Math.max(1, bricks.length)));
+  };
+  // A few batches in flight, so the workers compute while this thread prepares the next.
+  const IN_FLIGHT = 3;
+  let next = 0;
+  const lane = async (): Promise<void> => {
+    while (next < bricks.length) {
+      const start = next;
+      next += BATCH;
+      await runBatch(start);
+      check();
+    }
+  };
+  for (let l = 0; l < IN_FLIGHT; l++) batches.push(lane());
+  await Promise.all(batches);
 
   // --- march the tetrahedra of every cell of every live brick
   const vertexOf = new Map<number, number>();
@@ -276,23 +335,29 @@ export async function extractSurface(field: FieldBatch, o: ExtractOptions): Prom
     return i <= 0 || j <= 0 || k <= 0 || i >= nx || j >= ny || k >= nz;
   };
   const refine = Array.from({ length: count }, (_, e) => !boundaryEnd(edgeA[e]!) && !boundaryEnd(edgeB[e]!));
-  for (let step = 0; step < REFINE_STEPS; step++) {
-    const pts = new Float32Array(count * 3);
-    for (let e = 0; e < count; e++) {
+  // Only the vertices not yet on the surface (|f| above a ten-thousandth of a cell) are evaluated again.
+  const tolerance = 1e-4 * h;
+  let active = Uint32Array.from({ length: count }, (_, e) => e).filter((e) => refine[e]);
+  for (let step = 0; step < REFINE_STEPS && active.length > 0; step++) {
+    const pts = new Float32Array(active.length * 3);
+    active.forEach((e, n) => {
       const t = Math.min(1 - EDGE_MARGIN, Math.max(EDGE_MARGIN, tv[e]!));
-      for (let a = 0; a < 3; a++) pts[e * 3 + a] = pa[e * 3 + a]! + (pb[e * 3 + a]! - pa[e * 3 + a]!) * t;
-    }
-    const d = await evalPoints(pts, count);
-    for (let e = 0; e < count; e++) {
-      if (!refine[e]) continue;
+      for (let a = 0; a < 3; a++) pts[n * 3 + a] = pa[e * 3 + a]! + (pb[e * 3 + a]! - pa[e * 3 + a]!) * t;
+    });
+    const d = await evalPoints(pts, active.length);
+    const still: number[] = [];
+    active.forEach((e, n) => {
       const t = Math.min(1 - EDGE_MARGIN, Math.max(EDGE_MARGIN, tv[e]!));
-      const f = d[e]!;
+      const f = d[n]!;
+      if (Math.abs(f) <= tolerance) { tv[e] = t; return; }
       // Illinois: an end kept twice in a row has its value halved, so the steps close in from both sides.
       if (f < 0) { ta[e] = t; fa[e] = f; if (kept[e] === 1) fb[e] = fb[e]! / 2; kept[e] = 1; }
       else { tb[e] = t; fb[e] = f; if (kept[e] === 2) fa[e] = fa[e]! / 2; kept[e] = 2; }
       const den = fa[e]! - fb[e]!;
       tv[e] = den !== 0 ? ta[e]! + (tb[e]! - ta[e]!) * (fa[e]! / den) : (ta[e]! + tb[e]!) / 2;
-    }
+      still.push(e);
+    });
+    active = Uint32Array.from(still);
     check();
   }
   const positions = new Float32Array(count * 3);
@@ -302,7 +367,6 @@ export async function extractSurface(field: FieldBatch, o: ExtractOptions): Prom
   }
   o.onProgress?.(1);
   const total = sx * sy * sz;
-  const sampled = bricks.length * perBrick;
   return {
     mesh: { positions, indices: Uint32Array.from(tris) },
     figures: { cells, cellSize: h, samplesEvaluated: evaluated, samplesSkipped: Math.max(0, total - sampled) },

@@ -132,7 +132,7 @@ describe('mesh export', () => {
     const r = await meshScene(doc, { resolution: 48 });
     const m = await importSceneModule(compileJs(doc));
     let worst = 0;
-    for (let v = 0; v < r.mesh.positions.length / 3; v += 7) {
+    for (let v = 0; v < r.mesh.positions.length / 3; v++) {
       worst = Math.max(worst, Math.abs(m.sceneDistance([r.mesh.positions[v * 3]!, r.mesh.positions[v * 3 + 1]!, r.mesh.positions[v * 3 + 2]!])));
     }
     expect(worst / r.figures.cellSize).toBeLessThan(0.01);
