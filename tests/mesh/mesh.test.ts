@@ -87,6 +87,37 @@ describe('mesh export', () => {
     expect(problems('sphere', r)).toEqual([]);
   }, 120_000);
 
+  it('a sphere: the surface is within half a cell of the mesh (rays from the centre meet the mesh near radius 1)', async () => {
+    const r = await meshScene(one({ kind: 'sphere', id: 's', params: { radius: 1 } }), { resolution: 48 });
+    const p = r.mesh.positions, ix = r.mesh.indices;
+    const random = (() => { let x = 7; return () => ((x = (x * 16807) % 2147483647) / 2147483647); })();
+    let worst = 0;
+    for (let k = 0; k < 300; k++) {
+      // A direction uniform on the sphere, and the nearest triangle the ray from the centre crosses (Moller-Trumbore).
+      const z = random() * 2 - 1, a = random() * Math.PI * 2, s2 = Math.sqrt(1 - z * z);
+      const d = [s2 * Math.cos(a), s2 * Math.sin(a), z];
+      let hit = Infinity;
+      for (let t = 0; t < ix.length / 3; t++) {
+        const v0 = ix[t * 3]! * 3, v1 = ix[t * 3 + 1]! * 3, v2 = ix[t * 3 + 2]! * 3;
+        const e1 = [p[v1]! - p[v0]!, p[v1 + 1]! - p[v0 + 1]!, p[v1 + 2]! - p[v0 + 2]!];
+        const e2 = [p[v2]! - p[v0]!, p[v2 + 1]! - p[v0 + 1]!, p[v2 + 2]! - p[v0 + 2]!];
+        const q = [d[1]! * e2[2]! - d[2]! * e2[1]!, d[2]! * e2[0]! - d[0]! * e2[2]!, d[0]! * e2[1]! - d[1]! * e2[0]!];
+        const det = e1[0]! * q[0]! + e1[1]! * q[1]! + e1[2]! * q[2]!;
+        if (Math.abs(det) < 1e-12) continue;
+        const o = [-p[v0]!, -p[v0 + 1]!, -p[v0 + 2]!];
+        const u = (o[0]! * q[0]! + o[1]! * q[1]! + o[2]! * q[2]!) / det;
+        if (u < 0 || u > 1) continue;
+        const w = [o[1]! * e1[2]! - o[2]! * e1[1]!, o[2]! * e1[0]! - o[0]! * e1[2]!, o[0]! * e1[1]! - o[1]! * e1[0]!];
+        const v = (d[0]! * w[0]! + d[1]! * w[1]! + d[2]! * w[2]!) / det;
+        if (v < 0 || u + v > 1) continue;
+        const tt = (e2[0]! * w[0]! + e2[1]! * w[1]! + e2[2]! * w[2]!) / det;
+        if (tt > 0 && tt < hit) hit = tt;
+      }
+      worst = Math.max(worst, Math.abs(hit - 1));
+    }
+    expect(worst / r.figures.cellSize).toBeLessThan(0.5);
+  }, 120_000);
+
   it('topology: a box 2, a torus 0, a two-holed plate -2', async () => {
     const box = await meshScene(one({ kind: 'box', id: 'b', params: { halfExtents: [0.5, 0.3, 0.4] } }), { resolution: 48 });
     const torus = await meshScene(one({ kind: 'torus', id: 't', params: { majorRadius: 0.6, minorRadius: 0.2 } }), { resolution: 48 });
