@@ -75,3 +75,15 @@ export async function onScreen(page: Page, p: Vec3): Promise<{ x: number; y: num
     return { x: rect.left + (ndc[0]! * 0.5 + 0.5) * rect.width, y: rect.top + (0.5 - ndc[1]! * 0.5) * rect.height };
   }, p);
 }
+
+/** Asserts the element is visible and on top at its centre, then clicks it, as a person would. */
+export async function clickVisible(page: Page, locator: ReturnType<Page['locator']>): Promise<void> {
+  await expect(locator).toBeVisible();
+  const box = (await locator.boundingBox())!;
+  const onTop = await locator.evaluate((el, p) => {
+    const top = document.elementFromPoint(p.x, p.y);
+    return top === el || el.contains(top);
+  }, { x: box.x + box.width / 2, y: box.y + box.height / 2 });
+  expect(onTop).toBe(true);
+  await locator.click();
+}

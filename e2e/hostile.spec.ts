@@ -5,22 +5,10 @@
  * nothing; a lost device that cannot come back says what was tried.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { idle, openEditor, selectInOutliner } from './helpers.ts';
+import { clickVisible, idle, openEditor, selectInOutliner } from './helpers.ts';
 
 type Doc = { root: { name: string; children: { id: string; name: string; transform: { position: number[] }; params: Record<string, unknown>; children: { name: string; params: Record<string, unknown> }[] }[] } };
 const doc = (page: Page) => page.evaluate(() => (window as unknown as { __isoform: { doc: Doc } }).__isoform.doc);
-
-/** Asserts the element is visible and on top at its centre, then clicks it, as a person would. */
-async function clickVisible(page: Page, locator: ReturnType<Page['locator']>): Promise<void> {
-  await expect(locator).toBeVisible();
-  const box = (await locator.boundingBox())!;
-  const onTop = await locator.evaluate((el, p) => {
-    const top = document.elementFromPoint(p.x, p.y);
-    return top === el || el.contains(top);
-  }, { x: box.x + box.width / 2, y: box.y + box.height / 2 });
-  expect(onTop).toBe(true);
-  await locator.click();
-}
 
 const MARKUP = '<img src=x onerror="window.pwned=1"><script>window.pwned=2</script>';
 

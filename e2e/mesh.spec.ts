@@ -10,18 +10,7 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
-import { idle, openEditor, pipelineBuilds } from './helpers.ts';
-
-async function clickVisible(page: Page, locator: ReturnType<Page['locator']>): Promise<void> {
-  await expect(locator).toBeVisible();
-  const box = (await locator.boundingBox())!;
-  const onTop = await locator.evaluate((el, p) => {
-    const top = document.elementFromPoint(p.x, p.y);
-    return top === el || el.contains(top);
-  }, { x: box.x + box.width / 2, y: box.y + box.height / 2 });
-  expect(onTop).toBe(true);
-  await locator.click();
-}
+import { clickVisible, idle, openEditor, pipelineBuilds } from './helpers.ts';
 
 async function openDialog(page: Page) {
   const menu = page.getByLabel('Export shader');
