@@ -66,21 +66,12 @@ export class Bounds {
   /** A node's bounds in its own frame (before its transform), through its modifiers; null when unbounded. */
   local(n: SceneNode): Aabb | null {
     if (this.own.has(n.id)) return this.own.get(n.id)!;
-    const op = getOp(n.kind);
-    const ty = this.shapes.typeOf(n);
-    let b = op.category === 'combiner'
-      ? op.bounds(n.params, ty.children.map((c) => this.inParent(c)))
-      : op.bounds(n.params);
-    for (const m of ty.modifiers) {
-      const entry = n.modifiers[m.index]!;
-      b = getModifier(entry.kind).bounds(entry.params, finite(b));
-    }
-    const out = finite(b);
+    const out = this.afterModifier(n, this.shapes.typeOf(n).modifiers.length - 1);
     this.own.set(n.id, out);
     return out;
   }
 
-  /** A node's bounds in its own frame after modifier `stack` positions 0..j of its checked stack. */
+  /** A node's bounds in its own frame after positions 0..j of its checked modifier stack (-1: none). */
   afterModifier(n: SceneNode, j: number): Aabb | null {
     const op = getOp(n.kind);
     const ty = this.shapes.typeOf(n);
@@ -174,6 +165,8 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
   const shape = shapes.shape();
   if (shape !== layout.plan.shape) throw new LayoutMismatchError('layout does not match the document: its structure differs');
   const bounds = new Bounds(shapes);
+  /** Each extent a modifier reads (min and max are two fields of one box), computed once per pack. */
+  const extents = new Map<string, ReturnType<typeof extentOf>>();
   const pickId = new Map(pickIdsOf(doc).map((id, i) => [id, i + 1]));
   const w = new Writer(layout.plan.root.recordSlots);
 
@@ -197,7 +190,9 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
         const entry = n.modifiers[ty.modifiers[j]!.index]!;
         const name = f.key.slice(dot + 1);
         if (name === 'extentMin' || name === 'extentMax') {
-          const e = extentOf(bounds.afterModifier(n, j));
+          const key = `${n.id}:${j}`;
+          let e = extents.get(key);
+          if (!e) { e = extentOf(bounds.afterModifier(n, j)); extents.set(key, e); }
           v = name === 'extentMin' ? e.min : e.max;
         } else v = entry.params[name] as number | readonly number[];
       } else v = n.params[f.key] as number | readonly number[];

@@ -8,13 +8,13 @@ import { compileJs, contentBounds, nodeBounds } from '../codegen/index.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { checkMesh, type MeshReport } from './check.ts';
 import { extractSurface, type Box, type ExtractFigures, type FieldBatch } from './extract.ts';
-import { batchOf, importSceneModule, type SceneModule } from './jsField.ts';
+import { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
 import type { ColoredMesh } from './writers.ts';
 
 export { extractSurface, gridFor, MeshCancelled, BRICK, BLOCK, type Box, type ExtractFigures, type FieldBatch, type Mesh } from './extract.ts';
 export { checkMesh, type MeshReport } from './check.ts';
 export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat } from './writers.ts';
-export { batchOf, importSceneModule, type SceneModule } from './jsField.ts';
+export { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
 
 /** The box meshed by default: the scene's bounded content, grown by 4 % and one cell at 128 on each side. */
 export function defaultMeshBounds(doc: SceneDocument): Box | null {
@@ -58,17 +58,7 @@ export async function meshScene(doc: SceneDocument, o: MeshSceneOptions = {}): P
   const js = async () => (module ??= await importSceneModule(compileJs(doc)));
   const field = o.field ?? batchOf(await js());
   const { mesh, figures } = await extractSurface(field, { bounds, resolution, onProgress: o.onProgress, signal: o.signal });
-  let colors: Float32Array | undefined;
-  if (o.colors) {
-    const m = await js();
-    colors = new Float32Array(mesh.positions.length);
-    const p = [0, 0, 0];
-    for (let v = 0; v < mesh.positions.length / 3; v++) {
-      p[0] = mesh.positions[v * 3]!; p[1] = mesh.positions[v * 3 + 1]!; p[2] = mesh.positions[v * 3 + 2]!;
-      const c = m.sceneSample(p).color;
-      colors[v * 3] = c[0]!; colors[v * 3 + 1] = c[1]!; colors[v * 3 + 2] = c[2]!;
-    }
-  }
+  const colors = o.colors ? vertexColors(await js(), mesh.positions) : undefined;
   return {
     mesh: { ...mesh, ...(colors ? { colors } : {}) }, figures, report: checkMesh(mesh), bounds,
     ms: performance.now() - t0, clipped: cuts(doc, bounds),

@@ -27,12 +27,11 @@ import { RenderPanel } from './renderPanel.ts';
 import { loadReferenceFile } from './referenceMesh.ts';
 import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
+import { recoverFromLoss } from './deviceRecovery.ts';
 import { MeshDialog } from './meshDialog.ts';
 import { Toolbar } from './toolbar.ts';
 import { ViewportCamera } from './viewport.ts';
 import { lightHandle, sliceAxis, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewHandles.ts';
-/** A device lost again this soon after it was attached is not a passing reset (see recoverDevice). */
-const REPEATED_LOSS_MS = 5000;
 
 export interface AppElements {
   readonly toolbar: HTMLElement;
@@ -93,7 +92,7 @@ export class App {
         this.meshDialog ??= new MeshDialog({
           get doc() { return store.doc; },
           get name() { return store.name; },
-          showPreview: (mesh) => { this.meshPreview = mesh; this.renderer?.setMeshes(mesh ? [...this.referenceMeshes, mesh] : this.referenceMeshes); },
+          showPreview: (mesh) => { this.meshPreview = mesh; this.pushMeshes(); },
         });
         this.meshDialog.open();
       },
@@ -177,9 +176,14 @@ export class App {
     }
   }
 
+  /** The renderer draws the reference meshes and the mesh dialog's result. */
+  private pushMeshes(): void {
+    this.renderer?.setMeshes(this.meshPreview ? [...this.referenceMeshes, this.meshPreview] : this.referenceMeshes);
+  }
+
   setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {
     this.referenceMeshes = meshes;
-    this.renderer?.setMeshes(this.meshPreview ? [...meshes, this.meshPreview] : meshes);
+    this.pushMeshes();
     this.meshButton.textContent = meshes.length > 0 ? 'Mesh ✕' : 'Mesh…';
     this.meshButton.title = meshes.length > 0 ? 'Remove the reference mesh' : 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing';
   }
@@ -367,49 +371,18 @@ export class App {
     if (this.renderer !== lost) return;
     this.deviceLosses++;
     const why = (info.message || info.reason || 'no reason given').replace(/\.$/, '');
-    // Lost again within seconds of being restored (or of starting): not a passing driver reset. Where a
-    // new device can still be had, computing works and showing does not (Chromium with ANGLE on a Vulkan
-    // without a surface extension loses the device at a canvas's first present): say so, and stop.
-    const soon = performance.now() - this.attachedAt < REPEATED_LOSS_MS;
-    if (soon && this.deviceLosses > 1) {
-      let computes = false;
-      try {
-        (await requestGpu()).device.destroy();
-        computes = true;
-      } catch {
-        computes = false;
-      }
-      this.showViewportMessage(computes
-        ? `The GPU device was lost again (${why}) right after it was restored, ${this.deviceLosses} times in all. WebGPU computes here but this browser cannot present it on this system, so the view stays empty; the panels, exports and the command line still work. Another browser, or Chromium without --use-angle=vulkan, may show it.`
-        : `The GPU device was lost again (${why}) right after it was restored, and no new one can be had. Your document is kept; reload the page, or restart the browser, to try again.`);
-      return;
-    }
-    // A driver reset takes a moment: ask again with growing waits, for about four seconds in all.
-    const waits = [0, 250, 500, 1000, 2000];
-    let failure: unknown = null;
-    for (const wait of waits) {
-      if (wait > 0) await new Promise((r) => setTimeout(r, wait));
-      try {
-        await this.attachGpu();
-        failure = null;
-        break;
-      } catch (e) {
-        failure = e;
-        if (e instanceof PresentationError) break;
-      }
-    }
-    if (failure) {
-      const seconds = waits.reduce((a, b) => a + b, 0) / 1000;
-      const reason = failure instanceof PresentationError ? failure.message
-        : `Isoform asked the browser for a new one ${waits.length} times over ${seconds} seconds; the last answer: ${
-          (failure instanceof WebGpuUnavailableError ? failure.reason : (failure as Error).message).replace(/\.$/, '')}.`;
-      this.showViewportMessage(`The GPU device was lost (${why}). ${reason} Your document is kept; reload the page, or restart the browser, to try again.`);
+    const message = await recoverFromLoss({
+      why, losses: this.deviceLosses,
+      sinceAttached: performance.now() - this.attachedAt, attach: () => this.attachGpu(),
+    });
+    if (message) {
+      this.showViewportMessage(message);
       return;
     }
     this.resize();
     this.pushSettings();
     this.renderer?.setCamera(this.camera.uniforms());
-    this.renderer?.setMeshes(this.meshPreview ? [...this.referenceMeshes, this.meshPreview] : this.referenceMeshes);
+    this.pushMeshes();
     this.pushHighlight();
     const compiled = this.compiled;
     if (compiled && this.renderer) {

@@ -5,7 +5,7 @@
  * figures; the dialog cancels by terminating it.
  */
 import { checkMesh, extractSurface, writeMesh, type Box, type MeshFormat } from '../mesh/index.ts';
-import { batchOf, importSceneModule } from '../mesh/jsField.ts';
+import { batchOf, importSceneModule, vertexColors } from '../mesh/jsField.ts';
 
 export interface MeshJob {
   readonly source: string;
@@ -32,16 +32,7 @@ self.onmessage = async (e: MessageEvent<MeshJob>) => {
       bounds: job.bounds, resolution: job.resolution, onProgress: (done) => post({ kind: 'progress', done }),
     });
     const report = checkMesh(mesh);
-    let colors: Float32Array | undefined;
-    if (job.colors) {
-      colors = new Float32Array(mesh.positions.length);
-      const p = [0, 0, 0];
-      for (let v = 0; v < mesh.positions.length / 3; v++) {
-        p[0] = mesh.positions[v * 3]!; p[1] = mesh.positions[v * 3 + 1]!; p[2] = mesh.positions[v * 3 + 2]!;
-        const c = m.sceneSample(p).color;
-        colors[v * 3] = c[0]!; colors[v * 3 + 1] = c[1]!; colors[v * 3 + 2] = c[2]!;
-      }
-    }
+    const colors = job.colors ? vertexColors(m, mesh.positions) : undefined;
     const bytes = writeMesh({ ...mesh, ...(colors ? { colors } : {}) }, job.format);
     post({
       kind: 'done', bytes, positions: mesh.positions, indices: mesh.indices,
