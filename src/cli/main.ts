@@ -3,7 +3,7 @@
  *   isoform validate <scene.json>
  *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
- *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--colors] [--workers N]
+ *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--workers N]
  *   isoform ops [--json]
  */
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -19,7 +19,7 @@ const usage = `usage:
   isoform validate <scene.json>
   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
-  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--colors] [--workers N]
+  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--workers N]
   isoform ops [--json]`;
 
 interface Io {
@@ -114,12 +114,15 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
   }
   const doc = load(positional[0], io);
   if (!doc) return 1;
-  if (rest.includes('--sharp')) io.err('notice: sharp features are not extracted yet; the mesh follows the surface smoothly');
+  if (rest.includes('--sharp') && rest.includes('--smooth')) {
+    io.err('give --sharp or --smooth, not both');
+    return 2;
+  }
   const pool = await workerField(compileJs(doc), Math.round(workers ?? Math.min(2, Math.max(1, availableParallelism()))));
   let result: MeshResult;
   try {
     result = await meshScene(doc, {
-      bounds, resolution, cell, colors: rest.includes('--colors'), field: pool.field,
+      bounds, resolution, cell, colors: rest.includes('--colors'), sharp: !rest.includes('--smooth'), field: pool.field,
       onProgress: (done) => io.progress?.(`meshing ${positional[0]}: ${Math.round(done * 100)} %`),
     });
   } catch (e) {
@@ -141,6 +144,9 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     `${out}: ${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, ${format.toUpperCase()}, ${(bytes.byteLength / 1024).toFixed(0)} KB`,
     `  ${f.cells.join(' x ')} cells of ${f.cellSize.toPrecision(3)} in [${b.min.map((x) => x.toFixed(3)).join(', ')}] to [${b.max.map((x) => x.toFixed(3)).join(', ')}]${result.clipped ? ' (the box cuts the shape; the mesh is closed there)' : ''}`,
     `  ${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped; ${(result.ms / 1000).toFixed(2)} s`,
+    result.sharp
+      ? `  sharp features: ${result.sharp.edges.toLocaleString('en')} vertices moved onto edges, ${result.sharp.corners} onto corners, ${result.sharp.flips.toLocaleString('en')} edges flipped along them`
+      : '  smooth: no vertex moved onto an edge',
     `  watertight: ${r.watertight ? 'yes' : 'NO'}, manifold: ${r.manifold ? 'yes' : 'NO'}, degenerate triangles: ${r.degenerate}, Euler characteristic ${r.euler}`,
   ].join('\n'));
   return r.watertight && r.manifold ? 0 : 1;

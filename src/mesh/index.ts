@@ -7,7 +7,8 @@
 import { compileJs, contentBounds, nodeBounds } from '../codegen/index.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { checkMesh, type MeshReport } from './check.ts';
-import { extractSurface, type Box, type ExtractFigures, type FieldBatch } from './extract.ts';
+import { extractSurface, type Box, type ExtractFigures, type FieldBatch, type Mesh } from './extract.ts';
+import { sharpenFeatures } from './sharpen.ts';
 import { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
 import type { ColoredMesh } from './writers.ts';
 
@@ -15,6 +16,41 @@ export { extractSurface, gridFor, MeshCancelled, BRICK, BLOCK, type Box, type Ex
 export { checkMesh, type MeshReport } from './check.ts';
 export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat } from './writers.ts';
 export { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
+export { sharpenFeatures, type SharpenResult } from './sharpen.ts';
+
+export interface SurfaceOptions {
+  readonly bounds: Box;
+  readonly resolution: number;
+  /** Move vertices onto creases and flip edges along them (default true). */
+  readonly sharp?: boolean;
+  readonly onProgress?: (done: number) => void;
+  readonly signal?: AbortSignal;
+}
+
+export interface SharpFigures {
+  /** Vertices moved onto edges and onto corners, and edges flipped to run along them. */
+  readonly edges: number;
+  readonly corners: number;
+  readonly flips: number;
+}
+
+/** The surface of a field: extraction, then (unless smooth) sharp features. Both the CLI and the editor's worker use this. */
+export async function surfaceOf(field: FieldBatch, o: SurfaceOptions): Promise<{ mesh: Mesh; figures: ExtractFigures; sharp: SharpFigures | null; features: Uint8Array | null }> {
+  const sharp = o.sharp ?? true;
+  const share = sharp ? 0.75 : 1;
+  const extracted = await extractSurface(field, {
+    bounds: o.bounds, resolution: o.resolution, signal: o.signal, onProgress: (d) => o.onProgress?.(d * share),
+  });
+  if (!sharp) return { ...extracted, sharp: null, features: null };
+  const s = await sharpenFeatures(field, extracted.mesh, {
+    cellSize: extracted.figures.cellSize, signal: o.signal, onProgress: (d) => o.onProgress?.(share + d * (1 - share)),
+  });
+  return {
+    mesh: s.mesh,
+    figures: { ...extracted.figures, samplesEvaluated: extracted.figures.samplesEvaluated + s.samples },
+    sharp: { edges: s.edges, corners: s.corners, flips: s.flips }, features: s.features,
+  };
+}
 
 /** The box meshed by default: the scene's bounded content, grown by 4 % and one cell at 128 on each side. */
 export function defaultMeshBounds(doc: SceneDocument): Box | null {
@@ -31,6 +67,8 @@ export interface MeshSceneOptions {
   readonly resolution?: number;
   readonly cell?: number;
   readonly colors?: boolean;
+  /** Sharp features (default) or smooth. */
+  readonly sharp?: boolean;
   /** Evaluates the field; default: the scene's JavaScript module on this thread. */
   readonly field?: FieldBatch;
   readonly onProgress?: (done: number) => void;
@@ -40,6 +78,10 @@ export interface MeshSceneOptions {
 export interface MeshResult {
   readonly mesh: ColoredMesh;
   readonly figures: ExtractFigures;
+  /** What sharpening did; null for a smooth mesh. */
+  readonly sharp: SharpFigures | null;
+  /** Per vertex, for a sharp mesh: 2 where it was moved onto an edge, 3 onto a corner, else 0. */
+  readonly features: Uint8Array | null;
   readonly report: MeshReport;
   readonly bounds: Box;
   readonly ms: number;
@@ -57,10 +99,10 @@ export async function meshScene(doc: SceneDocument, o: MeshSceneOptions = {}): P
   let module: SceneModule | null = null;
   const js = async () => (module ??= await importSceneModule(compileJs(doc)));
   const field = o.field ?? batchOf(await js());
-  const { mesh, figures } = await extractSurface(field, { bounds, resolution, onProgress: o.onProgress, signal: o.signal });
+  const { mesh, figures, sharp, features } = await surfaceOf(field, { bounds, resolution, sharp: o.sharp, onProgress: o.onProgress, signal: o.signal });
   const colors = o.colors ? vertexColors(await js(), mesh.positions) : undefined;
   return {
-    mesh: { ...mesh, ...(colors ? { colors } : {}) }, figures, report: checkMesh(mesh), bounds,
+    mesh: { ...mesh, ...(colors ? { colors } : {}) }, figures, sharp, features, report: checkMesh(mesh), bounds,
     ms: performance.now() - t0, clipped: cuts(doc, bounds),
   };
 }

@@ -33,6 +33,7 @@ export class MeshDialog {
   private readonly estimate: HTMLElement;
   private readonly format: HTMLSelectElement;
   private readonly colors: HTMLInputElement;
+  private readonly edges: HTMLSelectElement;
   private readonly start: HTMLButtonElement;
   private readonly cancel: HTMLButtonElement;
   private readonly download: HTMLButtonElement;
@@ -50,6 +51,9 @@ export class MeshDialog {
     this.estimate = h('p', { class: 'muted mesh-estimate' });
     this.format = h('select', { class: 'select', 'aria-label': 'Format' }, ...formats.map((f) => h('option', { value: f.value }, f.label))) as HTMLSelectElement;
     this.colors = h('input', { type: 'checkbox', 'aria-label': 'Vertex colours' }) as HTMLInputElement;
+    this.edges = h('select', { class: 'select', 'aria-label': 'Edges' },
+      h('option', { value: 'sharp' }, 'Sharp: vertices moved onto creases'),
+      h('option', { value: 'smooth' }, 'Smooth: vertices on grid edges only')) as HTMLSelectElement;
     this.start = h('button', { class: 'button primary', type: 'button' }, 'Make the mesh') as HTMLButtonElement;
     this.cancel = h('button', { class: 'button', type: 'button', disabled: true }, 'Cancel') as HTMLButtonElement;
     this.download = h('button', { class: 'button', type: 'button', disabled: true }, 'Download') as HTMLButtonElement;
@@ -64,7 +68,7 @@ export class MeshDialog {
       this.estimate,
       h('div', { class: 'mesh-row' }, h('label', { class: 'mesh-label' }, 'Format'), this.format),
       h('div', { class: 'mesh-row' }, h('label', { class: 'inline-label' }, this.colors, ' Vertex colours (PLY, GLB)')),
-      h('p', { class: 'muted' }, 'Edges follow the surface smoothly: sharp features are not extracted yet.'),
+      h('div', { class: 'mesh-row' }, h('label', { class: 'mesh-label' }, 'Edges'), this.edges),
       // Kept in view at the bottom however small the window: what to do, and how it went.
       h('div', { class: 'mesh-actions' }, h('div', { class: 'mesh-row' }, this.start, this.cancel, this.download), this.progress, this.status));
     close.addEventListener('click', () => this.close());
@@ -127,6 +131,7 @@ export class MeshDialog {
     const job: MeshJob = {
       source: compileJs(this.host.doc), bounds: s.bounds, resolution: s.resolution, format,
       colors: this.colors.checked && formats.find((f) => f.value === format)!.colors,
+      sharp: this.edges.value === 'sharp',
     };
     this.start.disabled = true;
     this.cancel.disabled = false;
@@ -167,6 +172,7 @@ export class MeshDialog {
     this.download.disabled = false;
     this.status.textContent = `${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, `
       + `${seconds.toFixed(1)} s; ${r.samplesEvaluated.toLocaleString('en')} samples evaluated, ${r.samplesSkipped.toLocaleString('en')} skipped; `
+      + (r.sharp ? `${r.sharp.edges.toLocaleString('en')} vertices on edges, ${r.sharp.corners} on corners; ` : '')
       + `watertight: ${r.watertight ? 'yes' : 'no'}, manifold: ${r.manifold ? 'yes' : 'no'}; ${(r.bytes.byteLength / 1024).toFixed(0)} KB`;
     this.host.showPreview(previewOf(r.positions, r.indices));
   }

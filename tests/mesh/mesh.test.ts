@@ -21,6 +21,7 @@ import { checkMesh, importSceneModule, meshScene, writeMesh, type Mesh, type Mes
 import { validateDocument, type SceneDocument } from '../../src/scene/index.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
 import { randomScenes } from '../helpers/randomScenes.ts';
+import { mechanicalPart, offEdge } from './mechanicalPart.ts';
 
 const wasm = await Module();
 wasm.setup();
@@ -129,6 +130,56 @@ describe('mesh export', () => {
     expect([box.report.euler, torus.report.euler, plate.report.euler]).toEqual([2, 0, -2]);
     expect([...problems('box', box), ...problems('torus', torus), ...problems('plate', plate)]).toEqual([]);
   }, 120_000);
+
+  it('sharp features: on the Mechanical part every vertex moved onto an edge is within 0.05 cells of the true edge', async () => {
+    const e = examples().find((x) => x.id === 'mechanical-part')!;
+    const v = validateDocument(e.doc);
+    if (!v.ok) throw new Error('invalid example');
+    // The part without the ground: the box's floor is below the plate and above the ground.
+    const bounds = { min: [-0.9, 0.02, -0.9], max: [0.9, 0.72, 0.9] } as const;
+    const smooth = await meshScene(v.doc, { resolution: 64, bounds, sharp: false });
+    const sharp = await meshScene(v.doc, { resolution: 64, bounds });
+    const h = sharp.figures.cellSize;
+    expect(smooth.sharp).toBeNull();
+    // The bore's and hub's rims, the chamfers' edges: thousands of vertices at 64 cells.
+    expect(sharp.sharp!.edges).toBeGreaterThan(1000);
+    const offs = (r: MeshResult, only: boolean) => {
+      const out: number[] = [];
+      const p = r.mesh.positions;
+      for (let i = 0; i < p.length / 3; i++) if (!only || r.features![i]) out.push(offEdge(mechanicalPart(p[i * 3]!, p[i * 3 + 1]!, p[i * 3 + 2]!)) / h);
+      return out;
+    };
+    const moved = offs(sharp, true);
+    expect(moved.length).toBe(sharp.sharp!.edges + sharp.sharp!.corners);
+    expect(Math.max(...moved)).toBeLessThan(0.05);
+    // The edges are drawn by vertices on them: more than twice as many as the smooth mesh has there.
+    const onEdge = (r: MeshResult) => offs(r, false).filter((x) => x < 0.05).length;
+    expect(onEdge(sharp)).toBeGreaterThan(2 * onEdge(smooth));
+    expect(problems('sharp part', sharp)).toEqual([]);
+  }, 120_000);
+
+  it('sharp features: a box keeps its corners and edges, and its volume', async () => {
+    const c = [0.013, 0.021, -0.017], b = [0.5, 0.3, 0.4];
+    const doc = one({ kind: 'box', id: 'b', params: { halfExtents: b as [number, number, number] }, position: c as [number, number, number] });
+    const smooth = await meshScene(doc, { resolution: 32, sharp: false });
+    const sharp = await meshScene(doc, { resolution: 32 });
+    const h = sharp.figures.cellSize, p = sharp.mesh.positions;
+    const exact = 8 * b[0]! * b[1]! * b[2]!;
+    expect(Math.abs(sharp.report.volume - exact)).toBeLessThan(Math.abs(smooth.report.volume - exact) / 2);
+    for (let i = 0; i < p.length / 3; i++) {
+      if (!sharp.features![i]) continue;
+      const q = [0, 1, 2].map((a) => Math.abs(Math.abs(p[i * 3 + a]! - c[a]!) - b[a]!)).sort((x, y) => x - y);
+      expect(q[1]! / h).toBeLessThan(0.05);
+    }
+    // Each of the eight corners has a vertex on it.
+    for (let k = 0; k < 8; k++) {
+      const corner = [0, 1, 2].map((a) => c[a]! + ((k >> a) & 1 ? b[a]! : -b[a]!));
+      let nearest = Infinity;
+      for (let i = 0; i < p.length / 3; i++) nearest = Math.min(nearest, Math.hypot(p[i * 3]! - corner[0]!, p[i * 3 + 1]! - corner[1]!, p[i * 3 + 2]! - corner[2]!));
+      expect(nearest / h).toBeLessThan(0.05);
+    }
+    expect(problems('sharp box', sharp)).toEqual([]);
+  }, 60_000);
 
   it('a ground plane is clipped to the box and closed there; colours come from the scene', async () => {
     const doc = makeDoc({ kind: 'union', id: 'root', children: [
