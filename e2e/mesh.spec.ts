@@ -48,7 +48,14 @@ test('the mesh dialog makes STL, OBJ, PLY and GLB that load back with every tria
     const [download] = await Promise.all([page.waitForEvent('download'), clickVisible(page, dialog.getByRole('button', { name: 'Download' }))]);
     expect(download.suggestedFilename()).toBe(`Untitled scene.${format}`);
     expect(await loadedTriangles(format, readFileSync((await download.path())!)), format).toBe(reported);
+    // The worker evaluates the field with its own WebGPU device (SwiftShader here), and sharpens by default.
+    await expect(status).toContainText('field by GPU compute');
+    await expect(status).toContainText('vertices on edges');
   }
+  await dialog.getByLabel('Edges').selectOption('smooth');
+  await clickVisible(page, dialog.getByRole('button', { name: 'Make the mesh' }));
+  await expect(dialog.locator('.mesh-status')).toContainText('watertight: yes, manifold: yes', { timeout: 30_000 });
+  await expect(dialog.locator('.mesh-status')).not.toContainText('vertices on edges');
 });
 
 test('Cancel stops the mesh and leaves the editor as it was', async ({ page }) => {

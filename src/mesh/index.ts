@@ -17,6 +17,7 @@ export { checkMesh, type MeshReport } from './check.ts';
 export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat } from './writers.ts';
 export { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
 export { sharpenFeatures, type SharpenResult } from './sharpen.ts';
+export { gpuField, gpuFieldWgsl, type GpuField } from './gpuField.ts';
 
 export interface SurfaceOptions {
   readonly bounds: Box;

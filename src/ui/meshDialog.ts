@@ -5,7 +5,7 @@
  * from the scene's JavaScript module and the editor stays usable; then the figures, the
  * mesh drawn over the field, and Download. Nothing here changes the document.
  */
-import { compileJs } from '../codegen/index.ts';
+import { compileJs, compileScene } from '../codegen/index.ts';
 import { defaultMeshBounds, gridFor, type Box, type MeshFormat } from '../mesh/index.ts';
 import type { MeshJob, MeshWorkerMessage } from './meshWorker.ts';
 import type { ReferenceMesh } from '../renderer/index.ts';
@@ -129,7 +129,7 @@ export class MeshDialog {
     if (typeof s === 'string') { this.status.textContent = s; return; }
     const format = this.format.value as MeshFormat;
     const job: MeshJob = {
-      source: compileJs(this.host.doc), bounds: s.bounds, resolution: s.resolution, format,
+      source: compileJs(this.host.doc), wgsl: compileScene(this.host.doc, { values: 'inline' }).wgsl, bounds: s.bounds, resolution: s.resolution, format,
       colors: this.colors.checked && formats.find((f) => f.value === format)!.colors,
       sharp: this.edges.value === 'sharp',
     };
@@ -171,7 +171,7 @@ export class MeshDialog {
     this.result = { bytes: r.bytes, format };
     this.download.disabled = false;
     this.status.textContent = `${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, `
-      + `${seconds.toFixed(1)} s; ${r.samplesEvaluated.toLocaleString('en')} samples evaluated, ${r.samplesSkipped.toLocaleString('en')} skipped; `
+      + `${seconds.toFixed(1)} s, field by ${r.evaluator}; ${r.samplesEvaluated.toLocaleString('en')} samples evaluated, ${r.samplesSkipped.toLocaleString('en')} skipped; `
       + (r.sharp ? `${r.sharp.edges.toLocaleString('en')} vertices on edges, ${r.sharp.corners} on corners; ` : '')
       + `watertight: ${r.watertight ? 'yes' : 'no'}, manifold: ${r.manifold ? 'yes' : 'no'}; ${(r.bytes.byteLength / 1024).toFixed(0)} KB`;
     this.host.showPreview(previewOf(r.positions, r.indices));
