@@ -269,19 +269,48 @@ async function benchMesh(): Promise<void> {
   const { workerField } = await import('../src/cli/meshWorkers.ts');
   const r = parseDocument(readFileSync('public/examples/hello-sdf.json', 'utf8'));
   if (!r.ok) throw new Error('hello-sdf.json is invalid');
-  console.log('\nmesh export, Hello SDF dice (JavaScript target, 2 workers; marching tetrahedra, sparse bricks):');
+  console.log('\nmesh export, Hello SDF dice (JavaScript target, 2 workers; marching tetrahedra, sparse bricks; smooth, then sharp):');
   for (const resolution of [161, 256, 512]) {
     const pool = await workerField(compileJs(r.doc), 2);
     try {
-      const m = await meshScene(r.doc, { resolution, field: pool.field });
-      const f = m.figures, rep = m.report;
-      console.log(`  ${resolution} cells (${f.cells.join('x')}): ${(m.ms / 1000).toFixed(2)} s, ${rep.triangles.toLocaleString('en')} triangles, `
-        + `${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped, `
-        + `watertight ${rep.watertight}, manifold ${rep.manifold}`);
+      for (const sharp of [false, true]) {
+        const m = await meshScene(r.doc, { resolution, sharp, field: pool.field });
+        const f = m.figures, rep = m.report;
+        console.log(`  ${resolution} cells (${f.cells.join('x')}) ${sharp ? 'sharp ' : 'smooth'}: ${(m.ms / 1000).toFixed(2)} s, ${rep.triangles.toLocaleString('en')} triangles, `
+          + `${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped, `
+          + `watertight ${rep.watertight}, manifold ${rep.manifold}${m.sharp ? `, ${m.sharp.edges.toLocaleString('en')} vertices onto edges, ${m.sharp.corners} onto corners` : ''}`);
+      }
     } finally {
       await pool.close();
     }
   }
+  // The editor's path: the field by GPU compute (SwiftShader here), extraction in the page's thread.
+  const { build } = await import('esbuild');
+  const { compileScene } = await import('../src/codegen/index.ts');
+  const bundle = (await build({ entryPoints: ['src/mesh/index.ts'], bundle: true, format: 'iife', globalName: 'isoformMesh', write: false })).outputFiles[0]!.text;
+  const { defaultMeshBounds } = await import('../src/mesh/index.ts');
+  const bounds = defaultMeshBounds(r.doc);
+  await withEditor(async (browser) => {
+    const page = await browser.newPage();
+    await page.addInitScript('globalThis.__name = (f) => f;');
+    await page.goto('http://localhost:4174/');
+    const wgsl = compileScene(r.doc, { values: 'inline' }).wgsl;
+    for (const sharp of [false, true]) {
+      const out = await page.evaluate(async ({ bundle, wgsl, sharp, bounds }) => {
+        const m = new Function(`${bundle}; return isoformMesh;`)();
+        const adapter = await navigator.gpu.requestAdapter();
+        const device = await adapter!.requestDevice();
+        const g = await m.gpuField(device, wgsl);
+        const t0 = performance.now();
+        const s = await m.surfaceOf(g.field, { bounds, resolution: 161, sharp });
+        const ms = performance.now() - t0;
+        device.destroy();
+        return { ms, triangles: s.mesh.indices.length / 3, evaluated: s.figures.samplesEvaluated };
+      }, { bundle, wgsl, sharp, bounds });
+      console.log(`  editor path, GPU compute on SwiftShader, 161 cells ${sharp ? 'sharp ' : 'smooth'}: ${(out.ms / 1000).toFixed(2)} s, ${out.triangles.toLocaleString('en')} triangles, ${out.evaluated.toLocaleString('en')} samples evaluated`);
+    }
+    await page.close();
+  });
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 

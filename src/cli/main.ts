@@ -3,7 +3,7 @@
  *   isoform validate <scene.json>
  *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
- *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--workers N]
+ *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N]
  *   isoform ops [--json]
  */
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -11,7 +11,7 @@ import { printGlsl, printHlsl } from '../ast/index.ts';
 import { compileJs, compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
-import { formatOf, meshFormats, meshScene, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
+import { defaultMeshBounds, formatOf, meshFormats, meshScene, partsOf, writeGlb, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
 import { availableParallelism } from 'node:os';
 import { workerField } from './meshWorkers.ts';
 
@@ -19,7 +19,7 @@ const usage = `usage:
   isoform validate <scene.json>
   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
-  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--workers N]
+  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N]
   isoform ops [--json]`;
 
 interface Io {
@@ -70,7 +70,7 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
 /** `isoform mesh`: the scene's surface as a closed, manifold mesh file. */
 async function runMesh(rest: readonly string[], io: Io): Promise<number> {
   const valued = new Set(['--out', '--resolution', '--cell', '--bounds', '--workers']);
-  const known = new Set([...valued, '--colors', '--smooth', '--sharp']);
+  const known = new Set([...valued, '--colors', '--smooth', '--sharp', '--parts']);
   const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
   const unknown = rest.filter((a, i) => a.startsWith('--') && !known.has(a) && !valued.has(rest[i - 1]!));
   if (unknown.length > 0) {
@@ -118,38 +118,57 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     io.err('give --sharp or --smooth, not both');
     return 2;
   }
-  const pool = await workerField(compileJs(doc), Math.round(workers ?? Math.min(2, Math.max(1, availableParallelism()))));
-  let result: MeshResult;
-  try {
-    result = await meshScene(doc, {
-      bounds, resolution, cell, colors: rest.includes('--colors'), sharp: !rest.includes('--smooth'), field: pool.field,
-      onProgress: (done) => io.progress?.(`meshing ${positional[0]}: ${Math.round(done * 100)} %`),
-    });
-  } catch (e) {
-    io.err(`${positional[0]}: ${(e as Error).message}`);
-    return 1;
-  } finally {
-    await pool.close();
+  if (rest.includes('--parts') && format !== 'glb') {
+    io.err('--parts writes one mesh per top-level child, which only GLB holds: name the file .glb');
+    return 2;
   }
-  const bytes = writeMesh(result.mesh, format);
+  // Parts share the whole scene's box, so they line up as they do in the scene.
+  const parts = rest.includes('--parts') ? partsOf(doc) : [{ name: doc.root.name, doc }];
+  const box = bounds ?? defaultMeshBounds(doc) ?? undefined;
+  const results: { name: string; result: MeshResult }[] = [];
+  for (const [k, part] of parts.entries()) {
+    const pool = await workerField(compileJs(part.doc), Math.round(workers ?? Math.min(2, Math.max(1, availableParallelism()))));
+    try {
+      const label = parts.length > 1 ? `${positional[0]} (${k + 1} of ${parts.length}: ${JSON.stringify(part.name)})` : positional[0];
+      results.push({ name: part.name, result: await meshScene(part.doc, {
+        bounds: box, resolution, cell, colors: rest.includes('--colors'), sharp: !rest.includes('--smooth'), field: pool.field,
+        onProgress: (done) => io.progress?.(`meshing ${label}: ${Math.round(done * 100)} %`),
+      }) });
+    } catch (e) {
+      io.err(`${positional[0]}: ${(e as Error).message}`);
+      return 1;
+    } finally {
+      await pool.close();
+    }
+  }
+  const result = results[0]!.result;
+  const bytes = results.length > 1 ? writeGlb(results.map((r) => ({ name: r.name, mesh: r.result.mesh }))) : writeMesh(result.mesh, format);
   try {
     writeFileSync(out, bytes);
   } catch (e) {
     io.err(`${out}: cannot write the file: ${(e as Error).message}`);
     return 1;
   }
-  const { report: r, figures: f } = result;
-  const b = result.bounds;
-  io.out([
-    `${out}: ${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, ${format.toUpperCase()}, ${(bytes.byteLength / 1024).toFixed(0)} KB`,
-    `  ${f.cells.join(' x ')} cells of ${f.cellSize.toPrecision(3)} in [${b.min.map((x) => x.toFixed(3)).join(', ')}] to [${b.max.map((x) => x.toFixed(3)).join(', ')}]${result.clipped ? ' (the box cuts the shape; the mesh is closed there)' : ''}`,
-    `  ${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped; ${(result.ms / 1000).toFixed(2)} s`,
-    result.sharp
-      ? `  sharp features: ${result.sharp.edges.toLocaleString('en')} vertices moved onto edges, ${result.sharp.corners} onto corners, ${result.sharp.flips.toLocaleString('en')} edges flipped along them`
-      : '  smooth: no vertex moved onto an edge',
-    `  watertight: ${r.watertight ? 'yes' : 'NO'}, manifold: ${r.manifold ? 'yes' : 'NO'}, degenerate triangles: ${r.degenerate}, Euler characteristic ${r.euler}`,
-  ].join('\n'));
-  return r.watertight && r.manifold ? 0 : 1;
+  const lines = results.map(({ name, result: x }) => {
+    const { report: r, figures: f } = x;
+    const b = x.bounds;
+    return [
+      `${results.length > 1 ? `  part ${JSON.stringify(name)}: ` : `${out}: `}${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices`
+        + (results.length > 1 ? '' : `, ${format.toUpperCase()}, ${(bytes.byteLength / 1024).toFixed(0)} KB`),
+      `  ${f.cells.join(' x ')} cells of ${f.cellSize.toPrecision(3)} in [${b.min.map((v) => v.toFixed(3)).join(', ')}] to [${b.max.map((v) => v.toFixed(3)).join(', ')}]${x.clipped ? ' (the box cuts the shape; the mesh is closed there)' : ''}`,
+      `  ${f.samplesEvaluated.toLocaleString('en')} samples evaluated, ${f.samplesSkipped.toLocaleString('en')} skipped; ${(x.ms / 1000).toFixed(2)} s`,
+      x.sharp
+        ? `  sharp features: ${x.sharp.edges.toLocaleString('en')} vertices moved onto edges, ${x.sharp.corners} onto corners, ${x.sharp.flips.toLocaleString('en')} edges flipped along them`
+        : '  smooth: no vertex moved onto an edge',
+      `  watertight: ${r.watertight ? 'yes' : 'NO'}, manifold: ${r.manifold ? 'yes' : 'NO'}, degenerate triangles: ${r.degenerate}, Euler characteristic ${r.euler}`,
+    ].join('\n');
+  });
+  if (results.length > 1) {
+    const total = results.reduce((n, x) => n + x.result.report.triangles, 0);
+    lines.unshift(`${out}: ${results.length} parts, ${total.toLocaleString('en')} triangles, GLB, ${(bytes.byteLength / 1024).toFixed(0)} KB`);
+  }
+  io.out(lines.join('\n'));
+  return results.every((x) => x.result.report.watertight && x.result.report.manifold) ? 0 : 1;
 }
 
 function runCommand(args: readonly string[], io: Io): number {

@@ -5,7 +5,7 @@
  * as a FieldBatch, from the JavaScript target (jsField.ts) or a GPU pass.
  */
 import { compileJs, contentBounds, nodeBounds } from '../codegen/index.ts';
-import type { SceneDocument } from '../scene/index.ts';
+import type { SceneDocument, SceneNode } from '../scene/index.ts';
 import { checkMesh, type MeshReport } from './check.ts';
 import { extractSurface, type Box, type ExtractFigures, type FieldBatch, type Mesh } from './extract.ts';
 import { sharpenFeatures } from './sharpen.ts';
@@ -14,7 +14,7 @@ import type { ColoredMesh } from './writers.ts';
 
 export { extractSurface, gridFor, MeshCancelled, BRICK, BLOCK, type Box, type ExtractFigures, type FieldBatch, type Mesh } from './extract.ts';
 export { checkMesh, type MeshReport } from './check.ts';
-export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat } from './writers.ts';
+export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat, type MeshPart } from './writers.ts';
 export { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
 export { sharpenFeatures, type SharpenResult } from './sharpen.ts';
 export { gpuField, gpuFieldWgsl, type GpuField } from './gpuField.ts';
@@ -121,4 +121,18 @@ function cuts(doc: SceneDocument, box: Box): boolean {
   if (!own) return true;
   const world = contentBounds(doc);
   return !world || [0, 1, 2].some((a) => world.min[a]! < box.min[a]! || world.max[a]! > box.max[a]!);
+}
+
+/**
+ * The scene as parts, one per visible top-level child of a union root (each alone, the others
+ * hidden), for files that hold several meshes (GLB). Any other root is one part.
+ */
+export function partsOf(doc: SceneDocument): { name: string; doc: SceneDocument }[] {
+  const root = doc.root;
+  const children = root.kind === 'union' ? (root.children ?? []).filter((c) => !c.hidden) : [];
+  if (children.length < 2) return [{ name: root.name, doc }];
+  return children.map((child) => ({
+    name: child.name,
+    doc: { ...doc, root: { ...root, children: root.children!.map((c): SceneNode => (c === child || c.hidden ? c : { ...c, hidden: true })) } },
+  }));
 }

@@ -49,15 +49,15 @@ export function writeMesh(m: ColoredMesh, format: MeshFormat): Uint8Array {
   }
 }
 
-/** glTF 2.0 binary: one mesh, positions (with their bounds), optional COLOR_0, 32-bit indices. */
-export function writeGlb(m: ColoredMesh): Uint8Array {
-  const count = m.positions.length / 3;
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < count; i++) for (let a = 0; a < 3; a++) {
-    const v = m.positions[i * 3 + a]!;
-    if (v < min[a]!) min[a] = v;
-    if (v > max[a]!) max[a] = v;
-  }
+/** A named piece of a multi-part file (GLB: one node each). */
+export interface MeshPart {
+  readonly name: string;
+  readonly mesh: ColoredMesh;
+}
+
+/** glTF 2.0 binary: one node and mesh per part, positions (with their bounds), optional COLOR_0, 32-bit indices. */
+export function writeGlb(input: ColoredMesh | readonly MeshPart[]): Uint8Array {
+  const partsIn: readonly MeshPart[] = 'positions' in input ? [{ name: 'Isoform mesh', mesh: input }] : input;
   const parts: Uint8Array[] = [];
   const views: Record<string, unknown>[] = [];
   let offset = 0;
@@ -71,20 +71,31 @@ export function writeGlb(m: ColoredMesh): Uint8Array {
   };
   const bytesOf = (a: Float32Array | Uint32Array) => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
   const ARRAY_BUFFER = 34962, ELEMENT_ARRAY_BUFFER = 34963, FLOAT = 5126, UNSIGNED_INT = 5125;
-  const accessors: Record<string, unknown>[] = [
-    { bufferView: add(bytesOf(m.positions), ARRAY_BUFFER), componentType: FLOAT, count, type: 'VEC3', min, max },
-  ];
-  const attributes: Record<string, number> = { POSITION: 0 };
-  if (m.colors) {
-    accessors.push({ bufferView: add(bytesOf(m.colors), ARRAY_BUFFER), componentType: FLOAT, count, type: 'VEC3' });
-    attributes.COLOR_0 = 1;
+  const accessors: Record<string, unknown>[] = [];
+  const meshes: Record<string, unknown>[] = [];
+  for (const { mesh: m } of partsIn) {
+    const count = m.positions.length / 3;
+    const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < count; i++) for (let a = 0; a < 3; a++) {
+      const v = m.positions[i * 3 + a]!;
+      if (v < min[a]!) min[a] = v;
+      if (v > max[a]!) max[a] = v;
+    }
+    // (An empty part keeps its node, with bounds at the origin.)
+    if (count === 0) { min.fill(0); max.fill(0); }
+    accessors.push({ bufferView: add(bytesOf(m.positions), ARRAY_BUFFER), componentType: FLOAT, count, type: 'VEC3', min, max });
+    const attributes: Record<string, number> = { POSITION: accessors.length - 1 };
+    if (m.colors) {
+      accessors.push({ bufferView: add(bytesOf(m.colors), ARRAY_BUFFER), componentType: FLOAT, count, type: 'VEC3' });
+      attributes.COLOR_0 = accessors.length - 1;
+    }
+    accessors.push({ bufferView: add(bytesOf(m.indices), ELEMENT_ARRAY_BUFFER), componentType: UNSIGNED_INT, count: m.indices.length, type: 'SCALAR' });
+    meshes.push({ primitives: [{ attributes, indices: accessors.length - 1, mode: 4 }] });
   }
-  accessors.push({ bufferView: add(bytesOf(m.indices), ELEMENT_ARRAY_BUFFER), componentType: UNSIGNED_INT, count: m.indices.length, type: 'SCALAR' });
   const json = {
     asset: { version: '2.0', generator: 'Isoform' },
-    scene: 0, scenes: [{ nodes: [0] }], nodes: [{ mesh: 0, name: 'Isoform mesh' }],
-    meshes: [{ primitives: [{ attributes, indices: accessors.length - 1, mode: 4 }] }],
-    buffers: [{ byteLength: offset }], bufferViews: views, accessors,
+    scene: 0, scenes: [{ nodes: partsIn.map((_, i) => i) }], nodes: partsIn.map((p, i) => ({ mesh: i, name: p.name })),
+    meshes, buffers: [{ byteLength: offset }], bufferViews: views, accessors,
   };
   let text = new TextEncoder().encode(JSON.stringify(json));
   const jsonPad = (4 - (text.byteLength % 4)) % 4;

@@ -6,7 +6,7 @@
  * mesh drawn over the field, and Download. Nothing here changes the document.
  */
 import { compileJs, compileScene } from '../codegen/index.ts';
-import { defaultMeshBounds, gridFor, type Box, type MeshFormat } from '../mesh/index.ts';
+import { defaultMeshBounds, gridFor, partsOf, type Box, type MeshFormat } from '../mesh/index.ts';
 import type { MeshJob, MeshWorkerMessage } from './meshWorker.ts';
 import type { ReferenceMesh } from '../renderer/index.ts';
 import type { SceneDocument } from '../scene/index.ts';
@@ -34,6 +34,7 @@ export class MeshDialog {
   private readonly format: HTMLSelectElement;
   private readonly colors: HTMLInputElement;
   private readonly edges: HTMLSelectElement;
+  private readonly parts: HTMLInputElement;
   private readonly start: HTMLButtonElement;
   private readonly cancel: HTMLButtonElement;
   private readonly download: HTMLButtonElement;
@@ -51,6 +52,7 @@ export class MeshDialog {
     this.estimate = h('p', { class: 'muted mesh-estimate' });
     this.format = h('select', { class: 'select', 'aria-label': 'Format' }, ...formats.map((f) => h('option', { value: f.value }, f.label))) as HTMLSelectElement;
     this.colors = h('input', { type: 'checkbox', 'aria-label': 'Vertex colours' }) as HTMLInputElement;
+    this.parts = h('input', { type: 'checkbox', 'aria-label': 'One mesh per top-level child' }) as HTMLInputElement;
     this.edges = h('select', { class: 'select', 'aria-label': 'Edges' },
       h('option', { value: 'sharp' }, 'Sharp: vertices moved onto creases'),
       h('option', { value: 'smooth' }, 'Smooth: vertices on grid edges only')) as HTMLSelectElement;
@@ -68,6 +70,7 @@ export class MeshDialog {
       this.estimate,
       h('div', { class: 'mesh-row' }, h('label', { class: 'mesh-label' }, 'Format'), this.format),
       h('div', { class: 'mesh-row' }, h('label', { class: 'inline-label' }, this.colors, ' Vertex colours (PLY, GLB)')),
+      h('div', { class: 'mesh-row' }, h('label', { class: 'inline-label' }, this.parts, ' One mesh per top-level child (GLB)')),
       h('div', { class: 'mesh-row' }, h('label', { class: 'mesh-label' }, 'Edges'), this.edges),
       // Kept in view at the bottom however small the window: what to do, and how it went.
       h('div', { class: 'mesh-actions' }, h('div', { class: 'mesh-row' }, this.start, this.cancel, this.download), this.progress, this.status));
@@ -129,7 +132,9 @@ export class MeshDialog {
     if (typeof s === 'string') { this.status.textContent = s; return; }
     const format = this.format.value as MeshFormat;
     const job: MeshJob = {
-      source: compileJs(this.host.doc), wgsl: compileScene(this.host.doc, { values: 'inline' }).wgsl, bounds: s.bounds, resolution: s.resolution, format,
+      parts: (format === 'glb' && this.parts.checked ? partsOf(this.host.doc) : [{ name: this.host.doc.root.name, doc: this.host.doc }])
+        .map((p) => ({ name: p.name, source: compileJs(p.doc), wgsl: compileScene(p.doc, { values: 'inline' }).wgsl })),
+      bounds: s.bounds, resolution: s.resolution, format,
       colors: this.colors.checked && formats.find((f) => f.value === format)!.colors,
       sharp: this.edges.value === 'sharp',
     };
@@ -170,7 +175,7 @@ export class MeshDialog {
     const seconds = (performance.now() - t0) / 1000;
     this.result = { bytes: r.bytes, format };
     this.download.disabled = false;
-    this.status.textContent = `${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, `
+    this.status.textContent = `${r.parts > 1 ? `${r.parts} parts, ` : ''}${r.triangles.toLocaleString('en')} triangles, ${r.vertices.toLocaleString('en')} vertices, `
       + `${seconds.toFixed(1)} s, field by ${r.evaluator}; ${r.samplesEvaluated.toLocaleString('en')} samples evaluated, ${r.samplesSkipped.toLocaleString('en')} skipped; `
       + (r.sharp ? `${r.sharp.edges.toLocaleString('en')} vertices on edges, ${r.sharp.corners} on corners; ` : '')
       + `watertight: ${r.watertight ? 'yes' : 'no'}, manifold: ${r.manifold ? 'yes' : 'no'}; ${(r.bytes.byteLength / 1024).toFixed(0)} KB`;

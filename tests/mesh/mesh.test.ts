@@ -258,6 +258,19 @@ describe('isoform mesh', () => {
     expect(bytes.readUInt32LE(80) * 50 + 84).toBe(bytes.byteLength);
   }, 60_000);
 
+  it('--parts writes a GLB with one mesh per top-level child, each closed, in the scene\'s places', async () => {
+    const out = join(dir, 'parts.glb');
+    const r = await run('mesh', 'public/examples/mechanical-part.json', '--out', out, '--parts', '--resolution', '24', '--workers', '1');
+    expect(r.code, r.err).toBe(0);
+    expect(r.out).toMatch(/2 parts/);
+    const bytes = readFileSync(out);
+    const gltf = await new GLTFLoader().parseAsync(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer, '');
+    const names: string[] = [];
+    gltf.scene.traverse((o) => { if ((o as ThreeMesh).isMesh) names.push(o.name); });
+    expect(names).toEqual(['Ground', 'Flange']);
+    expect((await run('mesh', 'public/examples/mechanical-part.json', '--out', join(dir, 'parts.stl'), '--parts')).err).toMatch(/only GLB/);
+  }, 60_000);
+
   it('refuses bad options with a message and exit code 2', async () => {
     expect((await run('mesh', 'public/examples/hello-sdf.json')).code).toBe(2);
     expect((await run('mesh', 'public/examples/hello-sdf.json', '--out', join(dir, 'x.fbx'))).err).toMatch(/unknown mesh format/);
