@@ -92,7 +92,7 @@ export class App {
         this.meshDialog ??= new MeshDialog({
           get doc() { return store.doc; },
           get name() { return store.name; },
-          showPreview: (mesh) => { this.meshPreview = mesh; this.pushMeshes(); },
+          showPreview: (meshes) => { this.meshPreview = meshes; this.pushMeshes(); },
         });
         this.meshDialog.open();
       },
@@ -161,7 +161,7 @@ export class App {
   /** Reference meshes shown with the scene (this session only). */
   private referenceMeshes: readonly ReferenceMesh[] = [];
   /** The mesh dialog's finished mesh, drawn over the field while the dialog is open. */
-  private meshPreview: ReferenceMesh | null = null;
+  private meshPreview: readonly ReferenceMesh[] = [];
   private meshDialog: MeshDialog | null = null;
 
   /** Loads a glTF or OBJ file as the reference mesh; a bad file is reported and changes nothing. */
@@ -178,7 +178,7 @@ export class App {
 
   /** The renderer draws the reference meshes and the mesh dialog's result. */
   private pushMeshes(): void {
-    this.renderer?.setMeshes(this.meshPreview ? [...this.referenceMeshes, this.meshPreview] : this.referenceMeshes);
+    this.renderer?.setMeshes([...this.referenceMeshes, ...this.meshPreview]);
   }
 
   setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {

@@ -15,8 +15,8 @@ import { downloadText, h } from './dom.ts';
 export interface MeshDialogHost {
   readonly doc: SceneDocument;
   readonly name: string;
-  /** Draws (or, with null, removes) the finished mesh over the field. */
-  showPreview(mesh: ReferenceMesh | null): void;
+  /** Draws these over the field (the box, and the finished mesh); an empty list removes them. */
+  showPreview(meshes: readonly ReferenceMesh[]): void;
 }
 
 const formats: readonly { value: MeshFormat; label: string; colors: boolean }[] = [
@@ -43,6 +43,8 @@ export class MeshDialog {
   /** Ends the running export (Cancel, Close). */
   private stop: (() => void) | null = null;
   private result: { bytes: Uint8Array; format: MeshFormat } | null = null;
+  /** The finished mesh as drawn over the field. */
+  private made: ReferenceMesh | null = null;
 
   constructor(private readonly host: MeshDialogHost) {
     const close = h('button', { class: 'button', type: 'button' }, 'Close');
@@ -76,7 +78,7 @@ export class MeshDialog {
       h('div', { class: 'mesh-actions' }, h('div', { class: 'mesh-row' }, this.start, this.cancel, this.download), this.progress, this.status));
     close.addEventListener('click', () => this.close());
     this.dialog.addEventListener('close', () => this.close());
-    for (const input of [...this.boundsInputs, this.resolution]) input.addEventListener('input', () => this.showEstimate());
+    for (const input of [...this.boundsInputs, this.resolution]) input.addEventListener('input', () => { this.showEstimate(); this.preview(); });
     this.start.addEventListener('click', () => void this.run());
     this.cancel.addEventListener('click', () => this.stop?.());
     this.download.addEventListener('click', () => {
@@ -91,17 +93,20 @@ export class MeshDialog {
     const b = defaultMeshBounds(this.host.doc) ?? { min: [-2, -2, -2], max: [2, 2, 2] };
     [...b.min, ...b.max].forEach((x, i) => { this.boundsInputs[i]!.value = String(Number(x.toFixed(3))); });
     this.result = null;
+    this.made = null;
     this.download.disabled = true;
     this.progress.value = 0;
     this.status.textContent = '';
     this.showEstimate();
+    this.preview();
     // Not modal: the viewport stays in view (the finished mesh is drawn over the field) and usable.
     if (!this.dialog.open) this.dialog.show();
   }
 
   private close(): void {
     this.stop?.();
-    this.host.showPreview(null);
+    this.made = null;
+    this.host.showPreview([]);
     if (this.dialog.open) this.dialog.close();
   }
 
@@ -113,6 +118,13 @@ export class MeshDialog {
     const resolution = Number(this.resolution.value);
     if (!Number.isInteger(resolution) || resolution < 8 || resolution > 512) return 'The resolution is a whole number from 8 to 512';
     return { bounds: { min: [v[0]!, v[1]!, v[2]!], max: [v[3]!, v[4]!, v[5]!] }, resolution };
+  }
+
+  /** The box as entered (its twelve edges as thin bars), and the finished mesh, over the field. */
+  private preview(): void {
+    const s = this.settings();
+    const box = typeof s === 'string' ? [] : [boxOutline(s.bounds)];
+    this.host.showPreview(this.made ? [...box, this.made] : box);
   }
 
   private showEstimate(): void {
@@ -144,7 +156,8 @@ export class MeshDialog {
     this.result = null;
     this.progress.value = 0;
     this.status.textContent = 'Meshing…';
-    this.host.showPreview(null);
+    this.made = null;
+    this.preview();
     const t0 = performance.now();
     // The whole export runs in a worker: the editor stays usable, and Cancel ends the worker.
     const worker = new Worker(new URL('./meshWorker.ts', import.meta.url), { type: 'module' });
@@ -179,7 +192,8 @@ export class MeshDialog {
       + `${seconds.toFixed(1)} s, field by ${r.evaluator}; ${r.samplesEvaluated.toLocaleString('en')} samples evaluated, ${r.samplesSkipped.toLocaleString('en')} skipped; `
       + (r.sharp ? `${r.sharp.edges.toLocaleString('en')} vertices on edges, ${r.sharp.corners} on corners; ` : '')
       + `watertight: ${r.watertight ? 'yes' : 'no'}, manifold: ${r.manifold ? 'yes' : 'no'}; ${(r.bytes.byteLength / 1024).toFixed(0)} KB`;
-    this.host.showPreview(previewOf(r.positions, r.indices));
+    this.made = previewOf(r.positions, r.indices);
+    this.preview();
   }
 }
 
@@ -196,4 +210,33 @@ function previewOf(p: Float32Array, ix: Uint32Array): ReferenceMesh {
     });
   }
   return { positions, normals, color: [0.85, 0.85, 0.9] };
+}
+
+/** A box's twelve edges as square bars a few thousandths of its size thick, with face normals. */
+export function boxOutline(b: Box): ReferenceMesh {
+  const size = Math.max(...[0, 1, 2].map((a) => b.max[a]! - b.min[a]!));
+  const t = size * 0.003;
+  const positions: number[] = [], normals: number[] = [];
+  const corner = (k: number) => [0, 1, 2].map((a) => ((k >> a) & 1 ? b.max[a]! : b.min[a]!));
+  for (let k = 0; k < 8; k++) for (let a = 0; a < 3; a++) {
+    if ((k >> a) & 1) continue;
+    // The edge from corner k along axis a: a bar of half-width t round it.
+    const p = corner(k), q = corner(k | (1 << a));
+    const lo = p.map((x) => x - t), hi = q.map((x) => x + t);
+    for (let axis = 0; axis < 3; axis++) for (const side of [0, 1]) {
+      const u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const at = (du: number, dv: number) => {
+        const x = [0, 0, 0];
+        x[axis] = side ? hi[axis]! : lo[axis]!;
+        x[u] = du ? hi[u]! : lo[u]!;
+        x[v] = dv ? hi[v]! : lo[v]!;
+        return x;
+      };
+      const quad = side ? [at(0, 0), at(1, 0), at(1, 1), at(0, 0), at(1, 1), at(0, 1)] : [at(0, 0), at(1, 1), at(1, 0), at(0, 0), at(0, 1), at(1, 1)];
+      const n = [0, 0, 0];
+      n[axis] = side ? 1 : -1;
+      for (const x of quad) { positions.push(...x); normals.push(...n); }
+    }
+  }
+  return { positions: new Float32Array(positions), normals: new Float32Array(normals), color: [1, 0.62, 0.15] };
 }
