@@ -25,6 +25,7 @@
  *    sides than the old ones (and are neither slivers nor turned over).
  */
 import { MeshCancelled, type FieldBatch, type Mesh } from './extract.ts';
+import { cross, eigenSymmetric3, normalize, solve3 } from './linalg.ts';
 
 export interface SharpenOptions {
   /** The grid's cell size. */
@@ -327,15 +328,18 @@ export async function sharpenFeatures(field: FieldBatch, input: Mesh, o: Sharpen
   const features = new Uint8Array(V);
   const order = targets.map((_, i) => i).filter((i) => Math.abs(fAt[i]!) <= 0.005 * h * Math.max(slope[targets[i]!.v]!, 1e-3));
   order.sort((i, j) => targets[i]!.move - targets[j]!.move);
-  const normalOf = (t: number, out: number[]) => {
-    const a = ix[t * 3]! * 3, b = ix[t * 3 + 1]! * 3, c = ix[t * 3 + 2]! * 3;
-    const ux = p[b]! - p[a]!, uy = p[b + 1]! - p[a + 1]!, uz = p[b + 2]! - p[a + 2]!;
-    const vx = p[c]! - p[a]!, vy = p[c + 1]! - p[a + 1]!, vz = p[c + 2]! - p[a + 2]!;
+
+  /** Triangle (a, b, c)'s unit normal into `out`; returns twice its area over its longest side squared (0 for a sliver). */
+  const triNormal = (a: number, b: number, c: number, out: number[]) => {
+    const ux = p[b * 3]! - p[a * 3]!, uy = p[b * 3 + 1]! - p[a * 3 + 1]!, uz = p[b * 3 + 2]! - p[a * 3 + 2]!;
+    const vx = p[c * 3]! - p[a * 3]!, vy = p[c * 3 + 1]! - p[a * 3 + 1]!, vz = p[c * 3 + 2]! - p[a * 3 + 2]!;
     out[0] = uy * vz - uz * vy; out[1] = uz * vx - ux * vz; out[2] = ux * vy - uy * vx;
-    const w = p[c]! - p[b]!, w1 = p[c + 1]! - p[b + 1]!, w2 = p[c + 2]! - p[b + 2]!;
-    const longest = Math.max(ux * ux + uy * uy + uz * uz, vx * vx + vy * vy + vz * vz, w * w + w1 * w1 + w2 * w2);
-    return longest > 0 ? Math.hypot(out[0]!, out[1]!, out[2]!) / longest : 0;
-  };
+    const w0 = p[c * 3]! - p[b * 3]!, w1 = p[c * 3 + 1]! - p[b * 3 + 1]!, w2 = p[c * 3 + 2]! - p[b * 3 + 2]!;
+    const longest = Math.max(ux * ux + uy * uy + uz * uz, vx * vx + vy * vy + vz * vz, w0 * w0 + w1 * w1 + w2 * w2);
+    const l = Math.hypot(out[0]!, out[1]!, out[2]!);
+    if (l > 0) { out[0]! /= l; out[1]! /= l; out[2]! /= l; }
+    return longest > 0 ? l / longest : 0;
+  };  const normalOf = (t: number, out: number[]) => triNormal(ix[t * 3]!, ix[t * 3 + 1]!, ix[t * 3 + 2]!, out);
   const before: number[][] = [], quality: number[] = [];
   const tmp = [0, 0, 0];
   let edges = 0, corners = 0;
@@ -392,16 +396,7 @@ export async function sharpenFeatures(field: FieldBatch, input: Mesh, o: Sharpen
     if (touched.has(t)) continue;
     for (let e = 0; e < 3; e++) if (owners.has(edgeKey(ix[t * 3 + e]!, ix[t * 3 + ((e + 1) % 3)]!))) { own(t); break; }
   }
-  const triNormal = (a: number, b: number, c: number, out: number[]) => {
-    const ux = p[b * 3]! - p[a * 3]!, uy = p[b * 3 + 1]! - p[a * 3 + 1]!, uz = p[b * 3 + 2]! - p[a * 3 + 2]!;
-    const vx = p[c * 3]! - p[a * 3]!, vy = p[c * 3 + 1]! - p[a * 3 + 1]!, vz = p[c * 3 + 2]! - p[a * 3 + 2]!;
-    out[0] = uy * vz - uz * vy; out[1] = uz * vx - ux * vz; out[2] = ux * vy - uy * vx;
-    const w0 = p[c * 3]! - p[b * 3]!, w1 = p[c * 3 + 1]! - p[b * 3 + 1]!, w2 = p[c * 3 + 2]! - p[b * 3 + 2]!;
-    const longest = Math.max(ux * ux + uy * uy + uz * uz, vx * vx + vy * vy + vz * vz, w0 * w0 + w1 * w1 + w2 * w2);
-    const l = Math.hypot(out[0]!, out[1]!, out[2]!);
-    if (l > 0) { out[0]! /= l; out[1]! /= l; out[2]! /= l; }
-    return longest > 0 ? l / longest : 0;
-  };
+
   /** How far a unit triangle normal is from a vertex's field normal. */
   const misfit = (t: number[], v: number) => 1 - (t[0]! * n[v * 3]! + t[1]! * n[v * 3 + 1]! + t[2]! * n[v * 3 + 2]!);
   const n1 = [0, 0, 0], n2 = [0, 0, 0], m1 = [0, 0, 0], m2 = [0, 0, 0];
@@ -442,50 +437,4 @@ export async function sharpenFeatures(field: FieldBatch, input: Mesh, o: Sharpen
   }
   o.onProgress?.(1);
   return { mesh: { positions: p, indices: ix }, features, edges, corners, flips, samples };
-}
-
-/** Eigenvalues and unit eigenvectors of a symmetric 3×3 matrix (xx, xy, xz, yy, yz, zz), by Jacobi rotations. */
-export function eigenSymmetric3(s: readonly number[]): { values: number[]; vectors: number[][] } {
-  const a = [[s[0]!, s[1]!, s[2]!], [s[1]!, s[3]!, s[4]!], [s[2]!, s[4]!, s[5]!]];
-  const v = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-  for (let sweep = 0; sweep < 12; sweep++) {
-    const off = a[0]![1]! ** 2 + a[0]![2]! ** 2 + a[1]![2]! ** 2;
-    if (off < 1e-30) break;
-    for (const [i, j] of [[0, 1], [0, 2], [1, 2]] as const) {
-      if (Math.abs(a[i]![j]!) < 1e-300) continue;
-      const theta = (a[j]![j]! - a[i]![i]!) / (2 * a[i]![j]!);
-      const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-      const c = 1 / Math.sqrt(t * t + 1), sn = t * c;
-      for (let k = 0; k < 3; k++) {
-        const aki = a[k]![i]!, akj = a[k]![j]!;
-        a[k]![i] = c * aki - sn * akj; a[k]![j] = sn * aki + c * akj;
-      }
-      for (let k = 0; k < 3; k++) {
-        const aik = a[i]![k]!, ajk = a[j]![k]!;
-        a[i]![k] = c * aik - sn * ajk; a[j]![k] = sn * aik + c * ajk;
-      }
-      for (let k = 0; k < 3; k++) {
-        const vki = v[k]![i]!, vkj = v[k]![j]!;
-        v[k]![i] = c * vki - sn * vkj; v[k]![j] = sn * vki + c * vkj;
-      }
-    }
-  }
-  return { values: [a[0]![0]!, a[1]![1]!, a[2]![2]!], vectors: [0, 1, 2].map((k) => [v[0]![k]!, v[1]![k]!, v[2]![k]!]) };
-}
-
-function cross(a: readonly number[], b: readonly number[]): number[] {
-  return [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
-}
-
-function normalize(v: number[]): void {
-  const l = Math.hypot(v[0]!, v[1]!, v[2]!);
-  if (l > 0) { v[0]! /= l; v[1]! /= l; v[2]! /= l; }
-}
-
-/** The point on three planes n·x = d, or null where they nearly share a line. */
-function solve3(n1: readonly number[], d1: number, n2: readonly number[], d2: number, n3: readonly number[], d3: number): number[] | null {
-  const c23 = cross(n2, n3), c31 = cross(n3, n1), c12 = cross(n1, n2);
-  const det = n1[0]! * c23[0]! + n1[1]! * c23[1]! + n1[2]! * c23[2]!;
-  if (Math.abs(det) < 1e-9) return null;
-  return [0, 1, 2].map((a) => (d1 * c23[a]! + d2 * c31[a]! + d3 * c12[a]!) / det);
 }
