@@ -5,10 +5,9 @@
  * a new structure compiles and swaps the pipeline when ready.
  */
 import { exportShader, nodeBounds, packValues, pickIdsOf, prepareScene, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
-import { defaultParams, getModifier, getOp, type OpKind } from '../ops/index.ts';
+import type { OpKind } from '../ops/index.ts';
 import {
-  addModifier, addNode, copyNodes, setHidden, shownScene, soloScene, walk, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, parseClipboard, shareFragment,
-  countNodes, setRender, typecheckScene, valueDiagnostics, withFreshIds, type Environment, type SceneDocument, type SceneNode,
+  copyNodes, defaultCamera, shownScene, soloScene, findNode, shareFragment, countNodes, setRender, valueDiagnostics, type Environment, type SceneDocument,
 } from '../scene/index.ts';
 import {
   AO_TAPS, COST_VIEW_PRIMITIVES, loadEnvironment, Renderer, requestGpu, PresentationError, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
@@ -17,6 +16,12 @@ import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { downloadText, h } from './dom.ts';
 import { Vector3 } from 'three';
+import { CommandRegistry } from './commands.ts';
+import { editorCommands, type CommandHost } from './editorCommands.ts';
+import { HistoryPanel } from './historyPanel.ts';
+import { ViewportModes } from './modes.ts';
+import { NodeActions } from './nodeActions.ts';
+import { AddPalette, CommandPalette } from './palettes.ts';
 import { Gizmo, worldMatrix } from './gizmo.ts';
 import { EmbedDialog } from './embed.ts';
 import { SceneFiles } from './files.ts';
@@ -72,53 +77,47 @@ export class App {
     this.store = new Store(doc);
     this.rendered = doc;
     this.diagnostics = new DiagnosticsPanel(el.diagnostics, this.store);
-    new Outliner(el.outliner, this.store, {
-      delete: (id) => this.deleteNode(id),
-      deleteSelection: () => this.deleteSelection(),
-      duplicate: () => this.duplicateSelection(),
-      group: (kind) => this.groupSelection(kind),
-      addModifier: (kind) => this.addModifierToSelection(kind),
-      toggleHidden: (ids) => this.toggleHidden(ids),
-      toggleSolo: () => this.toggleSolo(),
+    this.nodes = new NodeActions(this.store, this.flatOf);
+    this.commands = new CommandRegistry(editorCommands(this.commandHost()));
+    const say = this.sayWhy;
+    this.outliner = new Outliner(el.outliner, this.store, {
+      delete: (id) => this.nodes.deleteNode(id), toggleHidden: (ids) => this.nodes.toggleHidden(ids), registry: this.commands, say,
     });
     new Inspector(el.inspector, this.store);
     this.files = new SceneFiles(this.store);
-    const toolbar = new Toolbar(el.toolbar, this.store, {
-      add: (kind) => this.addNode(kind),
-      scenes: () => this.showScenes?.(),
-      exportShader: (target) => this.exportShader(target),
-      exportMesh: () => {
-        const store = this.store;
-        this.meshDialog ??= new MeshDialog({
-          get doc() { return store.doc; },
-          get name() { return store.name; },
-          showPreview: (meshes) => { this.meshPreview = meshes; this.pushMeshes(); },
-        });
-        this.meshDialog.open();
-      },
-      shareLink: () => void this.shareLink(),
-      embed: () => (this.embedDialog ??= new EmbedDialog(this.store)).open(),
-      open: () => void this.files.open(),
-      save: (as) => void (as ? this.files.saveAs() : this.files.save()),
-      deleteSelection: () => this.deleteSelection(),
-      setDebugView: (v) => this.setDebugView(v),
-    });
+    const toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.setDebugView(v), say });
+    this.history = new HistoryPanel(el.viewport, this.store);
+    this.history.onToggle = (open) => toolbar.setHistoryOpen(open);
+    this.addPalette = new AddPalette(this.commands, {
+      combiner: () => this.nodes.selectedCombiner()?.name ?? null,
+      wantsChildren: () => this.nodes.selectionWantsChildren(),
+      setInside: (on) => { this.addInside = on; },
+    }, say);
+    this.commandPalette = new CommandPalette(this.commands, say);
+    this.shortcutsOverlay = new ShortcutsOverlay(this.commands, () => this.commandPalette.open());
     this.files.onChange = () => toolbar.showFile(this.store.name, this.files.name, this.files.dirty);
     this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
+    this.modes = new ViewportModes(this.store, this.nodes, el.viewport, this.camera, this.flatOf);
     this.camera.controls.addEventListener('start', () => this.setInteracting(true));
     this.camera.controls.addEventListener('end', () => this.setInteracting(false));
     this.camera.onChange = () => {
       this.renderer?.setCamera(this.camera.uniforms());
       if (this.viewHandles) this.viewHandles.place();
       else this.gizmo?.render();
+      // The view is kept in the document once it rests (no undo step: see Store.setCamera).
+      clearTimeout(this.cameraTimer);
+      this.cameraTimer = setTimeout(() => this.store.setCamera(this.camera.state()), 250);
     };
     this.store.subscribe((e) => {
       if (e === 'document' || e === 'opened') this.viewHandles?.place();
       if (e === 'document') this.sync();
       if (e === 'selection') this.pushHighlight();
       if (e === 'solo') this.sync();
-      if (e === 'opened') this.camera.setState(this.store.doc.camera);
+      if (e === 'opened') {
+        this.camera.setState(this.store.doc.camera);
+        clearTimeout(this.cameraTimer);
+      }
       if (e === 'name') this.files.onChange?.();
     });
     // After the subscription above, so it draws the code of the compile that edit made.
@@ -155,6 +154,22 @@ export class App {
 
   readonly code: CodePanel;
   readonly renderPanel: RenderPanel;
+  /** What commands do to the document. */
+  readonly nodes: NodeActions;
+  /** The command table and its dispatcher. */
+  readonly commands: CommandRegistry;
+  readonly outliner: Outliner;
+  readonly history: HistoryPanel;
+  readonly modes: ViewportModes;
+  private readonly addPalette: AddPalette;
+  private readonly commandPalette: CommandPalette;
+  private readonly shortcutsOverlay: ShortcutsOverlay;
+  /** The add palette's switch while it is open: new nodes go into the selected combiner (null: the default for the selection). */
+  private addInside: boolean | null = null;
+  private cameraTimer: ReturnType<typeof setTimeout> | undefined;
+  /** The add in progress (it waits for the surface under the viewport centre); `idle` waits for it. */
+  private adding: Promise<unknown> = Promise.resolve();
+  private readonly sayWhy = (why: string) => this.store.say({ kind: 'info', text: why });
   private readonly projectionButton: HTMLButtonElement;
   private readonly meshButton: HTMLButtonElement;
   private readonly meshInput: HTMLInputElement;
@@ -572,29 +587,32 @@ export class App {
     });
   }
 
-  /** Where new nodes go: into the selected combiner, or after the selected node in its parent (default: the root's end). */
-  private insertionPoint(): { parent: SceneNode; index: number | undefined } {
-    const doc = this.store.doc;
-    const selected = this.store.selection ? findNode(doc.root, this.store.selection) : null;
-    if (selected && getOp(selected.kind).category === 'combiner') return { parent: selected, index: undefined };
-    const parent = selected ? findParent(doc.root, selected.id) : null;
-    if (!selected || !parent) return { parent: doc.root, index: undefined };
-    return { parent, index: parent.children.findIndex((c) => c.id === selected.id) + 1 };
+  /**
+   * Where a new node goes in the world: the surface point under the viewport
+   * centre, or (the sky there, or no GPU) the camera's target, in front of it.
+   */
+  private async lookPoint(): Promise<[number, number, number]> {
+    const t = this.camera.controls.target;
+    const fallback: [number, number, number] = [t.x, t.y, t.z];
+    const r = this.renderer;
+    if (!r) return fallback;
+    await r.whenBuilt();
+    const hit = await Promise.race([r.pick(0, 0), new Promise<null>((done) => setTimeout(() => done(null), 1500))]);
+    if (!hit || hit.t < 0) return fallback;
+    const cam = this.camera.camera;
+    cam.updateMatrixWorld();
+    const near = new Vector3(0, 0, -1).unproject(cam);
+    const far = new Vector3(0, 0, 1).unproject(cam);
+    const p = near.clone().addScaledVector(far.sub(near).normalize(), hit.t);
+    return [p.x, p.y, p.z];
   }
 
-  addNode(kind: OpKind): void {
-    const doc = this.store.doc;
-    const { parent } = this.insertionPoint();
-    const category = getOp(kind).category;
-    const made = makeNode(doc, kind, undefined, {
-      position: category === 'combiner' ? [0, 0, 0] : [0, 0.5, 0], rotation: [0, 0, 0], scale: 1,
-    });
-    // A 2D shape added where a 3D field goes comes extruded, so it shows at once.
-    const wants3d = typecheckScene(doc).nodes.get(parent.id)?.core !== 'sdf2';
-    const node = category === 'primitive2d' && wants3d
-      ? { ...made, modifiers: [{ kind: 'extrude' as const, params: defaultParams(getModifier('extrude')) }] }
-      : made;
-    if (this.store.apply(`Add ${getOp(kind).label}`, (d) => addNode(d, parent.id, node)) === null) this.store.select(node.id);
+  /** Adds a node of `kind` where the person is looking (beside the selection, or inside the combiner the add palette says). */
+  addNode(kind: OpKind): Promise<void> {
+    const into = this.addInside ?? this.nodes.selectionWantsChildren();
+    const job = this.adding.then(() => this.lookPoint()).then((at) => { this.nodes.addNode(kind, at, into); });
+    this.adding = job.catch(() => undefined);
+    return job;
   }
 
   /** Downloads the scene as shader code for another tool. */
@@ -633,6 +651,7 @@ export class App {
 
   /** Resolves once every build has settled, the last frame is drawn and the GPU is done. */
   async idle(): Promise<void> {
+    await this.adding;
     for (let i = 0; i < 200; i++) {
       const r = this.renderer;
       if (!r) return;
@@ -651,24 +670,6 @@ export class App {
 
   /** The last link `shareLink` made. */
   lastShareLink: string | null = null;
-
-  deleteNode(id: string): void {
-    const parent = findParent(this.store.doc.root, id);
-    if (this.store.apply('Delete', (d) => deleteNode(d, id)) === null) this.store.select(parent?.id ?? null);
-  }
-
-  /** Deletes every selected node (not the root) as one undo step. */
-  deleteSelection(): void {
-    const ids = this.store.selected.filter((id) => id !== this.store.doc.root.id);
-    if (ids.length <= 1) {
-      if (ids[0]) this.deleteNode(ids[0]);
-      return;
-    }
-    const parent = findParent(this.store.doc.root, ids.at(-1)!);
-    const error = this.store.apply(`Delete ${ids.length} nodes`, (d) => ids.reduce<ReturnType<typeof deleteNode>>(
-      (r, id) => (r.ok && findNode(r.doc.root, id) ? deleteNode(r.doc, id) : r), { ok: true, doc: d }));
-    if (error === null) this.store.select(parent && findNode(this.store.doc.root, parent.id) ? parent.id : null);
-  }
 
   /**
    * Points the camera at the selection (F), or at the whole scene when
@@ -700,52 +701,6 @@ export class App {
     this.camera.frame([centre.x, centre.y, centre.z], max.distanceTo(min) / 2);
   }
 
-  /**
-   * Puts the selected siblings into a new combiner where the first was, and
-   * selects it: Ctrl+G makes a union; the node menu's "Wrap in" any combiner.
-   */
-  groupSelection(kind: OpKind = 'union'): void {
-    const ids = this.store.selected;
-    if (ids.length === 0) return;
-    const op = getOp(kind);
-    const group = makeNode(this.store.doc, kind, kind === 'union' ? 'Group' : op.label);
-    const what = ids.length === 1 ? 'the node' : `${ids.length} nodes`;
-    const label = kind === 'union' ? `Group ${what}` : `Wrap ${what} in ${op.label}`;
-    if (this.store.apply(label, (d) => groupNodes(d, ids, group)) === null) this.store.select(group.id);
-  }
-
-  /** Adds a modifier (defaults) to the end of every selected node's stack, as one step. */
-  addModifierToSelection(kind: string): void {
-    const ids = this.store.selected;
-    if (ids.length === 0) return;
-    const label = `Add ${getModifier(kind).label}`;
-    this.store.apply(label, (d) => ids.reduce<ReturnType<typeof addModifier>>((r, id) => (r.ok ? addModifier(r.doc, id, kind) : r), { ok: true, doc: d }));
-  }
-
-  /** Hides the selection, or shows it when all of it is hidden (H). */
-  toggleHidden(ids: readonly string[] = this.store.selected): void {
-    const doc = this.store.doc;
-    const nodes = ids.filter((id) => id !== doc.root.id).map((id) => findNode(doc.root, id)).filter((n): n is SceneNode => n !== null);
-    if (nodes.length === 0) return;
-    const hide = !nodes.every((n) => n.hidden);
-    const what = nodes.length === 1 ? nodes[0]!.name : `${nodes.length} nodes`;
-    this.store.apply(`${hide ? 'Hide' : 'Show'} ${what}`, (d) => setHidden(d, nodes.map((n) => n.id), hide));
-  }
-
-  /** Shows every hidden node, as one step (Alt+H). */
-  showAll(): void {
-    const hidden: string[] = [];
-    walk(this.store.doc.root, (n) => { if (n.hidden) hidden.push(n.id); });
-    if (hidden.length > 0) this.store.apply('Show all', (d) => setHidden(d, hidden, false));
-  }
-
-  /** Shows only the selection (Shift+H); again, or with nothing selected, shows everything. */
-  toggleSolo(): void {
-    const sel = this.store.selected.filter((id) => id !== this.store.doc.root.id);
-    const same = sel.length === this.store.solo.length && sel.every((id) => this.store.solo.includes(id));
-    this.store.setSolo(same ? [] : sel);
-  }
-
   private soloBanner: HTMLElement | null = null;
 
   /** The strip that says a solo view is on, with a way out. */
@@ -765,35 +720,73 @@ export class App {
     if (label.textContent !== text) label.textContent = text;
   }
 
-  /** Duplicates the selection next to itself and selects the copies (Shift+D). */
+  /** Duplicates the selection next to itself and selects the copies (no move; scripts and tests). */
   duplicateSelection(): void {
-    const ids = this.store.selected.filter((id) => id !== this.store.doc.root.id);
-    if (ids.length === 0) return;
-    let made: readonly string[] = [];
-    const error = this.store.apply(ids.length === 1 ? 'Duplicate' : `Duplicate ${ids.length} nodes`, (d) => {
-      const r = duplicateNodes(d, ids);
-      if (r.ok) made = r.ids ?? [];
-      return r;
-    });
-    if (error === null) this.store.selectMany(made);
+    this.nodes.duplicateSelection();
   }
 
+  /** What the command table acts on. */
+  private commandHost(): CommandHost {
+    const files = this.files, store = this.store;
+    const gizmo = () => this.gizmo;
+    return {
+      store,
+      get hasGizmo() { const g = gizmo(); return g !== null && !g.unavailable; },
+      showScenes: () => this.showScenes?.(),
+      openFile: () => void files.open(),
+      save: (as) => void (as ? files.saveAs() : files.save()),
+      shareLink: () => void this.shareLink(),
+      embed: () => (this.embedDialog ??= new EmbedDialog(store)).open(),
+      exportShader: (target) => this.exportShader(target),
+      exportMesh: () => {
+        this.meshDialog ??= new MeshDialog({
+          get doc() { return store.doc; },
+          get name() { return store.name; },
+          showPreview: (meshes) => { this.meshPreview = meshes; this.pushMeshes(); },
+        });
+        this.meshDialog.open();
+      },
+      deleteSelection: () => this.nodes.deleteSelection(),
+      duplicateAndMove: () => this.modes.duplicateAndMove(),
+      copy: () => void this.copySelection(),
+      paste: () => void navigator.clipboard.readText().then((t) => this.nodes.pasteNodes(t), () => this.sayWhy('Paste: this page may not read the clipboard here; press Ctrl+V instead')),
+      toggleHistory: () => this.history.toggle(),
+      openAdd: (inside) => this.addPalette.open(inside),
+      add: (kind) => void this.addNode(kind),
+      addModifier: (kind) => this.nodes.addModifierToSelection(kind),
+      rename: () => { if (store.selection) this.outliner.startRename(store.selection); },
+      group: (kind) => this.nodes.groupSelection(kind),
+      startBoolean: (kind) => this.modes.startBoolean(kind),
+      toggleHidden: () => this.nodes.toggleHidden(),
+      showAll: () => this.nodes.showAll(),
+      toggleSolo: () => this.nodes.toggleSolo(),
+      selectAll: () => this.nodes.selectAll(),
+      escape: () => { if (!this.modes.cancel() && !this.gizmo?.cancelDrag()) store.select(null); },
+      frameSelection: () => this.frameSelection(),
+      toggleProjection: () => this.toggleProjection(),
+      toggleGrid: () => this.setGrid(!this.grid),
+      resetView: () => this.camera.setState({ ...defaultCamera, projection: this.camera.projection }),
+      toggleCode: () => this.code.toggle(),
+      toggleRenderPanel: () => this.renderPanel.toggle(),
+      setDebugView: (v) => this.setDebugView(v),
+      gizmoMode: (m) => this.gizmo?.setMode(m),
+      gizmoSpace: () => this.gizmo?.toggleSpace(),
+      showShortcuts: () => this.shortcutsOverlay.toggle(),
+      showCommands: () => this.commandPalette.open(),
+    };
+  }
 
-  /** Pastes clipboard text holding copied nodes where new nodes go; returns false when the text is not nodes. */
-  pasteNodes(text: string): boolean {
-    const parsed = parseClipboard(text);
-    if (!parsed.ok) {
-      if (text.includes('isoform-nodes')) this.store.say({ kind: 'error', text: `Paste: ${parsed.error}` });
-      return false;
+  /** Copies the selection to the system clipboard (the palette's Copy; Ctrl+C goes through the copy event). */
+  private async copySelection(): Promise<void> {
+    const text = copyNodes(this.store.doc, this.store.selected);
+    if (!text) return;
+    try {
+      await navigator.clipboard.writeText(text);
+      this.store.say({ kind: 'info', text: `Copied ${this.store.selected.length === 1 ? 'the node' : `${this.store.selected.length} nodes`}` });
+    } catch {
+      this.sayWhy('Copy: this page may not write the clipboard here; press Ctrl+C instead');
     }
-    const { parent, index } = this.insertionPoint();
-    const nodes = withFreshIds(this.store.doc, parsed.nodes);
-    const label = nodes.length === 1 ? `Paste ${nodes[0]!.name}` : `Paste ${nodes.length} nodes`;
-    if (this.store.apply(label, (d) => insertNodes(d, parent.id, nodes, index)) === null) this.store.selectMany(nodes.map((n) => n.id));
-    return true;
   }
-
-  private readonly shortcutsOverlay = new ShortcutsOverlay();
 
   private installShortcuts(): void {
     const typing = (t: EventTarget | null) => t instanceof HTMLElement && t.closest('input, select, textarea') !== null;
@@ -808,56 +801,20 @@ export class App {
     });
     document.addEventListener('paste', (e) => {
       if (typing(e.target)) return;
-      const text = e.clipboardData?.getData('text/plain');
-      if (text && this.pasteNodes(text)) e.preventDefault();
+      const text = e.clipboardData?.getData('text/plain') ?? '';
+      e.preventDefault();
+      this.nodes.pasteNodes(text);
     });
+    // Every other key goes through the command table; in a field or a dialog only the `anywhere` ones act.
     window.addEventListener('keydown', (e) => {
       const target = e.target as HTMLElement;
-      const mod = e.ctrlKey || e.metaKey;
-      // Saving and opening work from anywhere, fields included.
-      if (mod && (e.key.toLowerCase() === 's' || e.key.toLowerCase() === 'o')) {
-        e.preventDefault();
-        if (e.key.toLowerCase() === 'o') void this.files.open();
-        else void (e.shiftKey ? this.files.saveAs() : this.files.save());
-        return;
+      // Any key but Esc puts moving copies down (and then does what it does).
+      if (this.modes.isMoving && e.key !== 'Escape' && !['Shift', 'Control', 'Alt', 'Meta'].includes(e.key)) {
+        this.modes.confirm();
+        if (e.key === 'Enter') { e.preventDefault(); return; }
       }
-      if (target.closest('input, select, textarea')) return;
-      if (mod && e.key.toLowerCase() === 'z') {
-        e.preventDefault();
-        if (e.shiftKey) this.store.redo();
-        else this.store.undo();
-      } else if (!mod && e.key.toLowerCase() === 'h') {
-        e.preventDefault();
-        if (e.altKey) this.showAll();
-        else if (e.shiftKey) this.toggleSolo();
-        else this.toggleHidden();
-      } else if (mod && e.key.toLowerCase() === 'g') {
-        e.preventDefault();
-        this.groupSelection();
-      } else if (mod && e.key.toLowerCase() === 'y') {
-        e.preventDefault();
-        this.store.redo();
-      } else if (e.key === 'Escape' && !document.querySelector('dialog[open], .menu:not([hidden])')) {
-        if (!this.gizmo?.cancelDrag()) this.store.select(null);
-      } else if (!mod && !e.altKey && this.gizmo && ['w', 'e', 'r', 'q'].includes(e.key.toLowerCase())) {
-        const k = e.key.toLowerCase();
-        if (k === 'q') this.gizmo.toggleSpace();
-        else this.gizmo.setMode(k === 'w' ? 'translate' : k === 'e' ? 'rotate' : 'scale');
-      } else if (!mod && !e.altKey && !e.shiftKey && e.key.toLowerCase() === 'o') {
-        this.toggleProjection();
-      } else if (!mod && !e.altKey && !e.shiftKey && e.key.toLowerCase() === 'g') {
-        this.setGrid(!this.grid);
-      } else if (e.key === '?') {
-        this.shortcutsOverlay.toggle();
-      } else if (!mod && !e.shiftKey && e.key.toLowerCase() === 'f') {
-        this.frameSelection();
-      } else if (!mod && e.shiftKey && e.key.toLowerCase() === 'd') {
-        e.preventDefault();
-        this.duplicateSelection();
-      } else if ((e.key === 'Delete' || e.key === 'Backspace') && this.store.selection) {
-        e.preventDefault();
-        this.deleteSelection();
-      }
+      const inDialog = document.querySelector('dialog[open]') !== null || target.closest('.menu:not([hidden])') !== null;
+      this.commands.handleKey(e, typing(target) || inDialog, this.sayWhy);
     });
   }
 

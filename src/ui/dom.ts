@@ -35,4 +35,5 @@ export function downloadText(fileName: string, text: string | Uint8Array, type: 
 }
 
 /** Rounds a dragged value to 1e-4 (a tenth of a millimetre in metres, a ten-thousandth of a degree): no float noise in the document. */
-export const roundDragged = (v: number): number => Math.round(v * 1e4) / 1e4 + 0;
+/** A dragged value rounded to what its field shows: lengths to 0.001, angles (step 0.1) to a tenth of a degree. */
+export const roundDragged = (v: number, step = 1e-3): number => Number((Math.round(v / step) * step).toFixed(step < 1e-3 ? 4 : step < 0.1 ? 3 : 1)) + 0;

@@ -71,7 +71,9 @@ export class SceneFiles {
 
   /** Unsaved changes since the document was opened or saved. */
   get dirty(): boolean {
-    return this.store.doc !== this.savedDoc;
+    // A new view alone is not an unsaved change (as in other editors), though Save and autosave keep it.
+    const doc = this.store.doc;
+    return doc !== this.savedDoc && (doc.root !== this.savedDoc.root || doc.render !== this.savedDoc.render);
   }
 
   private changed(): void {

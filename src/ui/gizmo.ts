@@ -220,8 +220,8 @@ export class Gizmo {
     const scale = MathUtils.clamp(roundDragged((sc.x + sc.y + sc.z) / 3), 0.0001, 10000);
     const position: [number, number, number] = this.flat ? [roundDragged(p.x), roundDragged(p.y), old.position[2]] : [roundDragged(p.x), roundDragged(p.y), roundDragged(p.z)];
     const rotation: [number, number, number] = this.flat
-      ? [old.rotation[0], old.rotation[1], roundDragged(e.z / DEG)]
-      : [roundDragged(e.x / DEG), roundDragged(e.y / DEG), roundDragged(e.z / DEG)];
+      ? [old.rotation[0], old.rotation[1], roundDragged(e.z / DEG, 0.1)]
+      : [roundDragged(e.x / DEG, 0.1), roundDragged(e.y / DEG, 0.1), roundDragged(e.z / DEG, 0.1)];
     const label = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' }[this.controls.mode as GizmoMode];
     this.store.apply(`${label} ${node.name}`, (d) => setTransform(d, id, { position, rotation, scale }), `gizmo:${id}`);
   }

@@ -335,8 +335,8 @@ export class ParamHandles {
     if (!q) return null;
     const raw = handleValue(decl, d.start, [q.x, q.y, q.z]);
     if (typeof raw !== 'number') {
-      const step = snap ? 0.05 : 1e-4;
-      return raw.map((v) => Math.round(v / step) * step + 0) as unknown as HandleVec;
+      const step = snap ? 0.05 : 1e-3;
+      return raw.map((v) => roundDragged(v, step)) as unknown as HandleVec;
     }
     let value = raw;
     if (decl.type === 'angle') {
@@ -348,11 +348,11 @@ export class ParamHandles {
       d.value += delta;
       value = d.value;
     }
-    const step = snap ? (decl.type === 'angle' ? 5 : 0.05) : 1e-4;
+    const step = snap ? (decl.type === 'angle' ? 5 : 0.05) : decl.type === 'angle' ? 0.1 : 1e-3;
     value = Math.round(value / step) * step;
     const pd = d.handle.paramDecl;
     if (pd.type === 'float' || pd.type === 'vec3') value = Math.min(pd.max ?? Infinity, Math.max(pd.min ?? -Infinity, value));
-    return roundDragged(value);
+    return roundDragged(value, decl.type === 'angle' ? 0.1 : 1e-3);
   }
 
   private write(d: NonNullable<ParamHandles['drag']>, value: number | HandleVec): void {

@@ -8,6 +8,7 @@ import { h, downloadText } from './dom.ts';
 import { DocumentLibrary } from './library.ts';
 import { fetchExample, ScenesDialog } from './scenes.ts';
 import { startOffline } from './offline.ts';
+import { installSplitters } from './splitters.ts';
 import './styles.css';
 
 const q = <T extends Element>(sel: string) => {
@@ -25,6 +26,8 @@ const app = new App({
   canvas: q<HTMLCanvasElement>('.viewport-canvas'),
   message: q('.viewport-message'),
 }, createDefaultScene());
+
+installSplitters(q('.app'));
 
 const READ_ONLY_REASON = 'This scene is open in another tab, so it is read-only here: choose "Edit a copy" to change it';
 
@@ -132,7 +135,7 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
       if (app.store.source !== 'library') void library.begin(app.store.doc, app.store.name);
       // The new entry's thumbnail, once the new scene is on screen (scripts, loading scene after scene, skip it).
       if (app.store.source !== 'script') void hooks.ready.then(() => app.idle()).then(() => library.updateThumbnail());
-    } else if (e === 'document' || e === 'name') {
+    } else if (e === 'document' || e === 'name' || e === 'camera') {
       library.schedule(app.store.doc, app.store.name);
     }
   });

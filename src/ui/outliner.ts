@@ -10,7 +10,8 @@
  * The eye on each row hides or shows that node; right-click (or Shift+F10)
  * opens the node menu: wrap in a combiner, add a modifier, hide, solo.
  */
-import { getModifier, getOp, modifierKinds, opsInCategory, type OpKind } from '../ops/index.ts';
+import { getModifier, getOp, modifierKinds, opsInCategory } from '../ops/index.ts';
+import type { CommandRegistry } from './commands.ts';
 import { findNode, findParent, moveNode, renameNode, typecheckScene, walk, type SceneNode } from '../scene/index.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
@@ -28,12 +29,10 @@ interface DropTarget {
 /** What the tree's buttons and node menu do; the editor carries them out on the selection. */
 export interface OutlinerActions {
   delete(id: string): void;
-  deleteSelection(): void;
-  duplicate(): void;
-  group(kind: OpKind): void;
-  addModifier(kind: string): void;
   toggleHidden(ids: readonly string[]): void;
-  toggleSolo(): void;
+  /** The command table: the node menu is drawn from it. */
+  readonly registry: CommandRegistry;
+  say(why: string): void;
 }
 
 const EYE = '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M1 8s2.5-5 7-5 7 5 7 5-2.5 5-7 5-7-5-7-5z" fill="none" stroke="currentColor" stroke-width="1.4"/><circle cx="8" cy="8" r="2.2" fill="currentColor"/></svg>';
@@ -374,6 +373,13 @@ class NodeMenu {
     return b;
   }
 
+  /** An item for a command of the table, when it applies now. */
+  private command(id: string, label?: string): HTMLElement[] {
+    const r = this.actions.registry;
+    if (r.unavailable(id)) return [];
+    return [this.item(label ?? r.get(id).label, r.keyLabel(id), () => r.run(id, (why) => this.actions.say(why)))];
+  }
+
   private page(which: 'main' | 'wrap' | 'modifier'): void {
     const doc = this.store.doc;
     const ids = this.store.selected.filter((id) => id !== doc.root.id);
@@ -383,30 +389,19 @@ class NodeMenu {
     if (which === 'main') {
       const allHidden = !none && nodes.every((n) => n.hidden);
       const soloNow = !none && ids.length === this.store.solo.length && ids.every((id) => this.store.solo.includes(id));
-      if (this.store.selection) items.push(this.item('Rename', 'F2', () => this.rename(this.store.selection!)));
-      if (!none) {
-        items.push(
-          this.item('Duplicate', 'Shift+D', () => this.actions.duplicate()),
-          this.item('Group in a union', 'Ctrl+G', () => this.actions.group('union')),
-          this.item('Wrap in…', '▸', () => this.show('wrap'), true),
-        );
-      }
+      items.push(...this.command('node.rename'), ...this.command('node.addInside'), ...this.command('edit.duplicate'), ...this.command('node.group'));
+      if (!none) items.push(this.item('Wrap in…', '▸', () => this.show('wrap'), true));
       if (this.store.selection) items.push(this.item('Add modifier…', '▸', () => this.show('modifier'), true));
-      if (!none) {
-        items.push(
-          this.item(allHidden ? 'Show' : 'Hide', 'H', () => this.actions.toggleHidden(ids)),
-          this.item(soloNow ? 'Leave solo' : 'Solo', 'Shift+H', () => this.actions.toggleSolo()),
-          this.item('Delete', 'Del', () => this.actions.deleteSelection()),
-        );
-      }
+      items.push(
+        ...this.command('node.subtraction'), ...this.command('node.intersection'),
+        ...this.command('node.smoothSubtraction'), ...this.command('node.smoothIntersection'),
+        ...this.command('node.hide', allHidden ? 'Show' : 'Hide'), ...this.command('node.solo', soloNow ? 'Leave solo' : 'Solo'),
+        ...(none ? [] : this.command('edit.delete')),
+      );
     } else {
       items.push(this.item('Back', '◂', () => this.show('main'), true));
-      const kinds = which === 'wrap'
-        ? opsInCategory('combiner').map((o) => [o.kind, o.label] as const)
-        : modifierKinds.map((k) => [k, getModifier(k).label] as const);
-      for (const [kind, label] of kinds) {
-        items.push(this.item(label, '', () => (which === 'wrap' ? this.actions.group(kind as OpKind) : this.actions.addModifier(kind))));
-      }
+      if (which === 'wrap') for (const o of opsInCategory('combiner')) items.push(...this.command(`node.wrap.${o.kind}`, o.label));
+      else for (const k of modifierKinds) items.push(...this.command(`modifier.${k}`, getModifier(k).label));
     }
     const title = which === 'main' ? (nodes.length > 1 ? `${nodes.length} nodes` : nodes[0]?.name ?? doc.root.name) : which === 'wrap' ? 'Wrap in' : 'Add modifier';
     this.el.replaceChildren(h('div', { class: 'menu-heading' }, title), ...items);

@@ -1,40 +1,29 @@
-/** The "?" overlay: every keyboard shortcut, in one place. */
+/** The "?" overlay: every command that has a key, from the command table, and the mouse and camera gestures. */
+import { gestures, type CommandRegistry } from './commands.ts';
 import { h } from './dom.ts';
-
-export const shortcuts: readonly (readonly [string, string])[] = [
-  ['Click', 'select what is under the cursor (the sky: nothing)'],
-  ['Shift+click', 'add to the selection, or take out'],
-  ['W / E / R', 'gizmo: move / rotate / scale'],
-  ['Q', 'gizmo: local or world axes'],
-  ['Ctrl (while dragging)', 'snap: 0.1 units, 15°, 0.1 scale (handles: 0.05, 5°)'],
-  ['F', 'frame the selection (nothing selected: the scene)'],
-  ['O', 'perspective or orthographic view'],
-  ['G', 'world grid over the picture'],
-  ['Shift+D', 'duplicate the selection'],
-  ['Ctrl+G', 'group the selection (siblings) into a new union'],
-  ['H / Alt+H', 'hide or show the selection / show every hidden node'],
-  ['Shift+H', 'solo: show only the selection (again: show everything)'],
-  ['Right-click a tree row, or Shift+F10', 'node menu: wrap in a combiner, add a modifier, hide, solo…'],
-  ['Drag a handle', 'set that parameter (dots on the selected node; Ctrl snaps)'],
-  ['Delete / Backspace', 'delete the selection'],
-  ['Ctrl+C / Ctrl+V', 'copy / paste nodes (as JSON, also between tabs)'],
-  ['Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y', 'undo / redo'],
-  ['Ctrl+S / Ctrl+Shift+S / Ctrl+O', 'save / save as / open a file'],
-  ['Esc', 'cancel a drag, close a menu, clear the selection'],
-  ['?', 'this list'],
-];
 
 export class ShortcutsOverlay {
   private readonly dialog: HTMLDialogElement;
 
-  constructor() {
+  constructor(registry: CommandRegistry, openPalette: () => void) {
     const close = h('button', { class: 'button' }, 'Close');
+    const palette = h('button', { class: 'button' }, 'All commands (F3)');
+    const keyed = registry.commands.filter((c) => (c.keys?.length ?? 0) > 0);
+    const categories = [...new Set(keyed.map((c) => c.category))];
     this.dialog = h('dialog', { class: 'scenes-dialog shortcuts-dialog', 'aria-label': 'Keyboard shortcuts' },
-      h('div', { class: 'scenes-header' }, h('h2', {}, 'Keyboard shortcuts'), close),
-      h('p', { class: 'muted' }, 'Keys act on the viewport and the scene; while you type in a field they type.'),
-      h('table', { class: 'shortcut-table' }, ...shortcuts.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
+      h('div', { class: 'scenes-header' }, h('h2', {}, 'Keys and mouse'), palette, close),
+      h('p', { class: 'muted' }, 'Keys act on the viewport and the scene; while you type in a field they type (Ctrl+S and Ctrl+O still work). Ctrl is Cmd on a Mac.'),
+      h('div', { class: 'shortcut-columns' },
+        h('table', { class: 'shortcut-table', 'aria-label': 'Mouse and camera' },
+          h('caption', {}, 'Mouse and camera'),
+          ...gestures.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
+        ...categories.map((cat) => h('table', { class: 'shortcut-table', 'aria-label': cat },
+          h('caption', {}, cat),
+          ...keyed.filter((c) => c.category === cat).map((c) => h('tr', { 'data-command': c.id },
+            h('th', {}, c.keys!.join(' / ')), h('td', {}, c.label, c.description ? h('span', { class: 'muted' }, ` — ${c.description}`) : '')))))),
     );
     close.addEventListener('click', () => this.dialog.close());
+    palette.addEventListener('click', () => { this.dialog.close(); openPalette(); });
     this.dialog.addEventListener('click', (e) => { if (e.target === this.dialog) this.dialog.close(); });
     document.body.append(this.dialog);
   }

@@ -5,7 +5,7 @@
  */
 import {
   emptyHistory, findNode, record, redo, seal, undo,
-  type EditResult, type History, type SceneDocument,
+  type CameraState, type EditResult, type History, type SceneDocument,
 } from '../scene/index.ts';
 
 /**
@@ -13,7 +13,10 @@ import {
  * before that change's `document`; `document`: any change; `name`: the
  * document was renamed; `solo`: the solo view changed.
  */
-export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name' | 'solo';
+export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name' | 'solo' | 'camera';
+
+/** How long an info message stays (errors stay until the next edit). */
+export const INFO_MESSAGE_MS = 8000;
 
 /** Where an opened document came from; the document library keeps one entry per opened document. */
 export type OpenSource = 'library' | 'file' | 'link' | 'example' | 'new' | 'script';
@@ -104,6 +107,52 @@ export class Store {
     return this.history.redo.length > 0;
   }
 
+  /** What Undo would undo ("Move Ball"), or null. */
+  get undoLabel(): string | null {
+    return this.history.undo.at(-1)?.label ?? null;
+  }
+
+  /** What Redo would redo, or null. */
+  get redoLabel(): string | null {
+    return this.history.redo.at(-1)?.label ?? null;
+  }
+
+  /** Every step, oldest first, and how many of them are done (the rest can be redone). */
+  get steps(): { readonly labels: readonly string[]; readonly done: number } {
+    const h = this.history;
+    return { labels: [...h.undo.map((e) => e.label), ...[...h.redo].reverse().map((e) => e.label)], done: h.undo.length };
+  }
+
+  /** Undoes or redoes until `done` steps are done (the history panel's jump). */
+  goTo(done: number): void {
+    if (this.refused()) return;
+    let guard = this.history.undo.length + this.history.redo.length;
+    while (this.history.undo.length > done && guard-- > 0) this.step(undo(this.history, this._doc));
+    while (this.history.undo.length < done && this.history.redo.length > 0 && guard-- > 0) this.step(redo(this.history, this._doc));
+    this.emit('document');
+  }
+
+  private step(r: { history: History; doc: SceneDocument } | null): void {
+    if (!r) return;
+    this.history = r.history;
+    // The view is not part of the history: stepping keeps the camera where it is.
+    this._doc = r.doc.camera === this._doc.camera ? r.doc : Object.freeze({ ...r.doc, camera: this._doc.camera });
+    this.dropMissingSelection();
+  }
+
+  /**
+   * Keeps the view in the document without an undo step (and without a
+   * 'document' event: nothing is recompiled). Save, Share, Export and
+   * autosave then carry it.
+   */
+  setCamera(camera: CameraState): void {
+    const c = this._doc.camera;
+    const near = (a: readonly number[], b: readonly number[]) => a.every((v, i) => Math.abs(v - b[i]!) < 1e-6);
+    if (c.projection === camera.projection && Math.abs(c.fov - camera.fov) < 1e-6 && near(c.position, camera.position) && near(c.target, camera.target)) return;
+    this._doc = Object.freeze({ ...this._doc, camera: Object.freeze({ ...camera }) });
+    this.emit('camera');
+  }
+
   subscribe(f: (e: StoreEvent) => void): () => void {
     this.listeners.add(f);
     return () => this.listeners.delete(f);
@@ -142,21 +191,15 @@ export class Store {
     if (this.refused()) return;
     const r = undo(this.history, this._doc);
     if (!r) return;
-    this.history = r.history;
-    this.replace(r.doc);
+    this.step(r);
+    this.emit('document');
   }
 
   redo(): void {
     if (this.refused()) return;
     const r = redo(this.history, this._doc);
     if (!r) return;
-    this.history = r.history;
-    this.replace(r.doc);
-  }
-
-  private replace(doc: SceneDocument): void {
-    this._doc = doc;
-    this.dropMissingSelection();
+    this.step(r);
     this.emit('document');
   }
 
@@ -218,8 +261,15 @@ export class Store {
     this.emit('solo');
   }
 
+  private messageTimer: ReturnType<typeof setTimeout> | undefined;
+
+  /** Shows a message in the status list; an info message goes after a few seconds, an error stays until the next edit. */
   say(message: StoreMessage | null): void {
+    clearTimeout(this.messageTimer);
     this._message = message;
+    if (message?.kind === 'info') {
+      this.messageTimer = setTimeout(() => { if (this._message === message) this.say(null); }, INFO_MESSAGE_MS);
+    }
     this.emit('message');
   }
 }

@@ -1,135 +1,74 @@
 /**
- * The toolbar: the Add menu (generated from the op registry, by category),
- * undo/redo, delete and the debug view.
+ * The toolbar: buttons drawn from the command table (Add, Delete, Undo,
+ * Redo, Scenes, Open, Save, Share, Embed, Export, History, help), each with
+ * its key in its tooltip; Undo and Redo say what they would do.
  */
-import type { ExportTarget } from '../codegen/index.ts';
-import { categoryLabels, opsInCategory, type OpCategory, type OpKind } from '../ops/index.ts';
 import { DEBUG_VIEWS } from '../renderer/index.ts';
+import type { CommandRegistry } from './commands.ts';
 import { h } from './dom.ts';
 import type { Store } from './store.ts';
 
 export interface ToolbarActions {
-  add(kind: OpKind): void;
-  scenes(): void;
-  exportShader(target: ExportTarget): void;
-  /** Export → Mesh…: the mesh dialog. */
-  exportMesh(): void;
-  shareLink(): void;
-  embed(): void;
-  open(): void;
-  save(as: boolean): void;
-  deleteSelection(): void;
   setDebugView(view: number): void;
+  /** Where a command that cannot run says why. */
+  say(why: string): void;
 }
 
-
-const exportChoices: readonly { value: ExportTarget; label: string }[] = [
-  { value: 'shadertoy', label: 'Shadertoy' },
-  { value: 'glsl', label: 'GLSL' },
-  { value: 'hlsl', label: 'HLSL' },
-  { value: 'unity', label: 'Unity' },
-  { value: 'wgsl', label: 'WGSL' },
-];
-
 export class Toolbar {
-  private readonly undoButton: HTMLButtonElement;
-  private readonly redoButton: HTMLButtonElement;
-  private readonly deleteButton: HTMLButtonElement;
-  private readonly menu: HTMLElement;
-  private readonly addButton: HTMLButtonElement;
+  private readonly buttons: { el: HTMLButtonElement; id: string }[] = [];
   private readonly saveButton: HTMLButtonElement;
   private readonly brand: HTMLElement;
   /** The debug-view picker; the app places it over the viewport. */
   readonly viewControl: HTMLElement;
   readonly viewSelect: HTMLSelectElement;
 
-  constructor(root: HTMLElement, private readonly store: Store, actions: ToolbarActions) {
+  constructor(root: HTMLElement, private readonly store: Store, private readonly registry: CommandRegistry, actions: ToolbarActions) {
     this.brand = h('span', { class: 'brand' }, 'Isoform');
-    this.addButton = h('button', { class: 'button primary', 'aria-haspopup': 'menu', 'aria-expanded': 'false' }, 'Add ▾');
-    this.menu = h('div', { class: 'menu', role: 'menu', hidden: true });
-    for (const category of ['primitive', 'primitive2d', 'combiner'] as OpCategory[]) {
-      const column = h('div', { class: 'menu-column', role: 'group', 'aria-label': categoryLabels[category] },
-        h('div', { class: 'menu-heading', role: 'presentation' }, categoryLabels[category]));
-      this.menu.append(column);
-      for (const op of opsInCategory(category)) {
-        const item = h('button', { class: 'menu-item', role: 'menuitem', title: op.description }, op.label);
-        item.addEventListener('click', () => {
-          this.closeMenu();
-          actions.add(op.kind as OpKind);
-        });
-        column.append(item);
-      }
-    }
-    this.addButton.addEventListener('click', (e) => {
-      e.stopPropagation();
-      if (this.menu.hidden) this.openMenu();
-      else this.closeMenu();
-    });
-    document.addEventListener('click', (e) => {
-      if (!this.menu.contains(e.target as Node)) this.closeMenu();
-    });
-    document.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape') this.closeMenu();
-    });
-
-    this.undoButton = h('button', { class: 'button', title: 'Undo (Ctrl+Z)' }, 'Undo');
-    this.redoButton = h('button', { class: 'button', title: 'Redo (Ctrl+Shift+Z)' }, 'Redo');
-    this.deleteButton = h('button', { class: 'button', title: 'Delete the selected node (Del)' }, 'Delete');
-    this.undoButton.addEventListener('click', () => store.undo());
-    this.redoButton.addEventListener('click', () => store.redo());
-    this.deleteButton.addEventListener('click', () => actions.deleteSelection());
-
+    const button = (id: string, text: string, cls = 'button', extra: Record<string, string> = {}) => {
+      const el = h('button', { class: cls, ...extra }, text);
+      el.addEventListener('click', (e) => {
+        // Shift-click on Save: save as.
+        registry.run(id === 'file.save' && e.shiftKey ? 'file.saveAs' : id, actions.say);
+      });
+      this.buttons.push({ el, id });
+      return el;
+    };
     const exportTo = h('select', {
-      'aria-label': 'Export shader', class: 'select',
-      title: 'Download the scene as shader code: a Shadertoy image shader, a GLSL or HLSL module, a Unity Shader Graph Custom Function, WGSL',
+      'aria-label': 'Export', class: 'select',
+      title: 'Download the scene as shader code (Shadertoy, GLSL, HLSL, Unity, WGSL) or as a mesh',
     },
       h('option', { value: '' }, 'Export…'),
-      ...exportChoices.map((c) => h('option', { value: c.value }, c.label)),
-      h('option', { value: 'mesh' }, 'Mesh…'));
+      ...registry.commands.filter((c) => c.category === 'Export').map((c) => h('option', { value: c.id }, c.label.replace(/^Export /, '').replace(/^mesh/, 'Mesh'))));
     exportTo.addEventListener('change', () => {
-      if (exportTo.value === 'mesh') actions.exportMesh();
-      else if (exportTo.value) actions.exportShader(exportTo.value as ExportTarget);
+      if (exportTo.value) registry.run(exportTo.value, actions.say);
       exportTo.value = '';
     });
-
-    const scenesButton = h('button', { class: 'button', title: 'Your scenes, a new scene and the examples' }, 'Scenes');
-    scenesButton.addEventListener('click', () => actions.scenes());
-    const openButton = h('button', { class: 'button', title: 'Open a scene file (Ctrl+O); you can also drop one on the window' }, 'Open');
-    openButton.addEventListener('click', () => actions.open());
-    this.saveButton = h('button', { class: 'button', title: 'Save to the file (Ctrl+S); Shift-click or Ctrl+Shift+S: save as' }, 'Save');
-    this.saveButton.addEventListener('click', (e) => actions.save(e.shiftKey));
-    const shareButton = h('button', { class: 'button', title: 'Copy a link that opens this scene (no server involved)' }, 'Share link');
-    shareButton.addEventListener('click', () => actions.shareLink());
-    const embedButton = h('button', { class: 'button', title: 'HTML that plays this scene on any page (<isoform-viewer>)' }, 'Embed');
-    embedButton.addEventListener('click', () => actions.embed());
 
     const view = h('select', { 'aria-label': 'Debug view', class: 'select' },
       ...DEBUG_VIEWS.map((v) => h('option', { value: v.value }, v.label)));
     this.viewSelect = view;
     view.addEventListener('change', () => actions.setDebugView(Number(view.value)));
 
+    this.saveButton = button('file.save', 'Save');
     root.replaceChildren(
       this.brand,
-      h('div', { class: 'menu-anchor' }, this.addButton, this.menu),
-      this.deleteButton, this.undoButton, this.redoButton,
+      button('add.palette', 'Add…', 'button primary', { 'aria-haspopup': 'dialog' }),
+      button('edit.delete', 'Delete'), button('edit.undo', 'Undo'), button('edit.redo', 'Redo'),
+      button('edit.history', 'History', 'button', { 'aria-pressed': 'false' }),
       h('span', { class: 'spacer' }),
-      scenesButton, openButton, this.saveButton, shareButton, embedButton,
+      button('file.scenes', 'Scenes'), button('file.open', 'Open'), this.saveButton,
+      button('file.share', 'Share link'), button('file.embed', 'Embed'),
       exportTo,
+      button('help.shortcuts', '?', 'button help-button', { 'aria-label': 'Help: keys, mouse and commands' }),
     );
     this.viewControl = h('label', { class: 'inline-label viewport-view' }, 'View ', view);
     store.subscribe(() => this.sync());
     this.sync();
   }
 
-  private openMenu(): void {
-    this.menu.hidden = false;
-    this.addButton.setAttribute('aria-expanded', 'true');
-    (this.menu.querySelector('.menu-item') as HTMLElement | null)?.focus();
-  }
-
-  private closeMenu(): void {
-    this.menu.hidden = true;
-    this.addButton.setAttribute('aria-expanded', 'false');
+  /** Marks the History button while its panel is open. */
+  setHistoryOpen(open: boolean): void {
+    this.buttons.find((b) => b.id === 'edit.history')?.el.setAttribute('aria-pressed', String(open));
   }
 
   /** Shows the document's name, with a dot while there are changes not saved to a file. */
@@ -141,9 +80,16 @@ export class Toolbar {
     document.title = `${dirty ? '• ' : ''}${name} — Isoform`;
   }
 
-  private sync(): void {
-    this.undoButton.disabled = !this.store.canUndo;
-    this.redoButton.disabled = !this.store.canRedo;
-    this.deleteButton.disabled = this.store.selection === null || this.store.selection === this.store.doc.root.id;
+  /** Labels, tooltips and disabled states from the table, now. */
+  sync(): void {
+    for (const { el, id } of this.buttons) {
+      const c = this.registry.get(id);
+      const why = c.unavailable?.() ?? null;
+      const key = this.registry.keyLabel(id);
+      const what = c.title?.() ?? c.description ?? c.label;
+      el.title = `${what}${key ? ` (${key})` : ''}${why ? ` — ${why}` : ''}`;
+      // Undo and Redo stay clickable-looking only when there is a step; the rest say why on click.
+      if (id === 'edit.undo' || id === 'edit.redo' || id === 'edit.delete') el.disabled = why !== null;
+    }
   }
 }
