@@ -1,4 +1,5 @@
-import { defineConfig } from 'vite';
+import { readdirSync, readFileSync } from 'node:fs';
+import { defineConfig, type Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 
 export default defineConfig({
@@ -9,6 +10,7 @@ export default defineConfig({
   server: { host: 'localhost' },
   preview: { host: 'localhost' },
   plugins: [
+    opThumbnails(),
     // The dev server serves the viewer element from source where the build puts its library file.
     {
       name: 'isoform-viewer-dev',
@@ -47,3 +49,27 @@ export default defineConfig({
     }),
   ],
 });
+
+/**
+ * The op thumbnails of docs/ops (rendered by `npm run docs:ops`) at /ops/,
+ * for the add palette: served from the folder in dev, copied into the build
+ * (and so precached for offline use).
+ */
+function opThumbnails(): Plugin {
+  const dir = 'docs/ops';
+  const pngs = () => readdirSync(dir).filter((f) => /^[A-Za-z0-9]+\.png$/.test(f));
+  return {
+    name: 'isoform-op-thumbnails',
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        const m = /^\/ops\/([A-Za-z0-9]+\.png)$/.exec(req.url ?? '');
+        if (!m || !pngs().includes(m[1]!)) return next();
+        res.setHeader('Content-Type', 'image/png');
+        res.end(readFileSync(`${dir}/${m[1]}`));
+      });
+    },
+    generateBundle() {
+      for (const f of pngs()) this.emitFile({ type: 'asset', fileName: `ops/${f}`, source: readFileSync(`${dir}/${f}`) });
+    },
+  };
+}

@@ -321,8 +321,13 @@ export class Renderer {
    * built): nothing happens. New structure: a pipeline is built; the old one
    * draws until it is ready. Rejects with ShaderCompileError on bad WGSL.
    */
-  setScene(scene: Pick<CompiledScene, 'structureKey' | 'wgsl' | 'layout'>, values: Float32Array): Promise<void> {
+  setScene(scene: Pick<CompiledScene, 'structureKey' | 'wgsl' | 'layout'>, values: Float32Array, replacesPicture = false): Promise<void> {
     const key = scene.structureKey;
+    // Another document: its predecessor's picture must not stand in for it while it builds.
+    if (replacesPicture && key !== this.current?.key) {
+      this.blankUntilBuilt = true;
+      this.requestRender();
+    }
     if (key === this.pendingKey) {
       this.pendingValues = values;
       return this.building;
@@ -365,6 +370,7 @@ export class Renderer {
       const bindGroup = this.drawBindGroup(values);
       const old = this.current;
       this.current = { key: scene.structureKey, module, pipeline, values, bindGroup };
+      this.blankUntilBuilt = false;
       this.pendingKey = null;
       if (this.pendingValues) this.writeValues(scene.structureKey, this.pendingValues);
       this.pendingValues = null;
@@ -610,11 +616,22 @@ export class Renderer {
     return this.depth.createView();
   }
 
+  /** While another document's program builds, frames are only the background. */
+  private blankUntilBuilt = false;
+
   /** Draws one frame now, if a program is ready. */
   draw(): void {
     if (!this.current) return;
     this.writeFrame();
     const encoder = this.device.createCommandEncoder();
+    if (this.blankUntilBuilt) {
+      const [r, g, b] = this.frameData.subarray(24, 27);
+      encoder.beginRenderPass({
+        colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [r!, g!, b!, 1] }],
+      }).end();
+      this.device.queue.submit([encoder.finish()]);
+      return;
+    }
     const pass = encoder.beginRenderPass({
       colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
       depthStencilAttachment: { view: this.depthView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store' },

@@ -115,6 +115,7 @@ export class App {
       if (e === 'selection') this.pushHighlight();
       if (e === 'solo') this.sync();
       if (e === 'opened') {
+        this.freshDocument = true;
         this.camera.setState(this.store.doc.camera);
         clearTimeout(this.cameraTimer);
       }
@@ -167,6 +168,8 @@ export class App {
   /** The add palette's switch while it is open: new nodes go into the selected combiner (null: the default for the selection). */
   private addInside: boolean | null = null;
   private cameraTimer: ReturnType<typeof setTimeout> | undefined;
+  /** The next sync draws another document (its predecessor's picture goes at once). */
+  private freshDocument = false;
   /** The add in progress (it waits for the surface under the viewport centre); `idle` waits for it. */
   private adding: Promise<unknown> = Promise.resolve();
   private readonly sayWhy = (why: string) => this.store.say({ kind: 'info', text: why });
@@ -504,7 +507,9 @@ export class App {
     this.pushSettings();
     if (!this.renderer) return;
     if (structural || renumbered) this.pushHighlight();
-    this.renderer.setScene(compiled, values).then(
+    const fresh = this.freshDocument;
+    this.freshDocument = false;
+    this.renderer.setScene(compiled, values, fresh).then(
       () => structural && this.diagnostics.setCompileErrors([]),
       (e: unknown) => {
         const message = e instanceof ShaderCompileError ? e.message : `Pipeline build failed: ${(e as Error).message}`;

@@ -34,6 +34,7 @@ export class EmbedDialog {
   private readonly dialog: HTMLDialogElement;
   private readonly code: HTMLTextAreaElement;
   private readonly preview: IsoformViewer;
+  private readonly previewProblem = h('p', { class: 'field-error', role: 'status' });
   private readonly download: HTMLButtonElement;
   private readonly note: HTMLElement;
   private mode: Mode = 'inline';
@@ -62,7 +63,10 @@ export class EmbedDialog {
       this.note,
       h('h3', {}, 'Preview'),
       this.preview,
+      this.previewProblem,
     );
+    // What the preview could not do (an environment image it could not load) is said here, as a page would hear it.
+    this.preview.addEventListener('error', (e) => { this.previewProblem.textContent = `The preview says: ${(e as unknown as CustomEvent<{ message: string }>).detail.message}`; });
     close.addEventListener('click', () => this.dialog.close());
     this.dialog.addEventListener('click', (e) => { if (e.target === this.dialog) this.dialog.close(); });
     document.body.append(this.dialog);
@@ -70,6 +74,11 @@ export class EmbedDialog {
 
   open(): void {
     this.render();
+    // The editor serves the environment images itself (the dev server has none beside the viewer's source).
+    const env = this.store.doc.render.environment;
+    if (env === 'sky') this.preview.removeAttribute('environment-src');
+    else this.preview.setAttribute('environment-src', `${import.meta.env.BASE_URL}environments/${env}.png`);
+    this.previewProblem.textContent = '';
     this.preview.document = JSON.parse(serializeDocument(this.store.doc));
     this.dialog.showModal();
   }

@@ -113,7 +113,7 @@ export class SceneFiles {
     }
     this.handle = handle;
     this.fileName = file.name;
-    this.store.load(r.doc, file.name.replace(/(\.isoform)?\.json$/i, ''), 'file');
+    this.store.load(r.doc, file.name.replace(/(\.isoform)?\.json$/i, ''), 'file', `file:${file.name}`);
     this.store.say({ kind: 'info', text: `Opened ${file.name}${noticeText(r.notices)}` });
     return true;
   }

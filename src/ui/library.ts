@@ -35,6 +35,8 @@ interface StoredDocument {
   /** Absent on entries kept by version 1 ("unreadable-…", "before-link-…"): the key is the name. */
   readonly name?: string;
   readonly thumbnail?: string | null;
+  /** Where it was opened from ("file:ring.json", "link:…"), so opening the same again reuses the entry. */
+  readonly origin?: string | null;
 }
 
 /** One entry of the scene list (without its document). */
@@ -43,6 +45,7 @@ export interface LibraryEntry {
   readonly name: string;
   readonly savedAt: number;
   readonly thumbnail: string | null;
+  readonly origin: string | null;
 }
 
 export type Restored =
@@ -96,7 +99,9 @@ async function upgradeFromV1(tx: IDBPTransaction<unknown, string[], 'versionchan
 
 export class DocumentLibrary {
   private timer: ReturnType<typeof setTimeout> | null = null;
-  private pending: { key: string; doc: SceneDocument; name: string } | null = null;
+  private pending: { key: string; doc: SceneDocument; name: string; origin?: string | null } | null = null;
+  /** Each origin's entry and the document it holds now (read at start, kept up to date by writes). */
+  private readonly origins = new Map<string, { key: string; json: string }>();
   private lastWritten: { key: string; json: string; name: string } | null = null;
   private lastThumbnailAt = 0;
   private _openKey: string | null;
@@ -174,7 +179,9 @@ export class DocumentLibrary {
           if (oldVersion === 1) await upgradeFromV1(tx as unknown as IDBPTransaction<unknown, string[], 'versionchange'>);
         },
       });
-      return new DocumentLibrary(db, delayMs);
+      const library = new DocumentLibrary(db, delayMs);
+      for (const s of (await db.getAll(STORE)) as StoredDocument[]) if (s.origin) library.origins.set(s.origin, { key: s.key, json: s.json });
+      return library;
     } catch {
       return null;
     }
@@ -227,7 +234,7 @@ export class DocumentLibrary {
   async list(): Promise<LibraryEntry[]> {
     const all = (await this.db.getAll(STORE)) as StoredDocument[];
     return all
-      .map((s) => ({ key: s.key, name: s.name ?? s.key, savedAt: s.savedAt, thumbnail: s.thumbnail ?? null }))
+      .map((s) => ({ key: s.key, name: s.name ?? s.key, savedAt: s.savedAt, thumbnail: s.thumbnail ?? null, origin: s.origin ?? null }))
       .sort((a, b) => b.savedAt - a.savedAt);
   }
 
@@ -283,17 +290,31 @@ export class DocumentLibrary {
    * scene is not drawn yet; see `updateThumbnail`). The state changes happen
    * before this returns, so a `schedule` right after it saves into the new entry.
    */
-  begin(doc: SceneDocument, name: string): Promise<void> {
+  begin(doc: SceneDocument, name: string, origin: string | null = null): Promise<void> {
     void this.flush();
     this._readOnly = false;
     this.stopWaiting?.();
     this.stopWaiting = null;
+    // The same file or link, unchanged since: its entry again, not a look-alike.
+    const same = origin ? this.origins.get(origin) : undefined;
+    if (same && same.json === serializeDocument(doc)) {
+      this.setOpen(same.key);
+      this.settled = this.settled.then(async () => {
+        const stored = (await this.db.get(STORE, same.key)) as StoredDocument | undefined;
+        this.knownSavedAt = stored?.savedAt ?? null;
+        this.lastWritten = stored ? { key: same.key, json: stored.json, name: stored.name ?? name } : null;
+      });
+      void this.claim(same.key);
+      this.lastThumbnailAt = 0;
+      this.schedule(doc, name, origin);
+      return this.flush(false);
+    }
     const key = newKey();
     this.setOpen(key);
     this.knownSavedAt = null;
     void this.claim(key);
     this.lastThumbnailAt = 0;
-    this.schedule(doc, name);
+    this.schedule(doc, name, origin);
     return this.flush(false);
   }
 
@@ -315,7 +336,7 @@ export class DocumentLibrary {
   }
 
   /** Schedules a save of the open document (debounced). */
-  schedule(doc: SceneDocument, name: string): void {
+  schedule(doc: SceneDocument, name: string, origin?: string | null): void {
     if (this._readOnly) return;
     if (!this._openKey) {
       const key = newKey();
@@ -323,7 +344,8 @@ export class DocumentLibrary {
       this.knownSavedAt = null;
       void this.claim(key);
     }
-    this.pending = { key: this._openKey!, doc, name };
+    const carried = this.pending?.key === this._openKey ? this.pending.origin : undefined;
+    this.pending = { key: this._openKey!, doc, name, origin: origin ?? carried };
     if (this.timer) clearTimeout(this.timer);
     this.timer = setTimeout(() => void this.flush(), this.delayMs);
   }
@@ -359,7 +381,8 @@ export class DocumentLibrary {
         void this.claim(key);
         this.onConflict?.(name);
       }
-      const record: StoredDocument = { key, name, json, savedAt: now, thumbnail: thumbnail ?? old?.thumbnail ?? null };
+      const origin = p.origin ?? old?.origin ?? null;
+      const record: StoredDocument = { key, name, json, savedAt: now, thumbnail: thumbnail ?? old?.thumbnail ?? null, origin };
       try {
         await this.db.put(STORE, record);
       } catch (e) {
@@ -369,6 +392,7 @@ export class DocumentLibrary {
         return;
       }
       if (key === this._openKey) this.knownSavedAt = now;
+      if (origin) this.origins.set(origin, { key, json });
       this.channel?.postMessage({ key });
       this.onChange?.();
     }).then(() => undefined, () => undefined);
@@ -391,6 +415,7 @@ export class DocumentLibrary {
   async remove(key: string): Promise<void> {
     await this.flush();
     await this.db.delete(STORE, key);
+    for (const [origin, e] of this.origins) if (e.key === key) this.origins.delete(origin);
     if (key === this._openKey) this.setOpen(null);
     this.onChange?.();
   }

@@ -132,7 +132,7 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
   };
   app.store.subscribe((e) => {
     if (e === 'opened') {
-      if (app.store.source !== 'library') void library.begin(app.store.doc, app.store.name);
+      if (app.store.source !== 'library') void library.begin(app.store.doc, app.store.name, app.store.origin);
       // The new entry's thumbnail, once the new scene is on screen (scripts, loading scene after scene, skip it).
       if (app.store.source !== 'script') void hooks.ready.then(() => app.idle()).then(() => library.updateThumbnail());
     } else if (e === 'document' || e === 'name' || e === 'camera') {
@@ -145,7 +145,8 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
 /** A `#scene=...` link opens its scene as a new entry; the work it replaces stays in the library, and a bad link changes nothing. */
 async function openSharedLink(library: DocumentLibrary | null): Promise<void> {
   if (!location.hash.startsWith(SHARE_PREFIX)) return;
-  const r = openShareFragment(location.hash);
+  const hash = location.hash;
+  const r = openShareFragment(hash);
   // The fragment has done its job; edits from here on are the person's own document.
   history.replaceState(null, '', location.pathname + location.search);
   if (!r.ok) {
@@ -153,8 +154,15 @@ async function openSharedLink(library: DocumentLibrary | null): Promise<void> {
     return;
   }
   const previous = library?.openKey ? app.store.name : null;
-  app.store.load(r.doc, 'Shared scene', 'link');
+  app.store.load(r.doc, 'Shared scene', 'link', `link:${linkDigest(hash)}`);
   app.store.say({ kind: 'info', text: `Opened the scene from the link${previous ? `; your previous work is kept in Scenes as "${previous}"` : ''}${noticeText(r.notices)}` });
+}
+
+/** A short digest of a share link's fragment (FNV-1a), so the same link finds its entry again. */
+function linkDigest(text: string): string {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 0x01000193) >>> 0;
+  return `${h.toString(16)}-${text.length}`;
 }
 
 let scenes: ScenesDialog | null = null;

@@ -15,6 +15,8 @@ export interface PaletteItem {
   /** A key that does the same, shown at the right. */
   readonly hint?: string;
   readonly description?: string;
+  /** A picture of it (the add palette's op thumbnails), shown with the description. */
+  readonly image?: string;
   readonly aliases?: readonly string[];
   /** Why it cannot be chosen now; still listed, greyed, with the reason. */
   readonly disabled?: string | null;
@@ -150,7 +152,14 @@ export class Palette {
       if (scroll) row.scrollIntoView({ block: 'nearest' });
     }
     const item = this.shown[this.active];
-    this.footer.textContent = item ? item.disabled ?? item.description ?? '' : '';
+    const text = item ? item.disabled ?? item.description ?? '' : '';
+    if (item?.image) {
+      const img = h('img', { src: item.image, alt: '', width: 100, height: 80, class: 'palette-thumb' });
+      img.addEventListener('error', () => img.remove());
+      this.footer.replaceChildren(img, h('span', {}, text));
+    } else {
+      this.footer.textContent = text;
+    }
   }
 
   private choose(i: number): void {

@@ -62,7 +62,8 @@ export class AddPalette {
     const isModifier = c.category === 'Modifier';
     const label = isModifier ? c.label.replace(/^Add modifier: /, '') : c.label.replace(/^Add /, '');
     const group = isModifier ? categoryLabels.modifier : categoryLabels[getOp(kind).category];
-    return { id: c.id, label, group, description: c.description, aliases: c.aliases, disabled: c.unavailable?.() ?? null };
+    const image = `${import.meta.env.BASE_URL}ops/${kind}.png`;
+    return { id: c.id, label, group, description: c.description, aliases: c.aliases, image, disabled: c.unavailable?.() ?? null };
   }
 
   /** Opens the palette; `inside` forces adding into the selected combiner. */

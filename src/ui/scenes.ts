@@ -107,7 +107,8 @@ export class ScenesDialog {
     const isOpen = e.key === this.library!.openKey;
     const rename = h('button', { class: 'link-button', 'aria-label': `Rename ${e.name}` }, 'Rename');
     const remove = h('button', { class: 'link-button danger', 'aria-label': `Delete ${e.name}` }, 'Delete');
-    const card = this.card(e.name, e.thumbnail, `${isOpen ? 'open · ' : ''}${when(e.savedAt)}`, () => {
+    const from = e.origin?.startsWith('file:') ? ` · ${e.origin.slice(5)}` : e.origin?.startsWith('link:') ? ' · from a link' : '';
+    const card = this.card(e.name, e.thumbnail, `${isOpen ? 'open · ' : ''}${when(e.savedAt)}${from}`, () => {
       this.close();
       void this.actions.openEntry(e.key);
     }, [rename, remove]);

@@ -211,8 +211,16 @@ export class Store {
     if (solo.length !== this._solo.length) this._solo = solo;
   }
 
+  private _origin: string | null = null;
+
+  /** Where the open document came from ("file:ring.json", "link:…"), when it was a file or a link. */
+  get origin(): string | null {
+    return this._origin;
+  }
+
   /** Opens another document: history and selection start afresh. */
-  load(doc: SceneDocument, name: string, source: OpenSource): void {
+  load(doc: SceneDocument, name: string, source: OpenSource, origin: string | null = null): void {
+    this._origin = origin;
     this.history = emptyHistory;
     this._selected = [];
     this._solo = [];

@@ -123,6 +123,7 @@ export class IsoformViewer extends HTMLElement {
   private orbit: Orbit = { azimuth: 37, elevation: 25, distance: 5 };
   private target: Vec3 = [0, 0.4, 0];
   private fov = 45;
+  private projection: 'perspective' | 'orthographic' = 'perspective';
   /** The orbit set by `camera-orbit`, kept until a document's own view is replaced by it. */
   private orbitAttr: Orbit | null = null;
   private visible = false;
@@ -380,6 +381,7 @@ export class IsoformViewer extends HTMLElement {
   private cameraFromDocument(doc: SceneDocument): void {
     this.target = doc.camera.target;
     this.fov = doc.camera.fov;
+    this.projection = doc.camera.projection;
     this.setOrbit(this.orbitAttr ?? orbitFrom(doc.camera.position, doc.camera.target), false);
   }
 
@@ -431,7 +433,7 @@ export class IsoformViewer extends HTMLElement {
     if (!r) return;
     const eye = orbitPosition(this.orbit, this.target);
     const aspect = this.canvas.width / Math.max(1, this.canvas.height);
-    r.setCamera({ invViewProj: inverseViewProjection(eye, this.target, this.fov, aspect), position: eye });
+    r.setCamera({ invViewProj: inverseViewProjection(eye, this.target, this.fov, aspect, this.projection), position: eye });
   }
 
   private resize(): void {

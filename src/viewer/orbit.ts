@@ -73,11 +73,14 @@ export function formatOrbit(o: Orbit): string {
 }
 
 /**
- * Inverse of projection * view for a perspective camera at `eye` looking at
- * `target` (up +Y), vertical field of view `fov` degrees, aspect w / h, near
- * and far as the editor's camera (0.05, 500). Column-major 4x4.
+ * Inverse of projection * view for a camera at `eye` looking at `target` (up
+ * +Y), vertical field of view `fov` degrees, aspect w / h, near and far as
+ * the editor's camera (0.05, 500). Column-major 4x4. Orthographic: the view
+ * is as tall as the perspective one is at the target (as the editor frames it).
  */
-export function inverseViewProjection(eye: Vec3, target: Vec3, fov: number, aspect: number, near = 0.05, far = 500): Float32Array {
+export function inverseViewProjection(
+  eye: Vec3, target: Vec3, fov: number, aspect: number, projection: 'perspective' | 'orthographic' = 'perspective', near = 0.05, far = 500,
+): Float32Array {
   // Camera basis (three.js lookAt): z back from the target, x right, y up.
   let z = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
   const zl = Math.hypot(z[0]!, z[1]!, z[2]!) || 1;
@@ -93,10 +96,13 @@ export function inverseViewProjection(eye: Vec3, target: Vec3, fov: number, aspe
   const y = [z[1]! * x[2]! - z[2]! * x[1]!, z[2]! * x[0]! - z[0]! * x[2]!, z[0]! * x[1]! - z[1]! * x[0]!];
   // The camera's world matrix (view inverse), column-major.
   const world = [x[0]!, x[1]!, x[2]!, 0, y[0]!, y[1]!, y[2]!, 0, z[0]!, z[1]!, z[2]!, 0, eye[0], eye[1], eye[2], 1];
-  // The inverse of the OpenGL perspective matrix, in closed form.
+  // The inverse of the OpenGL perspective (or orthographic) matrix, in closed form.
   const f = 1 / Math.tan((fov * DEG) / 2);
   const a = -(far + near) / (far - near), b = (-2 * far * near) / (far - near);
-  const projInv = [aspect / f, 0, 0, 0, 0, 1 / f, 0, 0, 0, 0, 0, 1 / b, 0, 0, -1, a / b];
+  const half = zl / f;
+  const projInv = projection === 'orthographic'
+    ? [half * aspect, 0, 0, 0, 0, half, 0, 0, 0, 0, -(far - near) / 2, 0, 0, 0, -(far + near) / 2, 1]
+    : [aspect / f, 0, 0, 0, 0, 1 / f, 0, 0, 0, 0, 0, 1 / b, 0, 0, -1, a / b];
   const out = new Float32Array(16);
   for (let c = 0; c < 4; c++) {
     for (let r = 0; r < 4; r++) {

@@ -1,5 +1,5 @@
 /** The viewer's own camera math gives the matrices the editor's three.js camera does. */
-import { Matrix4, PerspectiveCamera } from 'three';
+import { Matrix4, OrthographicCamera, PerspectiveCamera } from 'three';
 import { describe, expect, it } from 'vitest';
 import { formatOrbit, inverseViewProjection, orbitFrom, orbitPosition, parseOrbit } from '../../src/viewer/orbit.ts';
 
@@ -16,6 +16,22 @@ describe('viewer orbit camera', () => {
       cam.updateMatrixWorld();
       const want = new Matrix4().multiplyMatrices(cam.matrixWorld, cam.projectionMatrixInverse).elements;
       const got = inverseViewProjection(eye, target, fov, aspect);
+      got.forEach((v, i) => expect(v, `element ${i}`).toBeCloseTo(want[i]!, 4));
+    }
+  });
+
+  it('orthographic: matches a three.js orthographic camera as tall as the perspective view at the target (as the editor switches)', () => {
+    for (const [eye, target, fov, aspect] of [
+      [[3.2, 2.4, 4.2], [0, 0.4, 0], 45, 1.6],
+      [[0, 0.5, -6], [0, 0.5, 0], 60, 0.8],
+    ] as const) {
+      const half = Math.hypot(eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]) * Math.tan((fov * Math.PI) / 360);
+      const cam = new OrthographicCamera(-half * aspect, half * aspect, half, -half, 0.05, 500);
+      cam.position.set(eye[0], eye[1], eye[2]);
+      cam.lookAt(target[0], target[1], target[2]);
+      cam.updateMatrixWorld();
+      const want = new Matrix4().multiplyMatrices(cam.matrixWorld, cam.projectionMatrixInverse).elements;
+      const got = inverseViewProjection(eye, target, fov, aspect, 'orthographic');
       got.forEach((v, i) => expect(v, `element ${i}`).toBeCloseTo(want[i]!, 4));
     }
   });

@@ -21,7 +21,7 @@ fn sdVesicaSegment(p: vec3f, a: vec3f, b: vec3f, w0: f32) -> f32 {
 
 export const vesicaSegment = primitive3d({
   kind: 'vesicaSegment',
-  label: 'Vesica',
+  label: 'Vesica segment',
   description: 'A pointed lens shape between two points, revolved about the segment.',
   params: [
     pointParam('a', 'Tip A', [0, -0.5, 0], 'One tip.'),
