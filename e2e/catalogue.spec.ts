@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { canvasShot, idle, luminanceSpread, openEditor, pipelineBuilds, pixelDifference, selectInOutliner } from './helpers.ts';
+import { canvasShot, idle, luminanceSpread, openEditor, pipelineBuilds, pixelDifference, selectInOutliner, addFromPalette } from './helpers.ts';
 
 type Hooks = { load(json: unknown): void; doc: { root: { children: { name: string; modifiers: { kind: string }[] }[] } } };
 
@@ -23,8 +23,7 @@ test('the gallery of every primitive and 2D shape renders and matches its refere
 });
 
 test('modifiers: a 2D shape comes extruded, a misfit modifier is a diagnostic, values do not rebuild', async ({ page }) => {
-  await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: 'Heart', exact: true }).click();
+  await addFromPalette(page, 'Heart');
   await idle(page);
   const added = await page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.doc.root.children.at(-1)!);
   expect(added.name).toBe('Heart');
@@ -71,7 +70,7 @@ test('a limited repetition with a zero period is a diagnostic until the period i
 
 test('the Export menu downloads the scene as a Shadertoy shader', async ({ page }) => {
   const download = page.waitForEvent('download');
-  await page.getByLabel('Export shader').selectOption('shadertoy');
+  await page.getByLabel('Export', { exact: true }).selectOption('shadertoy');
   const file = await download;
   expect(file.suggestedFilename()).toBe('scene.shadertoy.glsl');
   const text = await (await file.createReadStream()).toArray().then((chunks) => Buffer.concat(chunks).toString('utf8'));

@@ -87,7 +87,7 @@ test('200 random edits, then 200 undos give the starting document, and 200 redos
   const result = await page.evaluate(() => {
     type Hooks = {
       doc: unknown;
-      app: { store: { apply(label: string, f: (d: never) => unknown, key?: string | null): string | null; undo(): void; redo(): void; commit(): void }; addNode(kind: string): void; duplicateSelection(): void };
+      app: { store: { apply(label: string, f: (d: never) => unknown, key?: string | null): string | null; undo(): void; redo(): void; commit(): void }; nodes: { addNode(kind: string, at: null): void }; duplicateSelection(): void };
       select(id: string | null): void;
       edits: Record<string, (...a: unknown[]) => unknown>;
     };
@@ -107,7 +107,7 @@ test('200 random edits, then 200 undos give the starting document, and 200 redos
       if (r < 0.25) w.app.store.apply('move', (d) => w.edits.setTransform!(d, n.id, { position: [rand() * 2 - 1, rand(), rand() * 2 - 1] }) as never);
       else if (r < 0.4) w.app.store.apply('colour', (d) => w.edits.setColor!(d, n.id, [rand(), rand(), rand()]) as never);
       else if (r < 0.5) w.app.store.apply('rename', (d) => w.edits.renameNode!(d, n.id, `N${i}`) as never);
-      else if (r < 0.65) { w.select(n.id); w.app.addNode(pick(['sphere', 'box', 'torus', 'union', 'smoothUnion', 'capsule'])); }
+      else if (r < 0.65) { w.select(n.id); w.app.nodes.addNode(pick(['sphere', 'box', 'torus', 'union', 'smoothUnion', 'capsule']), null); }
       else if (r < 0.75 && nodes.length > 3 && n.id !== (w.doc as { root: N }).root.id) w.app.store.apply('delete', (d) => w.edits.deleteNode!(d, n.id) as never);
       else if (r < 0.85) w.app.store.apply('modifier', (d) => w.edits.addModifier!(d, n.id, pick(['round', 'onion', 'twist', 'mirror'])) as never);
       else if (r < 0.95 && n.kind === 'sphere') w.app.store.apply('radius', (d) => w.edits.setParam!(d, n.id, 'radius', 0.1 + rand()) as never);

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { canvasShot, idle, luminanceSpread, openEditor, pipelineBuilds, pixelDifference, selectInOutliner } from './helpers.ts';
+import { canvasShot, idle, luminanceSpread, openEditor, pipelineBuilds, pixelDifference, selectInOutliner, addFromPalette } from './helpers.ts';
 
 test.beforeEach(async ({ page }) => {
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
@@ -44,8 +44,7 @@ test('a structural edit builds exactly one pipeline', async ({ page }) => {
 test('adding and deleting a node', async ({ page }) => {
   const before = await canvasShot(page);
   await selectInOutliner(page, 'Scene');
-  await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: 'Capsule', exact: true }).click();
+  await addFromPalette(page, 'Capsule');
   await expect(page.getByRole('treeitem', { name: /^Capsule/ })).toBeVisible();
   await page.getByLabel('Position x').fill('-1.2');
   const added = await canvasShot(page);

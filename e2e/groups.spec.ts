@@ -5,7 +5,7 @@
  * the document does.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference, selectInOutliner } from './helpers.ts';
+import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference, selectInOutliner, addFromPalette } from './helpers.ts';
 
 type Json = Record<string, unknown>;
 const node = (name: string, kind: string, position: number[], params: Json, color: number[]): Json => ({
@@ -64,8 +64,7 @@ test('duplicating, adding and deleting a shape of a kind the union has builds no
   expect(await pipelineBuilds(page)).toBe(builds);
 
   await selectInOutliner(page, 'Scene');
-  await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: 'Sphere', exact: true }).click();
+  await addFromPalette(page, 'Sphere');
   await idle(page);
   expect(await childNames(page)).toContain('Sphere');
   expect(await pipelineBuilds(page)).toBe(builds);
@@ -81,8 +80,7 @@ test('duplicating, adding and deleting a shape of a kind the union has builds no
   expect(pixelDifference(after, await freshShot(page))).toBeLessThan(0.001);
 
   // A kind the union has none of is a new group: one build.
-  await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: 'Torus', exact: true }).click();
+  await addFromPalette(page, 'Torus');
   await idle(page);
   expect(await pipelineBuilds(page)).toBe(builds + 1);
 });

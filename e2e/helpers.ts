@@ -87,3 +87,16 @@ export async function clickVisible(page: Page, locator: ReturnType<Page['locator
   expect(onTop).toBe(true);
   await locator.click();
 }
+
+/**
+ * Adds a node as a person does: the toolbar's Add button, the name typed into
+ * the add palette, a click on the match (each checked visible and on top).
+ */
+export async function addFromPalette(page: Page, label: string, query = label): Promise<void> {
+  await clickVisible(page, page.getByRole('button', { name: 'Add…', exact: true }));
+  const palette = page.getByRole('dialog', { name: 'Add' });
+  await palette.getByRole('combobox').fill(query);
+  await clickVisible(page, palette.getByRole('option', { name: label, exact: true }).first());
+  await expect(palette).toBeHidden();
+  await idle(page);
+}

@@ -13,7 +13,7 @@ import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
 import { clickVisible, idle, openEditor, pipelineBuilds } from './helpers.ts';
 
 async function openDialog(page: Page) {
-  const menu = page.getByLabel('Export shader');
+  const menu = page.getByLabel('Export', { exact: true });
   await expect(menu).toBeVisible();
   await menu.selectOption('mesh');
   const dialog = page.getByRole('dialog', { name: 'Export mesh' });

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference, selectInOutliner } from './helpers.ts';
+import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference, selectInOutliner, addFromPalette } from './helpers.ts';
 
 test('after one visit the editor works with the network off: reload, build, edit, autosave, export, examples', async ({ context, page }) => {
   test.setTimeout(90_000);
@@ -18,8 +18,7 @@ test('after one visit the editor works with the network off: reload, build, edit
   const before = await canvasShot(page);
   const builds = await pipelineBuilds(page);
   await selectInOutliner(page, 'Scene');
-  await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: 'Octahedron', exact: true }).click();
+  await addFromPalette(page, 'Octahedron');
   await page.getByLabel('Position x').fill('-1.4');
   const after = await canvasShot(page);
   expect(await pipelineBuilds(page)).toBeGreaterThan(builds);
@@ -28,7 +27,7 @@ test('after one visit the editor works with the network off: reload, build, edit
   // Autosave still lands (IndexedDB needs no network), and export still downloads.
   await page.evaluate(() => (window as unknown as { __isoform: { flushAutosave(): Promise<void> } }).__isoform.flushAutosave());
   const download = page.waitForEvent('download');
-  await page.getByLabel('Export shader').selectOption('glsl');
+  await page.getByLabel('Export', { exact: true }).selectOption('glsl');
   expect((await download).suggestedFilename()).toBe('scene.glsl');
 
   // And the next offline visit brings the edit back.

@@ -1,11 +1,11 @@
 /**
  * The thesis's "Hello SDF" dice (a rounded box intersected with a ball, minus
  * three cylinders), built from an empty scene with the mouse and shortcuts
- * only: the Add menu, the outliner, parameter handles, Shift+D and the rotate
+ * only: the add palette, the outliner, parameter handles, Shift+D and the rotate
  * gizmo with Ctrl snapping. No coordinate is typed. Then every step is undone.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { canvasShot, idle, onScreen, openEditor, pixelDifference, selectInOutliner, type Vec3 } from './helpers.ts';
+import { canvasShot, idle, onScreen, openEditor, pixelDifference, selectInOutliner, type Vec3, addFromPalette } from './helpers.ts';
 
 type Node = { id: string; name: string; kind: string; params: Record<string, unknown>; transform: { position: Vec3; rotation: Vec3; scale: number }; children: Node[] };
 interface Hooks { app: { store: { doc: { root: Node }; canUndo: boolean; selection: string | null }; gizmo: { controls: { axis: string | null } } | null; handles: { screenPoints(): { param: string; component: number | null; x: number; y: number }[] } } }
@@ -20,8 +20,7 @@ const selectedNode = (page: Page) => page.evaluate(() => {
 const shape = (n: Node): string => `${n.kind}${n.children.length ? `[${n.children.map(shape).join(',')}]` : ''}`;
 
 async function add(page: Page, label: string): Promise<void> {
-  await page.getByRole('button', { name: 'Add ▾' }).click();
-  await page.getByRole('menuitem', { name: label, exact: true }).click();
+  await addFromPalette(page, label);
   await idle(page);
 }
 
@@ -85,13 +84,16 @@ test('Hello SDF: the dice from an empty scene by mouse and keyboard, then undone
   expect(empty.root.children).toEqual([]);
   const blank = await canvasShot(page);
 
-  // Subtraction > Intersection > Round box: each new combiner is selected, so the next node goes inside it.
+  // Subtraction > Intersection > Round box: each new combiner is selected and waits for children, so the
+  // next node goes inside it, at its origin. The first lands where the camera looks: the empty scene has no
+  // surface there, so at the camera's target.
   await add(page, 'Subtraction');
   await add(page, 'Intersection');
   await add(page, 'Round box');
-  const centre: Vec3 = [0, 0.5, 0];
+  const centre: Vec3 = [0, 0.4, 0];
+  const at = (x: number, y: number, z: number): Vec3 => [centre[0] + x, centre[1] + y, centre[2] + z];
   // Softer edges: the rounding handle sits on the edge between +X and +Y; pull it inwards along the diagonal.
-  await dragHandle(page, 'radius', (t) => [0.5 - 0.09 * t, 1 - 0.09 * t, 0]);
+  await dragHandle(page, 'radius', (t) => at(0.5 - 0.09 * t, 0.5 - 0.09 * t, 0));
   const box = await selectedNode(page);
   expect(box.params.radius as number).toBeGreaterThan(0.2);
 
@@ -105,29 +107,31 @@ test('Hello SDF: the dice from an empty scene by mouse and keyboard, then undone
   // The first cylinder, into the subtraction: thinner with its radius handle, longer with its height handle.
   await selectInOutliner(page, 'Subtraction');
   await add(page, 'Cylinder');
-  await dragHandle(page, 'radius', (t) => [0.4 - 0.15 * t, 0.5, 0]);
-  await dragHandle(page, 'halfHeight', (t) => [0, 1 + 0.35 * t, 0]);
+  await dragHandle(page, 'radius', (t) => at(0.4 - 0.15 * t, 0, 0));
+  await dragHandle(page, 'halfHeight', (t) => at(0, 0.5 + 0.35 * t, 0));
   const bar = await selectedNode(page);
   expect(Math.abs((bar.params.radius as number) - 0.25)).toBeLessThan(0.03);
   expect(bar.params.halfHeight as number).toBeGreaterThan(0.75);
 
-  // Two copies, turned a quarter about X and about Z with the rotate gizmo.
+  // Two copies, turned a quarter about X and about Z with the rotate gizmo. Shift+D starts moving the copy
+  // with the pointer; a key (E here, Enter below) puts it down where it is, on the original.
   await page.keyboard.press('Shift+D');
   await page.keyboard.press('e');
   await quarterTurn(page, centre, 'X');
   await page.locator(`li[data-node-id="${bar.id}"] > .tree-row`).click();
   await page.keyboard.press('Shift+D');
+  await page.keyboard.press('Enter');
   await quarterTurn(page, centre, 'Z');
 
   const built = await doc(page);
   expect(shape(built.root)).toBe('union[subtraction[intersection[roundBox,sphere],cylinder,cylinder,cylinder]]');
   const cut = built.root.children[0]!.children.slice(1).map((c) => c.transform.rotation.map((r) => Math.abs(r)).join(','));
   expect(cut.sort()).toEqual(['0,0,0', '0,0,90', '90,0,0']);
-  // Every node is where the Add menu put it: nothing was typed.
+  // Every node is where the add palette put it: nothing was typed.
   const positions: string[] = [];
   const visit = (n: Node) => { positions.push(n.transform.position.join(',')); n.children.forEach(visit); };
   built.root.children.forEach(visit);
-  expect([...new Set(positions)].sort()).toEqual(['0,0,0', '0,0.5,0']);
+  expect([...new Set(positions)].sort()).toEqual(['0,0,0', '0,0.4,0']);
 
   await page.keyboard.press('Escape');
   await page.getByRole('button', { name: 'Move', exact: true }).click();

@@ -107,7 +107,12 @@ export class App {
       else this.gizmo?.render();
       // The view is kept in the document once it rests (no undo step: see Store.setCamera).
       clearTimeout(this.cameraTimer);
-      this.cameraTimer = setTimeout(() => this.store.setCamera(this.camera.state()), 250);
+      this.cameraTimer = setTimeout(() => {
+        // Rounded, so a saved file reads 3.2, not 3.200000000000001.
+        const c = this.camera.state(), r = (v: number) => Math.round(v * 1e5) / 1e5 + 0;
+        const r3 = (v: readonly [number, number, number]): [number, number, number] => [r(v[0]), r(v[1]), r(v[2])];
+        this.store.setCamera({ ...c, position: r3(c.position), target: r3(c.target), fov: r(c.fov) });
+      }, 250);
     };
     this.store.subscribe((e) => {
       if (e === 'document' || e === 'opened') this.viewHandles?.place();
@@ -732,14 +737,15 @@ export class App {
 
   /** What the command table acts on. */
   private commandHost(): CommandHost {
-    const files = this.files, store = this.store;
+    // Built before the panels exist: everything below is read when a command runs.
+    const store = this.store;
     const gizmo = () => this.gizmo;
     return {
       store,
       get hasGizmo() { const g = gizmo(); return g !== null && !g.unavailable; },
       showScenes: () => this.showScenes?.(),
-      openFile: () => void files.open(),
-      save: (as) => void (as ? files.saveAs() : files.save()),
+      openFile: () => void this.files.open(),
+      save: (as) => void (as ? this.files.saveAs() : this.files.save()),
       shareLink: () => void this.shareLink(),
       embed: () => (this.embedDialog ??= new EmbedDialog(store)).open(),
       exportShader: (target) => this.exportShader(target),

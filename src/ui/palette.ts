@@ -126,7 +126,7 @@ export class Palette {
       group = heading || group;
       const row = h('div', {
         class: `palette-item${item.disabled ? ' disabled' : ''}`, role: 'option', id: `${this.prefix}-${i}`,
-        'aria-disabled': item.disabled ? 'true' : undefined, 'data-id': item.id,
+        'aria-disabled': item.disabled ? 'true' : undefined, 'data-id': item.id, 'aria-label': item.label,
         title: item.disabled ?? item.description ?? '',
       },
       h('span', { class: 'palette-label' }, item.label),

@@ -38,9 +38,9 @@ export class Toolbar {
       title: 'Download the scene as shader code (Shadertoy, GLSL, HLSL, Unity, WGSL) or as a mesh',
     },
       h('option', { value: '' }, 'Export…'),
-      ...registry.commands.filter((c) => c.category === 'Export').map((c) => h('option', { value: c.id }, c.label.replace(/^Export /, '').replace(/^mesh/, 'Mesh'))));
+      ...registry.commands.filter((c) => c.category === 'Export').map((c) => h('option', { value: c.id.replace(/^export\./, '') }, c.label.replace(/^Export /, '').replace(/^mesh/, 'Mesh'))));
     exportTo.addEventListener('change', () => {
-      if (exportTo.value) registry.run(exportTo.value, actions.say);
+      if (exportTo.value) registry.run(`export.${exportTo.value}`, actions.say);
       exportTo.value = '';
     });
 
@@ -54,11 +54,12 @@ export class Toolbar {
       this.brand,
       button('add.palette', 'Add…', 'button primary', { 'aria-haspopup': 'dialog' }),
       button('edit.delete', 'Delete'), button('edit.undo', 'Undo'), button('edit.redo', 'Redo'),
-      button('edit.history', 'History', 'button', { 'aria-pressed': 'false' }),
+      button('edit.history', 'History', 'button wide-only', { 'aria-pressed': 'false' }),
       h('span', { class: 'spacer' }),
       button('file.scenes', 'Scenes'), button('file.open', 'Open'), this.saveButton,
       button('file.share', 'Share link'), button('file.embed', 'Embed'),
       exportTo,
+      button('help.commands', '⋯', 'button narrow-only', { 'aria-label': 'More commands' }),
       button('help.shortcuts', '?', 'button help-button', { 'aria-label': 'Help: keys, mouse and commands' }),
     );
     this.viewControl = h('label', { class: 'inline-label viewport-view' }, 'View ', view);
