@@ -51,3 +51,19 @@ test('Open loads a scene file; a bad file is refused with its JSON path and chan
   expect(await names(page)).toEqual(['Ground', 'Blob', 'Loaded ring']);
   await idle(page);
 });
+
+test('opening the same file again reuses its Scenes entry, which names the file', async ({ page }) => {
+  const scene = readFileSync('public/examples/default.json', 'utf8');
+  for (let i = 0; i < 2; i++) {
+    const chooser = page.waitForEvent('filechooser');
+    await page.getByRole('button', { name: 'Open' }).click();
+    await (await chooser).setFiles({ name: 'ring.json', mimeType: 'application/json', buffer: Buffer.from(scene) });
+    await expect(page.locator('.brand')).toHaveText('Isoform ring');
+    await page.evaluate(() => (window as unknown as { __isoform: { flushAutosave(): Promise<void> } }).__isoform.flushAutosave());
+  }
+  await page.getByRole('button', { name: 'Scenes' }).click();
+  const mine = page.getByRole('list', { name: 'Your scenes' });
+  await expect(mine.getByRole('listitem', { name: 'ring' })).toHaveCount(1);
+  await expect(mine.getByRole('listitem', { name: 'ring' })).toContainText('ring.json');
+  await idle(page);
+});

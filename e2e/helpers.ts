@@ -94,7 +94,7 @@ export async function clickVisible(page: Page, locator: ReturnType<Page['locator
  */
 export async function addFromPalette(page: Page, label: string, query = label): Promise<void> {
   await clickVisible(page, page.getByRole('button', { name: 'Add…', exact: true }));
-  const palette = page.getByRole('dialog', { name: 'Add' });
+  const palette = page.getByRole('dialog', { name: 'Add palette' });
   await palette.getByRole('combobox').fill(query);
   await clickVisible(page, palette.getByRole('option', { name: label, exact: true }).first());
   await expect(palette).toBeHidden();

@@ -51,7 +51,7 @@ test.beforeEach(async ({ page }) => {
 test('Add: "death" finds the Death Star, which lands on the surface under the view centre, beside the selection', async ({ page }) => {
   await selectInOutliner(page, 'Block');
   await page.keyboard.press('Shift+A');
-  const palette = page.getByRole('dialog', { name: 'Add' });
+  const palette = page.getByRole('dialog', { name: 'Add palette' });
   await expect(palette).toBeVisible();
   await page.keyboard.type('death');
   await expect(palette.getByRole('option').first()).toHaveText(/Death star/);
@@ -116,7 +116,7 @@ test('every command is in the command palette, and the ? overlay lists every com
   const commands = await hooks(page, () => (window as unknown as { __isoform: Hooks }).__isoform.app.commands.commands.map((c) => ({ id: c.id, label: c.label, keys: c.keys ?? [] })));
   expect(commands.length).toBeGreaterThan(150);
   await page.keyboard.press('Control+k');
-  const palette = page.getByRole('dialog', { name: 'Commands' });
+  const palette = page.getByRole('dialog', { name: 'Command palette' });
   await expect(palette).toBeVisible();
   // Typing each label finds its command (in the page: 170 searches, each as a keystroke would run it).
   const missing = await page.evaluate((list) => {
@@ -230,7 +230,7 @@ test('at 760 px the whole Add palette shows and works by mouse; the outliner wid
   await page.setViewportSize({ width: 760, height: 600 });
   await selectInOutliner(page, 'Ball');
   await clickVisible(page, page.getByRole('button', { name: 'Add…', exact: true }));
-  const palette = page.getByRole('dialog', { name: 'Add' });
+  const palette = page.getByRole('dialog', { name: 'Add palette' });
   const box = (await palette.boundingBox())!;
   expect(box.x).toBeGreaterThanOrEqual(0);
   expect(box.y).toBeGreaterThanOrEqual(0);
@@ -248,7 +248,7 @@ test('at 760 px the whole Add palette shows and works by mouse; the outliner wid
 
   // At 760 px the toolbar's narrow-window button opens every command, for the mouse.
   await clickVisible(page, page.getByRole('button', { name: 'More commands' }));
-  await expect(page.getByRole('dialog', { name: 'Commands' })).toBeVisible();
+  await expect(page.getByRole('dialog', { name: 'Command palette' })).toBeVisible();
   await page.keyboard.press('Escape');
 
   // Wider, the outliner's edge drags it wider, and the width stays after a reload.

@@ -1,42 +1,43 @@
 /**
- * The editor: wires the store, panels, camera and renderer together and
- * carries out the flow of one edit (DESIGN.md): an edit changes the document;
- * codegen checks its structure key; unchanged structure only repacks values,
- * a new structure compiles and swaps the pipeline when ready.
+ * The editor: wires the store, panels, camera and renderer together. Its
+ * parts: the edit pipeline (scenePipeline.ts: compile and swap), viewport
+ * interaction (viewportPicking.ts, gizmo.ts, handles.ts, modes.ts), the
+ * commands (editorCommands.ts, appCommands.ts), the view's own state
+ * (viewControls.ts); here, the GPU's lifecycle and the viewport's size.
  */
-import { exportShader, nodeBounds, packValues, pickIdsOf, prepareScene, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
+import { exportShader, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import type { OpKind } from '../ops/index.ts';
+import { shareFragment, setRender, type Environment, type SceneDocument } from '../scene/index.ts';
 import {
-  copyNodes, defaultCamera, shownScene, soloScene, findNode, shareFragment, countNodes, setRender, valueDiagnostics, type Environment, type SceneDocument,
-} from '../scene/index.ts';
-import {
-  AO_TAPS, COST_VIEW_PRIMITIVES, loadEnvironment, Renderer, requestGpu, PresentationError, SHADOW_STEPS, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
+  loadEnvironment, Renderer, requestGpu, PresentationError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
 } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import { downloadText, h } from './dom.ts';
-import { Vector3 } from 'three';
+import { commandHostFor, installKeyboard } from './appCommands.ts';
 import { CommandRegistry } from './commands.ts';
-import { editorCommands, type CommandHost } from './editorCommands.ts';
+import { editorCommands } from './editorCommands.ts';
 import { HistoryPanel } from './historyPanel.ts';
 import { ViewportModes } from './modes.ts';
 import { NodeActions } from './nodeActions.ts';
 import { AddPalette, CommandPalette } from './palettes.ts';
-import { Gizmo, worldMatrix } from './gizmo.ts';
-import { EmbedDialog } from './embed.ts';
+import { Gizmo } from './gizmo.ts';
+import type { EmbedDialog } from './embed.ts';
 import { SceneFiles } from './files.ts';
 import { ParamHandles } from './handles.ts';
 import { Inspector } from './inspector.ts';
 import { Outliner } from './outliner.ts';
 import { RenderPanel } from './renderPanel.ts';
-import { loadReferenceFile } from './referenceMesh.ts';
 import { ShortcutsOverlay } from './shortcuts.ts';
 import { Store } from './store.ts';
 import { recoverFromLoss } from './deviceRecovery.ts';
-import { MeshDialog } from './meshDialog.ts';
+import type { MeshDialog } from './meshDialog.ts';
 import { Toolbar } from './toolbar.ts';
 import { ViewportCamera } from './viewport.ts';
-import { lightHandle, sliceAxis, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewHandles.ts';
+import { lightHandle, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewHandles.ts';
+import { ViewControls } from './viewControls.ts';
+import { ViewportPicker } from './viewportPicking.ts';
+import { ScenePipeline } from './scenePipeline.ts';
 
 export interface AppElements {
   readonly toolbar: HTMLElement;
@@ -58,27 +59,24 @@ export class App {
   handles: ParamHandles | null = null;
   /** The light's and the slice plane's handles (null without WebGL). */
   viewHandles: ViewHandles | null = null;
-  compiled: CompiledScene | null = null;
-  /** The document as drawn: the solo view of it while one is on (hidden nodes drop out in codegen). */
-  private rendered: SceneDocument;
-  private debugView = 0;
-  /** View state (not in the document): the grid overlay and the distance-slice plane. */
-  private grid = false;
-  private slice: SlicePlane = { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
-  /** Test hook: the next structural build gets this appended to its WGSL. */
-  private diagnosticsKey = '';
-  /** Node ids by pick id - 1, for the document drawn (a program draws every document of its shape). */
-  private pickIds: readonly string[] = [];
+  /** The edit pipeline: compile, swap, diagnostics, pick ids. */
+  readonly pipeline: ScenePipeline;
+  /** Test hook: the next structural build fails to compile. */
   private breakNextBuild = false;
+
+  /** The scene program on screen (or being built). */
+  get compiled(): CompiledScene | null {
+    return this.pipeline.compiled;
+  }
   readonly files: SceneFiles;
-  private embedDialog: EmbedDialog | null = null;
+  embedDialog: EmbedDialog | null = null;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
     this.store = new Store(doc);
-    this.rendered = doc;
     this.diagnostics = new DiagnosticsPanel(el.diagnostics, this.store);
+    this.pipeline = new ScenePipeline(this.store, this.diagnostics, () => this.renderer);
     this.nodes = new NodeActions(this.store, this.flatOf);
-    this.commands = new CommandRegistry(editorCommands(this.commandHost()));
+    this.commands = new CommandRegistry(editorCommands(commandHostFor(this)));
     const say = this.sayWhy;
     this.outliner = new Outliner(el.outliner, this.store, {
       delete: (id) => this.nodes.deleteNode(id), toggleHidden: (ids) => this.nodes.toggleHidden(ids), registry: this.commands, say,
@@ -99,6 +97,10 @@ export class App {
     this.files.onChange();
     this.camera = new ViewportCamera(el.canvas, doc.camera);
     this.modes = new ViewportModes(this.store, this.nodes, el.viewport, this.camera, this.flatOf);
+    this.picker = new ViewportPicker({
+      store: this.store, camera: this.camera, canvas: el.canvas, flatOf: this.flatOf,
+      renderer: () => this.renderer, compiled: () => this.pipeline.compiled, gizmo: () => this.gizmo, pickIds: () => this.pipeline.pickIds,
+    });
     this.camera.controls.addEventListener('start', () => this.setInteracting(true));
     this.camera.controls.addEventListener('end', () => this.setInteracting(false));
     this.camera.onChange = () => {
@@ -117,45 +119,40 @@ export class App {
     this.store.subscribe((e) => {
       if (e === 'document' || e === 'opened') this.viewHandles?.place();
       if (e === 'document') this.sync();
-      if (e === 'selection') this.pushHighlight();
+      if (e === 'selection') this.pipeline.pushHighlight();
       if (e === 'solo') this.sync();
       if (e === 'opened') {
-        this.freshDocument = true;
+        this.pipeline.freshDocument = true;
         this.camera.setState(this.store.doc.camera);
         clearTimeout(this.cameraTimer);
       }
       if (e === 'name') this.files.onChange?.();
     });
     // After the subscription above, so it draws the code of the compile that edit made.
-    this.code = new CodePanel(el.viewport, this.store, () => this.compiled);
+    this.code = new CodePanel(el.viewport, this.store, () => this.pipeline.compiled);
     this.renderPanel = new RenderPanel(el.viewport, this.store);
     this.renderPanel.onToggle = () => this.showViewHandles();
     this.projectionButton = h('button', { class: 'gizmo-button', title: 'Perspective or orthographic (O)', 'aria-label': 'Projection' }, 'Persp');
     this.projectionButton.addEventListener('click', () => this.toggleProjection());
-    this.gridButton = h('button', { class: 'gizmo-button', title: 'World grid over the picture (G)', 'aria-pressed': 'false' }, 'Grid');
-    this.gridButton.addEventListener('click', () => this.setGrid(!this.grid));
-    this.viewSelect = toolbar.viewSelect;
-    this.meshButton = h('button', { class: 'gizmo-button', title: 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing' }, 'Mesh…');
-    this.meshInput = h('input', { type: 'file', accept: '.glb,.gltf,.obj', hidden: '', 'aria-label': 'Reference mesh file' }) as HTMLInputElement;
-    this.meshButton.addEventListener('click', () => {
-      if (this.referenceMeshes.length > 0) this.setReferenceMeshes([]);
-      else this.meshInput.click();
+    this.view = new ViewControls(this.store, toolbar.viewSelect, {
+      changed: () => {
+        this.pushSettings();
+        this.showViewHandles();
+        this.viewHandles?.place();
+      },
+      meshesChanged: (meshes) => this.renderer?.setMeshes(meshes),
     });
-    this.meshInput.addEventListener('change', () => {
-      const file = this.meshInput.files?.[0];
-      this.meshInput.value = '';
-      if (file) void this.importReference(file);
-    });
+    const v = this.view;
     this.overlayBar = h('div', { class: 'viewport-bar' }, h('div', { class: 'viewport-tools' },
-      this.code.button, this.projectionButton, this.gridButton, this.meshButton, this.meshInput, this.renderPanel.button, toolbar.viewControl));
-    el.viewport.append(this.overlayBar, this.buildSlicePanel(), this.legend);
+      this.code.button, this.projectionButton, v.gridButton, v.meshButton, v.meshInput, this.renderPanel.button, toolbar.viewControl));
+    el.viewport.append(this.overlayBar, v.slicePanel, v.legend);
     this.camera.onProjection = () => {
       this.projectionButton.textContent = this.camera.projection === 'orthographic' ? 'Ortho' : 'Persp';
       this.projectionButton.title = `${this.camera.projection === 'orthographic' ? 'Orthographic' : 'Perspective'}: switch with O`;
       this.gizmo?.followCamera();
     };
     this.camera.onProjection();
-    this.installShortcuts();
+    installKeyboard(this);
   }
 
   readonly code: CodePanel;
@@ -167,86 +164,48 @@ export class App {
   readonly outliner: Outliner;
   readonly history: HistoryPanel;
   readonly modes: ViewportModes;
-  private readonly addPalette: AddPalette;
-  private readonly commandPalette: CommandPalette;
-  private readonly shortcutsOverlay: ShortcutsOverlay;
+  readonly addPalette: AddPalette;
+  readonly commandPalette: CommandPalette;
+  readonly shortcutsOverlay: ShortcutsOverlay;
   /** The add palette's switch while it is open: new nodes go into the selected combiner (null: the default for the selection). */
   private addInside: boolean | null = null;
   private cameraTimer: ReturnType<typeof setTimeout> | undefined;
-  /** The next sync draws another document (its predecessor's picture goes at once). */
-  private freshDocument = false;
   /** The add in progress (it waits for the surface under the viewport centre); `idle` waits for it. */
   private adding: Promise<unknown> = Promise.resolve();
-  private readonly sayWhy = (why: string) => this.store.say({ kind: 'info', text: why });
+  readonly sayWhy = (why: string): void => this.store.say({ kind: 'info', text: why });
   private readonly projectionButton: HTMLButtonElement;
-  private readonly meshButton: HTMLButtonElement;
-  private readonly meshInput: HTMLInputElement;
-  /** Reference meshes shown with the scene (this session only). */
-  private referenceMeshes: readonly ReferenceMesh[] = [];
-  /** The mesh dialog's finished mesh, drawn over the field while the dialog is open. */
-  private meshPreview: readonly ReferenceMesh[] = [];
-  private meshDialog: MeshDialog | null = null;
+  /** The debug view, grid, slice plane and reference meshes (view state, not in the document). */
+  readonly view: ViewControls;
+  meshDialog: MeshDialog | null = null;
 
-  /** Loads a glTF or OBJ file as the reference mesh; a bad file is reported and changes nothing. */
-  async importReference(file: File): Promise<void> {
-    try {
-      const meshes = await loadReferenceFile(file);
-      this.setReferenceMeshes(meshes);
-      const triangles = meshes.reduce((n, m) => n + m.positions.length / 9, 0);
-      this.store.say({ kind: 'info', text: `Showing ${file.name} (${triangles.toLocaleString('en')} triangles) as a reference; Mesh ✕ removes it` });
-    } catch (e) {
-      this.store.say({ kind: 'error', text: (e as Error).message });
-    }
+  setDebugView(view: number): void {
+    this.view.setDebugView(view);
   }
 
-  /** The renderer draws the reference meshes and the mesh dialog's result. */
-  private pushMeshes(): void {
-    this.renderer?.setMeshes([...this.referenceMeshes, ...this.meshPreview]);
+  setGrid(on: boolean): void {
+    this.view.setGrid(on);
+  }
+
+  setSlice(change: Partial<SlicePlane>): void {
+    this.view.setSlice(change);
+  }
+
+  /** The distance slice's plane now. */
+  get slicePlane(): SlicePlane {
+    return this.view.slice;
   }
 
   setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {
-    this.referenceMeshes = meshes;
-    this.pushMeshes();
-    this.meshButton.textContent = meshes.length > 0 ? 'Mesh ✕' : 'Mesh…';
-    this.meshButton.title = meshes.length > 0 ? 'Remove the reference mesh' : 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing';
+    this.view.setReferenceMeshes(meshes);
   }
-  private readonly gridButton: HTMLButtonElement;
-  private readonly viewSelect: HTMLSelectElement;
-  /** The colour ramp's legend, for the step-count and cost views. */
-  private readonly legend = h('div', { class: 'view-legend', hidden: '' });
-  private slicePanel: HTMLElement | null = null;
+
+  importReference(file: File): Promise<void> {
+    return this.view.importReference(file);
+  }
 
   /** Switches between perspective and orthographic (O). */
   toggleProjection(): void {
     this.camera.setProjection(this.camera.projection === 'orthographic' ? 'perspective' : 'orthographic');
-  }
-
-  setGrid(on: boolean): void {
-    this.grid = on;
-    this.gridButton.setAttribute('aria-pressed', String(on));
-    this.pushSettings();
-  }
-
-  /** Shows a debug view (a value of DEBUG_VIEWS): a uniform, never a rebuild. */
-  setDebugView(view: number): void {
-    this.debugView = view;
-    this.viewSelect.value = String(view);
-    const counts = view === 2 || view === 9;
-    this.legend.hidden = !counts;
-    if (counts) {
-      const r = this.store.doc.render;
-      // Steps on a linear scale; the cost in primitives evaluated on a log scale (as the shader draws it).
-      const max = view === 2 ? r.maxSteps : (r.maxSteps + 4 + SHADOW_STEPS + AO_TAPS) * COST_VIEW_PRIMITIVES;
-      const mid = view === 2 ? Math.round(max / 2) : Math.round(Math.sqrt(1 + max) - 1);
-      this.legend.replaceChildren(
-        h('span', { class: 'legend-title' }, view === 2 ? 'Steps' : 'Primitives evaluated (log)'),
-        h('span', { class: 'legend-ramp', 'aria-hidden': 'true' }),
-        h('span', { class: 'legend-scale' }, h('span', {}, '0'), h('span', {}, String(mid)), h('span', {}, String(max))),
-      );
-    }
-    if (this.slicePanel) this.slicePanel.hidden = view !== 7;
-    this.pushSettings();
-    this.showViewHandles();
   }
 
   /** What the light and slice handles read and write. */
@@ -256,7 +215,7 @@ export class App {
     lightDirection: () => [...this.store.doc.render.lightDirection] as [number, number, number],
     setLightDirection: (d) => { this.store.apply('Render: light direction', (doc) => setRender(doc, { lightDirection: d }), 'render:lightDirection'); },
     commit: () => this.store.commit(),
-    slice: () => this.slice,
+    slice: () => this.view.slice,
     setSlice: (change) => this.setSlice(change),
   };
 
@@ -264,59 +223,8 @@ export class App {
   private showViewHandles(): void {
     this.viewHandles?.set([
       ...(this.renderPanel.open ? [lightHandle(this.viewHandleHost)] : []),
-      ...(this.debugView === 7 ? sliceHandles(this.viewHandleHost) : []),
+      ...(this.view.debugView === 7 ? sliceHandles(this.viewHandleHost) : []),
     ]);
-  }
-
-  /** The distance-slice controls: which axis the plane faces (or tilted, by its handle), where it is, the contour spacing. */
-  private buildSlicePanel(): HTMLElement {
-    const axis = h('select', { 'aria-label': 'Slice plane facing' },
-      ...(['x', 'y', 'z'] as const).map((a) => h('option', { value: a }, `${a.toUpperCase()} axis`)),
-      h('option', { value: 'tilted', disabled: '' }, 'Tilted'));
-    const offset = h('input', { type: 'range', min: -3, max: 3, step: 0.01, 'aria-label': 'Slice plane offset' }) as HTMLInputElement;
-    const offsetText = h('output', {}, '0');
-    const spacing = h('select', { 'aria-label': 'Contour spacing' },
-      ...[0.05, 0.1, 0.25, 0.5].map((s) => h('option', { value: s, selected: s === this.slice.spacing }, `contours ${s}`)));
-    axis.addEventListener('change', () => {
-      const a = axis.value as 'x' | 'y' | 'z';
-      this.setSlice({ normal: [a === 'x' ? 1 : 0, a === 'y' ? 1 : 0, a === 'z' ? 1 : 0] });
-    });
-    offset.addEventListener('input', () => this.setSlice({ offset: Number(offset.value) }));
-    spacing.addEventListener('change', () => this.setSlice({ spacing: Number(spacing.value) }));
-    this.showSlice = () => {
-      axis.value = sliceAxis(this.slice.normal);
-      offset.value = String(this.slice.offset);
-      offsetText.textContent = this.slice.offset.toFixed(2);
-    };
-    this.slicePanel = h('div', { class: 'slice-panel', role: 'group', 'aria-label': 'Distance slice', hidden: '' },
-      h('span', {}, 'Slice'), axis, offset, offsetText, spacing);
-    this.showSlice();
-    return this.slicePanel;
-  }
-
-  private showSlice: () => void = () => {};
-
-  /** The distance slice's plane now (view state, not in the document). */
-  get slicePlane(): SlicePlane {
-    return this.slice;
-  }
-
-  /**
-   * Moves the slice plane: any of its unit normal (normalised here), its
-   * offset along it and the contour spacing. The panel and the handles follow.
-   */
-  setSlice(change: Partial<SlicePlane>): void {
-    const normal = change.normal ?? this.slice.normal;
-    const len = Math.hypot(...normal);
-    if (!(len > 1e-9) || ![...normal, change.offset ?? 0, change.spacing ?? 1].every(Number.isFinite)) return;
-    this.slice = {
-      normal: normal.map((c) => c / len) as [number, number, number],
-      offset: change.offset ?? this.slice.offset,
-      spacing: change.spacing ?? this.slice.spacing,
-    };
-    this.showSlice();
-    this.pushSettings();
-    this.viewHandles?.place();
   }
 
   /** The strip over the top of the viewport: gizmo modes on the left, code and debug view on the right. */
@@ -353,7 +261,7 @@ export class App {
       gizmo.controls.addEventListener('dragging-changed', (e) => this.setInteracting(!!e.value));
     }
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
-    this.installPicking();
+    this.picker.install();
     this.resize();
     this.pushSettings();
     this.renderer?.setCamera(this.camera.uniforms());
@@ -405,12 +313,8 @@ export class App {
     this.resize();
     this.pushSettings();
     this.renderer?.setCamera(this.camera.uniforms());
-    this.pushMeshes();
-    this.pushHighlight();
-    const compiled = this.compiled;
-    if (compiled && this.renderer) {
-      await this.renderer.setScene(compiled, packValues(this.rendered, compiled.layout)).catch(() => undefined);
-    }
+    this.renderer?.setMeshes(this.view.meshes);
+    await this.pipeline.restore();
     this.store.say({ kind: 'info', text: `The GPU device was lost (${why}); the view was restored on a new one. Nothing was lost.` });
   }
 
@@ -455,7 +359,7 @@ export class App {
 
   private pushSettings(): void {
     const r = this.store.doc.render;
-    this.renderer?.setSettings({ ...r, debugView: this.debugView, grid: this.grid, gridSpacing: 0.5, slice: this.slice });
+    this.renderer?.setSettings({ ...r, debugView: this.view.debugView, grid: this.view.grid, gridSpacing: 0.5, slice: this.view.slice });
     this.showEnvironment(r.environment);
   }
 
@@ -491,136 +395,32 @@ export class App {
 
   /** Compiles if the structure changed, then sends values; runs after every document change. */
   private sync(): void {
-    const full = this.store.doc;
-    const doc = this.store.solo.length > 0 ? soloScene(full, this.store.solo) : full;
-    this.rendered = doc;
-    this.showSolo();
-    const { compiled, values, typing } = prepareScene(doc, this.compiled);
-    const structural = compiled !== this.compiled;
-    this.compiled = compiled;
-    const pickIds = pickIdsOf(doc);
-    const renumbered = pickIds.length !== this.pickIds.length || pickIds.some((id, i) => id !== this.pickIds[i]);
-    this.pickIds = pickIds;
-    // Type problems follow the document (an added node that does not fit keeps the program); value problems can appear on any edit.
-    this.flatNodes = new Set([...typing.nodes].filter(([, t]) => t.output === 'sdf2').map(([id]) => id));
-    const diagnostics = [...typing.diagnostics, ...valueDiagnostics(full)];
-    const key = JSON.stringify(diagnostics);
-    if (key !== this.diagnosticsKey) {
-      this.diagnosticsKey = key;
-      this.diagnostics.setSceneDiagnostics(diagnostics.map((d) => ({ ...d })));
-    }
+    this.modes.showSolo();
     this.pushSettings();
-    if (!this.renderer) return;
-    if (structural || renumbered) this.pushHighlight();
-    const fresh = this.freshDocument;
-    this.freshDocument = false;
-    this.renderer.setScene(compiled, values, fresh).then(
-      () => structural && this.diagnostics.setCompileErrors([]),
-      (e: unknown) => {
-        const message = e instanceof ShaderCompileError ? e.message : `Pipeline build failed: ${(e as Error).message}`;
-        this.diagnostics.setCompileErrors([{
-          severity: 'error', nodeId: null,
-          message: `${message}. The last good picture is kept.`,
-        }]);
-      },
-    );
+    this.pipeline.sync();
   }
 
-  /**
-   * The selection's pick-id ranges for the shader's highlight. Layout order is
-   * depth-first, so a node and its descendants have consecutive ids.
-   */
-  private pushHighlight(): void {
-    if (!this.renderer || !this.compiled) return;
-    const ids = this.pickIds;
-    const ranges: [number, number][] = [];
-    // Count in the tree as drawn: hidden descendants have no ids.
-    const drawn = shownScene(this.rendered).root;
-    for (const id of this.store.selected) {
-      // The root is the whole scene: tinting everything would only hide it.
-      if (id === drawn.id) continue;
-      const at = ids.indexOf(id);
-      const node = findNode(drawn, id);
-      if (at < 0 || !node) continue;
-      ranges.push([at + 1, at + countNodes(node)]);
-    }
-    this.renderer.setHighlight(ranges);
+  /** Clicks in the viewport, the point new nodes go to, framing. */
+  readonly picker: ViewportPicker;
+
+  /** Selects what is drawn at a viewport point (see ViewportPicker.pickAt). */
+  pickAt(clientX: number, clientY: number, additive: boolean): Promise<string | null> {
+    return this.picker.pickAt(clientX, clientY, additive);
   }
 
-  /** Milliseconds the last viewport pick took, from the click to the node id (benchmarks read it), and how many have finished. */
-  lastPickMs = 0;
-  picks = 0;
+  /** Milliseconds the last viewport pick took (benchmarks read it), and how many have finished. */
+  get lastPickMs(): number { return this.picker.lastPickMs; }
+  get picks(): number { return this.picker.picks; }
 
-  /**
-   * Selects what is drawn at a viewport point (client coordinates): the node
-   * whose surface the pixel's ray hits, or nothing for the sky. `additive`
-   * (Shift) adds it to the selection or takes it out. Returns the node id.
-   */
-  async pickAt(clientX: number, clientY: number, additive: boolean): Promise<string | null> {
-    const r = this.renderer;
-    if (!r) return null;
-    const t0 = performance.now();
-    await r.whenBuilt();
-    const canvas = this.el.canvas;
-    const rect = canvas.getBoundingClientRect();
-    // The centre of the canvas pixel under the pointer, as the fragment shader sees it.
-    const px = Math.floor(((clientX - rect.left) / rect.width) * canvas.width) + 0.5;
-    const py = Math.floor(((clientY - rect.top) / rect.height) * canvas.height) + 0.5;
-    const hit = await r.pick((px / canvas.width) * 2 - 1, 1 - (py / canvas.height) * 2);
-    const compiled = this.compiled;
-    // A build landed in between: the ids belong to another layout, so pick again on the new one.
-    if (hit && compiled && hit.key !== compiled.structureKey) return this.pickAt(clientX, clientY, additive);
-    this.lastPickMs = performance.now() - t0;
-    this.picks++;
-    if (!hit || !compiled) return null;
-    const id = hit.id > 0 ? this.pickIds[hit.id - 1] ?? null : null;
-    if (additive) {
-      if (id) this.store.toggleSelected(id);
-    } else {
-      this.store.select(id);
-    }
-    return id;
-  }
-
-  /** A click on the viewport (a press and release without dragging the camera) picks. */
-  private installPicking(): void {
-    const canvas = this.el.canvas;
-    let down: { x: number; y: number } | null = null;
-    canvas.addEventListener('pointerdown', (e) => {
-      down = e.button === 0 && !this.gizmo?.active ? { x: e.clientX, y: e.clientY } : null;
-    });
-    canvas.addEventListener('pointerup', (e) => {
-      if (!down || e.button !== 0) return;
-      const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
-      down = null;
-      if (moved <= 4) void this.pickAt(e.clientX, e.clientY, e.shiftKey);
-    });
-  }
-
-  /**
-   * Where a new node goes in the world: the surface point under the viewport
-   * centre, or (the sky there, or no GPU) the camera's target, in front of it.
-   */
-  private async lookPoint(): Promise<[number, number, number]> {
-    const t = this.camera.controls.target;
-    const fallback: [number, number, number] = [t.x, t.y, t.z];
-    const r = this.renderer;
-    if (!r) return fallback;
-    await r.whenBuilt();
-    const hit = await Promise.race([r.pick(0, 0), new Promise<null>((done) => setTimeout(() => done(null), 1500))]);
-    if (!hit || hit.t < 0) return fallback;
-    const cam = this.camera.camera;
-    cam.updateMatrixWorld();
-    const near = new Vector3(0, 0, -1).unproject(cam);
-    const far = new Vector3(0, 0, 1).unproject(cam);
-    const p = near.clone().addScaledVector(far.sub(near).normalize(), hit.t);
-    return [p.x, p.y, p.z];
+  /** Points the camera at the selection (F), or at the whole scene. */
+  frameSelection(): void {
+    this.picker.frameSelection();
   }
 
   /** Adds a node of `kind` where the person is looking (beside the selection, or inside the combiner the add palette says). */
   addNode(kind: OpKind): Promise<void> {
     const into = this.addInside ?? this.nodes.selectionWantsChildren();
-    const job = this.adding.then(() => this.lookPoint()).then((at) => { this.nodes.addNode(kind, at, into); });
+    const job = this.adding.then(() => this.picker.lookPoint()).then((at) => { this.nodes.addNode(kind, at, into); });
     this.adding = job.catch(() => undefined);
     return job;
   }
@@ -650,11 +450,9 @@ export class App {
     }
   }
 
-  /** Nodes of the drawn document whose frame is 2D (their output is a 2D field), as codegen frames them. */
-  private flatNodes: ReadonlySet<string> = new Set();
 
   /** Whether a node's frame is 2D. */
-  private readonly flatOf = (id: string): boolean => this.flatNodes.has(id);
+  private readonly flatOf = (id: string): boolean => this.pipeline.flatOf(id);
 
   /** Opens the Scenes dialog (set once the document library is open). */
   showScenes: (() => void) | null = null;
@@ -681,152 +479,9 @@ export class App {
   /** The last link `shareLink` made. */
   lastShareLink: string | null = null;
 
-  /**
-   * Points the camera at the selection (F), or at the whole scene when
-   * nothing is selected; unbounded nodes (a plane) count as a unit sphere at their origin.
-   */
-  frameSelection(): void {
-    const doc = this.store.doc;
-    const compiled = this.compiled;
-    if (!compiled) return;
-    const bounds = nodeBounds(doc);
-    const ids = this.store.selected.length > 0 ? this.store.selected : [doc.root.id];
-    const points: Vector3[] = [];
-    for (const id of ids) {
-      const m = worldMatrix(doc.root, id, this.flatOf);
-      if (!m) continue;
-      const b = bounds.get(id);
-      if (!b) {
-        for (const d of [-1, 1]) for (const k of [0, 1, 2]) points.push(new Vector3(k === 0 ? d : 0, k === 1 ? d : 0, k === 2 ? d : 0).applyMatrix4(m));
-        continue;
-      }
-      for (let k = 0; k < 8; k++) {
-        points.push(new Vector3(k & 1 ? b.max[0] : b.min[0], k & 2 ? b.max[1] : b.min[1], k & 4 ? b.max[2] : b.min[2]).applyMatrix4(m));
-      }
-    }
-    if (points.length === 0) return;
-    const min = points.reduce((a, p) => a.min(p), points[0]!.clone());
-    const max = points.reduce((a, p) => a.max(p), points[0]!.clone());
-    const centre = min.clone().add(max).multiplyScalar(0.5);
-    this.camera.frame([centre.x, centre.y, centre.z], max.distanceTo(min) / 2);
-  }
-
-  private soloBanner: HTMLElement | null = null;
-
-  /** The strip that says a solo view is on, with a way out. */
-  private showSolo(): void {
-    const solo = this.store.solo;
-    if (!this.soloBanner) {
-      const leave = h('button', { class: 'button small' }, 'Show all');
-      leave.addEventListener('click', () => this.store.setSolo([]));
-      this.soloBanner = h('div', { class: 'solo-banner', role: 'status' }, h('span', {}), leave);
-      this.el.viewport.append(this.soloBanner);
-    }
-    this.soloBanner.hidden = solo.length === 0;
-    if (solo.length === 0) return;
-    // Runs on every edit: touch the DOM only when the text changes.
-    const text = `Solo: ${solo.map((id) => findNode(this.store.doc.root, id)?.name ?? id).join(', ')} (Shift+H to leave)`;
-    const label = this.soloBanner.firstElementChild!;
-    if (label.textContent !== text) label.textContent = text;
-  }
-
   /** Duplicates the selection next to itself and selects the copies (no move; scripts and tests). */
   duplicateSelection(): void {
     this.nodes.duplicateSelection();
-  }
-
-  /** What the command table acts on. */
-  private commandHost(): CommandHost {
-    // Built before the panels exist: everything below is read when a command runs.
-    const store = this.store;
-    const gizmo = () => this.gizmo;
-    return {
-      store,
-      get hasGizmo() { const g = gizmo(); return g !== null && !g.unavailable; },
-      showScenes: () => this.showScenes?.(),
-      openFile: () => void this.files.open(),
-      save: (as) => void (as ? this.files.saveAs() : this.files.save()),
-      shareLink: () => void this.shareLink(),
-      embed: () => (this.embedDialog ??= new EmbedDialog(store)).open(),
-      exportShader: (target) => this.exportShader(target),
-      exportMesh: () => {
-        this.meshDialog ??= new MeshDialog({
-          get doc() { return store.doc; },
-          get name() { return store.name; },
-          showPreview: (meshes) => { this.meshPreview = meshes; this.pushMeshes(); },
-        });
-        this.meshDialog.open();
-      },
-      deleteSelection: () => this.nodes.deleteSelection(),
-      duplicateAndMove: () => this.modes.duplicateAndMove(),
-      copy: () => void this.copySelection(),
-      paste: () => void navigator.clipboard.readText().then((t) => this.nodes.pasteNodes(t), () => this.sayWhy('Paste: this page may not read the clipboard here; press Ctrl+V instead')),
-      toggleHistory: () => this.history.toggle(),
-      openAdd: (inside) => this.addPalette.open(inside),
-      add: (kind) => void this.addNode(kind),
-      addModifier: (kind) => this.nodes.addModifierToSelection(kind),
-      rename: () => { if (store.selection) this.outliner.startRename(store.selection); },
-      group: (kind) => this.nodes.groupSelection(kind),
-      startBoolean: (kind) => this.modes.startBoolean(kind),
-      toggleHidden: () => this.nodes.toggleHidden(),
-      showAll: () => this.nodes.showAll(),
-      toggleSolo: () => this.nodes.toggleSolo(),
-      selectAll: () => this.nodes.selectAll(),
-      escape: () => { if (!this.modes.cancel() && !this.gizmo?.cancelDrag()) store.select(null); },
-      frameSelection: () => this.frameSelection(),
-      toggleProjection: () => this.toggleProjection(),
-      toggleGrid: () => this.setGrid(!this.grid),
-      resetView: () => this.camera.setState({ ...defaultCamera, projection: this.camera.projection }),
-      toggleCode: () => this.code.toggle(),
-      toggleRenderPanel: () => this.renderPanel.toggle(),
-      setDebugView: (v) => this.setDebugView(v),
-      gizmoMode: (m) => this.gizmo?.setMode(m),
-      gizmoSpace: () => this.gizmo?.toggleSpace(),
-      showShortcuts: () => this.shortcutsOverlay.toggle(),
-      showCommands: () => this.commandPalette.open(),
-    };
-  }
-
-  /** Copies the selection to the system clipboard (the palette's Copy; Ctrl+C goes through the copy event). */
-  private async copySelection(): Promise<void> {
-    const text = copyNodes(this.store.doc, this.store.selected);
-    if (!text) return;
-    try {
-      await navigator.clipboard.writeText(text);
-      this.store.say({ kind: 'info', text: `Copied ${this.store.selected.length === 1 ? 'the node' : `${this.store.selected.length} nodes`}` });
-    } catch {
-      this.sayWhy('Copy: this page may not write the clipboard here; press Ctrl+C instead');
-    }
-  }
-
-  private installShortcuts(): void {
-    const typing = (t: EventTarget | null) => t instanceof HTMLElement && t.closest('input, select, textarea') !== null;
-    // The system clipboard carries subtrees as JSON, so they paste into other tabs and documents too.
-    document.addEventListener('copy', (e) => {
-      if (typing(e.target) || document.getSelection()?.toString()) return;
-      const text = copyNodes(this.store.doc, this.store.selected);
-      if (!text || !e.clipboardData) return;
-      e.clipboardData.setData('text/plain', text);
-      e.preventDefault();
-      this.store.say({ kind: 'info', text: `Copied ${this.store.selected.length === 1 ? 'the node' : `${this.store.selected.length} nodes`}` });
-    });
-    document.addEventListener('paste', (e) => {
-      if (typing(e.target)) return;
-      const text = e.clipboardData?.getData('text/plain') ?? '';
-      e.preventDefault();
-      this.nodes.pasteNodes(text);
-    });
-    // Every other key goes through the command table; in a field or a dialog only the `anywhere` ones act.
-    window.addEventListener('keydown', (e) => {
-      const target = e.target as HTMLElement;
-      // Any key but Esc puts moving copies down (and then does what it does).
-      if (this.modes.isMoving && e.key !== 'Escape' && !['Shift', 'Control', 'Alt', 'Meta'].includes(e.key)) {
-        this.modes.confirm();
-        if (e.key === 'Enter') { e.preventDefault(); return; }
-      }
-      const inDialog = document.querySelector('dialog[open]') !== null || target.closest('.menu:not([hidden])') !== null;
-      this.commands.handleKey(e, typing(target) || inDialog, this.sayWhy);
-    });
   }
 
   private showViewportMessage(text: string): void {

@@ -5,7 +5,8 @@
  *   back where the originals are. The duplicate and the move are one undo step.
  * - picking the other node of a one-step boolean ("Subtract from…"): the
  *   next node selected, in the viewport or the tree, gets the combiner.
- * A strip over the viewport says which mode is on and how to leave it.
+ * A strip over the viewport says which mode is on and how to leave it; another
+ * says when a solo view is on (Shift+H), with a way out.
  */
 import { Matrix4, Vector3 } from 'three';
 import { findNode, findParent, setTransform, type EditResult } from '../scene/index.ts';
@@ -43,6 +44,17 @@ export class ViewportModes {
       if (!this.moving) return;
       e.stopPropagation();
       e.preventDefault();
+      this.confirm();
+    }, { capture: true });
+    // Capture, before the tree or a field sees it: Esc puts moving copies back, Enter puts them down,
+    // any other key puts them down and then does what it does.
+    window.addEventListener('keydown', (e) => {
+      if (!this.moving || ['Shift', 'Control', 'Alt', 'Meta'].includes(e.key)) return;
+      if (e.key === 'Escape' || e.key === 'Enter') {
+        e.preventDefault();
+        e.stopPropagation();
+        if (e.key === 'Escape') this.cancel();
+      }
       this.confirm();
     }, { capture: true });
     store.subscribe((e) => {
@@ -166,5 +178,24 @@ export class ViewportModes {
       const local = s.world.clone().add(delta).applyMatrix4(s.parentInverse);
       return setTransform(r.doc, id, { position: [r2(local.x), r2(local.y), r2(local.z)] });
     }, { ok: true, doc: d }), m.key);
+  }
+
+  private soloBanner: HTMLElement | null = null;
+
+  /** The strip that says a solo view is on, with a way out. */
+  showSolo(): void {
+    const solo = this.store.solo;
+    if (!this.soloBanner) {
+      const leave = h('button', { class: 'button small' }, 'Show all');
+      leave.addEventListener('click', () => this.store.setSolo([]));
+      this.soloBanner = h('div', { class: 'solo-banner', role: 'status' }, h('span', {}), leave);
+      this.viewport.append(this.soloBanner);
+    }
+    this.soloBanner.hidden = solo.length === 0;
+    if (solo.length === 0) return;
+    // Runs on every edit: touch the DOM only when the text changes.
+    const text = `Solo: ${solo.map((id) => findNode(this.store.doc.root, id)?.name ?? id).join(', ')} (Shift+H to leave)`;
+    const label = this.soloBanner.firstElementChild!;
+    if (label.textContent !== text) label.textContent = text;
   }
 }

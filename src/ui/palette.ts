@@ -58,6 +58,8 @@ export function rankItems(items: readonly PaletteItem[], query: string, recent: 
 
 export interface PaletteOptions {
   readonly title: string;
+  /** The dialog's accessible name (default: "<title> palette"). */
+  readonly label?: string;
   readonly placeholder: string;
   readonly items: () => readonly PaletteItem[];
   readonly choose: (item: PaletteItem) => void;
@@ -79,12 +81,13 @@ export class Palette {
 
   constructor(private readonly options: PaletteOptions) {
     this.input = h('input', {
-      type: 'text', class: 'palette-input', placeholder: options.placeholder, 'aria-label': options.title,
+      type: 'text', class: 'palette-input', placeholder: options.placeholder, 'aria-label': `Search ${options.title.toLowerCase()}`,
       role: 'combobox', 'aria-expanded': 'true', 'aria-autocomplete': 'list', autocomplete: 'off', spellcheck: 'false',
     }) as HTMLInputElement;
-    this.list = h('div', { class: 'palette-list', role: 'listbox', 'aria-label': options.title });
+    this.list = h('div', { class: 'palette-list', role: 'listbox', 'aria-label': `${options.title} results` });
     this.footer = h('div', { class: 'palette-footer muted' });
-    this.dialog = h('dialog', { class: 'palette', 'aria-label': options.title },
+    // Named "… palette", apart from the toolbar's Add button and the inspector's Add select.
+    this.dialog = h('dialog', { class: 'palette', 'aria-label': options.label ?? `${options.title} palette` },
       h('div', { class: 'palette-title' }, options.title, h('span', { class: 'muted' }, '↑↓ Enter · Esc')),
       this.input, ...(options.extra ? [options.extra] : []), this.list, this.footer) as HTMLDialogElement;
     this.input.addEventListener('input', () => this.filter());

@@ -83,7 +83,7 @@ export class CommandPalette {
 
   constructor(registry: CommandRegistry, say: (why: string) => void) {
     this.palette = new Palette({
-      title: 'Commands', placeholder: 'Type a command ("undo", "export", "frame")',
+      title: 'Commands', label: 'Command palette', placeholder: 'Type a command ("undo", "export", "frame")',
       items: () => registry.commands.map((c) => ({
         id: c.id, label: c.title?.() ?? c.label, group: c.category, hint: c.keys?.[0], description: c.description,
         aliases: [...(c.aliases ?? []), c.label], disabled: c.unavailable?.() ?? null,

@@ -17,7 +17,7 @@ export class ShortcutsOverlay {
         h('table', { class: 'shortcut-table', 'aria-label': 'Mouse and camera' },
           h('caption', {}, 'Mouse and camera'),
           ...gestures.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
-        ...categories.map((cat) => h('table', { class: 'shortcut-table', 'aria-label': cat },
+        ...categories.map((cat) => h('table', { class: 'shortcut-table', 'aria-label': `${cat} keys` },
           h('caption', {}, cat),
           ...keyed.filter((c) => c.category === cat).map((c) => h('tr', { 'data-command': c.id },
             h('th', {}, c.keys!.join(' / ')), h('td', {}, c.label, c.description ? h('span', { class: 'muted' }, ` — ${c.description}`) : '')))))),
