@@ -1,7 +1,7 @@
 /**
  * Writes docs/ops.md, docs/scene.schema.json and public/examples/gallery.json, and renders
- * docs/ops/<kind>.png for every op, in the
- * built editor on the system Chromium (SwiftShader). Run: npm run docs:ops.
+ * docs/ops/<kind>.png for every op, with the
+ * viewer element in the system Chromium (SwiftShader), as isoform render does. Run: npm run docs:ops.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { assertChromium } from '../e2e/chromium.ts';
@@ -16,7 +16,7 @@ writeFileSync('docs/ops.md', opsMarkdown());
 writeFileSync('docs/scene.schema.json', `${JSON.stringify(sceneSchema(), null, 2)}\n`);
 writeFileSync('public/examples/gallery.json', `${JSON.stringify(galleryDocument(), null, 2)}\n`);
 
-// Panels take 500 px across and 100 down: this leaves a 200 x 160 viewport.
-await renderScenes(4175, { width: 700, height: 260 }, allDeclarations().map((op) => ({
+// Thumbnails 200 x 160, by `isoform render`'s path.
+await renderScenes({ width: 200, height: 160 }, allDeclarations().map((op) => ({
   label: op.kind, doc: thumbnailDocument(op.kind), path: `docs/ops/${op.kind}.png`,
 })));

@@ -1,13 +1,11 @@
 /**
- * Renders scenes to PNG files in the built editor (vite preview) on the
- * system Chromium (SwiftShader), for the docs scripts: each scene is loaded,
- * drawn, and its canvas saved without the overlays drawn over it (the same
- * style the e2e reference images use).
+ * Renders scenes to PNG files for the docs scripts (op thumbnails, example
+ * thumbnails) with the same headless path as `isoform render`: the viewer
+ * element in the system Chromium on SwiftShader, one browser for them all.
  */
-import { spawn } from 'node:child_process';
-import { readFileSync } from 'node:fs';
-import { chromium } from 'playwright-core';
-import { chromiumArgs, chromiumPath, assertChromium } from '../e2e/chromium.ts';
+import { writeFileSync } from 'node:fs';
+import { renderScenes as render } from '../src/cli/render.ts';
+import { validateDocument } from '../src/scene/index.ts';
 
 export interface SceneShot {
   readonly label: string;
@@ -15,27 +13,16 @@ export interface SceneShot {
   readonly path: string;
 }
 
-export async function renderScenes(port: number, viewport: { width: number; height: number }, shots: readonly SceneShot[]): Promise<void> {
-  assertChromium();
-  const style = readFileSync('e2e/screenshot.css', 'utf8');
-  // Its own process group, so that stopping it stops vite too (npx would leave vite running).
-  const server = spawn('npx', ['vite', 'preview', '--port', String(port), '--strictPort'], { stdio: 'ignore', detached: true });
-  try {
-    await new Promise((r) => setTimeout(r, 1500));
-    const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs, headless: true });
-    const page = await browser.newPage({ viewport });
-    await page.goto(`http://localhost:${port}/`);
-    await page.waitForFunction(() => '__isoform' in window);
-    type Hooks = { load(json: unknown): void; idle(): Promise<void> };
-    for (const shot of shots) {
-      await page.evaluate((doc) => (window as unknown as { __isoform: Hooks }).__isoform.load(doc), shot.doc);
-      await page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.idle());
-      await page.locator('canvas.viewport-canvas').screenshot({ path: shot.path, style });
-      process.stdout.write(`${shot.label} `);
-    }
-    process.stdout.write('\n');
-    await browser.close();
-  } finally {
-    process.kill(-server.pid!, 'SIGTERM');
-  }
+export async function renderScenes(viewport: { width: number; height: number }, shots: readonly SceneShot[]): Promise<void> {
+  const jobs = shots.map((s) => {
+    const r = validateDocument(s.doc);
+    if (!r.ok) throw new Error(`${s.label}: not a valid scene`);
+    return { name: s.label, doc: r.doc };
+  });
+  const paths = new Map(shots.map((s) => [s.label, s.path]));
+  const { adapter } = await render(jobs, { ...viewport, view: 'shaded', camera: 'document', scale: 1 }, (r) => {
+    writeFileSync(paths.get(r.name)!, r.png);
+    process.stdout.write(`${r.name} `);
+  });
+  process.stdout.write(`\n(${adapter})\n`);
 }

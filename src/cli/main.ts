@@ -4,6 +4,7 @@
  *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
  *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N]
+ *   isoform render / snapshot: pictures of scenes, headless (renderCommand.ts)
  *   isoform ops [--json]
  */
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -14,12 +15,14 @@ import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } fro
 import { defaultMeshBounds, formatOf, meshFormats, meshScene, partsOf, writeGlb, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
 import { availableParallelism } from 'node:os';
 import { workerField } from './meshWorkers.ts';
+import { renderUsage, runRenderCommand } from './renderCommand.ts';
 
 const usage = `usage:
   isoform validate <scene.json>
   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N]
+${renderUsage}
   isoform ops [--json]`;
 
 interface Io {
@@ -61,6 +64,7 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
   };
   try {
     if (args[0] === 'mesh') return runMesh(args.slice(1), io).catch(internal);
+    if (args[0] === 'render' || args[0] === 'snapshot') return runRenderCommand(args[0], args.slice(1), io, (path) => load(path, io)).catch(internal);
     return runCommand(args, io);
   } catch (e) {
     return internal(e);

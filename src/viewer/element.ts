@@ -10,7 +10,11 @@
  * `<script type="application/json">` (data, which a strict
  * Content-Security-Policy allows). Scripting: `setValue(nodeId, param, value)`
  * and `values` drive runtime values through the uniform path only (no
- * recompile). Events: `load`, `error` ({ type, message }), `camera-change`.
+ * recompile). Events: `load`, `rendered` (the first frame of a document is
+ * finished on the GPU, its environment image included; `rendered` is also a
+ * promise property), `error` ({ type, message }), `camera-change`. For
+ * snapshot tests, `globalThis.ISOFORM_VIEWER_STILL = true` (set before the
+ * script runs; `isoform/testing` does it) keeps auto-rotate from turning.
  *
  * Every viewer on a page shares one GPUDevice and one pipeline cache, so a
  * scene structure shown by several viewers compiles once. Nothing here
@@ -194,6 +198,14 @@ export class IsoformViewer extends HTMLElement {
   /** Whether the scene is on screen (the first frame was drawn). */
   get isLoaded(): boolean { return this.loaded; }
 
+  /**
+   * Resolves when the document being shown has its first frame finished on
+   * the GPU (a new document gives a new promise); rejects with the error
+   * that stopped it. Snapshot tests wait on it before taking a picture.
+   */
+  get rendered(): Promise<void> { return this.renderedNow.promise; }
+  private renderedNow = settleable();
+
   /** The scene shown, or null before one loaded. Setting it swaps the whole scene (invalid: `error`, the old one stays). */
   get document(): SceneDocument | null { return this.doc; }
   set document(value: unknown) { void this.load(Promise.resolve(value)); }
@@ -334,6 +346,7 @@ export class IsoformViewer extends HTMLElement {
   /** Validates and shows a document; every failure becomes an `error` event and the fallback. */
   private async load(source: Promise<unknown>): Promise<void> {
     const token = ++this.loadToken;
+    if (this.renderedNow.settled) this.renderedNow = settleable();
     try {
       const json = await source;
       const checked = validateDocument(json);
@@ -354,7 +367,10 @@ export class IsoformViewer extends HTMLElement {
       await this.renderer.setScene(compiled, values).catch((e: unknown) => {
         throw new ViewerError('compile', e instanceof ShaderCompileError ? e.message : `the pipeline could not be built: ${(e as Error).message}`);
       });
+      // The environment image first (a failed one is an `error` event and the sky), so the first frame is the whole picture.
+      await this.environmentLoading;
       if (token !== this.loadToken) return;
+      const renderer = this.renderer;
       this.afterFirstFrame(() => {
         this.loaded = true;
         this.showPoster(false);
@@ -362,9 +378,14 @@ export class IsoformViewer extends HTMLElement {
         this.canvas.hidden = false;
         this.dispatchEvent(new CustomEvent('load'));
       });
+      await renderer.finished();
+      if (token !== this.loadToken) return;
+      this.renderedNow.resolve();
+      this.dispatchEvent(new CustomEvent('rendered'));
     } catch (e) {
       if (token !== this.loadToken) return;
       const err = e instanceof ViewerError ? e : new ViewerError('invalid', (e as Error)?.message ?? String(e));
+      this.renderedNow.reject(new Error(err.message));
       this.emitError(err.type, err.message, !this.loaded);
     }
   }
@@ -373,6 +394,8 @@ export class IsoformViewer extends HTMLElement {
   private afterFirstFrame(done: () => void): void {
     const r = this.renderer;
     if (!r) return;
+    // Shown before it draws: a frame drawn into a hidden canvas is never presented.
+    this.canvas.hidden = false;
     r.draw();
     done();
     r.paused = !this.visible;
@@ -453,6 +476,8 @@ export class IsoformViewer extends HTMLElement {
 
   /** The environment image's URL on the renderer ('' for the gradient sky; null: not set yet). */
   private environmentShown: string | null = null;
+  /** Settles when the environment image asked for last is on the renderer (or failed). */
+  private environmentLoading: Promise<void> = Promise.resolve();
 
   /**
    * The document's environment: an image is fetched from \`environment-src\`
@@ -465,18 +490,19 @@ export class IsoformViewer extends HTMLElement {
     const url = name === 'sky' ? '' : this.getAttribute('environment-src') ?? new URL(`environments/${name}.png`, scriptBase).href;
     if (url === this.environmentShown) return;
     this.environmentShown = url;
+    this.environmentLoading = Promise.resolve();
     if (!url) {
       renderer.setEnvironment(null);
       return;
     }
-    environmentMap(url).then((m) => {
+    this.environmentLoading = environmentMap(url).then((m) => {
       if (this.renderer === renderer && this.environmentShown === url) renderer.setEnvironment(m);
     }, (e: unknown) => this.emitError('fetch', `the environment "${name}" could not be loaded: ${(e as Error).message}`, false));
   }
 
   /** Turns the view while `auto-rotate` is on, the viewer visible and nobody dragging it. */
   private spin(): void {
-    if (this.spinFrame || !this.autoRotate || !this.visible) return;
+    if (this.spinFrame || !this.autoRotate || !this.visible || (globalThis as { ISOFORM_VIEWER_STILL?: boolean }).ISOFORM_VIEWER_STILL) return;
     let last = performance.now();
     const step = (now: number) => {
       this.spinFrame = 0;
@@ -542,4 +568,18 @@ function parseJson(text: string, where: string): unknown {
   } catch (e) {
     throw new ViewerError('parse', `${where} is not JSON: ${(e as Error).message}`);
   }
+}
+
+/** A promise with its resolve and reject, and whether it has settled. */
+function settleable(): { promise: Promise<void>; resolve(): void; reject(e: Error): void; settled: boolean } {
+  let resolve!: () => void, reject!: (e: Error) => void;
+  const promise = new Promise<void>((res, rej) => { resolve = res; reject = rej; });
+  // Nobody may be waiting: an unheard rejection is not the page's error.
+  promise.catch(() => undefined);
+  const s = {
+    promise, settled: false,
+    resolve: () => { s.settled = true; resolve(); },
+    reject: (e: Error) => { s.settled = true; reject(e); },
+  };
+  return s;
 }
