@@ -12,7 +12,8 @@
  *  - picking, lighting and interaction (the editor, default scene), as before;
  *  - mesh (Node): `isoform mesh` of the Hello SDF dice at 161, 256 and 512 cells (the field from the
  *    JavaScript target in two worker threads), beside fogleman/sdf's figure for 161^3 on this machine.
- * BENCH=codegen,shaders,editor,mesh runs only the parts named.
+ *  - render: `isoform render` of the twelve examples, a command each beside one batch (bench/render.ts).
+ * BENCH=codegen,shaders,editor,mesh,render runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -22,6 +23,7 @@ import { sceneOfSize } from '../tests/helpers/scenes.ts';
 import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
 import { differingPixels, frameUniforms, openTimingPage, timeScene, type TimingPage, type TimingRequest } from './shaderTiming.ts';
 import { scatterHandWritten, scatterScene, sceneS, sceneSHandWritten } from './scenes.ts';
+import { benchRender } from './render.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -314,8 +316,8 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,editor,mesh (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor,mesh').split(','));
+// BENCH=codegen,shaders,editor,mesh,render (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor,mesh,render').split(','));
 if (parts.has('codegen')) benchCodegen();
 if (parts.has('shaders')) {
   const tp = await openTimingPage();
@@ -334,3 +336,4 @@ if (parts.has('editor')) {
   });
 }
 if (parts.has('mesh')) await benchMesh();
+if (parts.has('render')) benchRender();
