@@ -96,10 +96,6 @@ export class CommandRegistry {
     return c;
   }
 
-  has(id: string): boolean {
-    return this.byId.has(id);
-  }
-
   /** The command a key runs, if any. */
   forKey(key: string): Command | undefined {
     return this.byKey.get(normalizeKey(key));

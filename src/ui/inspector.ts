@@ -52,8 +52,9 @@ export class Inspector {
     const op = getOp(node.kind);
     const store = this.store;
     const id = node.id;
+    // Each step names its node, so Undo and the history say what they take back ("Set Radius (Ball)").
     const edit = (label: string, f: (d: SceneDocument) => EditResult, key: string | null) =>
-      store.apply(label, f, key);
+      store.apply(`${label} (${findNode(store.doc.root, id)?.name ?? node.name})`, f, key);
     const commit = () => store.commit();
     const add = <T>(field: Field<T>, read: (n: SceneNode) => T) => {
       this.root.append(field.element);

@@ -96,10 +96,6 @@ export class Palette {
     document.body.append(this.dialog);
   }
 
-  get isOpen(): boolean {
-    return this.dialog.open;
-  }
-
   open(query = ''): void {
     if (!this.dialog.open) this.dialog.showModal();
     this.input.value = query;
@@ -111,12 +107,7 @@ export class Palette {
     if (this.dialog.open) this.dialog.close();
   }
 
-  /** Re-reads the items (the add palette's switch changes what they mean). */
-  refresh(): void {
-    if (this.dialog.open) this.filter(this.shown[this.active]?.id);
-  }
-
-  private filter(keep?: string): void {
+  private filter(): void {
     const recent = this.options.recent?.() ?? [];
     const query = this.input.value;
     this.shown = rankItems(this.options.items(), query, recent);
@@ -141,8 +132,7 @@ export class Palette {
     });
     if (this.shown.length === 0) rows.push(h('div', { class: 'palette-empty muted' }, `Nothing matches "${query.trim()}"`));
     this.list.replaceChildren(...rows);
-    const at = keep ? this.shown.findIndex((x) => x.id === keep) : -1;
-    this.setActive(at >= 0 ? at : 0);
+    this.setActive(0);
   }
 
   private setActive(i: number, scroll = true): void {
