@@ -7,9 +7,9 @@
  */
 import { exportShader, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
 import type { OpKind } from '../ops/index.ts';
-import { shareFragment, setRender, type Environment, type SceneDocument } from '../scene/index.ts';
+import { shareFragment, setRender, type SceneDocument } from '../scene/index.ts';
 import {
-  loadEnvironment, Renderer, requestGpu, PresentationError, WebGpuUnavailableError, type EnvironmentMap, type ReferenceMesh,
+  Renderer, requestGpu, PresentationError, WebGpuUnavailableError,
 } from '../renderer/index.ts';
 import { CodePanel } from './codePanel.ts';
 import { DiagnosticsPanel } from './diagnosticsPanel.ts';
@@ -83,7 +83,7 @@ export class App {
     });
     new Inspector(el.inspector, this.store);
     this.files = new SceneFiles(this.store);
-    const toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.setDebugView(v), say });
+    const toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.view.setDebugView(v), say });
     this.history = new HistoryPanel(el.viewport, this.store);
     this.history.onToggle = (open) => toolbar.setHistoryOpen(open);
     this.addPalette = new AddPalette(this.commands, {
@@ -178,30 +178,12 @@ export class App {
   readonly view: ViewControls;
   meshDialog: MeshDialog | null = null;
 
-  setDebugView(view: number): void {
-    this.view.setDebugView(view);
-  }
-
-  setGrid(on: boolean): void {
-    this.view.setGrid(on);
-  }
-
-  setSlice(change: Partial<SlicePlane>): void {
-    this.view.setSlice(change);
-  }
-
   /** The distance slice's plane now. */
   get slicePlane(): SlicePlane {
     return this.view.slice;
   }
 
-  setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {
-    this.view.setReferenceMeshes(meshes);
-  }
 
-  importReference(file: File): Promise<void> {
-    return this.view.importReference(file);
-  }
 
   /** Switches between perspective and orthographic (O). */
   toggleProjection(): void {
@@ -216,7 +198,7 @@ export class App {
     setLightDirection: (d) => { this.store.apply('Render: light direction', (doc) => setRender(doc, { lightDirection: d }), 'render:lightDirection'); },
     commit: () => this.store.commit(),
     slice: () => this.view.slice,
-    setSlice: (change) => this.setSlice(change),
+    setSlice: (change) => this.view.setSlice(change),
   };
 
   /** The sun while the Render panel is open, the slice plane's dots in the slice view. */
@@ -288,7 +270,7 @@ export class App {
     renderer.paused = document.hidden;
     this.renderer = renderer;
     this.attachedAt = performance.now();
-    this.environmentShown = null;
+    this.pipeline.environmentShown = null;
     this.diagnostics.setStatus(gpu.adapterInfo);
     void gpu.device.lost.then((info) => this.recoverDevice(renderer, info));
   }
@@ -358,39 +340,7 @@ export class App {
   }
 
   private pushSettings(): void {
-    const r = this.store.doc.render;
-    this.renderer?.setSettings({ ...r, debugView: this.view.debugView, grid: this.view.grid, gridSpacing: 0.5, slice: this.view.slice });
-    this.showEnvironment(r.environment);
-  }
-
-  /** The environment on the renderer now (null: none set yet, as after a new device). */
-  private environmentShown: Environment | null = null;
-  private readonly environmentMaps = new Map<Environment, Promise<EnvironmentMap>>();
-
-  /**
-   * Puts the document's environment on the renderer: the gradient at once,
-   * an image once loaded (each loaded once). A missing image keeps the
-   * gradient and says why.
-   */
-  private showEnvironment(name: Environment): void {
-    const renderer = this.renderer;
-    if (!renderer || name === this.environmentShown) return;
-    this.environmentShown = name;
-    if (name === 'sky') {
-      renderer.setEnvironment(null);
-      return;
-    }
-    let map = this.environmentMaps.get(name);
-    if (!map) {
-      map = loadEnvironment(`${import.meta.env.BASE_URL}environments/${name}.png`);
-      this.environmentMaps.set(name, map);
-      map.catch(() => this.environmentMaps.delete(name));
-    }
-    map.then((m) => {
-      if (this.renderer === renderer && this.environmentShown === name) renderer.setEnvironment(m);
-    }, (e: unknown) => {
-      this.store.say({ kind: 'error', text: `The environment "${name}" could not be loaded (${(e as Error).message}); the sky gradient lights the scene instead.` });
-    });
+    this.pipeline.pushSettings(this.view);
   }
 
   /** Compiles if the structure changed, then sends values; runs after every document change. */

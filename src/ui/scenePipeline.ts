@@ -3,13 +3,16 @@
  * solo view of it while one is on) is prepared by codegen; the same
  * structure only repacks values, a new one builds a pipeline the renderer
  * swaps in when ready, and a failed build keeps the last good picture. The
- * diagnostics, the pick ids and the selection's highlight follow.
+ * diagnostics, the pick ids and the selection's highlight follow, and the
+ * render settings go to the renderer as values (the environment image loaded
+ * once).
  */
 import { packValues, pickIdsOf, prepareScene, type CompiledScene } from '../codegen/index.ts';
-import { ShaderCompileError, type Renderer } from '../renderer/index.ts';
-import { countNodes, findNode, shownScene, soloScene, valueDiagnostics, type SceneDocument } from '../scene/index.ts';
+import { loadEnvironment, ShaderCompileError, type EnvironmentMap, type Renderer } from '../renderer/index.ts';
+import { countNodes, findNode, shownScene, soloScene, valueDiagnostics, type Environment, type SceneDocument } from '../scene/index.ts';
 import type { DiagnosticsPanel } from './diagnosticsPanel.ts';
 import type { Store } from './store.ts';
+import type { SlicePlane } from './viewHandles.ts';
 
 export class ScenePipeline {
   compiled: CompiledScene | null = null;
@@ -94,5 +97,42 @@ export class ScenePipeline {
     const compiled = this.compiled;
     this.pushHighlight();
     if (compiled && renderer) await renderer.setScene(compiled, packValues(this.rendered, compiled.layout)).catch(() => undefined);
+  }
+
+  /** The document's render settings and the view's own (debug view, grid, slice) to the renderer, as values. */
+  pushSettings(view: { readonly debugView: number; readonly grid: boolean; readonly slice: SlicePlane }): void {
+    const r = this.store.doc.render;
+    this.renderer()?.setSettings({ ...r, debugView: view.debugView, grid: view.grid, gridSpacing: 0.5, slice: view.slice });
+    this.showEnvironment(r.environment);
+  }
+
+  /** The environment on the renderer now (null: none set yet, as after a new device). */
+  environmentShown: Environment | null = null;
+  private readonly environmentMaps = new Map<Environment, Promise<EnvironmentMap>>();
+
+  /**
+   * Puts the document's environment on the renderer: the gradient at once,
+   * an image once loaded (each loaded once). A missing image keeps the
+   * gradient and says why.
+   */
+  private showEnvironment(name: Environment): void {
+    const renderer = this.renderer();
+    if (!renderer || name === this.environmentShown) return;
+    this.environmentShown = name;
+    if (name === 'sky') {
+      renderer.setEnvironment(null);
+      return;
+    }
+    let map = this.environmentMaps.get(name);
+    if (!map) {
+      map = loadEnvironment(`${import.meta.env.BASE_URL}environments/${name}.png`);
+      this.environmentMaps.set(name, map);
+      map.catch(() => this.environmentMaps.delete(name));
+    }
+    map.then((m) => {
+      if (this.renderer() === renderer && this.environmentShown === name) renderer.setEnvironment(m);
+    }, (e: unknown) => {
+      this.store.say({ kind: 'error', text: `The environment "${name}" could not be loaded (${(e as Error).message}); the sky gradient lights the scene instead.` });
+    });
   }
 }
