@@ -67,7 +67,7 @@ async function copySelection(app: App): Promise<void> {
   if (!text) return;
   try {
     await navigator.clipboard.writeText(text);
-    app.store.say({ kind: 'info', text: `Copied ${app.store.selected.length === 1 ? 'the node' : `${app.store.selected.length} nodes`}` });
+    sayCopied(app);
   } catch {
     app.sayWhy('Copy: this page may not write the clipboard here; press Ctrl+C instead');
   }
@@ -83,7 +83,7 @@ export function installKeyboard(app: App): void {
     if (!text || !e.clipboardData) return;
     e.clipboardData.setData('text/plain', text);
     e.preventDefault();
-    app.store.say({ kind: 'info', text: `Copied ${app.store.selected.length === 1 ? 'the node' : `${app.store.selected.length} nodes`}` });
+    sayCopied(app);
   });
   document.addEventListener('paste', (e) => {
     if (typing(e.target)) return;
@@ -97,4 +97,9 @@ export function installKeyboard(app: App): void {
     const inDialog = document.querySelector('dialog[open]') !== null || target.closest('.menu:not([hidden])') !== null;
     app.commands.handleKey(e, typing(target) || inDialog, app.sayWhy);
   });
+}
+
+function sayCopied(app: App): void {
+  const n = app.store.selected.length;
+  app.store.say({ kind: 'info', text: `Copied ${n === 1 ? 'the node' : `${n} nodes`}` });
 }

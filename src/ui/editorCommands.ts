@@ -172,7 +172,10 @@ export function editorCommands(host: CommandHost): Command[] {
     { id: 'node.group', label: 'Group in a union', category: 'Node', keys: ['Ctrl+G'], description: 'Put the selected siblings into a new union', unavailable: nodeSelected, run: () => host.group('union') },
     {
       id: 'node.addInside', label: 'Add inside…', category: 'Node', description: 'Add a node into the selected combiner',
-      unavailable: () => (store.selection && findNode(store.doc.root, store.selection) && getOp(findNode(store.doc.root, store.selection)!.kind).category === 'combiner' ? null : 'select a combiner first'),
+      unavailable: () => {
+        const n = store.selection ? findNode(store.doc.root, store.selection) : null;
+        return n && getOp(n.kind).category === 'combiner' ? null : 'select a combiner first';
+      },
       run: () => host.openAdd(true),
     },
     ...(Object.keys(DEFAULT_NAME) as BooleanKind[]).map((kind) => ({

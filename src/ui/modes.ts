@@ -8,10 +8,11 @@
  * A strip over the viewport says which mode is on and how to leave it; another
  * says when a solo view is on (Shift+H), with a way out.
  */
-import { Matrix4, Vector3 } from 'three';
+import { Matrix4, Plane, Vector3 } from 'three';
 import { findNode, findParent, setTransform, type EditResult } from '../scene/index.ts';
 import { h } from './dom.ts';
 import { worldMatrix, type FlatOf } from './gizmo.ts';
+import { pointerRay } from './overlay.ts';
 import type { BooleanKind, NodeActions } from './nodeActions.ts';
 import type { Store } from './store.ts';
 import type { ViewportCamera } from './viewport.ts';
@@ -158,19 +159,15 @@ export class ViewportModes {
     }
     const first = m.start.get(m.ids[0]!);
     if (!first) return;
+    // Both pointer rays meet the plane through the first copy that faces the camera: their points' difference is the move.
     const cam = this.camera.camera;
     cam.updateMatrixWorld();
-    const right = new Vector3().setFromMatrixColumn(cam.matrixWorld, 0).normalize();
-    const up = new Vector3().setFromMatrixColumn(cam.matrixWorld, 1).normalize();
-    let perPixel: number;
-    if ('isOrthographicCamera' in cam && cam.isOrthographicCamera) {
-      perPixel = (cam.top - cam.bottom) / cam.zoom / rect.height;
-    } else {
-      const forward = new Vector3().setFromMatrixColumn(cam.matrixWorld, 2).negate().normalize();
-      const depth = Math.max(0.05, first.world.clone().sub(cam.position).dot(forward));
-      perPixel = (2 * depth * Math.tan((this.camera.perspective.fov * Math.PI) / 360)) / rect.height;
-    }
-    const delta = right.multiplyScalar((e.clientX - m.from.x) * perPixel).add(up.multiplyScalar(-(e.clientY - m.from.y) * perPixel));
+    const facing = new Vector3().setFromMatrixColumn(cam.matrixWorld, 2);
+    const plane = new Plane().setFromNormalAndCoplanarPoint(facing, first.world);
+    const from = pointerRay(m.from.x, m.from.y, cam, this.viewport).intersectPlane(plane, new Vector3());
+    const to = pointerRay(e.clientX, e.clientY, cam, this.viewport).intersectPlane(plane, new Vector3());
+    if (!from || !to) return;
+    const delta = to.sub(from);
     const r2 = (v: number) => Math.round(v * 100) / 100 || 0;
     this.store.apply('Move copy', (d) => m.ids.reduce<EditResult>((r, id) => {
       const s = m.start.get(id);

@@ -39,8 +39,7 @@ export class NodeActions {
 
   /** Whether the selection is a combiner new nodes would sensibly go into (the add palette's default). */
   selectionWantsChildren(): boolean {
-    const n = this.store.selection ? findNode(this.store.doc.root, this.store.selection) : null;
-    return !!n && n.id !== this.store.doc.root.id && getOp(n.kind).category === 'combiner' && n.children.length < 2;
+    return (this.selectedCombiner()?.children.length ?? 2) < 2;
   }
 
   /** The selected node, when it is a combiner (not the root). */

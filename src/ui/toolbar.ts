@@ -88,9 +88,12 @@ export class Toolbar {
       const why = c.unavailable?.() ?? null;
       const key = this.registry.keyLabel(id);
       const what = c.title?.() ?? c.description ?? c.label;
-      el.title = `${what}${key ? ` (${key})` : ''}${why ? ` — ${why}` : ''}`;
-      // Undo and Redo stay clickable-looking only when there is a step; the rest say why on click.
-      if (id === 'edit.undo' || id === 'edit.redo' || id === 'edit.delete') el.disabled = why !== null;
+      // Runs on every edit (each step of a drag): the DOM is touched only where something changed.
+      const title = `${what}${key ? ` (${key})` : ''}${why ? ` — ${why}` : ''}`;
+      if (el.title !== title) el.title = title;
+      // Undo, Redo and Delete are greyed when they cannot run; the rest say why on click.
+      const disabled = (id === 'edit.undo' || id === 'edit.redo' || id === 'edit.delete') && why !== null;
+      if (el.disabled !== disabled) el.disabled = disabled;
     }
   }
 }

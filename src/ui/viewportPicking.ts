@@ -7,6 +7,7 @@ import { Vector3 } from 'three';
 import { nodeBounds, type CompiledScene } from '../codegen/index.ts';
 import type { Renderer } from '../renderer/index.ts';
 import { worldMatrix, type FlatOf, type Gizmo } from './gizmo.ts';
+import { pointerRay } from './overlay.ts';
 import type { Store } from './store.ts';
 import type { ViewportCamera } from './viewport.ts';
 
@@ -88,11 +89,11 @@ export class ViewportPicker {
     await r.whenBuilt();
     const hit = await Promise.race([r.pick(0, 0), new Promise<null>((done) => setTimeout(() => done(null), 1500))]);
     if (!hit || hit.t < 0) return fallback;
+    // The pick marched the centre pixel's ray from the near plane: the same ray, as the handles take it.
     const cam = this.ctx.camera.camera;
     cam.updateMatrixWorld();
-    const near = new Vector3(0, 0, -1).unproject(cam);
-    const far = new Vector3(0, 0, 1).unproject(cam);
-    const p = near.clone().addScaledVector(far.sub(near).normalize(), hit.t);
+    const rect = this.ctx.canvas.getBoundingClientRect();
+    const p = pointerRay(rect.left + rect.width / 2, rect.top + rect.height / 2, cam, this.ctx.canvas).at(hit.t, new Vector3());
     return [p.x, p.y, p.z];
   }
 

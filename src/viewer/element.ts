@@ -16,7 +16,7 @@
  * snapshot tests, `globalThis.ISOFORM_VIEWER_STILL = true` (set before the
  * script runs; `isoform/testing` does it) keeps auto-rotate from turning.
  *
- * Every viewer on a page shares one GPUDevice and one pipeline cache, so a
+ * Every viewer on a page shares one GPUDevice and one pipeline cache (page.ts), so a
  * scene structure shown by several viewers compiles once. Nothing here
  * throws into the host page: bad input fires `error` and shows the fallback
  * (the `fallback` slot, the poster, and the reason).
@@ -24,12 +24,13 @@
 import { prepareScene, type CompiledScene } from '../codegen/live.ts';
 import { findParam, getOp } from '../ops/index.ts';
 import {
-  DEBUG_VIEWS, loadEnvironment, PipelineCache, PresentationError, Renderer, requestGpu, ShaderCompileError, WebGpuUnavailableError, type EnvironmentMap, type Gpu,
+  DEBUG_VIEWS, PresentationError, Renderer, ShaderCompileError, WebGpuUnavailableError,
 } from '../renderer/index.ts';
 import {
   findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
 } from '../scene/index.ts';
+import { environmentMap, onLost, scriptBase, sharedGpu, sharedNow } from './page.ts';
 import { clampElevation, formatOrbit, inverseViewProjection, orbitFrom, orbitPosition, parseOrbit, type Orbit } from './orbit.ts';
 
 export type ViewerErrorType = 'fetch' | 'parse' | 'invalid' | 'webgpu' | 'compile' | 'device-lost' | 'value';
@@ -42,52 +43,9 @@ export interface ViewerErrorDetail {
 /** `debug-view` values: the renderer's views by their ids (shaded, albedo, normals, ids, steps, cost, depth, ao, slice, overstep, finish). */
 const VIEWS: Record<string, number> = Object.fromEntries(DEBUG_VIEWS.map((v) => [v.id, v.value]));
 
-// --- one device and one pipeline cache for every viewer on the page
-
-interface Shared { readonly gpu: Gpu; readonly cache: PipelineCache }
-let shared: Promise<Shared> | null = null;
-const onLost = new Set<(message: string) => void>();
-
-function sharedGpu(): Promise<Shared> {
-  if (!shared) {
-    const p = requestGpu().then((gpu) => {
-      const s = { gpu, cache: new PipelineCache(gpu.device, gpu.format, true) };
-      void gpu.device.lost.then((info) => {
-        if (shared === p) shared = null;
-        for (const f of onLost) f(info.message || info.reason || 'the GPU device was lost');
-      });
-      return s;
-    });
-    p.catch(() => { if (shared === p) shared = null; });
-    shared = p;
-  }
-  return shared;
-}
-
-/**
- * This script's own address, for the environment images beside it: a classic
- * script (the IIFE build) is \`document.currentScript\` while it first runs; a
- * module knows \`import.meta.url\`.
- */
-const scriptBase: string = (typeof document !== 'undefined' && (document.currentScript as HTMLScriptElement | null)?.src)
-  || (import.meta as { url?: string }).url || (typeof document !== 'undefined' ? document.baseURI : '');
-
-/** Environment images by URL, each fetched once for the page. */
-const environments = new Map<string, Promise<EnvironmentMap>>();
-
-function environmentMap(url: string): Promise<EnvironmentMap> {
-  let map = environments.get(url);
-  if (!map) {
-    map = loadEnvironment(url);
-    environments.set(url, map);
-    map.catch(() => environments.delete(url));
-  }
-  return map;
-}
-
 /** What the page's viewers have built: for tests, benchmarks and the curious. */
 export async function viewerStats(): Promise<{ pipelines: number; viewers: number }> {
-  const s = await shared;
+  const s = await sharedNow();
   return { pipelines: s?.cache.builds ?? 0, viewers: live.size };
 }
 const live = new Set<IsoformViewer>();
