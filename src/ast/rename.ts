@@ -8,6 +8,9 @@ import type { Decl, Expr, Module, Stmt } from './nodes.ts';
 import { assertNever } from './nodes.ts';
 
 type Rename = (name: string) => string;
+/** Rewrites a call once its arguments are rewritten (renameCalls). */
+type CallHook = (callee: string, args: Expr[]) => Expr;
+let callHook: CallHook | null = null;
 
 function expr(e: Expr, f: Rename): Expr {
   switch (e.kind) {
@@ -22,8 +25,10 @@ function expr(e: Expr, f: Rename): Expr {
     case 'intrinsic':
     case 'construct':
       return { ...e, args: e.args.map((a) => expr(a, f)) };
-    case 'call':
-      return { ...e, callee: f(e.callee), args: e.args.map((a) => expr(a, f)) };
+    case 'call': {
+      const args = e.args.map((a) => expr(a, f));
+      return callHook ? callHook(e.callee, args) : { ...e, callee: f(e.callee), args };
+    }
     case 'member':
       return { ...e, target: expr(e.target, f) };
     case 'index':
@@ -81,4 +86,18 @@ export function identifiersOf(m: Module): Set<string> {
   const out = new Set<string>();
   renameIdentifiers(m, (name) => { out.add(name); return name; });
   return out;
+}
+
+/**
+ * Functions with every call rewritten by `rewrite` (given the callee and its
+ * already rewritten arguments) and every declared function renamed by
+ * `renameFn`; other identifiers are kept.
+ */
+export function rewriteCalls(decls: readonly Decl[], renameFn: Rename, rewrite: CallHook): Decl[] {
+  callHook = rewrite;
+  try {
+    return decls.map((d) => (d.kind === 'fn' ? { ...decl(d, (n) => n), name: renameFn(d.name) } : d));
+  } finally {
+    callHook = null;
+  }
 }

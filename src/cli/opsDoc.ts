@@ -4,7 +4,7 @@
  * editor). A unit test keeps the committed page equal to `opsMarkdown()`.
  */
 import {
-  allDeclarations, categoryLabels, defaultParams, getModifier, getOp, isOpKind, type AnyOpDecl, type ParamDecl,
+  allDeclarations, categoryLabels, DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, defaultParams, getModifier, getOp, isOpKind, type AnyOpDecl, type ParamDecl,
 } from '../ops/index.ts';
 import { CURRENT_VERSION, FORMAT } from '../scene/index.ts';
 
@@ -36,6 +36,8 @@ function signature(op: AnyOpDecl): string {
     const n = s.maxChildren === null ? `${s.minChildren} or more` : s.minChildren === s.maxChildren ? `${s.minChildren}` : `${s.minChildren}–${s.maxChildren}`;
     return `${n} children, all 3D or all 2D → a field of the same type`;
   }
+  if (op.category === 'instance') return 'values for its component\'s parameters → the component\'s field';
+  if (op.kind === 'code') return 'its inputs (numbers and vec3s) → a 3D field, or a 2D one when its sdf takes a vec2f';
   return `parameters → ${word(op.signature.output)}`;
 }
 
@@ -92,7 +94,31 @@ function node(kind: string, extra: Json = {}): Json {
     id: `n${++serial}`, kind, name: kind,
     transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 },
     material: { color: op?.category === 'combiner' ? [1, 1, 1] : [0.85, 0.5, 0.25] },
-    params: op ? defaultParams(op) : {}, modifiers: [], children: [], ...extra,
+    params: op ? defaultParams(op) : {}, modifiers: [], children: [],
+    // A code node starts as the editor's new one does: a sphere of radius 0.5.
+    ...(kind === 'code' ? { source: DEFAULT_CODE_SOURCE, params: { ...DEFAULT_CODE_PARAMS } } : {}),
+    ...extra,
+  };
+}
+
+/** Three instances of a small component (a peg: a post and a cap), each with its own height. */
+function instanceThumbnail(): Json {
+  const peg = {
+    id: 'c1', name: 'Peg', parameters: { height: { value: 0.5, min: 0.1, max: 2 } },
+    root: node('smoothUnion', { name: 'Peg', params: { k: 0.08 }, children: [
+      node('cappedCylinder', { name: 'Post', params: { radius: 0.12, halfHeight: { expr: 'height / 2' } }, transform: { position: [0, { expr: 'height / 2' }, 0], rotation: [0, 0, 0], scale: 1 } }),
+      node('sphere', { name: 'Cap', params: { radius: 0.2 }, transform: { position: [0, { expr: 'height' }, 0], rotation: [0, 0, 0], scale: 1 } }),
+    ] }),
+  };
+  const instances = [0.3, 0.6, 0.9].map((h, i) => node('instance', {
+    name: `Peg ${i + 1}`, component: 'c1', params: { height: h }, transform: at([(i - 1) * 0.55, -0.4, 0]),
+    material: { color: [[0.85, 0.35, 0.25], [0.3, 0.6, 0.85], [0.9, 0.75, 0.3]][i] },
+  }));
+  return {
+    format: FORMAT, version: CURRENT_VERSION, components: [peg],
+    root: node('union', { children: instances }),
+    camera: { position: [1.5, 1.2, 2.1], target: [0, 0.1, 0], fov: 40 },
+    render: { background: [0.16, 0.18, 0.22] },
   };
 }
 const at = (position: number[]) => ({ position, rotation: [0, 0, 0], scale: 1 });
@@ -100,6 +126,7 @@ const at = (position: number[]) => ({ position, rotation: [0, 0, 0], scale: 1 })
 /** A scene showing one op on its own, with a camera framing it. */
 export function thumbnailDocument(kind: string): Json {
   serial = 0;
+  if (kind === 'instance') return instanceThumbnail();
   let subject: Json;
   let front = false;
   let target = [0, 0, 0];
@@ -136,7 +163,7 @@ export function thumbnailDocument(kind: string): Json {
         ] });
       }
     }
-    const b = op.category === 'primitive' ? op.bounds(defaultParams(op)) : null;
+    const b = op.category === 'primitive' ? op.bounds(op.kind === 'code' ? DEFAULT_CODE_PARAMS : defaultParams(op)) : null;
     if (b) target = b.min.map((x, i) => (x + b.max[i]!) / 2);
   } else {
     const mod = getModifier(kind);

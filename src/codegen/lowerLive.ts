@@ -62,6 +62,10 @@ function loadFields(fields: readonly Field[], local: (f: Field) => string | null
 }
 
 const isModifierKey = (key: string) => /^m\d+\./.test(key);
+
+/** The local a parameter is bound to: its own name, or `in_<name>` where the document names it (a code node's inputs). */
+export const paramLocal = (p: { readonly op: { readonly category: string } }, name: string): string =>
+  ((p.op as PrimitiveOp).documentParams ? `in_${name}` : name);
 const frameKeys = new Set([FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE]);
 
 function farSample(d: Expr): Expr {
@@ -88,16 +92,18 @@ export function lowerLive(
   let usesWord = false;
 
   const ctxFor = (p: NodePlan): EmitContext => ({
-    param: (name) => ident(name),
+    param: (name) => ident(paramLocal(p, name)),
     option: (name) => p.options[name] as string | boolean | number,
     require: (r) => reqs.add(r),
   });
 
   /** The node's own field at point `x` (of its core dimension): a primitive, or its children folded. */
-  const core = (p: NodePlan, mode: Mode, x: Expr): Stmt[] => {
+  const core = (p: NodePlan, mode: Mode, x: Expr, scale: Expr | null = null): Stmt[] => {
     const ctx = ctxFor(p);
     if (p.op.category !== 'combiner') {
-      const d = (p.op as PrimitiveOp).emit({ ...ctx, p: x });
+      // A scale that could not be folded into the parameters (a code node's) multiplies the distance back.
+      const raw = (p.op as PrimitiveOp).emit({ ...ctx, p: x, ...(p.code ? { code: p.code } : {}) });
+      const d = scale ? mul(raw, scale) : raw;
       // The cost view counts primitives evaluated: what pruning saves shows there.
       if (mode === 'd') return [assign(ident(COST), add(ident(COST), float(1))), ret(d)];
       return [
@@ -226,21 +232,22 @@ export function lowerLive(
       const name = `${p.fn}_${mode}`;
       const doc = mode === 'd' ? `${label}: distance (record at slot rec)` : `${label}: sample (distance, colour, pick id, finish)`;
       if (!p.framed) {
-        const loads = loadFields(own, (f) => f.key);
+        const loads = loadFields(own, (f) => paramLocal(p, f.key));
         fns.push(fnDecl(name, params(p.dim), ret_, [...loads.stmts, ...core(p, mode, ident('p'))], doc));
         continue;
       }
       const frameFields = p.fields.filter((f) => frameKeys.has(f.key));
       if (p.modifiers.length === 0) {
-        const loads = loadFields([...frameFields, ...own], (f) => (frameKeys.has(f.key) ? null : f.key));
+        const loads = loadFields([...frameFields, ...own], (f) => (frameKeys.has(f.key) ? null : paramLocal(p, f.key)));
         const frame = p.dim === 2 && p.fields.some((f) => f.key === FRAME_ROTATION) ? [let_('d2', t.vec2f, sub(ident('p'), loads.expr(FRAME_POSITION)))] : [];
-        const body = [...loads.stmts, ...frame, let_('q', vecT(p.dim), localPoint(p, loads.expr)), ...core(p, mode, ident('q'))];
+        const scale = p.fields.some((f) => f.key === FRAME_SCALE) ? loads.expr(FRAME_SCALE) : null;
+        const body = [...loads.stmts, ...frame, let_('q', vecT(p.dim), localPoint(p, loads.expr)), ...core(p, mode, ident('q'), scale)];
         fns.push(fnDecl(name, params(p.dim), ret_, body, doc));
         continue;
       }
       // The node's own field, then one wrapper per modifier, then the frame.
       const coreName = `${p.fn}_core_${mode}`;
-      const coreLoads = loadFields(own, (f) => f.key);
+      const coreLoads = loadFields(own, (f) => paramLocal(p, f.key));
       fns.push(fnDecl(coreName, params(p.coreDim), ret_, [...coreLoads.stmts, ...core(p, mode, ident('p'))], `${label}: its own field`));
       let inner = coreName;
       p.modifiers.forEach((m, j) => {

@@ -17,6 +17,10 @@ import type { SceneNode } from '../scene/index.ts';
 const OPEN = '\u0001';
 const CLOSE = '\u0002';
 const PLACEHOLDER = /^\u0001(\d+)\u0002(.*)$/s;
+/** A parameter's placeholder: spelled as the parameter is named wherever that is free. */
+const PARAM_OPEN = '\u0003';
+const PARAM_CLOSE = '\u0004';
+const PARAM_PLACEHOLDER = /^\u0003(\d+)\u0004$/;
 /** Longest hint taken from a name, and longest id part. */
 const HINT_LENGTH = 20;
 const ID_LENGTH = 24;
@@ -40,14 +44,35 @@ const idPart = (id: string): string => safeStart(id.replace(/_+/g, '_').slice(0,
 
 export class NodeNames {
   private readonly nodes: SceneNode[] = [];
+  private readonly hints = new Map<number, string>();
   private readonly index = new Map<SceneNode, number>();
+  private readonly params: string[] = [];
+  private readonly paramIndex = new Map<string, number>();
   private resolved: ReadonlyMap<string, string> | null = null;
 
-  /** The node's placeholder: the base of its function names (append `_d`, `_shape`, ...). */
-  of(n: SceneNode): string {
+  /**
+   * The node's placeholder: the base of its function names (append `_d`,
+   * `_shape`, ...). `hint` replaces the node's name as the hint (a
+   * component's root is named after the component).
+   */
+  of(n: SceneNode, hint?: string): string {
     let i = this.index.get(n);
     if (i === undefined) { i = this.nodes.push(n) - 1; this.index.set(n, i); }
+    if (hint !== undefined) this.hints.set(i, hint);
     return `${OPEN}${i}${CLOSE}`;
+  }
+
+  /**
+   * A parameter's placeholder (`scope`: '' for the document's, a component's
+   * id for its own). Parameters are spelled first, as they are named (a
+   * parameter name is a letter, letters, digits and _), with `_2`, `_3` where
+   * that is taken or reserved, so that a person finds `width` in the code.
+   */
+  parameter(scope: string, name: string): string {
+    const key = `${scope}\n${name}`;
+    let i = this.paramIndex.get(key);
+    if (i === undefined) { i = this.params.push(name) - 1; this.paramIndex.set(key, i); }
+    return `${PARAM_OPEN}${i}${PARAM_CLOSE}`;
   }
 
   /** The placeholder of one of the node's constants (`radius`, `m0.radius`, `position`). */
@@ -60,9 +85,12 @@ export class NodeNames {
     const all = identifiersOf(m);
     const taken = new Set<string>();
     const byNode = new Map<number, Set<string>>();
+    const usedParams = new Set<number>();
     for (const name of all) {
       const hit = PLACEHOLDER.exec(name);
-      if (!hit) taken.add(name);
+      const param = PARAM_PLACEHOLDER.exec(name);
+      if (param) usedParams.add(Number(param[1]));
+      else if (!hit) taken.add(name);
       else {
         const i = Number(hit[1]);
         if (!byNode.has(i)) byNode.set(i, new Set());
@@ -70,9 +98,16 @@ export class NodeNames {
       }
     }
     const spelling = new Map<string, string>();
+    for (const i of [...usedParams].sort((a, b) => a - b)) {
+      const base = safeStart(this.params[i]!.replace(/_+$/, '') || 'param');
+      for (let k = 1; ; k++) {
+        const s = k === 1 ? base : `${base}_${k}`;
+        if (!taken.has(s) && !reservedInAnyTarget(s)) { taken.add(s); spelling.set(`${PARAM_OPEN}${i}${PARAM_CLOSE}`, s); break; }
+      }
+    }
     for (const [i, rests] of [...byNode].sort((a, b) => a[0] - b[0])) {
       const n = this.nodes[i]!;
-      const hint = nameHint(n.name, kindHint(n));
+      const hint = nameHint(this.hints.get(i) ?? n.name, kindHint(n));
       const id = idPart(n.id);
       for (let k = 1; ; k++) {
         const tag = k === 1 ? id : `${id}_${k}`;

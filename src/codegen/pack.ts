@@ -74,6 +74,7 @@ export class Bounds {
   /** A node's bounds in its own frame after positions 0..j of its checked modifier stack (-1: none). */
   afterModifier(n: SceneNode, j: number): Aabb | null {
     const op = getOp(n.kind);
+    if (op.category === 'instance') throw new Error('instances are expanded before bounds are taken (shownScene)');
     const ty = this.shapes.typeOf(n);
     let b = op.category === 'combiner' ? op.bounds(n.params, ty.children.map((c) => this.inParent(c))) : op.bounds(n.params);
     for (const m of ty.modifiers.slice(0, j + 1)) {
@@ -95,7 +96,7 @@ export class Bounds {
   upperSafe(n: SceneNode): boolean {
     const op = getOp(n.kind);
     const ty = this.shapes.typeOf(n);
-    if ((op.exactnessFor?.(n.params) ?? op.exactness) === 'approximate') return false;
+    if ((n.exactness ?? op.exactnessFor?.(n.params) ?? op.exactness) === 'approximate') return false;
     if (ty.modifiers.some((m) => getModifier(n.modifiers[m.index]!.kind).exactness === 'approximate')) return false;
     if (op.category !== 'combiner') return true;
     return (n.kind === 'union' || n.kind === 'smoothUnion') && ty.children.length > 0 && ty.children.every((c) => this.upperSafe(c));

@@ -34,8 +34,10 @@
  * distance query reads), its material (colour, pick id, finish: only the
  * sample path reads it), then its static members' records.
  */
-import { getModifier, getOp, type CombinerOp, type ModifierKind, type OpDecl, type ParamDecl, type ParamValues } from '../ops/index.ts';
-import { typecheckScene, type NodeTyping, type SceneDocument, type SceneNode, type SceneTyping } from '../scene/index.ts';
+import {
+  codeInputsOf, compileCode, getModifier, getOp, type CodeProgram, type CombinerOp, type ModifierKind, type OpDecl, type ParamDecl, type ParamValues, type PrimitiveOp,
+} from '../ops/index.ts';
+import { nodeParamDecls, typecheckScene, type NodeTyping, type SceneDocument, type SceneNode, type SceneTyping } from '../scene/index.ts';
 
 /** The values a modifier that `readsExtent` gets beside its parameters: its result's box. */
 export const EXTENT_KEYS = ['extentMin', 'extentMax'] as const;
@@ -95,6 +97,8 @@ export interface NodePlan {
   readonly sig: string;
   readonly op: OpDecl;
   readonly options: ParamValues;
+  /** A code node's checked program, else null. */
+  readonly code: CodeProgram | null;
   /** Dimension of the point the node's function takes (its output). */
   readonly dim: 2 | 3;
   /** Dimension of its own field, before modifiers. */
@@ -133,8 +137,22 @@ export interface ChildGroup {
   readonly positional: boolean;
 }
 
-/** A group evaluated as one fixed child: a positional one, or the only child with its signature. */
-export const isSingle = (g: ChildGroup): boolean => g.positional || g.members.length === 1;
+/**
+ * A group evaluated as one fixed child: a positional one, or the only child
+ * with its signature. Instances (expanded into unions that keep their
+ * `component`) always get a loop, so that adding a second builds nothing.
+ */
+export const isSingle = (g: ChildGroup): boolean => g.positional || (g.members.length === 1 && g.members[0]!.component === undefined);
+
+/** A code node's checked program (null for every other node, or a source that does not check: validation refuses those). */
+export function codeProgramOf(n: SceneNode): CodeProgram | null {
+  if (n.source === undefined) return null;
+  const r = compileCode(n.source, codeInputsOf(n.params));
+  return r.ok ? r.program : null;
+}
+
+/** The part of a signature a node's own code gives: its program's key. */
+const codeKey = (n: SceneNode): string => (n.source === undefined ? '' : `{code=${codeProgramOf(n)?.key ?? 'invalid'}}`);
 
 /** Signatures and groups of one document, computed once per document. */
 export class Shapes {
@@ -162,7 +180,7 @@ export class Shapes {
     // A group of several is marked (`*`): it has a loop that a lone child does not.
     const children = op.category === 'combiner'
       ? `[${this.childGroups(n).map((g) => (g.positional ? `@${g.sig}` : isSingle(g) ? g.sig : `${g.sig}*`)).join(',')}]` : '';
-    s = `${n.kind}${optionsKey(op.params, n.params)}${mods ? `<${mods}>` : ''}${children}`;
+    s = `${n.kind}${optionsKey(nodeParamDecls(n), n.params)}${codeKey(n)}${mods ? `<${mods}>` : ''}${children}`;
     this.sigs.set(n.id, s);
     return s;
   }
@@ -258,6 +276,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
   const build = (instances: readonly SceneNode[]): NodePlan => {
     const n0 = instances[0]!;
     const op = getOp(n0.kind);
+    if (op.category === 'instance') throw new Error('instances are expanded before a program is planned (shownScene)');
     const ty = shapes.typeOf(n0);
     const modifiers: ModifierPlan[] = ty.modifiers.map((m) => {
       const entry = n0.modifiers[m.index]!;
@@ -267,7 +286,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     const coreDim = dimOf(ty.core);
     const combiner = op.category === 'combiner';
     const framed = !combiner || modifiers.length > 0;
-    const foldScale = framed && !combiner && modifiers.length === 0;
+    const foldScale = framed && !combiner && modifiers.length === 0 && !(op as PrimitiveOp).documentParams;
     const rotates = framed && !(modifiers.length === 0 && !combiner && op.isotropic === true);
 
     // Groups: the same for every instance (they share a signature), members pooled.
@@ -299,7 +318,8 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
       if (!foldScale) items.push({ key: FRAME_SCALE, size: 1, scaled: false });
     }
     const scaleParams = foldScale || !framed;
-    for (const p of op.params) {
+    const decls = nodeParamDecls(n0);
+    for (const p of decls) {
       if (p.structural) continue;
       items.push({ key: p.name, size: p.type === 'vec3' ? 3 : 1, scaled: scaleParams && p.unit === 'length' });
     }
@@ -326,7 +346,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     });
 
     const key = JSON.stringify([
-      n0.kind, structuralOptions(op.params, n0.params), modifiers, dim, coreDim, framed, foldScale, rotates,
+      n0.kind, structuralOptions(decls, n0.params), codeKey(n0), modifiers, dim, coreDim, framed, foldScale, rotates,
       packed.fields.map((f) => [f.key, f.slot, f.comp, f.scaled]), material, grid,
       groups.map((g) => [g.member.key, g.mode, g.header, g.first, g.staticCount]),
     ]);
@@ -335,7 +355,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     const count = counters.get(n0.kind) ?? 0;
     counters.set(n0.kind, count + 1);
     const plan: NodePlan = {
-      key, fn: `${n0.kind}_${count}`, sig: shapes.sig(n0), op, options: structuralOptions(op.params, n0.params),
+      key, fn: `${n0.kind}_${count}`, sig: shapes.sig(n0), op, options: structuralOptions(decls, n0.params), code: codeProgramOf(n0),
       dim, coreDim, framed, foldScale, rotates, modifiers, fields: packed.fields, material, groups, grid, recordSlots: slot,
     };
     plans.set(key, plan);

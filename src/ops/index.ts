@@ -5,3 +5,7 @@ export { sampleStruct, sampleType } from './sample.ts';
 export { wgslHelper } from './helper.ts';
 export * from './handles.ts';
 export { extentOf, EXTENT_UNBOUNDED } from './modifiers/define.ts';
+export {
+  code, codeInputsOf, codeOutput, codeParamDecls, compileCode, DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, MAX_CODE_INPUTS, MAX_SOURCE_LENGTH,
+  type CodeInput, type CodeProgram, type CodeResult,
+} from './code.ts';

@@ -41,6 +41,8 @@ import { tetrahedron } from './primitives/tetrahedron.ts';
 import { dodecahedron } from './primitives/dodecahedron.ts';
 import { icosahedron } from './primitives/icosahedron.ts';
 import { gyroid } from './primitives/gyroid.ts';
+import { code } from './code.ts';
+import { instance } from './instance.ts';
 import { circle } from './shapes2d/circle.ts';
 import { rectangle } from './shapes2d/rectangle.ts';
 import { roundedRectangle } from './shapes2d/roundedRectangle.ts';
@@ -89,12 +91,12 @@ const declarations = {
   hexPrism, triPrism, capsule, verticalCapsule, cylinder, cappedCylinder, roundedCylinder, cappedCone,
   cappedConeSegment, solidAngle, cutSphere, cutHollowSphere, deathStar, roundCone, roundConeSegment,
   ellipsoid, vesicaSegment, rhombus, octahedron, pyramid, triangle, quad, tetrahedron, dodecahedron,
-  icosahedron, gyroid,
+  icosahedron, gyroid, code,
   circle, rectangle, roundedRectangle, equilateralTriangle, isoscelesTriangle, hexagon, regularPolygon, star,
   pie, arc, ring, vesica, roundedX, trapezoid, parallelogram, heart, cross,
   union, intersection, subtraction, xor, smoothUnion, smoothIntersection, smoothSubtraction, chamferUnion,
   chamferIntersection, chamferSubtraction, stairsUnion, stairsIntersection, stairsSubtraction, columnsUnion,
-  columnsIntersection, columnsSubtraction, morph,
+  columnsIntersection, columnsSubtraction, morph, instance,
 } as const;
 
 const modifierDeclarations = {
@@ -144,6 +146,7 @@ export const categoryLabels: Readonly<Record<OpCategory | 'modifier', string>> =
   primitive: 'Primitives',
   primitive2d: '2D shapes',
   combiner: 'Combiners',
+  instance: 'Components',
   modifier: 'Modifiers',
 };
 

@@ -4,6 +4,7 @@
  * CLI are all generated from these declarations.
  */
 import type { Expr, Requirement } from '../ast/index.ts';
+import type { CodeProgram } from './code.ts';
 
 /** Parameter values as stored in a document. */
 export type ParamValue = number | readonly number[] | string | boolean;
@@ -93,6 +94,14 @@ export interface EmitContext {
 export interface PrimitiveEmitContext extends EmitContext {
   /** The sample point in the node's local frame (vec3f, or vec2f for a 2D primitive). */
   readonly p: Expr;
+  /** A code node's checked source (ops/code.ts); absent for every other op. */
+  readonly code?: CodeProgram;
+}
+
+/** What a node carries for an op whose field comes from the document (a code node). */
+export interface NodeCode {
+  readonly source?: string;
+  readonly params: ParamValues;
 }
 
 /**
@@ -146,6 +155,26 @@ export interface PrimitiveOp extends OpBase {
    * Region pruning uses it; other unbounded fields are never pruned.
    */
   readonly linearField?: (params: ParamValues, p: readonly [number, number, number]) => number;
+  /** The field type a node gives where it depends on the node (a code node's source), not on the op alone. */
+  readonly outputOf?: (node: NodeCode) => FieldType;
+  /**
+   * Its parameters are named by the document (a code node's inputs), not
+   * declared here: codegen binds them to locals named `in_<name>`, so that no
+   * name can meet one of its own, and cannot fold a scale into them (it
+   * scales the point instead).
+   */
+  readonly documentParams?: true;
+}
+
+/**
+ * An instance of a component (scene/components.ts): a node that stands for
+ * the component's definition with its own values for the component's
+ * parameters. Codegen never sees one: instances are expanded first
+ * (`expandedScene`), or in exports called as the component's function.
+ */
+export interface InstanceOp extends OpBase {
+  readonly category: 'instance';
+  readonly signature: { readonly children: 'none'; readonly output: 'component' };
 }
 
 /**
@@ -221,6 +250,6 @@ export interface ModifierOp {
   readonly check?: (params: ParamValues) => string | null;
 }
 
-export type OpDecl = PrimitiveOp | CombinerOp;
+export type OpDecl = PrimitiveOp | CombinerOp | InstanceOp;
 export type AnyOpDecl = OpDecl | ModifierOp;
 export type OpCategory = OpDecl['category'];

@@ -9,6 +9,7 @@ import { addNode, type EditResult } from './edits.ts';
 import { findNode, findParent, nextNodeId } from './tree.ts';
 import { CURRENT_VERSION, FORMAT, identityTransform, type SceneDocument, type SceneNode } from './types.ts';
 import { formatErrors, validateDocument } from './validate.ts';
+import { nodeJson } from './documentJson.ts';
 
 export const CLIPBOARD_FORMAT = 'isoform-nodes';
 
@@ -19,7 +20,7 @@ export function copyNodes(doc: SceneDocument, ids: readonly string[]): string | 
     .filter((n): n is SceneNode => n !== null)
     .filter((n, _i, all) => !all.some((other) => other !== n && other.id !== n.id && findNode(other, n.id)));
   if (nodes.length === 0) return null;
-  return JSON.stringify({ format: CLIPBOARD_FORMAT, version: CURRENT_VERSION, nodes });
+  return JSON.stringify({ format: CLIPBOARD_FORMAT, version: CURRENT_VERSION, nodes: nodes.map(nodeJson) });
 }
 
 export type ParsedClipboard = { readonly ok: true; readonly nodes: readonly SceneNode[] } | { readonly ok: false; readonly error: string };

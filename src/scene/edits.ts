@@ -3,8 +3,9 @@
  * input and returns either the new document or a message saying what is
  * wrong; the old document is never modified and is kept on failure.
  */
-import { defaultParams, findParam, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
+import { DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, defaultParams, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
 import { checkParamValue, rangeProblem } from './paramCheck.ts';
+import { nodeParamDecls, reconcileExprs } from './numberFields.ts';
 import { nameProblem } from './limits.ts';
 import { findNode, findParent, mapNode, nextNodeId } from './tree.ts';
 import { identityTransform, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
@@ -16,19 +17,25 @@ export type EditResult =
 
 export const fail = (error: string): EditResult => ({ ok: false, error });
 
+/**
+ * Applies `f` to one node. A number the edit changed without touching its
+ * expression loses the expression (typing a number over `=width/2` makes it
+ * a number again): `reconcileExprs`.
+ */
 export function withNode(doc: SceneDocument, id: string, f: (n: SceneNode) => SceneNode | string): EditResult {
   const node = findNode(doc.root, id);
   if (!node) return fail(`no node with id "${id}"`);
   const next = f(node);
   if (typeof next === 'string') return fail(next);
   if (next === node) return { ok: true, doc };
-  return { ok: true, doc: { ...doc, root: mapNode(doc.root, id, () => next) } };
+  const reconciled = reconcileExprs(node, next);
+  return { ok: true, doc: { ...doc, root: mapNode(doc.root, id, () => reconciled) } };
 }
 
 /** Sets one parameter of a node. */
 export function setParam(doc: SceneDocument, id: string, name: string, value: ParamValue): EditResult {
   return withNode(doc, id, (n) => {
-    const decl = findParam(getOp(n.kind), name);
+    const decl = nodeParamDecls(n).find((d) => d.name === name);
     if (!decl) return `${n.kind} has no parameter "${name}"`;
     const problem = checkParamValue(decl, value);
     if (problem) return `${decl.label}: ${problem}`;
@@ -128,7 +135,10 @@ export function changeKind(doc: SceneDocument, id: string, kind: string): EditRe
   });
 }
 
-/** Makes a new node of a kind with default parameters (not yet in any document). */
+/**
+ * Makes a new node of a kind with default parameters (not yet in any
+ * document); a code node starts with a source that draws a sphere.
+ */
 export function makeNode(doc: SceneDocument, kind: OpKind, name?: string, transform: Transform = identityTransform): SceneNode {
   const op = getOp(kind);
   return {
@@ -136,10 +146,11 @@ export function makeNode(doc: SceneDocument, kind: OpKind, name?: string, transf
     kind,
     name: name ?? op.label,
     transform,
-    material: { color: op.category === 'combiner' ? [1, 1, 1] : [0.8, 0.55, 0.35] },
-    params: defaultParams(op),
+    material: { color: op.category === 'primitive' || op.category === 'primitive2d' ? [0.8, 0.55, 0.35] : [1, 1, 1] },
+    params: kind === 'code' ? { ...DEFAULT_CODE_PARAMS } : defaultParams(op),
     modifiers: [],
     children: [],
+    ...(kind === 'code' ? { source: DEFAULT_CODE_SOURCE } : {}),
   };
 }
 

@@ -48,3 +48,16 @@ export function repairName(name: string): string {
 export function numberRange(min?: number, max?: number): readonly [number, number] {
   return [Math.max(min ?? -NUMBER_LIMIT, -NUMBER_LIMIT), Math.min(max ?? NUMBER_LIMIT, NUMBER_LIMIT)];
 }
+
+/** Most parameters in one table (the document's, or a component's). Version 6. */
+export const MAX_PARAMETERS = 256;
+/** Most components a document defines. */
+export const MAX_COMPONENTS = 256;
+/** Deepest chain of components inside components (an instance in a component is one level). */
+export const MAX_COMPONENT_DEPTH = 8;
+/** Most instances drawn, counting those inside components once per use. */
+export const MAX_INSTANCES = 4096;
+/** Most nodes drawn once instances are expanded. */
+export const MAX_EXPANDED_NODES = 65_536;
+export { MAX_EXPRESSION_DEPTH, MAX_EXPRESSION_LENGTH } from './expression.ts';
+export { MAX_SOURCE_LENGTH, MAX_CODE_INPUTS } from '../ops/index.ts';

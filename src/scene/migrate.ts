@@ -27,6 +27,9 @@ const steps: MigrationSteps = {
   // Version 5 says what names and numbers may be (limits.ts): names printable and at most 200
   // characters, ids at most 64, numbers within ±1e6. An older file that breaks this is repaired.
   4: (doc, note) => repairLimits(doc, note),
+  // Version 6 added parameters, expressions in number fields, components and instances, and code
+  // nodes; a version-5 file has none of them, so it reads as it is.
+  5: (doc) => doc,
 };
 
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);

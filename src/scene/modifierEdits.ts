@@ -51,7 +51,7 @@ export function setModifierParam(doc: SceneDocument, id: string, index: number, 
     const problem = checkParamValue(decl, value);
     if (problem) return `${mod.label} ${decl.label}: ${problem}`;
     const modifiers = [...n.modifiers];
-    modifiers[index] = Object.freeze({ kind: m.kind, params: Object.freeze({ ...m.params, [name]: Array.isArray(value) ? Object.freeze([...value]) : value }) });
+    modifiers[index] = Object.freeze({ ...m, params: Object.freeze({ ...m.params, [name]: Array.isArray(value) ? Object.freeze([...value]) : value }) });
     return { ...n, modifiers };
   });
 }

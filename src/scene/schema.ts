@@ -7,7 +7,9 @@
  */
 import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../ops/index.ts';
 import { CURRENT_VERSION, ENVIRONMENTS, FORMAT } from './types.ts';
-import { FORBIDDEN_NAME_CHARS, MAX_ID_LENGTH, MAX_NAME_LENGTH, numberRange } from './limits.ts';
+import {
+  FORBIDDEN_NAME_CHARS, MAX_COMPONENTS, MAX_EXPRESSION_LENGTH, MAX_ID_LENGTH, MAX_NAME_LENGTH, MAX_PARAMETERS, MAX_SOURCE_LENGTH, numberRange,
+} from './limits.ts';
 
 type Schema = Record<string, unknown>;
 /** A number: its declared range, always within ±NUMBER_LIMIT. */
@@ -16,12 +18,15 @@ const num = (min?: number, max?: number): Schema => {
   return { type: 'number', minimum: lo, maximum: hi };
 };
 const vec3 = (min?: number, max?: number): Schema => ({ type: 'array', items: num(min, max), minItems: 3, maxItems: 3 });
+/** A number, or (version 6) an expression over the parameters in scope that gives one in the same range. */
+const numOrExpr = (min?: number, max?: number): Schema => ({ anyOf: [num(min, max), { $ref: '#/$defs/expr' }] });
+const vec3OrExpr = (min?: number, max?: number): Schema => ({ type: 'array', items: numOrExpr(min, max), minItems: 3, maxItems: 3 });
 
 function paramSchema(p: ParamDecl): Schema {
   const described = { description: `${p.label}: ${p.help}` };
   switch (p.type) {
-    case 'float': return { ...num(p.min, p.max), ...described };
-    case 'vec3': return { ...vec3(p.min, p.max), ...described };
+    case 'float': return { ...numOrExpr(p.min, p.max), ...described };
+    case 'vec3': return { ...vec3OrExpr(p.min, p.max), ...described };
     case 'int': return { type: 'integer', minimum: numberRange(p.min, p.max)[0], maximum: numberRange(p.min, p.max)[1], ...described };
     case 'enum': return { enum: p.options.map((o) => o.value), ...described };
     case 'bool': return { type: 'boolean', ...described };
@@ -40,6 +45,8 @@ export function sceneSchema(): Schema {
   const nodes = all.filter((o) => o.category !== 'modifier');
   const mods = all.filter((o) => o.category === 'modifier');
   const leafKinds = nodes.filter((o) => o.category !== 'combiner').map((o) => o.kind);
+  const declared = nodes.filter((o) => o.kind !== 'code' && o.kind !== 'instance');
+  const parameterName = '^[A-Za-z][A-Za-z0-9_]{0,63}$';
   return {
     $schema: 'https://json-schema.org/draft/2020-12/schema',
     $id: 'https://isoform.app/scene.schema.json',
@@ -52,6 +59,19 @@ export function sceneSchema(): Schema {
       format: { const: FORMAT },
       version: { const: CURRENT_VERSION },
       root: { $ref: '#/$defs/node' },
+      parameters: { $ref: '#/$defs/parameters' },
+      components: {
+        type: 'array', maxItems: MAX_COMPONENTS, description: 'Reusable sub-scenes; an instance node names one by id.',
+        items: {
+          type: 'object', additionalProperties: false, required: ['id', 'name', 'root'],
+          properties: {
+            id: { type: 'string', pattern: '^[A-Za-z][A-Za-z0-9_]*$', maxLength: MAX_ID_LENGTH },
+            name: { type: 'string', maxLength: MAX_NAME_LENGTH },
+            parameters: { $ref: '#/$defs/parameters' },
+            root: { $ref: '#/$defs/node' },
+          },
+        },
+      },
       camera: {
         type: 'object', additionalProperties: false, required: ['position', 'target', 'fov'],
         properties: { position: vec3(), target: vec3(), fov: num(1, 170), projection: { enum: ['perspective', 'orthographic'] } },
@@ -68,6 +88,17 @@ export function sceneSchema(): Schema {
       },
     },
     $defs: {
+      expr: {
+        type: 'object', additionalProperties: false, required: ['expr'],
+        properties: { expr: { type: 'string', maxLength: MAX_EXPRESSION_LENGTH, description: 'Arithmetic over the parameters in scope (docs/parameters.md).' } },
+      },
+      parameters: {
+        type: 'object', maxProperties: MAX_PARAMETERS, propertyNames: { pattern: parameterName },
+        additionalProperties: {
+          type: 'object', additionalProperties: false, required: ['value'],
+          properties: { value: numOrExpr(), min: num(), max: num(), step: { type: 'number', exclusiveMinimum: 0 } },
+        },
+      },
       node: {
         type: 'object',
         additionalProperties: false,
@@ -81,20 +112,34 @@ export function sceneSchema(): Schema {
           },
           transform: {
             type: 'object', additionalProperties: false, required: ['position', 'rotation', 'scale'],
-            properties: { position: vec3(), rotation: vec3(), scale: num(1e-4, 1e4) },
+            properties: { position: vec3OrExpr(), rotation: vec3OrExpr(), scale: numOrExpr(1e-4, 1e4) },
           },
           material: {
             type: 'object', additionalProperties: false, required: ['color'],
-            properties: { color: vec3(0, 1), roughness: num(0, 1), metalness: num(0, 1) },
+            properties: { color: vec3OrExpr(0, 1), roughness: numOrExpr(0, 1), metalness: numOrExpr(0, 1) },
           },
+          component: { type: 'string', description: 'An instance: the id of the component it stands for.' },
+          source: { type: 'string', maxLength: MAX_SOURCE_LENGTH, description: 'A code node: fn sdf(p: vec3f) -> f32 in the WGSL subset of docs/parameters.md.' },
+          exactness: { enum: ['exact', 'bound', 'approximate'], description: 'A code node: what its author declares its field to be (absent: approximate).' },
           params: { type: 'object' },
           modifiers: { type: 'array', items: { $ref: '#/$defs/modifier' } },
           children: { type: 'array', items: { $ref: '#/$defs/node' } },
           hidden: { type: 'boolean', description: 'Left out of the picture and of exports, with its subtree (absent: shown).' },
         },
         allOf: [
-          ...nodes.map((op) => ({ if: { properties: { kind: { const: op.kind } } }, then: { properties: { params: paramsOf(op) } } })),
+          ...declared.map((op) => ({ if: { properties: { kind: { const: op.kind } } }, then: { properties: { params: paramsOf(op) } } })),
           { if: { properties: { kind: { enum: leafKinds } } }, then: { properties: { children: { maxItems: 0 } } } },
+          {
+            if: { properties: { kind: { const: 'code' } } },
+            then: {
+              required: ['source'],
+              properties: { params: { type: 'object', propertyNames: { pattern: parameterName }, additionalProperties: { anyOf: [numOrExpr(), vec3OrExpr()] } } },
+            },
+          },
+          {
+            if: { properties: { kind: { const: 'instance' } } },
+            then: { required: ['component'], properties: { params: { type: 'object', propertyNames: { pattern: parameterName }, additionalProperties: numOrExpr() } } },
+          },
         ],
       },
       modifier: {

@@ -6,6 +6,7 @@
 import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
 import { formatErrors, parseDocument } from './validate.ts';
 import type { SceneDocument } from './types.ts';
+import { documentJson } from './documentJson.ts';
 
 export const SHARE_PREFIX = '#scene=';
 /** The longest fragment a share link may have. */
@@ -27,7 +28,7 @@ export type ShareResult = { readonly ok: true; readonly fragment: string } | { r
 
 /** The `#scene=...` fragment for a document, or why there is none. */
 export function shareFragment(doc: SceneDocument): ShareResult {
-  const fragment = SHARE_PREFIX + toBase64Url(deflateSync(strToU8(JSON.stringify(doc)), { level: 9 }));
+  const fragment = SHARE_PREFIX + toBase64Url(deflateSync(strToU8(JSON.stringify(documentJson(doc))), { level: 9 }));
   if (fragment.length > MAX_LINK_CHARS) {
     return { ok: false, error: `This scene is too large for a link (${fragment.length.toLocaleString('en')} characters; links hold ${MAX_LINK_CHARS.toLocaleString('en')}): save it as a file instead` };
   }

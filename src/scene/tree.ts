@@ -1,5 +1,6 @@
 /** Tree helpers for immutable scene nodes. */
-import type { SceneDocument, SceneNode } from './types.ts';
+import { expandedScene } from './components.ts';
+import { componentsOf, type SceneDocument, type SceneNode } from './types.ts';
 
 export function findNode(root: SceneNode, id: string): SceneNode | null {
   if (root.id === id) return root;
@@ -37,13 +38,15 @@ export function walk(root: SceneNode, visit: (n: SceneNode, depth: number) => vo
   for (const c of root.children) walk(c, visit, depth + 1);
 }
 
-/** A fresh id: "n" followed by one more than the largest numeric suffix in use. */
-export function nextNodeId(doc: SceneDocument): string {
+/** A fresh id: "n" followed by one more than the largest numeric suffix in use (in the tree and every component). */
+export function nextNodeId(doc: Pick<SceneDocument, 'root' | 'components'>): string {
   let max = 0;
-  walk(doc.root, (n) => {
+  const visit = (n: SceneNode) => {
     const m = /^n(\d+)$/.exec(n.id);
     if (m) max = Math.max(max, Number(m[1]));
-  });
+  };
+  walk(doc.root, visit);
+  for (const c of componentsOf(doc)) walk(c.root, visit);
   return `n${max + 1}`;
 }
 
@@ -72,17 +75,42 @@ function withoutHidden(n: SceneNode): SceneNode {
 const shownCache = new WeakMap<SceneDocument, SceneDocument>();
 
 /**
- * What is drawn, picked and exported: the document without its hidden nodes
- * (the root is always shown). The same document when nothing is hidden, and
- * one object per document, so codegen can call it freely.
+ * What is drawn, picked and meshed: the document with its instances
+ * expanded (components.ts) and without its hidden nodes (the root is always
+ * shown). The same document when it has neither, and one object per
+ * document, so codegen can call it freely.
  */
 export function shownScene(doc: SceneDocument): SceneDocument {
   const cached = shownCache.get(doc);
   if (cached) return cached;
-  const root = withoutHidden(doc.root);
-  const shown = root === doc.root ? doc : { ...doc, root };
+  const expanded = expandedScene(doc);
+  const root = withoutHidden(expanded.root);
+  const shown = root === expanded.root ? expanded : { ...expanded, root };
   shownCache.set(doc, shown);
   return shown;
+}
+
+const visibleCache = new WeakMap<SceneDocument, SceneDocument>();
+
+/**
+ * What is exported: the document without its hidden nodes, in its tree and
+ * in every component, with its instances kept (an export calls a component's
+ * function once per instance).
+ */
+export function visibleScene(doc: SceneDocument): SceneDocument {
+  const cached = visibleCache.get(doc);
+  if (cached) return cached;
+  const root = withoutHidden(doc.root);
+  let changed = root !== doc.root;
+  const components = componentsOf(doc).map((c) => {
+    const r = withoutHidden(c.root);
+    if (r === c.root) return c;
+    changed = true;
+    return { ...c, root: r };
+  });
+  const visible = changed ? { ...doc, root, ...(doc.components ? { components } : {}) } : doc;
+  visibleCache.set(doc, visible);
+  return visible;
 }
 
 /**

@@ -47,8 +47,12 @@ function coreTypeFor(node: SceneNode, expected: FieldType): FieldType {
   return first ? getModifier(first.kind).signature.input[0]! : expected;
 }
 
-/** Types every node of the document (structure only: no runtime values are read). */
-export function typecheckScene(doc: Pick<SceneDocument, 'root'>): SceneTyping {
+/**
+ * Types every node of the document (structure only: no runtime values are
+ * read). An instance gives its component's field: the component's nodes are
+ * typed too (their ids are the document's own), once per use.
+ */
+export function typecheckScene(doc: Pick<SceneDocument, 'root' | 'components'>): SceneTyping {
   const nodes = new Map<string, NodeTyping>();
   const diagnostics: Diagnostic[] = [];
   const say = (n: SceneNode, message: string, severity: Diagnostic['severity'] = 'error') =>
@@ -71,8 +75,16 @@ export function typecheckScene(doc: Pick<SceneDocument, 'root'>): SceneTyping {
       else if (children.length < op.signature.minChildren) {
         say(n, `${op.label} needs ${op.signature.minChildren} children; with ${children.length} it shows only the first`, 'warning');
       }
+    } else if (op.category === 'instance') {
+      const c = (doc.components ?? []).find((x) => x.id === n.component);
+      core = coreTypeFor(n, expected);
+      if (!c) say(n, `names the component "${n.component ?? ''}", which this document does not define`);
+      else {
+        const t = visit(c.root, core);
+        if (!t.included) core = t.output;
+      }
     } else {
-      core = op.signature.output;
+      core = op.outputOf?.(n) ?? op.signature.output;
     }
     let current = core;
     const applied: { index: number; input: FieldType; output: FieldType }[] = [];

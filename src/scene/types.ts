@@ -1,13 +1,24 @@
 /**
- * The scene document, format "isoform-scene" version 5 (docs/scene-format.md).
+ * The scene document, format "isoform-scene" version 6 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
+ *
+ * Numbers are always the values shown. A field written as an expression in
+ * the file (`{ "expr": "width / 2" }`) holds its current value here, and the
+ * expression's text in the `exprs` of the node, modifier or parameter it
+ * belongs to, keyed by its path there (`params.radius`,
+ * `transform.position[1]`, `material.color[0]`); `evaluate.ts` recomputes
+ * the values whenever a parameter changes, and `documentJson` writes the
+ * expressions back in place.
  */
-import type { ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
+import type { Exactness, ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
 
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 5;
+export const CURRENT_VERSION = 6;
+
+/** Expression texts by the path of the number they give, relative to their owner (version 6). */
+export type Exprs = Readonly<Record<string, string>>;
 
 export interface Transform {
   readonly position: Vec3;
@@ -41,6 +52,8 @@ export function finishOf(m: Material): readonly [number, number] {
 export interface ModifierEntry {
   readonly kind: ModifierKind;
   readonly params: ParamValues;
+  /** Parameters given by expressions (`params.k`), their values in `params`. */
+  readonly exprs?: Exprs;
 }
 
 export interface SceneNode {
@@ -57,6 +70,41 @@ export interface SceneNode {
    * (format version 2). Absent means shown; only `true` is ever written.
    */
   readonly hidden?: true;
+  /** Numbers of this node given by expressions (version 6), by path: `params.radius`, `transform.scale`. */
+  readonly exprs?: Exprs;
+  /** An `instance` node: the id of the component it stands for (version 6). */
+  readonly component?: string;
+  /** A `code` node: its source, in the WGSL subset of docs/parameters.md (version 6). */
+  readonly source?: string;
+  /** A `code` node: how far its field is from a distance, as its author declares; absent means approximate. */
+  readonly exactness?: Exactness;
+}
+
+/**
+ * A named number (version 6): its `value`, or an expression over the
+ * parameters declared with it (`expr`, with `value` its current result),
+ * and the range and step a slider takes.
+ */
+export interface Parameter {
+  readonly value: number;
+  readonly expr?: string;
+  readonly min?: number;
+  readonly max?: number;
+  readonly step?: number;
+}
+
+export type Parameters = Readonly<Record<string, Parameter>>;
+
+/**
+ * A reusable sub-scene (version 6): a root node whose numbers may be
+ * expressions of the component's own parameters. An `instance` node names
+ * it and sets its parameters; every instance draws the same definition.
+ */
+export interface Component {
+  readonly id: string;
+  readonly name: string;
+  readonly parameters: Parameters;
+  readonly root: SceneNode;
 }
 
 export interface CameraState {
@@ -114,7 +162,16 @@ export interface SceneDocument {
   readonly root: SceneNode;
   readonly camera: CameraState;
   readonly render: RenderSettings;
+  /** The document's parameters, in the order they are listed (version 6; absent: none). */
+  readonly parameters?: Parameters;
+  /** Components the document defines (version 6; absent: none). */
+  readonly components?: readonly Component[];
 }
+
+const noParameters: Parameters = Object.freeze({});
+const noComponents: readonly Component[] = Object.freeze([]);
+export const parametersOf = (doc: Pick<SceneDocument, 'parameters'>): Parameters => doc.parameters ?? noParameters;
+export const componentsOf = (doc: Pick<SceneDocument, 'components'>): readonly Component[] => doc.components ?? noComponents;
 
 export const identityTransform: Transform = Object.freeze({
   position: [0, 0, 0] as Vec3, rotation: [0, 0, 0] as Vec3, scale: 1,

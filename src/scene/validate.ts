@@ -3,203 +3,27 @@
  * (`root.children[1].params.radius`) and the reason. A valid result is a
  * fresh, frozen document; the input is never modified.
  */
-import { defaultParams, findParam, getModifier, getOp, isModifierKind, isOpKind, modifierKinds, opKinds } from '../ops/index.ts';
-import type { ParamDecl, ParamValue } from '../ops/index.ts';
+import { Checker, keyPath, quote, type ValidationError } from './checker.ts';
+import { expansionProblems } from './components.ts';
+import { MAX_COMPONENTS, MAX_ID_LENGTH, nameProblem } from './limits.ts';
 import { migrate } from './migrate.ts';
-import { checkParamValue, describe, isFiniteNumber, rangeProblem } from './paramCheck.ts';
-import { MAX_ID_LENGTH, nameProblem } from './limits.ts';
+import { describe } from './paramCheck.ts';
+import { emptyScope, evaluateParameters, parameterNameProblem } from './parameters.ts';
+import { checkNode } from './validateNode.ts';
+import { documentJson } from './documentJson.ts';
 import {
   CURRENT_VERSION, ENVIRONMENTS, FORMAT, defaultCamera, defaultRender,
-  type CameraState, type Material, type ModifierEntry, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3,
+  type CameraState, type Component, type Parameter, type Parameters, type RenderSettings, type SceneDocument,
 } from './types.ts';
 
-export interface ValidationError {
-  readonly path: string;
-  readonly message: string;
-}
+export type { ValidationError } from './checker.ts';
+export { keyPath, quote } from './checker.ts';
+export { MAX_DEPTH } from './validateNode.ts';
 
 export type ValidationResult =
   /** `notices`: what migrating an older file changed beyond its version (names cleaned, numbers clamped). */
   | { readonly ok: true; readonly doc: SceneDocument; readonly notices: readonly string[] }
   | { readonly ok: false; readonly errors: readonly ValidationError[] };
-
-/** Longest node chain accepted; deeper trees would overflow the shader compiler anyway. */
-export const MAX_DEPTH = 64;
-
-/**
- * Text from the document as it appears in a message: JSON-quoted (so control
- * characters show as escapes, never reach a terminal raw) and shortened.
- */
-export const quote = (s: string): string => JSON.stringify(s.length > 40 ? `${s.slice(0, 40)}...` : s);
-
-/** A path step for a key: `.key` where it is a plain word, `["..."]` otherwise. */
-export const keyPath = (path: string, key: string): string => (/^[A-Za-z_][A-Za-z0-9_]{0,63}$/.test(key) ? `${path}.${key}` : `${path}[${quote(key)}]`);
-
-class Checker {
-  readonly errors: ValidationError[] = [];
-  readonly ids = new Map<string, string>();
-
-  fail(path: string, message: string): void {
-    this.errors.push({ path, message });
-  }
-
-  object(v: unknown, path: string): Record<string, unknown> | null {
-    if (typeof v !== 'object' || v === null || Array.isArray(v)) {
-      this.fail(path, `must be an object, got ${describe(v)}`);
-      return null;
-    }
-    return v as Record<string, unknown>;
-  }
-
-  number(v: unknown, path: string, min?: number, max?: number): number | null {
-    if (!isFiniteNumber(v)) {
-      this.fail(path, `must be a finite number, got ${describe(v)}`);
-      return null;
-    }
-    const problem = rangeProblem(v, min, max);
-    if (problem === null) return v;
-    this.fail(path, problem);
-    return null;
-  }
-
-  vec3(v: unknown, path: string, min?: number, max?: number): Vec3 | null {
-    if (!Array.isArray(v) || v.length !== 3) {
-      this.fail(path, `must be an array of 3 numbers, got ${describe(v)}`);
-      return null;
-    }
-    const out = v.map((c, i) => this.number(c, `${path}[${i}]`, min, max));
-    return out.every((c) => c !== null) ? (Object.freeze(out) as unknown as Vec3) : null;
-  }
-
-  string(v: unknown, path: string): string | null {
-    if (typeof v !== 'string') {
-      this.fail(path, `must be a string, got ${describe(v)}`);
-      return null;
-    }
-    return v;
-  }
-
-  unknownKeys(o: Record<string, unknown>, allowed: readonly string[], path: string): void {
-    for (const k of Object.keys(o)) if (!allowed.includes(k)) this.fail(keyPath(path, k), 'is not a known field');
-  }
-}
-
-function checkTransform(c: Checker, v: unknown, path: string): Transform | null {
-  const o = c.object(v, path);
-  if (!o) return null;
-  c.unknownKeys(o, ['position', 'rotation', 'scale'], path);
-  const position = c.vec3(o.position, `${path}.position`);
-  const rotation = c.vec3(o.rotation, `${path}.rotation`);
-  const scale = c.number(o.scale, `${path}.scale`, 1e-4, 1e4);
-  if (!position || !rotation || scale === null) return null;
-  return Object.freeze({ position, rotation, scale });
-}
-
-function checkMaterial(c: Checker, v: unknown, path: string): Material | null {
-  const o = c.object(v, path);
-  if (!o) return null;
-  c.unknownKeys(o, ['color', 'roughness', 'metalness'], path);
-  const color = c.vec3(o.color, `${path}.color`, 0, 1);
-  const roughness = o.roughness === undefined ? undefined : c.number(o.roughness, `${path}.roughness`, 0, 1);
-  const metalness = o.metalness === undefined ? undefined : c.number(o.metalness, `${path}.metalness`, 0, 1);
-  if (!color || roughness === null || metalness === null) return null;
-  return Object.freeze({
-    color, ...(roughness === undefined ? {} : { roughness }), ...(metalness === undefined ? {} : { metalness }),
-  });
-}
-
-const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children', 'hidden'];
-
-function checkNode(c: Checker, v: unknown, path: string, depth: number): SceneNode | null {
-  const o = c.object(v, path);
-  if (!o) return null;
-  if (depth > MAX_DEPTH) {
-    c.fail(path, `the tree is deeper than ${MAX_DEPTH} levels`);
-    return null;
-  }
-  c.unknownKeys(o, nodeFields, path);
-  const id = c.string(o.id, `${path}.id`);
-  if (id !== null) {
-    if (!/^[A-Za-z][A-Za-z0-9_]*$/.test(id)) c.fail(`${path}.id`, `${quote(id)} must start with a letter and use only letters, digits and _`);
-    else if (id.length > MAX_ID_LENGTH) c.fail(`${path}.id`, `is ${id.length} characters long; an id holds at most ${MAX_ID_LENGTH}`);
-    const other = c.ids.get(id);
-    if (other) c.fail(`${path}.id`, `${quote(id)} is already used by ${other}`);
-    else c.ids.set(id, path);
-  }
-  const kind = c.string(o.kind, `${path}.kind`);
-  if (kind !== null && !isOpKind(kind)) {
-    c.fail(`${path}.kind`, `unknown op kind ${quote(kind)} (known: ${opKinds.join(', ')})`);
-  }
-  let name = c.string(o.name, `${path}.name`);
-  const badName = name === null ? null : nameProblem(name);
-  if (badName) {
-    c.fail(`${path}.name`, badName);
-    name = null;
-  }
-  if (o.hidden !== undefined && typeof o.hidden !== 'boolean') c.fail(`${path}.hidden`, `must be true or false, got ${describe(o.hidden)}`);
-  const transform = checkTransform(c, o.transform, `${path}.transform`);
-  const material = checkMaterial(c, o.material, `${path}.material`);
-
-  let params: Record<string, ParamValue> | null = null;
-  if (kind !== null && isOpKind(kind)) params = checkParams(c, o.params, getOp(kind).params, `${path}.params`, kind);
-
-  const modifiers: ModifierEntry[] = [];
-  if (!Array.isArray(o.modifiers)) c.fail(`${path}.modifiers`, `must be an array, got ${describe(o.modifiers)}`);
-  else o.modifiers.forEach((m, i) => {
-    const mpath = `${path}.modifiers[${i}]`;
-    const mo = c.object(m, mpath);
-    if (!mo) return;
-    c.unknownKeys(mo, ['kind', 'params'], mpath);
-    const mkind = c.string(mo.kind, `${mpath}.kind`);
-    if (mkind === null) return;
-    if (!isModifierKind(mkind)) {
-      c.fail(`${mpath}.kind`, `unknown modifier kind ${quote(mkind)} (known: ${modifierKinds.join(', ')})`);
-      return;
-    }
-    const mparams = checkParams(c, mo.params ?? {}, getModifier(mkind).params, `${mpath}.params`, mkind);
-    if (mparams) modifiers.push(Object.freeze({ kind: mkind, params: Object.freeze(mparams) }));
-  });
-
-  const children: SceneNode[] = [];
-  if (!Array.isArray(o.children)) c.fail(`${path}.children`, `must be an array, got ${describe(o.children)}`);
-  else {
-    if (kind !== null && isOpKind(kind) && getOp(kind).category !== 'combiner' && o.children.length > 0) {
-      c.fail(`${path}.children`, `a ${kind} is a primitive and cannot have children`);
-    }
-    o.children.forEach((child, i) => {
-      const n = checkNode(c, child, `${path}.children[${i}]`, depth + 1);
-      if (n) children.push(n);
-    });
-  }
-
-  if (id === null || kind === null || !isOpKind(kind) || name === null || !transform || !material || !params) return null;
-  return Object.freeze({
-    id, kind, name, transform, material, params: Object.freeze(params),
-    modifiers: Object.freeze(modifiers), children: Object.freeze(children),
-    ...(o.hidden === true ? { hidden: true as const } : {}),
-  });
-}
-
-/** Checks a params object against declarations; missing parameters take their defaults. */
-function checkParams(
-  c: Checker, v: unknown, decls: readonly ParamDecl[], path: string, kind: string,
-): Record<string, ParamValue> | null {
-  const p = c.object(v, path);
-  if (!p) return null;
-  // Missing parameters take their defaults, so documents stay readable when ops gain parameters.
-  const params = defaultParams({ params: decls });
-  for (const [pname, pvalue] of Object.entries(p)) {
-    const decl = findParam({ params: decls }, pname);
-    if (!decl) {
-      c.fail(keyPath(path, pname), `is not a parameter of ${kind} (it has: ${decls.map((x) => x.name).join(', ') || 'none'})`);
-      continue;
-    }
-    const problem = checkParamValue(decl, pvalue);
-    if (problem) c.fail(`${path}.${pname}`, problem);
-    else params[pname] = Array.isArray(pvalue) ? Object.freeze([...pvalue]) : (pvalue as ParamValue);
-  }
-  return params;
-}
 
 function checkCamera(c: Checker, v: unknown, path: string): CameraState | null {
   if (v === undefined) return defaultCamera;
@@ -294,12 +118,89 @@ export function validateDocument(input: unknown): ValidationResult {
   } catch (e) {
     return { ok: false, errors: [{ path: 'version', message: `this version-${version} file could not be brought up to version ${CURRENT_VERSION}: ${(e as Error).message}` }] };
   }
-  c.unknownKeys(migrated, ['format', 'version', 'root', 'camera', 'render'], '$');
-  const root = checkNode(c, migrated.root, 'root', 0);
+  c.unknownKeys(migrated, ['format', 'version', 'root', 'camera', 'render', 'parameters', 'components'], '$');
+  const parameters = migrated.parameters === undefined ? undefined : checkParameters(c, migrated.parameters, 'parameters');
+  const scope = parameters ? evaluateParameters(parameters, 'parameters') : { table: undefined, scope: emptyScope(), errors: [] };
+  c.errors.push(...scope.errors);
+  const components = migrated.components === undefined ? undefined : checkComponents(c, migrated.components);
+  const root = checkNode(c, migrated.root, 'root', 0, { scope: scope.scope });
   const camera = checkCamera(c, migrated.camera, 'camera');
   const render = checkRender(c, migrated.render, 'render');
-  if (c.errors.length > 0 || !root || !camera || !render) return { ok: false, errors: c.errors };
-  return { ok: true, doc: Object.freeze({ format: FORMAT, version: CURRENT_VERSION, root, camera, render }), notices };
+  if (c.errors.length > 0 || !root || !camera || !render || components === null || parameters === null) return { ok: false, errors: c.errors };
+  const doc: SceneDocument = Object.freeze({
+    format: FORMAT, version: CURRENT_VERSION, root, camera, render,
+    ...(parameters && Object.keys(parameters).length > 0 ? { parameters: scope.table! } : {}),
+    ...(components && components.length > 0 ? { components } : {}),
+  });
+  // Instances against their components: known, no cycles, values in range and the definitions valid with them.
+  const problems = expansionProblems(doc);
+  if (problems.length > 0) return { ok: false, errors: problems };
+  return { ok: true, doc, notices };
+}
+
+/** A parameter table as written: names, values (numbers or expressions), ranges and steps. */
+function checkParameters(c: Checker, v: unknown, path: string): Parameters | null {
+  const o = c.object(v, path);
+  if (!o) return null;
+  const out: Record<string, Parameter> = {};
+  let ok = true;
+  for (const [name, raw] of Object.entries(o)) {
+    const at = keyPath(path, name);
+    const bad = parameterNameProblem(name);
+    if (bad) { c.fail(at, bad); ok = false; continue; }
+    const p = c.object(raw, at);
+    if (!p) { ok = false; continue; }
+    c.unknownKeys(p, ['value', 'min', 'max', 'step'], at);
+    const opt = (k: 'min' | 'max' | 'step') => (p[k] === undefined ? undefined : c.number(p[k], `${at}.${k}`));
+    const min = opt('min'), max = opt('max'), step = opt('step');
+    if (min === null || max === null || step === null) { ok = false; continue; }
+    if (min !== undefined && max !== undefined && min > max) { c.fail(`${at}.min`, `${min} is above the maximum ${max}`); ok = false; continue; }
+    if (step !== undefined && step <= 0) { c.fail(`${at}.step`, `must be above 0, got ${step}`); ok = false; continue; }
+    const range = { ...(min !== undefined ? { min } : {}), ...(max !== undefined ? { max } : {}), ...(step !== undefined ? { step } : {}) };
+    const value = p.value;
+    if (typeof value === 'object' && value !== null && !Array.isArray(value)) {
+      const e = value as Record<string, unknown>;
+      if (Object.keys(e).length !== 1 || typeof e.expr !== 'string') { c.fail(`${at}.value`, 'an expression is written { "expr": "..." }, with nothing else in the object'); ok = false; continue; }
+      // Evaluated with the whole table, in dependency order (evaluateParameters).
+      out[name] = Object.freeze({ value: 0, expr: e.expr, ...range });
+      continue;
+    }
+    const n = c.number(value, `${at}.value`);
+    if (n === null) { ok = false; continue; }
+    out[name] = Object.freeze({ value: n, ...range });
+  }
+  return ok ? Object.freeze(out) : null;
+}
+
+/** The components a document defines: ids, names, parameters and definitions (each in its own scope). */
+function checkComponents(c: Checker, v: unknown): readonly Component[] | null {
+  if (!Array.isArray(v)) { c.fail('components', `must be an array, got ${describe(v)}`); return null; }
+  if (v.length > MAX_COMPONENTS) { c.fail('components', `holds ${v.length} components; a document defines at most ${MAX_COMPONENTS}`); return null; }
+  const out: Component[] = [];
+  const ids = new Map<string, string>();
+  let ok = true;
+  v.forEach((raw, i) => {
+    const path = `components[${i}]`;
+    const o = c.object(raw, path);
+    if (!o) { ok = false; return; }
+    c.unknownKeys(o, ['id', 'name', 'parameters', 'root'], path);
+    const id = c.string(o.id, `${path}.id`);
+    if (id !== null) {
+      if (!/^[A-Za-z][A-Za-z0-9_]*$/.test(id) || id.length > MAX_ID_LENGTH) c.fail(`${path}.id`, `${quote(id)} must start with a letter, use only letters, digits and _, and hold at most ${MAX_ID_LENGTH}`);
+      else if (ids.has(id)) c.fail(`${path}.id`, `${quote(id)} is already the id of ${ids.get(id)}`);
+      else ids.set(id, path);
+    }
+    const name = c.string(o.name, `${path}.name`);
+    const badName = name === null ? null : nameProblem(name);
+    if (badName) c.fail(`${path}.name`, badName);
+    const parameters = checkParameters(c, o.parameters ?? {}, `${path}.parameters`);
+    const evaluated = parameters ? evaluateParameters(parameters, `${path}.parameters`) : null;
+    if (evaluated) c.errors.push(...evaluated.errors);
+    const root = evaluated ? checkNode(c, o.root, `${path}.root`, 0, { scope: evaluated.scope }) : null;
+    if (id === null || name === null || badName || !evaluated || !root) { ok = false; return; }
+    out.push(Object.freeze({ id, name, parameters: evaluated.table, root }));
+  });
+  return ok ? Object.freeze(out) : null;
 }
 
 /** Parses JSON text and validates it; a syntax error is reported like any other problem. */
@@ -313,9 +214,9 @@ export function parseDocument(text: string): ValidationResult {
   return validateDocument(value);
 }
 
-/** Serialises a document as stable, indented JSON. */
+/** Serialises a document as stable, indented JSON, in the file's form (documentJson.ts). */
 export function serializeDocument(doc: SceneDocument): string {
-  return `${JSON.stringify(doc, null, 2)}\n`;
+  return `${JSON.stringify(documentJson(doc), null, 2)}\n`;
 }
 
 /** What a migration repaired, as a clause for a status message ('' when nothing). */

@@ -3,7 +3,7 @@
  * `<isoform-viewer>`, with the scene inline (one snippet, nothing else to
  * host) or as a file to host next to the page, and a live preview of it.
  */
-import { serializeDocument, type SceneDocument } from '../scene/index.ts';
+import { documentJson, serializeDocument, type SceneDocument } from '../scene/index.ts';
 // Defines <isoform-viewer> for the preview.
 import '../viewer/index.ts';
 import type { IsoformViewer } from '../viewer/index.ts';
@@ -23,7 +23,7 @@ export function embedSnippet(doc: SceneDocument, name: string, mode: Mode, fileN
   const alt = escapeAttr(name);
   if (mode === 'file') return `${script}\n<isoform-viewer src="${escapeAttr(fileName)}" alt="${alt}" style="width: 480px; height: 320px"></isoform-viewer>\n`;
   // `<` as \u003c: a name holding "</script>" cannot end the data block early.
-  const json = JSON.stringify(doc).replace(/</g, '\\u003c');
+  const json = JSON.stringify(documentJson(doc)).replace(/</g, '\\u003c');
   return `${script}\n<isoform-viewer alt="${alt}" style="width: 480px; height: 320px">\n  <script type="application/json">${json}</script>\n</isoform-viewer>\n`;
 }
 

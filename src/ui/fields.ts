@@ -5,7 +5,7 @@
  * field keeps the text so the person can fix it.
  */
 import { h, nextDomId } from './dom.ts';
-import { evaluateExpression } from './expression.ts';
+import { evaluateExpression } from '../scene/index.ts';
 
 export interface Field<T> {
   readonly element: HTMLElement;

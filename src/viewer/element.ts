@@ -27,7 +27,7 @@ import {
   DEBUG_VIEWS, PresentationError, Renderer, ShaderCompileError, WebGpuUnavailableError,
 } from '../renderer/index.ts';
 import {
-  findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
+  documentJson, findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
 } from '../scene/index.ts';
 import { environmentMap, onLost, scriptBase, sharedGpu, sharedNow } from './page.ts';
@@ -385,7 +385,7 @@ export class IsoformViewer extends HTMLElement {
     // One new device for the page: each viewer starts again on it.
     if (this.doc && this.isConnected) {
       const doc = this.doc;
-      setTimeout(() => void this.load(Promise.resolve(JSON.parse(JSON.stringify(doc)))), 100);
+      setTimeout(() => void this.load(Promise.resolve(documentJson(doc))), 100);
     }
   }
 

@@ -46,7 +46,8 @@ describe('random scene trees', () => {
       });
     }
     expect(problems).toEqual([]);
-    const unused = [...opKinds, ...modifierKinds].filter((k) => !used.has(k));
+    // Code nodes and instances are not drawn at random: tests/ops/code.test.ts and tests/codegen/instances.test.ts build them.
+    const unused = [...opKinds, ...modifierKinds].filter((k) => !used.has(k) && k !== 'code' && k !== 'instance');
     expect(unused).toEqual([]);
   }, 300_000);
 });

@@ -98,7 +98,8 @@ let nextId = 2;
 const id = () => `n${nextId++}`;
 
 export function primitiveCases(category: 'primitive' | 'primitive2d'): OpCase[] {
-  return opKinds.filter((k) => getOp(k).category === category).flatMap((kind) => {
+  // A code node's field is its source's: tests/ops/code.test.ts checks it.
+  return opKinds.filter((k) => getOp(k).category === category && k !== 'code').flatMap((kind) => {
     const op = getOp(kind);
     const dim = category === 'primitive' ? 3 : 2;
     return setsFor(kind, op.params).map((params, i) => {

@@ -8,10 +8,10 @@ import { checkParamValue, validateDocument } from '../../src/scene/index.ts';
 const all = allDeclarations();
 
 describe('the op catalogue', () => {
-  it('holds all 33 of Quilez\'s 3D primitives plus the platonic solids and a gyroid, 17 2D shapes, 17 combiners, 14 modifiers', () => {
+  it('holds all 33 of Quilez\'s 3D primitives plus the platonic solids, a gyroid and code, 17 2D shapes, 17 combiners, instances, 14 modifiers', () => {
     const count = (c: string) => all.filter((o) => o.category === c).length;
-    expect({ primitive: count('primitive'), primitive2d: count('primitive2d'), combiner: count('combiner'), modifier: count('modifier') })
-      .toEqual({ primitive: 37, primitive2d: 17, combiner: 17, modifier: 14 });
+    expect({ primitive: count('primitive'), primitive2d: count('primitive2d'), combiner: count('combiner'), instance: count('instance'), modifier: count('modifier') })
+      .toEqual({ primitive: 38, primitive2d: 17, combiner: 17, instance: 1, modifier: 14 });
   });
 
   it('declares every op completely: label, description, citation, help on each parameter, valid defaults', () => {

@@ -26,6 +26,7 @@ function declared(c: OpCase): { exactness: Exactness; bounds: Aabb | null } {
     if (op.category === 'combiner') {
       return { exactness: op.exactnessFor?.(c.params) ?? op.exactness, bounds: op.bounds(c.params, combinerChildBounds) };
     }
+    if (op.category === 'instance') throw new Error('an instance has no field of its own');
     return { exactness: op.exactness, bounds: op.bounds(c.params) };
   }
   const mod = getModifier(c.kind);

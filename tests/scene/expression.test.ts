@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { evaluateExpression } from '../../src/ui/expression.ts';
+import { evaluateExpression } from '../../src/scene/index.ts';
 import { parseNumber } from '../../src/ui/fields.ts';
 
 const value = (t: string) => {
