@@ -1,35 +1,98 @@
 /**
  * The `isoform` command: validate and compile scenes without a browser.
  *   isoform validate <scene.json>
- *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
- *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
- *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N]
+ *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values] [--param NAME=VALUE ...]
+ *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
+ *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
  *   isoform render / snapshot: pictures of scenes, headless (renderCommand.ts)
  *   isoform ops [--json]
+ *   isoform --help
+ * Exit codes (`exitCodes`, printed by --help): 0 done, 1 the input is invalid
+ * or the result failed its check, 2 the command line is wrong (or nothing to
+ * render with), 3 an internal error.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { printGlsl, printHlsl } from '../ast/index.ts';
 import { compileJs, compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
-import { formatErrors, parseDocument, sceneDiagnostics, type SceneDocument } from '../scene/index.ts';
+import { formatErrors, parametersOf, parseDocument, sceneDiagnostics, setParameterValue, type SceneDocument } from '../scene/index.ts';
 import { defaultMeshBounds, formatOf, meshFormats, meshScene, partsOf, writeGlb, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
 import { availableParallelism } from 'node:os';
 import { workerField } from './meshWorkers.ts';
 import { renderUsage, runRenderCommand } from './renderCommand.ts';
 
+/** What each exit status means, for every command (shown by --help and the README). */
+export const exitCodes: readonly (readonly [number, string])[] = [
+  [0, 'done (validate: the scene is valid; snapshot: it matches)'],
+  [1, 'the input is invalid (a scene that does not validate, a file that cannot be read or written), or the result failed its check (a snapshot that differs, a mesh that is not watertight)'],
+  [2, 'the command line is wrong (an unknown command or option, a bad value, an unknown --param or one out of range), or there is nothing to render with'],
+  [3, 'an internal error: a bug in Isoform'],
+];
+
 const usage = `usage:
   isoform validate <scene.json>
-  isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values]
-  isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>]
-  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N]
+  isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values] [--param NAME=VALUE ...]
+  isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
+  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
 ${renderUsage}
-  isoform ops [--json]`;
+  isoform ops [--json]
+  isoform --help
+
+--param NAME=VALUE (repeatable) sets one of the scene's parameters for this run (docs/parameters.md).
+
+exit codes:
+${exitCodes.map(([code, what]) => `  ${code}  ${what}`).join('\n')}`;
 
 interface Io {
   out(text: string): void;
   err(text: string): void;
   /** A line that replaces itself (progress on a terminal); absent: no progress shown. */
   progress?(text: string): void;
+}
+
+/** A scene, or the exit status that says why there is none (1: invalid, 2: a bad --param). */
+export type Loaded = { readonly doc: SceneDocument } | { readonly status: 1 | 2 };
+
+/** The `--param NAME=VALUE` pairs of a command line, or what is wrong with one. */
+export function paramOverrides(rest: readonly string[]): { ok: true; values: [string, number][] } | { ok: false; error: string } {
+  const values: [string, number][] = [];
+  for (let i = 0; i < rest.length; i++) {
+    if (rest[i] !== '--param') continue;
+    const text = rest[i + 1];
+    const m = text === undefined ? null : /^([A-Za-z][A-Za-z0-9_]*)=(.+)$/.exec(text);
+    if (!m || !Number.isFinite(Number(m[2]))) return { ok: false, error: `--param ${JSON.stringify(text ?? '')}: give NAME=VALUE, a parameter of the scene and a number (for example --param width=2.5)` };
+    values.push([m[1]!, Number(m[2])]);
+  }
+  return { ok: true, values };
+}
+
+/** The scene with the command line's --param values set; a name it lacks or a value out of range is a usage error. */
+function withOverrides(doc: SceneDocument, path: string, values: readonly [string, number][], io: Io): SceneDocument | null {
+  let out = doc;
+  for (const [name, value] of values) {
+    if (!(name in parametersOf(out))) {
+      const known = Object.keys(parametersOf(out));
+      io.err(`--param ${name}=${value}: ${path} has no parameter ${name} (${known.length > 0 ? `it has: ${known.join(', ')}` : 'it has none'})`);
+      return null;
+    }
+    const r = setParameterValue(out, name, value);
+    if (!r.ok) {
+      io.err(`--param ${name}=${value}: ${r.error}`);
+      return null;
+    }
+    out = r.doc;
+  }
+  return out;
+}
+
+/** Reads and validates a scene, then applies --param values. */
+export function loadScene(path: string | undefined, rest: readonly string[], io: Io): Loaded {
+  const overrides = paramOverrides(rest);
+  if (!overrides.ok) { io.err(overrides.error); return { status: 2 }; }
+  const doc = load(path, io);
+  if (!doc) return { status: 1 };
+  const set = withOverrides(doc, path!, overrides.values, io);
+  return set ? { doc: set } : { status: 2 };
 }
 
 function load(path: string | undefined, io: Io): SceneDocument | null {
@@ -63,8 +126,12 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
     return 3;
   };
   try {
+    if (args[0] === '--help' || args[0] === '-h' || args[0] === 'help') {
+      io.out(usage);
+      return 0;
+    }
     if (args[0] === 'mesh') return runMesh(args.slice(1), io).catch(internal);
-    if (args[0] === 'render' || args[0] === 'snapshot') return runRenderCommand(args[0], args.slice(1), io, (path) => load(path, io)).catch(internal);
+    if (args[0] === 'render' || args[0] === 'snapshot') return runRenderCommand(args[0], args.slice(1), io, (path) => loadScene(path, args.slice(1), io)).catch(internal);
     return runCommand(args, io);
   } catch (e) {
     return internal(e);
@@ -73,7 +140,7 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
 
 /** `isoform mesh`: the scene's surface as a closed, manifold mesh file. */
 async function runMesh(rest: readonly string[], io: Io): Promise<number> {
-  const valued = new Set(['--out', '--resolution', '--cell', '--bounds', '--workers']);
+  const valued = new Set(['--out', '--resolution', '--cell', '--bounds', '--workers', '--param']);
   const known = new Set([...valued, '--colors', '--smooth', '--sharp', '--parts']);
   const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
   const unknown = rest.filter((a, i) => a.startsWith('--') && !known.has(a) && !valued.has(rest[i - 1]!));
@@ -116,8 +183,9 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     }
     bounds = { min: [v[0]!, v[1]!, v[2]!], max: [v[3]!, v[4]!, v[5]!] };
   }
-  const doc = load(positional[0], io);
-  if (!doc) return 1;
+  const loaded = loadScene(positional[0], rest, io);
+  if (!('doc' in loaded)) return loaded.status;
+  const doc = loaded.doc;
   if (rest.includes('--sharp') && rest.includes('--smooth')) {
     io.err('give --sharp or --smooth, not both');
     return 2;
@@ -178,7 +246,7 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
 function runCommand(args: readonly string[], io: Io): number {
   const [command, ...rest] = args;
   const flags = new Set(rest.filter((a) => a.startsWith('--')));
-  const valued = new Set(['--target', '--to', '--out']);
+  const valued = new Set(['--target', '--to', '--out', '--param']);
   const positional = rest.filter((a, i) => !a.startsWith('--') && !valued.has(rest[i - 1]!));
   const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
   switch (command) {
@@ -199,13 +267,14 @@ function runCommand(args: readonly string[], io: Io): number {
         io.err(`unknown target ${JSON.stringify(target ?? '')}: choose wgsl, glsl, hlsl or js`);
         return 2;
       }
-      const unknown = [...flags].filter((f) => f !== '--target' && f !== '--inline-values');
+      const unknown = [...flags].filter((f) => f !== '--target' && f !== '--inline-values' && f !== '--param');
       if (unknown.length > 0) {
         io.err(`unknown option ${unknown.join(', ')}\n${usage}`);
         return 2;
       }
-      const doc = load(positional[0], io);
-      if (!doc) return 1;
+      const loaded = loadScene(positional[0], rest, io);
+      if (!('doc' in loaded)) return loaded.status;
+      const doc = loaded.doc;
       if (target === 'js') {
         // An ES module exporting sceneDistance([x, y, z]) and sceneSample([x, y, z]), values inlined.
         io.out(compileJs(doc).trimEnd());
@@ -229,8 +298,9 @@ function runCommand(args: readonly string[], io: Io): number {
         io.err(`unknown option ${unknown.join(', ')}\n${usage}`);
         return 2;
       }
-      const doc = load(positional[0], io);
-      if (!doc) return 1;
+      const loaded = loadScene(positional[0], rest, io);
+      if (!('doc' in loaded)) return loaded.status;
+      const doc = loaded.doc;
       const e = exportShader(doc, to as ExportTarget);
       const out = option('--out');
       if (out) {

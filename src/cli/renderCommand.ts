@@ -4,12 +4,13 @@
  *   isoform render <a.json> <b.json> … --out-dir <dir> [options]
  *   isoform snapshot <scene.json> --expect <ref.png> [--tolerance 0.02] [--diff <diff.png>] [--update] [options]
  * options: --size WxH, --view <debug view>, --camera yaw,pitch,distance | --camera-from-document, --scale 1|2.
- * Exit codes: 0 done (or the snapshot matches), 1 the snapshot differs (or
- * a scene failed), 2 bad arguments or no browser to render with.
+ * Exit codes (main.ts's table): 0 done (or the snapshot matches), 1 an
+ * invalid scene, or the snapshot differs (or a scene failed), 2 bad
+ * arguments (a bad --param among them) or no browser to render with.
  */
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { basename, join } from 'node:path';
-import type { SceneDocument } from '../scene/index.ts';
+import type { Loaded } from './main.ts';
 import { comparePngs, RENDER_VIEWS, RenderSetupError, renderScenes, type RenderJob, type RenderOptions } from './render.ts';
 
 interface Io {
@@ -19,12 +20,13 @@ interface Io {
 
 export const renderUsage = `  isoform render <scene.json> --out <file.png> [--size WxH] [--view ${RENDER_VIEWS.join('|')}] [--camera yaw,pitch,distance | --camera-from-document] [--scale 1|2]
   isoform render <a.json> <b.json> … --out-dir <dir> [same options]
-  isoform snapshot <scene.json> --expect <ref.png> [--tolerance 0.02] [--diff <diff.png>] [--update] [same options]`;
+  isoform snapshot <scene.json> --expect <ref.png> [--tolerance 0.02] [--diff <diff.png>] [--update] [same options]
+    (render and snapshot take --param NAME=VALUE too)`;
 
 export async function runRenderCommand(
-  command: 'render' | 'snapshot', rest: readonly string[], io: Io, load: (path: string) => SceneDocument | null,
+  command: 'render' | 'snapshot', rest: readonly string[], io: Io, load: (path: string) => Loaded,
 ): Promise<number> {
-  const valued = new Set(['--out', '--out-dir', '--size', '--view', '--camera', '--scale', '--expect', '--tolerance', '--diff']);
+  const valued = new Set(['--out', '--out-dir', '--size', '--view', '--camera', '--scale', '--expect', '--tolerance', '--diff', '--param']);
   const flags = new Set(['--camera-from-document', '--update']);
   const unknown = rest.filter((a, i) => a.startsWith('--') && !valued.has(a) && !flags.has(a) && !valued.has(rest[i - 1]!));
   const bad = (text: string) => { io.err(`${text}\nusage:\n${renderUsage}`); return 2; };
@@ -85,9 +87,9 @@ export async function runRenderCommand(
 
   const jobs: RenderJob[] = [];
   for (const f of files) {
-    const doc = load(f);
-    if (!doc) return 2;
-    jobs.push({ name: f, doc });
+    const loaded = load(f);
+    if (!('doc' in loaded)) return loaded.status;
+    jobs.push({ name: f, doc: loaded.doc });
   }
 
   let status = 0;

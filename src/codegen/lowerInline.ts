@@ -251,14 +251,16 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
     fns.push(fnDecl(`${name}_shape_d`, fnParams(vecOf(ty.core), 'p'), t.f32, body([...lets, ...coreD]), `${doc_}: its own field, distance`));
     fns.push(fnDecl(`${name}_shape`, fnParams(vecOf(ty.core), 'p'), sampleType, body([...lets, ...coreS]), `${doc_}: its own field`));
     let innerD = `${name}_shape_d`, innerS = `${name}_shape`;
-    const drawnNode = scope.kind === 'global' ? drawn.nodes.get(n.id) : undefined;
+    // Boxes are computed from values: where an expression can change them (in the exported code too),
+    // the export claims no box, which is always true.
+    const drawnNode = scope.kind === 'global' && !hasExpressions(n) ? drawn.nodes.get(n.id) : undefined;
     for (const [j, m] of ty.modifiers.entries()) {
       const entry = n.modifiers[m.index]!;
       const mod = getModifier(entry.kind);
       const mlets = paramLets(mod.params, entry.params, entry.exprs, `m${m.index}.`, false);
       if (mod.readsExtent) {
         // The box its result lies in, from the document's values (as the live module packs it); none inside a
-        // component, whose instances' values may make it larger.
+        // component, whose instances' values may make it larger, nor where an expression can move it.
         const e = extentOf(drawnNode ? drawn.bounds.afterModifier(drawnNode, j) : null);
         for (const [key, v] of [['extentMin', e.min], ['extentMax', e.max]] as const) {
           const c = values.named(`m${m.index}.${key}`, t.vec3f, construct(t.vec3f, ...v.map(tidy)), false);
@@ -339,6 +341,11 @@ function instanceArguments(c: Component, n: SceneNode, values: NodeValues, scope
     return e;
   };
   return Object.keys(c.parameters).map(argFor);
+}
+
+/** Whether any number in a subtree (its nodes' and modifiers') is an expression, or it holds an instance. */
+function hasExpressions(n: SceneNode): boolean {
+  return n.exprs !== undefined || n.kind === 'instance' || n.modifiers.some((m) => m.exprs !== undefined) || n.children.some(hasExpressions);
 }
 
 /** A parameter table's names, each after the ones its expression names. */

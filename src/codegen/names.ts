@@ -98,11 +98,19 @@ export class NodeNames {
       }
     }
     const spelling = new Map<string, string>();
+    // A parameter need only be free where it is read: among the module's own declarations, and in the
+    // functions that read it (a local of the same name elsewhere is another scope).
+    const moduleNames = new Set(m.decls.flatMap((d) => ('name' in d ? [d.name] : [])));
+    const perDecl = m.decls.map((d) => identifiersOf({ kind: 'module', decls: [d] }));
+    const paramSpellings = new Set<string>();
     for (const i of [...usedParams].sort((a, b) => a - b)) {
+      const placeholder = `${PARAM_OPEN}${i}${PARAM_CLOSE}`;
+      const near = new Set(moduleNames);
+      for (const ids of perDecl) if (ids.has(placeholder)) for (const x of ids) near.add(x);
       const base = safeStart(this.params[i]!.replace(/_+$/, '') || 'param');
       for (let k = 1; ; k++) {
         const s = k === 1 ? base : `${base}_${k}`;
-        if (!taken.has(s) && !reservedInAnyTarget(s)) { taken.add(s); spelling.set(`${PARAM_OPEN}${i}${PARAM_CLOSE}`, s); break; }
+        if (!near.has(s) && !paramSpellings.has(s) && !reservedInAnyTarget(s)) { paramSpellings.add(s); taken.add(s); spelling.set(placeholder, s); break; }
       }
     }
     for (const [i, rests] of [...byNode].sort((a, b) => a[0] - b[0])) {

@@ -203,13 +203,48 @@ function checkComponents(c: Checker, v: unknown): readonly Component[] | null {
   return ok ? Object.freeze(out) : null;
 }
 
+/** Whether JSON.parse fails on a prefix only because the text stopped there (the error is at its very end). */
+const endedEarly = (prefix: string): boolean => {
+  try {
+    JSON.parse(prefix);
+    return true;
+  } catch (e) {
+    const message = (e as Error).message;
+    if (/end of JSON input/.test(message)) return true;
+    const at = /at position (\d+)/.exec(message);
+    return at !== null && Number(at[1]) >= prefix.length;
+  }
+};
+
+/**
+ * Where a JSON syntax error is, as one line: `line 4, column 23: unexpected "N"`.
+ * The engine's own message can span lines and quote the text around the
+ * error; this names the first character no valid JSON could hold.
+ */
+export function jsonSyntaxMessage(text: string): string {
+  // The shortest prefix that fails for a reason other than stopping early ends at the bad character.
+  let lo = 0, hi = text.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (endedEarly(text.slice(0, mid + 1))) lo = mid + 1; else hi = mid;
+  }
+  if (lo >= text.length) return 'the text ends before the JSON does (a bracket, brace or quote is not closed)';
+  const before = text.slice(0, lo);
+  const line = before.split('\n').length;
+  const column = lo - before.lastIndexOf('\n');
+  const rest = text.slice(lo);
+  const word = /^(NaN|-?Infinity|undefined)\b/.exec(rest)?.[1];
+  const what = word ? `${word}, which JSON has no spelling for: write a number` : `unexpected ${JSON.stringify(rest[0])}`;
+  return `line ${line}, column ${column}: ${what}`;
+}
+
 /** Parses JSON text and validates it; a syntax error is reported like any other problem. */
 export function parseDocument(text: string): ValidationResult {
   let value: unknown;
   try {
     value = JSON.parse(text);
-  } catch (e) {
-    return { ok: false, errors: [{ path: '$', message: `is not valid JSON: ${(e as Error).message}` }] };
+  } catch {
+    return { ok: false, errors: [{ path: '$', message: `is not valid JSON: ${jsonSyntaxMessage(text)}` }] };
   }
   return validateDocument(value);
 }

@@ -138,3 +138,48 @@ describe('isoform compile', () => {
     expect(out).toMatch(/^Modifiers:$/m);
   });
 });
+
+describe('isoform --help, exit codes and --param', () => {
+  const parametric = {
+    ...defaultSceneJson,
+    parameters: { size: { value: 0.5, min: 0.1, max: 2 } },
+    root: { ...defaultSceneJson.root, children: [{ ...defaultSceneJson.root.children[2], params: { majorRadius: { expr: 'size' }, minorRadius: 0.1 } }] },
+  };
+
+  it('prints the usage and the exit codes for --help, -h and help, and exits 0', () => {
+    for (const flag of ['--help', '-h', 'help']) {
+      const r = run(flag);
+      expect(r.code, flag).toBe(0);
+      expect(r.out).toMatch(/^usage:/);
+      expect(r.out).toMatch(/exit codes:\n {2}0 {2}done/);
+      expect(r.out).toContain('--param NAME=VALUE');
+    }
+    expect(run('--frobnicate').code).toBe(2);
+  });
+
+  it('--param sets a parameter for compile and export; an unknown name or a value out of range is exit 2 with a message', () => {
+    const scene = file('param.json', parametric);
+    const plain = run('compile', scene, '--target', 'glsl');
+    const set = run('compile', scene, '--target', 'glsl', '--param', 'size=1.25');
+    expect(plain.out).toMatch(/const float size = 0\.5;/);
+    expect(set.code).toBe(0);
+    expect(set.out).toMatch(/const float size = 1\.25;/);
+    expect(run('export', scene, '--to', 'wgsl', '--param', 'size=0.75').out).toMatch(/const size: f32 = 0\.75;/);
+    const unknown = run('compile', scene, '--param', 'width=2');
+    expect(unknown.code).toBe(2);
+    expect(unknown.err).toBe(`--param width=2: ${scene} has no parameter width (it has: size)`);
+    const far = run('export', scene, '--to', 'glsl', '--param', 'size=9');
+    expect(far.code).toBe(2);
+    expect(far.err).toBe("--param size=9: size: 9 is above the parameter's maximum 2");
+    expect(run('compile', scene, '--param', 'size').code).toBe(2);
+  });
+
+  it('render exits 1 on an invalid scene, as every command does; a NaN in a file is one line, quoted once', async () => {
+    const nan = file('nan.json', '{\n  "format": "isoform-scene",\n  "version": 6,\n  "root": { "radius": NaN }\n}\n');
+    const v = run('validate', nan);
+    expect(v.code).toBe(1);
+    expect(v.err).toBe(`${nan}: $: is not valid JSON: line 4, column 23: NaN, which JSON has no spelling for: write a number`);
+    const r = runCli(['render', nan, '--out', join(dir, 'x.png')], { out: () => {}, err: () => {} });
+    expect(await r).toBe(1);
+  });
+});
