@@ -15,7 +15,7 @@ import { DEBUG_VIEWS } from '../renderer/raymarchShader.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { chromiumArgs, missingChromium } from './chromium.ts';
 
-const root = fileURLToPath(new URL('../../', import.meta.url));
+const root = fileURLToPath(new URL('../..', import.meta.url));
 
 /** `--view` names: the viewer's debug views, and short forms. */
 export const RENDER_VIEWS: readonly string[] = [...DEBUG_VIEWS.map((v) => v.id), 'id'];

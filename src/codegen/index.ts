@@ -8,7 +8,7 @@ import { lowerScene, type CompileOptions } from './compile.ts';
 import { printScene, type CompiledScene } from './live.ts';
 
 export { lowerScene, capacityFor, FAR, type CompileOptions, type Diagnostic, type SceneModule } from './compile.ts';
-export { compileIfChanged, prepareScene, type CompiledScene } from './live.ts';
+export { APPROXIMATE_STEP, compileIfChanged, marchStepOf, prepareScene, type CompiledScene } from './live.ts';
 export { contentBounds, nodeBounds, packValues, packDocument, pickIdsOf, LayoutMismatchError, type ValueLayout, type NodePlace } from './pack.ts';
 export { planProgram, Shapes, STATIC_MAX, PRUNE_MIN, type NodePlan, type GroupPlan, type ProgramPlan } from './plan.ts';
 export { rotationRows } from './lowerInline.ts';

@@ -4,7 +4,7 @@
  * export lowering, so the viewer element ships none of it.
  */
 import { printWgsl, type Module } from '../ast/index.ts';
-import { shownScene, type Diagnostic, type SceneDocument, type SceneTyping } from '../scene/index.ts';
+import { shownScene, walk, type Diagnostic, type SceneDocument, type SceneTyping } from '../scene/index.ts';
 import { lowerLive } from './lowerLive.ts';
 import { LayoutMismatchError, packDocument, packValues, pickIdsOf, type NodePlace, type ValueLayout } from './pack.ts';
 import { MIN_CAPACITY, planProgram, Shapes, type ProgramPlan } from './plan.ts';
@@ -95,6 +95,23 @@ function hash(text: string): string {
 export function printScene(lowered: SceneModule): CompiledScene {
   const wgsl = printWgsl(lowered.ast);
   return { ...lowered, structureKey: `${hash(lowered.shape)}-${hash(wgsl)}-${wgsl.length}`, wgsl };
+}
+
+/** The march's step where a scene holds a field declared approximate (a code node's default): shorter, so it rarely oversteps. */
+export const APPROXIMATE_STEP = 0.6;
+
+const stepCache = new WeakMap<SceneDocument, number>();
+
+/** The share of the field's distance the march steps for a document: APPROXIMATE_STEP where a shown code node declares itself approximate, else 1. */
+export function marchStepOf(doc: SceneDocument): number {
+  const shown = shownScene(doc);
+  const hit = stepCache.get(shown);
+  if (hit !== undefined) return hit;
+  let approximate = false;
+  walk(shown.root, (n) => { if (n.source !== undefined && (n.exactness ?? 'approximate') === 'approximate') approximate = true; });
+  const step = approximate ? APPROXIMATE_STEP : 1;
+  stepCache.set(shown, step);
+  return step;
 }
 
 /**

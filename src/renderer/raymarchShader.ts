@@ -59,7 +59,8 @@ struct Frame {
   highlight: array<vec4f, 4>,
   // x: shadow softness k (0: no shadows), y: occlusion strength (0: none), z: exposure, w: fog density (0: none)
   shading: vec4f,
-  // x: grid on (1) or off (0), y: grid spacing, z: slice contour spacing
+  // x: grid on (1) or off (0), y: grid spacing, z: slice contour spacing,
+  // w: the march's step as a share of the field (less than 1 where an approximate field is declared; 0 reads as 1)
   overlay: vec4f,
   // The distance-slice plane: unit normal, offset along it.
   slice: vec4f,

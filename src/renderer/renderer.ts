@@ -180,6 +180,7 @@ export class Renderer {
       addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear',
     });
     this.frameData[FRAME_ENVIRONMENT_OFFSET + 1] = 1;
+    this.frameData[FRAME_OVERLAY_OFFSET + 3] = 1;
     this.setHighlight([]);
   }
 
@@ -375,6 +376,18 @@ export class Renderer {
     return result;
   }
 
+  /**
+   * The march's step as a share of the field's distance: 1 for a scene of
+   * exact fields and bounds, less where one declares itself approximate
+   * (`CompiledScene.marchStep`). A uniform: no rebuild.
+   */
+  setMarchStep(share: number): void {
+    const v = Math.min(1, Math.max(0.05, share));
+    if (this.frameData[FRAME_OVERLAY_OFFSET + 3] === v) return;
+    this.frameData[FRAME_OVERLAY_OFFSET + 3] = v;
+    this.requestRender();
+  }
+
   setSettings(s: MarchSettings): void {
     this.frameData.set([...s.lightDirection, 0], 20);
     this.frameData.set([...s.background, 1], 24);
@@ -383,7 +396,7 @@ export class Renderer {
     this.frameData.set([shadows ? Math.max(0.5, s.shadowSoftness ?? 8) : 0, ao ? Math.max(0, s.aoStrength ?? 1) : 0, s.exposure ?? 1, s.fog ?? 0.0008], FRAME_SHADING_OFFSET);
     this.frameData[FRAME_ENVIRONMENT_OFFSET + 1] = s.environmentIntensity ?? 1;
     const slice = s.slice ?? { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
-    this.frameData.set([s.grid ? 1 : 0, s.gridSpacing ?? 1, slice.spacing, 0], FRAME_OVERLAY_OFFSET);
+    this.frameData.set([s.grid ? 1 : 0, s.gridSpacing ?? 1, slice.spacing, this.frameData[FRAME_OVERLAY_OFFSET + 3] || 1], FRAME_OVERLAY_OFFSET);
     const len = Math.hypot(...slice.normal) || 1;
     this.frameData.set([slice.normal[0] / len, slice.normal[1] / len, slice.normal[2] / len, slice.offset], FRAME_SLICE_OFFSET);
     this.requestRender();

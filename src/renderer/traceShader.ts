@@ -24,6 +24,8 @@ fn march(ro: vec3f, rd: vec3f) -> Hit {
   let maxSteps = i32(frame.march.x);
   let maxDistance = frame.march.y;
   let epsilon = frame.march.z;
+  // Steps shorten where the scene declares an approximate field (a code node): 0 means a whole step.
+  let stepScale = select(1.0, frame.overlay.w, frame.overlay.w > 0.0);
   var t = 0.0;
   var result = Hit(maxDistance, 0.0, false, false, true);
   for (var i = 0; i < maxSteps; i++) {
@@ -41,7 +43,7 @@ fn march(ro: vec3f, rd: vec3f) -> Hit {
       result.exhausted = false;
       return result;
     }
-    t += d;
+    t += d * stepScale;
     if (t > maxDistance) {
       result.t = maxDistance;
       result.steps = f32(i + 1);

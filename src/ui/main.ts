@@ -5,9 +5,9 @@ import {
 } from '../scene/index.ts';
 import { App } from './app.ts';
 import { h, downloadText } from './dom.ts';
-import { DocumentLibrary } from './library.ts';
-import { fetchExample, ScenesDialog } from './scenes.ts';
-import { startOffline } from './offline.ts';
+import { DocumentLibrary } from './storage/library.ts';
+import { fetchExample, ScenesDialog } from './dialogs/scenes.ts';
+import { startOffline } from './storage/offline.ts';
 import { installSplitters } from './splitters.ts';
 import './styles.css';
 

@@ -21,13 +21,13 @@
  * throws into the host page: bad input fires `error` and shows the fallback
  * (the `fallback` slot, the poster, and the reason).
  */
-import { prepareScene, type CompiledScene } from '../codegen/live.ts';
+import { marchStepOf, prepareScene, type CompiledScene } from '../codegen/live.ts';
 import { findParam, getOp } from '../ops/index.ts';
 import {
   DEBUG_VIEWS, PresentationError, Renderer, ShaderCompileError, WebGpuUnavailableError,
 } from '../renderer/index.ts';
 import {
-  documentJson, findNode, formatErrors, setColor, setParam, setTransform, validateDocument, walk,
+  documentJson, findNode, formatErrors, nodeParamDecls, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
 } from '../scene/index.ts';
 import { environmentMap, onLost, scriptBase, sharedGpu, sharedNow } from './page.ts';
@@ -197,7 +197,7 @@ export class IsoformViewer extends HTMLElement {
     else if (param === 'scale') r = setTransform(doc, nodeId, { scale: value as number });
     else if (param === 'color') r = setColor(doc, nodeId, value as Vec3);
     else {
-      const decl = findParam(getOp(node.kind), param);
+      const decl = nodeParamDecls(node).find((d) => d.name === param);
       if (!decl) return this.refuse(`${node.name} (${node.kind}) has no parameter "${param}"`);
       if (decl.structural) return this.refuse(`${node.name}.${param} changes the shader's structure; set a new document instead`);
       r = setParam(doc, nodeId, param, value as never);
@@ -322,6 +322,7 @@ export class IsoformViewer extends HTMLElement {
       if (first || !this.orbitAttr) this.cameraFromDocument(doc);
       this.resize();
       this.pushSettings();
+      this.renderer.setMarchStep(marchStepOf(doc));
       await this.renderer.setScene(compiled, values).catch((e: unknown) => {
         throw new ViewerError('compile', e instanceof ShaderCompileError ? e.message : `the pipeline could not be built: ${(e as Error).message}`);
       });

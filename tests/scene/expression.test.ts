@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { evaluateExpression } from '../../src/scene/index.ts';
-import { parseNumber } from '../../src/ui/fields.ts';
+import { parseNumber } from '../../src/ui/panels/fields.ts';
 
 const value = (t: string) => {
   const r = evaluateExpression(t);

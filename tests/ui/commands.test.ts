@@ -2,10 +2,10 @@
 import { describe, expect, it } from 'vitest';
 import { getOp, modifierKinds, opKinds } from '../../src/ops/index.ts';
 import { createDefaultScene } from '../../src/scene/index.ts';
-import { CommandRegistry, keyOf, normalizeKey, type Command } from '../../src/ui/commands.ts';
-import { editorCommands, type CommandHost } from '../../src/ui/editorCommands.ts';
-import { rankItems, type PaletteItem } from '../../src/ui/palette.ts';
-import { Store } from '../../src/ui/store.ts';
+import { CommandRegistry, keyOf, normalizeKey, type Command } from '../../src/ui/commands/commands.ts';
+import { editorCommands, type CommandHost } from '../../src/ui/commands/editorCommands.ts';
+import { rankItems, type PaletteItem } from '../../src/ui/commands/palette.ts';
+import { Store } from '../../src/ui/pipeline/store.ts';
 
 /** A host whose every action records its name, so a test can see what a command did. */
 function stubHost(calls: string[] = []): CommandHost {

@@ -1,6 +1,6 @@
 /** The mesh dialog's box, drawn over the field: twelve bars along the box's edges, each face facing out. */
 import { describe, expect, it } from 'vitest';
-import { boxOutline } from '../../src/ui/meshDialog.ts';
+import { boxOutline } from '../../src/ui/dialogs/meshDialog.ts';
 
 describe('the mesh box outline', () => {
   it('has twelve closed bars on the box\'s edges, each triangle wound the way its normal faces', () => {

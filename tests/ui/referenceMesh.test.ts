@@ -1,7 +1,7 @@
 /** Reference meshes flatten to world-space triangles; a bad file says what is wrong with it. */
 import { BoxGeometry, Group, Mesh } from 'three';
 import { describe, expect, it } from 'vitest';
-import { loadReferenceFile, meshesFromObject } from '../../src/ui/referenceMesh.ts';
+import { loadReferenceFile, meshesFromObject } from '../../src/ui/viewport/referenceMesh.ts';
 
 describe('reference meshes', () => {
   it('flatten a three.js scene into world-space triangles with normals', () => {

@@ -1,7 +1,7 @@
 /** The store: the view kept in the document outside the history, steps by name, jumps, and messages that go stale. */
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { createDefaultScene, renameNode, setTransform } from '../../src/scene/index.ts';
-import { INFO_MESSAGE_MS, Store } from '../../src/ui/store.ts';
+import { INFO_MESSAGE_MS, Store } from '../../src/ui/pipeline/store.ts';
 
 const view = { position: [5, 1, 2] as [number, number, number], target: [0, 1, 0] as [number, number, number], fov: 40, projection: 'orthographic' as const };
 

@@ -1,0 +1,283 @@
+/**
+ * The editor's state: the document, its history and the selection. Every
+ * change to the document goes through `apply`, which runs a pure edit and
+ * records it; a refused edit changes nothing and reports why.
+ */
+import {
+  emptyHistory, findNode, record, redo, seal, undo,
+  type CameraState, type EditResult, type History, type SceneDocument,
+} from '../../scene/index.ts';
+
+/**
+ * `opened`: another document replaced this one (its camera applies), sent
+ * before that change's `document`; `document`: any change; `name`: the
+ * document was renamed; `solo`: the solo view changed.
+ */
+export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name' | 'solo' | 'camera';
+
+/** How long an info message stays (errors stay until the next edit). */
+export const INFO_MESSAGE_MS = 8000;
+
+/** Where an opened document came from; the document library keeps one entry per opened document. */
+export type OpenSource = 'library' | 'file' | 'link' | 'example' | 'new' | 'script';
+
+export interface StoreMessage {
+  readonly kind: 'error' | 'info';
+  readonly text: string;
+}
+
+export class Store {
+  private listeners = new Set<(e: StoreEvent) => void>();
+  private history: History = emptyHistory;
+  private _doc: SceneDocument;
+  /** Selected node ids; the last is the primary one the inspector shows. */
+  private _selected: readonly string[] = [];
+  private _message: StoreMessage | null = null;
+  private _name: string;
+  private _source: OpenSource;
+  private _solo: readonly string[] = [];
+  private _readOnly: string | null = null;
+
+  constructor(doc: SceneDocument, name = 'Untitled scene') {
+    this._doc = doc;
+    this._name = name;
+    this._source = 'new';
+  }
+
+  /** The document's name, shown in the toolbar and the scene list (not part of the file). */
+  get name(): string {
+    return this._name;
+  }
+
+  /** How the open document was opened. */
+  get source(): OpenSource {
+    return this._source;
+  }
+
+  /**
+   * Why the document cannot be changed here (it is open for editing in
+   * another tab), or null. Set by the document library; cleared when another
+   * document is opened.
+   */
+  get readOnly(): string | null {
+    return this._readOnly;
+  }
+
+  setReadOnly(reason: string | null): void {
+    this._readOnly = reason;
+    this.emit('name');
+  }
+
+  private refused(): boolean {
+    if (this._readOnly === null) return false;
+    this.say({ kind: 'error', text: this._readOnly });
+    return true;
+  }
+
+  rename(name: string): void {
+    const trimmed = name.trim();
+    if (!trimmed || trimmed === this._name || this.refused()) return;
+    this._name = trimmed;
+    this.emit('name');
+  }
+
+  get doc(): SceneDocument {
+    return this._doc;
+  }
+
+  /** The primary selected node (the last one selected). */
+  get selection(): string | null {
+    return this._selected.at(-1) ?? null;
+  }
+
+  /** Every selected node, the primary one last. */
+  get selected(): readonly string[] {
+    return this._selected;
+  }
+
+  get message(): StoreMessage | null {
+    return this._message;
+  }
+
+  get canUndo(): boolean {
+    return this.history.undo.length > 0;
+  }
+
+  get canRedo(): boolean {
+    return this.history.redo.length > 0;
+  }
+
+  /** What Undo would undo ("Move Ball"), or null. */
+  get undoLabel(): string | null {
+    return this.history.undo.at(-1)?.label ?? null;
+  }
+
+  /** What Redo would redo, or null. */
+  get redoLabel(): string | null {
+    return this.history.redo.at(-1)?.label ?? null;
+  }
+
+  /** Every step, oldest first, and how many of them are done (the rest can be redone). */
+  get steps(): { readonly labels: readonly string[]; readonly done: number } {
+    const h = this.history;
+    return { labels: [...h.undo.map((e) => e.label), ...[...h.redo].reverse().map((e) => e.label)], done: h.undo.length };
+  }
+
+  /** Undoes or redoes until `done` steps are done (the history panel's jump). */
+  goTo(done: number): void {
+    if (this.refused()) return;
+    let guard = this.history.undo.length + this.history.redo.length;
+    while (this.history.undo.length > done && guard-- > 0) this.step(undo(this.history, this._doc));
+    while (this.history.undo.length < done && this.history.redo.length > 0 && guard-- > 0) this.step(redo(this.history, this._doc));
+    this.emit('document');
+  }
+
+  private step(r: { history: History; doc: SceneDocument } | null): void {
+    if (!r) return;
+    this.history = r.history;
+    // The view is not part of the history: stepping keeps the camera where it is.
+    this._doc = r.doc.camera === this._doc.camera ? r.doc : Object.freeze({ ...r.doc, camera: this._doc.camera });
+    this.dropMissingSelection();
+  }
+
+  /**
+   * Keeps the view in the document without an undo step (and without a
+   * 'document' event: nothing is recompiled). Save, Share, Export and
+   * autosave then carry it.
+   */
+  setCamera(camera: CameraState): void {
+    const c = this._doc.camera;
+    const near = (a: readonly number[], b: readonly number[]) => a.every((v, i) => Math.abs(v - b[i]!) < 1e-6);
+    if (c.projection === camera.projection && Math.abs(c.fov - camera.fov) < 1e-6 && near(c.position, camera.position) && near(c.target, camera.target)) return;
+    this._doc = Object.freeze({ ...this._doc, camera: Object.freeze({ ...camera }) });
+    this.emit('camera');
+  }
+
+  subscribe(f: (e: StoreEvent) => void): () => void {
+    this.listeners.add(f);
+    return () => this.listeners.delete(f);
+  }
+
+  private emit(e: StoreEvent): void {
+    for (const f of this.listeners) f(e);
+  }
+
+  /**
+   * Applies an edit. `key` coalesces consecutive edits (one slider drag) into
+   * one undo step. Returns the error message when the edit is refused.
+   */
+  apply(label: string, edit: (doc: SceneDocument) => EditResult, key: string | null = null): string | null {
+    if (this.refused()) return this._readOnly;
+    const result = edit(this._doc);
+    if (!result.ok) {
+      this.say({ kind: 'error', text: `${label}: ${result.error}` });
+      return result.error;
+    }
+    if (result.doc === this._doc) return null;
+    this.history = record(this.history, this._doc, label, key);
+    this._doc = result.doc;
+    this.dropMissingSelection();
+    if (this._message?.kind === 'error') this.say(null);
+    this.emit('document');
+    return null;
+  }
+
+  /** Ends the current coalesced step (on pointer up, blur, change). */
+  commit(): void {
+    this.history = seal(this.history);
+  }
+
+  undo(): void {
+    if (this.refused()) return;
+    const r = undo(this.history, this._doc);
+    if (!r) return;
+    this.step(r);
+    this.emit('document');
+  }
+
+  redo(): void {
+    if (this.refused()) return;
+    const r = redo(this.history, this._doc);
+    if (!r) return;
+    this.step(r);
+    this.emit('document');
+  }
+
+  private dropMissingSelection(): void {
+    const kept = this._selected.filter((id) => findNode(this._doc.root, id));
+    if (kept.length !== this._selected.length) this._selected = kept;
+    // A soloed node that an edit removed leaves the solo view (the 'document' event that follows redraws).
+    const solo = this._solo.filter((id) => findNode(this._doc.root, id));
+    if (solo.length !== this._solo.length) this._solo = solo;
+  }
+
+  private _origin: string | null = null;
+
+  /** Where the open document came from ("file:ring.json", "link:…"), when it was a file or a link. */
+  get origin(): string | null {
+    return this._origin;
+  }
+
+  /** Opens another document: history and selection start afresh. */
+  load(doc: SceneDocument, name: string, source: OpenSource, origin: string | null = null): void {
+    this._origin = origin;
+    this.history = emptyHistory;
+    this._selected = [];
+    this._solo = [];
+    this._doc = doc;
+    this._name = name.trim() || 'Untitled scene';
+    this._source = source;
+    this._readOnly = null;
+    this.emit('opened');
+    this.emit('document');
+    this.emit('name');
+  }
+
+  /** Selects one node (null: none). */
+  select(id: string | null): void {
+    const next = id !== null && findNode(this._doc.root, id) ? [id] : [];
+    if (next.length === this._selected.length && next[0] === this._selected[0]) return;
+    this._selected = next;
+    this.emit('selection');
+  }
+
+  /** Selects these nodes (the last is the primary one), in one selection event. */
+  selectMany(ids: readonly string[]): void {
+    this._selected = ids.filter((id, i) => ids.indexOf(id) === i && findNode(this._doc.root, id));
+    this.emit('selection');
+  }
+
+  /** Adds a node to the selection (as the primary one), or takes it out if it is already in (Shift-click). */
+  toggleSelected(id: string): void {
+    if (!findNode(this._doc.root, id)) return;
+    this._selected = this._selected.includes(id) ? this._selected.filter((x) => x !== id) : [...this._selected, id];
+    this.emit('selection');
+  }
+
+  /**
+   * The nodes shown alone (Shift+H), or none. A view of the document, not a
+   * change to it: not saved, not undone, and it ends when the document is replaced.
+   */
+  get solo(): readonly string[] {
+    return this._solo;
+  }
+
+  setSolo(ids: readonly string[]): void {
+    const next = ids.filter((id, i) => ids.indexOf(id) === i && id !== this._doc.root.id && findNode(this._doc.root, id));
+    if (next.length === this._solo.length && next.every((id, i) => id === this._solo[i])) return;
+    this._solo = next;
+    this.emit('solo');
+  }
+
+  private messageTimer: ReturnType<typeof setTimeout> | undefined;
+
+  /** Shows a message in the status list; an info message goes after a few seconds, an error stays until the next edit. */
+  say(message: StoreMessage | null): void {
+    clearTimeout(this.messageTimer);
+    this._message = message;
+    if (message?.kind === 'info') {
+      this.messageTimer = setTimeout(() => { if (this._message === message) this.say(null); }, INFO_MESSAGE_MS);
+    }
+    this.emit('message');
+  }
+}
