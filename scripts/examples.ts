@@ -9,6 +9,7 @@ import { defaultSceneJson } from '../src/scene/defaultScene.ts';
 import { galleryDocument } from '../src/cli/opsDoc.ts';
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
 import { rng } from './random.ts';
+import { gearProfile, gyroidLamp, parametricFlange, resetOwnSerial, superquadrics } from './examplesOwn.ts';
 
 type Json = Record<string, unknown>;
 type Vec = [number, number, number];
@@ -381,6 +382,10 @@ export function examples(): Example[] {
     serial = 0;
     return { id, title, description, doc: build() };
   };
+  const own = (id: string, title: string, description: string, build: () => Json): Example => {
+    resetOwnSerial();
+    return { id, title, description, doc: build() };
+  };
   return [
     { id: 'default', title: 'Starter scene', description: 'The scene a new document starts with: a ground, a blend and a ring.', doc: defaultSceneJson },
     make('hello-sdf', 'Hello SDF', 'Constructive solid geometry: a cube intersected with a ball, a rounded cross cut out.', helloSdf),
@@ -395,6 +400,10 @@ export function examples(): Example[] {
     make('materials', 'Materials', 'Roughness from polished to chalky, plastic and metal, a gold block blended into rough paint, lit by the studio.', materials),
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
     make('thousand', 'A thousand shapes', '900 shapes of seven kinds over a ground and an arch of 100 linked tori: one shader function per kind, pruned by region.', thousand),
+    own('parametric-flange', 'Parametric flange', 'A flange whose holes, bolt circle, thickness and bore are parameters; its bolts are instances of one component.', parametricFlange),
+    own('gyroid-lamp', 'Gyroid lamp', 'A code node: a gyroid-like sheet, clipped to a spherical shell.', gyroidLamp),
+    own('superquadrics', 'Superquadrics', 'One code node with three exponents: from a pinched star to a rounded cube.', superquadrics),
+    own('gear', 'Gear', 'A gear written as a 2D profile in a code node, extruded, with a hub cut through.', gearProfile),
   ];
 }
 

@@ -106,7 +106,7 @@ function instanceThumbnail(): Json {
   const peg = {
     id: 'c1', name: 'Peg', parameters: { height: { value: 0.5, min: 0.1, max: 2 } },
     root: node('smoothUnion', { name: 'Peg', params: { k: 0.08 }, children: [
-      node('cappedCylinder', { name: 'Post', params: { radius: 0.12, halfHeight: { expr: 'height / 2' } }, transform: { position: [0, { expr: 'height / 2' }, 0], rotation: [0, 0, 0], scale: 1 } }),
+      node('cappedCylinder', { name: 'Post', params: { radius: 0.12, a: [0, 0, 0], b: [0, { expr: 'height' }, 0] } }),
       node('sphere', { name: 'Cap', params: { radius: 0.2 }, transform: { position: [0, { expr: 'height' }, 0], rotation: [0, 0, 0], scale: 1 } }),
     ] }),
   };

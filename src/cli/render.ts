@@ -12,7 +12,7 @@ import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { fileURLToPath } from 'node:url';
 import { DEBUG_VIEWS } from '../renderer/raymarchShader.ts';
-import type { SceneDocument } from '../scene/index.ts';
+import { documentJson, type SceneDocument } from '../scene/index.ts';
 import { chromiumArgs, missingChromium } from './chromium.ts';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
@@ -157,7 +157,7 @@ export async function renderScenes(
         // The picture that finished is on screen after the next frame.
         await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
         return failed;
-      }, { doc: job.doc as unknown, view, orbit });
+      }, { doc: documentJson(job.doc) as unknown, view, orbit });
       if (error) throw new Error(`${job.name}: ${error}`);
       const png = await tab.locator('isoform-viewer').screenshot({ animations: 'disabled', caret: 'hide' });
       await each({ name: job.name, png, ms: performance.now() - started });

@@ -34,7 +34,9 @@ export class Checker {
 
   fail(path: string, message: string): void {
     if (this.failed.has(path) || [...this.failed].some((f) => f.startsWith(`${path}[`))) return;
-    const e = this.fromExpr.get(path) ?? [...this.fromExpr].find(([k]) => k.startsWith(`${path}[`))?.[1];
+    // Only a problem with the value itself (out of range, not finite) is about what the expression gave.
+    const aboutValue = /^(-?[\d.]+(e[-+]?\d+)? is |component \d|must be a finite)/.test(message);
+    const e = aboutValue ? this.fromExpr.get(path) ?? [...this.fromExpr].find(([k]) => k.startsWith(`${path}[`))?.[1] : undefined;
     this.errors.push({ path, message: e ? `${quote(e.text)} gives ${e.value}, but ${message.replace(/^\S+ is /, 'that is ')}` : message });
   }
 

@@ -377,14 +377,14 @@ export class App {
 
   /** Downloads the scene as shader code for another tool. */
   exportShader(target: ExportTarget): void {
-    const e = exportShader(this.store.doc, target);
+    const e = exportShader(this.store.fullDoc, target);
     downloadText(e.fileName, e.text, 'text/plain');
     this.store.say({ kind: 'info', text: `Exported ${e.fileName}` });
   }
 
   /** Puts a link that opens this scene on the clipboard (and in `lastShareLink`). */
   async shareLink(): Promise<void> {
-    const r = shareFragment(this.store.doc);
+    const r = shareFragment(this.store.fullDoc);
     if (!r.ok) {
       this.store.say({ kind: 'error', text: r.error });
       return;

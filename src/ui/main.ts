@@ -42,7 +42,7 @@ function showReadOnlyBar(library: DocumentLibrary): void {
     h('span', {}, 'This scene is open in another tab. You are viewing it read-only; nothing you do here is saved over it.'), copy);
   copy.addEventListener('click', () => {
     const name = `${app.store.name} (copy)`;
-    const doc = app.store.doc;
+    const doc = app.store.fullDoc;
     bar.remove();
     app.store.load(doc, name, 'library');
     void library.copyOpen(doc, name);
@@ -124,7 +124,7 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
   };
   library.onError = (reason) => {
     const keep = h('button', { type: 'button' }, 'Download the scene');
-    keep.addEventListener('click', () => downloadText(`${app.store.name.replace(/[^A-Za-z0-9 _-]+/g, '').trim() || 'scene'}.json`, serializeDocument(app.store.doc), 'application/json'));
+    keep.addEventListener('click', () => downloadText(`${app.store.name.replace(/[^A-Za-z0-9 _-]+/g, '').trim() || 'scene'}.json`, serializeDocument(app.store.fullDoc), 'application/json'));
     app.store.say({ kind: 'error', text: `Autosave failed (${reason}). Your work is still here in this tab; download it to keep it.` });
     document.querySelector('.autosave-failed')?.remove();
     const bar = h('div', { class: 'read-only-bar autosave-failed', role: 'alert' }, h('span', {}, `Autosave failed: ${reason}.`), keep);
@@ -132,11 +132,11 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
   };
   app.store.subscribe((e) => {
     if (e === 'opened') {
-      if (app.store.source !== 'library') void library.begin(app.store.doc, app.store.name, app.store.origin);
+      if (app.store.source !== 'library') void library.begin(app.store.fullDoc, app.store.name, app.store.origin);
       // The new entry's thumbnail, once the new scene is on screen (scripts, loading scene after scene, skip it).
       if (app.store.source !== 'script') void hooks.ready.then(() => app.idle()).then(() => library.updateThumbnail());
     } else if (e === 'document' || e === 'name' || e === 'camera') {
-      library.schedule(app.store.doc, app.store.name);
+      library.schedule(app.store.fullDoc, app.store.name);
     }
   });
   await openSharedLink(library);

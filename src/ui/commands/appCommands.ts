@@ -70,7 +70,7 @@ export function commandHostFor(app: EditorParts): CommandHost {
     exportShader: (target) => app.exportShader(target),
     exportMesh: () => {
       app.meshDialog ??= new MeshDialog({
-        get doc() { return store.doc; },
+        get doc() { return store.fullDoc; },
         get name() { return store.name; },
         showPreview: (meshes) => app.view.setMeshPreview(meshes),
       });

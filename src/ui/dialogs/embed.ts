@@ -75,17 +75,17 @@ export class EmbedDialog {
   open(): void {
     this.render();
     // The editor serves the environment images itself (the dev server has none beside the viewer's source).
-    const env = this.store.doc.render.environment;
+    const env = this.store.fullDoc.render.environment;
     if (env === 'sky') this.preview.removeAttribute('environment-src');
     else this.preview.setAttribute('environment-src', `${import.meta.env.BASE_URL}environments/${env}.png`);
     this.previewProblem.textContent = '';
-    this.preview.document = JSON.parse(serializeDocument(this.store.doc));
+    this.preview.document = JSON.parse(serializeDocument(this.store.fullDoc));
     this.dialog.showModal();
   }
 
   private render(): void {
     const file = fileNameOf(this.store.name);
-    this.code.value = embedSnippet(this.store.doc, this.store.name, this.mode, file);
+    this.code.value = embedSnippet(this.store.fullDoc, this.store.name, this.mode, file);
     this.download.hidden = this.mode !== 'file';
     this.note.textContent = this.mode === 'file'
       ? `Put ${file} next to the page (or change src to where it is). The viewer loads it when it scrolls into view.`
@@ -103,6 +103,6 @@ export class EmbedDialog {
   }
 
   private downloadScene(): void {
-    downloadText(fileNameOf(this.store.name), serializeDocument(this.store.doc), 'application/json');
+    downloadText(fileNameOf(this.store.name), serializeDocument(this.store.fullDoc), 'application/json');
   }
 }

@@ -4,16 +4,17 @@
  * records it; a refused edit changes nothing and reports why.
  */
 import {
-  emptyHistory, findNode, record, redo, seal, undo,
+  componentView, emptyHistory, findComponent, findNode, fromComponentView, record, redo, seal, settledMessage, settleDocument, undo,
   type CameraState, type EditResult, type History, type SceneDocument,
 } from '../../scene/index.ts';
 
 /**
  * `opened`: another document replaced this one (its camera applies), sent
  * before that change's `document`; `document`: any change; `name`: the
- * document was renamed; `solo`: the solo view changed.
+ * document was renamed; `solo`: the solo view changed; `focus`: a
+ * component's definition was opened or closed (sent before its `document`).
  */
-export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name' | 'solo' | 'camera';
+export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name' | 'solo' | 'camera' | 'focus';
 
 /** How long an info message stays (errors stay until the next edit). */
 export const INFO_MESSAGE_MS = 8000;
@@ -81,8 +82,55 @@ export class Store {
     this.emit('name');
   }
 
+  /**
+   * The document being edited: the whole scene, or while a component is open
+   * (`openComponent`), a view of its definition (its root as the root, its
+   * parameters as the parameters). Every panel, the viewport and every edit
+   * work on this; an edit of the view is written back into the component.
+   */
   get doc(): SceneDocument {
+    if (this._focus === null) return this._doc;
+    let view = this.views.get(this._doc);
+    if (!view) {
+      view = componentView(this._doc, this._focus) ?? this._doc;
+      this.views.set(this._doc, view);
+    }
+    return view;
+  }
+
+  /** The whole document, whatever is open: what is saved, shared, exported and kept in the library. */
+  get fullDoc(): SceneDocument {
     return this._doc;
+  }
+
+  private _focus: string | null = null;
+  private readonly views = new WeakMap<SceneDocument, SceneDocument>();
+
+  /** The component whose definition is open, or null (the scene). */
+  get focus(): string | null {
+    return this._focus;
+  }
+
+  /** Opens a component's definition for editing in place of the scene (null: back to the scene). */
+  openComponent(id: string | null): void {
+    if (id !== null && !findComponent(this._doc, id)) return;
+    if (id === this._focus) return;
+    this._focus = id;
+    this._selected = [];
+    this._solo = [];
+    this.emit('focus');
+    this.emit('selection');
+    this.emit('document');
+  }
+
+  /**
+   * The whole document with an edited view written back (the view itself when
+   * nothing is open), checked again: the component's instances must still fit it.
+   */
+  private written(view: SceneDocument): EditResult {
+    if (this._focus === null) return { ok: true, doc: view };
+    const r = settleDocument(fromComponentView(this._doc, this._focus, view));
+    return r.ok ? r : { ok: false, error: `an instance of this component would not fit it: ${settledMessage(r.errors)}` };
   }
 
   /** The primary selected node (the last one selected). */
@@ -137,6 +185,8 @@ export class Store {
     this.history = r.history;
     // The view is not part of the history: stepping keeps the camera where it is.
     this._doc = r.doc.camera === this._doc.camera ? r.doc : Object.freeze({ ...r.doc, camera: this._doc.camera });
+    // Undo can take away the component that is open.
+    if (this._focus !== null && !findComponent(this._doc, this._focus)) { this._focus = null; this.emit('focus'); }
     this.dropMissingSelection();
   }
 
@@ -168,14 +218,20 @@ export class Store {
    */
   apply(label: string, edit: (doc: SceneDocument) => EditResult, key: string | null = null): string | null {
     if (this.refused()) return this._readOnly;
-    const result = edit(this._doc);
+    const view = this.doc;
+    const result = edit(view);
     if (!result.ok) {
       this.say({ kind: 'error', text: `${label}: ${result.error}` });
       return result.error;
     }
-    if (result.doc === this._doc) return null;
+    if (result.doc === view) return null;
+    const written = this.written(result.doc);
+    if (!written.ok) {
+      this.say({ kind: 'error', text: `${label}: ${written.error}` });
+      return written.error;
+    }
     this.history = record(this.history, this._doc, label, key);
-    this._doc = result.doc;
+    this._doc = written.doc;
     this.dropMissingSelection();
     if (this._message?.kind === 'error') this.say(null);
     this.emit('document');
@@ -204,10 +260,11 @@ export class Store {
   }
 
   private dropMissingSelection(): void {
-    const kept = this._selected.filter((id) => findNode(this._doc.root, id));
+    const root = this.doc.root;
+    const kept = this._selected.filter((id) => findNode(root, id));
     if (kept.length !== this._selected.length) this._selected = kept;
     // A soloed node that an edit removed leaves the solo view (the 'document' event that follows redraws).
-    const solo = this._solo.filter((id) => findNode(this._doc.root, id));
+    const solo = this._solo.filter((id) => findNode(root, id));
     if (solo.length !== this._solo.length) this._solo = solo;
   }
 
@@ -224,6 +281,7 @@ export class Store {
     this.history = emptyHistory;
     this._selected = [];
     this._solo = [];
+    this._focus = null;
     this._doc = doc;
     this._name = name.trim() || 'Untitled scene';
     this._source = source;
@@ -235,7 +293,7 @@ export class Store {
 
   /** Selects one node (null: none). */
   select(id: string | null): void {
-    const next = id !== null && findNode(this._doc.root, id) ? [id] : [];
+    const next = id !== null && findNode(this.doc.root, id) ? [id] : [];
     if (next.length === this._selected.length && next[0] === this._selected[0]) return;
     this._selected = next;
     this.emit('selection');
@@ -243,13 +301,13 @@ export class Store {
 
   /** Selects these nodes (the last is the primary one), in one selection event. */
   selectMany(ids: readonly string[]): void {
-    this._selected = ids.filter((id, i) => ids.indexOf(id) === i && findNode(this._doc.root, id));
+    this._selected = ids.filter((id, i) => ids.indexOf(id) === i && findNode(this.doc.root, id));
     this.emit('selection');
   }
 
   /** Adds a node to the selection (as the primary one), or takes it out if it is already in (Shift-click). */
   toggleSelected(id: string): void {
-    if (!findNode(this._doc.root, id)) return;
+    if (!findNode(this.doc.root, id)) return;
     this._selected = this._selected.includes(id) ? this._selected.filter((x) => x !== id) : [...this._selected, id];
     this.emit('selection');
   }
@@ -263,7 +321,8 @@ export class Store {
   }
 
   setSolo(ids: readonly string[]): void {
-    const next = ids.filter((id, i) => ids.indexOf(id) === i && id !== this._doc.root.id && findNode(this._doc.root, id));
+    const root = this.doc.root;
+    const next = ids.filter((id, i) => ids.indexOf(id) === i && id !== root.id && findNode(root, id));
     if (next.length === this._solo.length && next.every((id, i) => id === this._solo[i])) return;
     this._solo = next;
     this.emit('solo');

@@ -39,12 +39,12 @@ export class SceneFiles {
   onChange: (() => void) | null = null;
 
   constructor(private readonly store: Store) {
-    this.savedDoc = store.doc;
+    this.savedDoc = store.fullDoc;
     this.fileName = fileNameFor(store.name);
     store.subscribe((e) => {
       if (e === 'opened') {
         // Whatever was opened is its own saved state; only a file keeps a handle to save back to.
-        this.savedDoc = store.doc;
+        this.savedDoc = store.fullDoc;
         if (store.source !== 'file') {
           this.handle = null;
           this.fileName = fileNameFor(store.name);
@@ -72,7 +72,7 @@ export class SceneFiles {
   /** Unsaved changes since the document was opened or saved. */
   get dirty(): boolean {
     // A new view alone is not an unsaved change (as in other editors), though Save and autosave keep it.
-    const doc = this.store.doc;
+    const doc = this.store.fullDoc;
     return doc !== this.savedDoc && (doc.root !== this.savedDoc.root || doc.render !== this.savedDoc.render);
   }
 
@@ -134,11 +134,11 @@ export class SceneFiles {
       await this.writeTo(h);
       return;
     }
-    this.download(this.store.doc);
+    this.download(this.store.fullDoc);
   }
 
   private async writeTo(h: FileHandle): Promise<void> {
-    const doc = this.store.doc;
+    const doc = this.store.fullDoc;
     const json = serializeDocument(doc);
     try {
       const w = await h.createWritable();
