@@ -126,6 +126,8 @@ export function changeKind(doc: SceneDocument, id: string, kind: string): EditRe
   return withNode(doc, id, (n) => {
     if (n.kind === kind) return n;
     if (op.category !== getOp(n.kind).category) return `a ${n.kind} cannot become a ${kind}: they are of different categories`;
+    // A code node's field is its source, an instance's its component: neither is a kind among others.
+    if (kind === 'code' || n.kind === 'code') return 'a code node and a catalogue primitive do not turn into each other: add a code node, or replace it';
     const params = defaultParams(op);
     for (const decl of op.params) {
       const old = n.params[decl.name];

@@ -22,3 +22,4 @@ export * from './documentJson.ts';
 export * from './parameterEdits.ts';
 export * from './componentEdits.ts';
 export * from './codeEdits.ts';
+export * from './componentFile.ts';

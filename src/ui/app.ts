@@ -26,6 +26,9 @@ import type { EmbedDialog } from './dialogs/embed.ts';
 import { SceneFiles } from './storage/files.ts';
 import { ParamHandles } from './viewport/handles.ts';
 import { Inspector } from './panels/inspector.ts';
+import { ParametersPanel } from './panels/parametersPanel.ts';
+import { ComponentCommands } from './commands/componentCommands.ts';
+import { ComponentLibrary } from './storage/componentLibrary.ts';
 import { Outliner } from './panels/outliner.ts';
 import { RenderPanel } from './panels/renderPanel.ts';
 import { ShortcutsOverlay } from './commands/shortcuts.ts';
@@ -36,6 +39,7 @@ import { Toolbar } from './commands/toolbar.ts';
 import { ViewportCamera } from './viewport/viewport.ts';
 import { lightHandle, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewport/viewHandles.ts';
 import { ViewControls } from './viewport/viewControls.ts';
+import { ViewportNotice } from './viewport/notice.ts';
 import { ViewportPicker } from './viewport/viewportPicking.ts';
 import { ScenePipeline } from './pipeline/scenePipeline.ts';
 
@@ -76,12 +80,18 @@ export class App {
     this.diagnostics = new DiagnosticsPanel(el.diagnostics, this.store);
     this.pipeline = new ScenePipeline(this.store, this.diagnostics, () => this.renderer);
     this.nodes = new NodeActions(this.store, this.flatOf);
+    this.components = new ComponentCommands({
+      store: this.store, componentLibrary: () => this.componentLibrary, addInstance: (id) => this.addInstance(id),
+      editSource: (id) => this.code.editSource(id), sayWhy: this.sayWhy,
+    });
+    void ComponentLibrary.open().then((l) => { this.componentLibrary = l; });
     this.commands = new CommandRegistry(editorCommands(commandHostFor(this)));
     const say = this.sayWhy;
     this.outliner = new Outliner(el.outliner, this.store, {
       delete: (id) => this.nodes.deleteNode(id), toggleHidden: (ids) => this.nodes.toggleHidden(ids), registry: this.commands, say,
     });
-    new Inspector(el.inspector, this.store);
+    el.outliner.append(new ParametersPanel(this.store).element);
+    new Inspector(el.inspector, this.store, { editSource: (id) => this.code.editSource(id) });
     this.files = new SceneFiles(this.store);
     const toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.view.setDebugView(v), say });
     this.history = new HistoryPanel(el.viewport, this.store);
@@ -90,6 +100,8 @@ export class App {
       combiner: () => this.nodes.selectedCombiner()?.name ?? null,
       wantsChildren: () => this.nodes.selectionWantsChildren(),
       setInside: (on) => { this.addInside = on; },
+      extraItems: () => this.components.paletteItems(),
+      chooseExtra: (id) => this.components.choose(id),
     }, say);
     this.commandPalette = new CommandPalette(this.commands, say);
     this.shortcutsOverlay = new ShortcutsOverlay(this.commands, () => this.commandPalette.open());
@@ -127,6 +139,8 @@ export class App {
         clearTimeout(this.cameraTimer);
       }
       if (e === 'name') this.files.onChange?.();
+      // Opening a component's definition (or closing it) frames what is now shown, once it is drawn.
+      if (e === 'focus') void this.idle().then(() => this.frameSelection());
     });
     // After the subscription above, so it draws the code of the compile that edit made.
     this.code = new CodePanel(el.viewport, this.store, () => this.pipeline.compiled);
@@ -241,6 +255,10 @@ export class App {
         () => gizmo.render(), () => gizmo.controls.dragging);
       this.handles.onDragging = (on) => this.setInteracting(on);
       gizmo.controls.addEventListener('dragging-changed', (e) => this.setInteracting(!!e.value));
+      // A drag on a number given by an expression (other than one parameter) is refused: the view says why.
+      const notice = new ViewportNotice(this.el.viewport);
+      gizmo.onRefused = (why) => notice.show(`Not moved: ${why}`);
+      this.handles.onRefused = (why) => notice.show(`Not changed: ${why}`);
     }
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
     this.picker.install();
@@ -369,11 +387,24 @@ export class App {
 
   /** Adds a node of `kind` where the person is looking (beside the selection, or inside the combiner the add palette says). */
   addNode(kind: OpKind): Promise<void> {
+    return this.addWhereLooking((at, into) => { this.nodes.addNode(kind, at, into); });
+  }
+
+  /** Adds an instance of a component of the document, as addNode adds a node. */
+  addInstance(componentId: string): Promise<void> {
+    return this.addWhereLooking((at, into) => { this.nodes.addInstance(componentId, at, into); });
+  }
+
+  private addWhereLooking(add: (at: [number, number, number], into: boolean) => void): Promise<void> {
     const into = this.addInside ?? this.nodes.selectionWantsChildren();
-    const job = this.adding.then(() => this.picker.lookPoint()).then((at) => { this.nodes.addNode(kind, at, into); });
+    const job = this.adding.then(() => this.picker.lookPoint()).then((at) => add(at, into));
     this.adding = job.catch(() => undefined);
     return job;
   }
+
+  /** The component commands, and the library of components kept across scenes (null until it opens, or without IndexedDB). */
+  readonly components: ComponentCommands;
+  componentLibrary: ComponentLibrary | null = null;
 
   /** Downloads the scene as shader code for another tool. */
   exportShader(target: ExportTarget): void {

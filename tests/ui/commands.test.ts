@@ -44,7 +44,9 @@ describe('the command table', () => {
 
   it('every op and modifier has an add command, and no two ops share a label', () => {
     const ids = new Set(table().map((c) => c.id));
-    for (const k of opKinds) expect(ids.has(`add.${k}`), k).toBe(true);
+    // Instances are added from the palette's Components group, one entry per component.
+    for (const k of opKinds.filter((x) => x !== 'instance')) expect(ids.has(`add.${k}`), k).toBe(true);
+    expect(ids.has('add.instance')).toBe(false);
     for (const k of modifierKinds) expect(ids.has(`modifier.${k}`), k).toBe(true);
     const labels = opKinds.map((k) => getOp(k).label);
     expect(labels.filter((l, i) => labels.indexOf(l) !== i)).toEqual([]);

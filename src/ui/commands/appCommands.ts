@@ -7,6 +7,7 @@ import type { ExportTarget } from '../../codegen/index.ts';
 import type { OpKind } from '../../ops/index.ts';
 import { copyNodes, defaultCamera } from '../../scene/index.ts';
 import type { CommandRegistry } from './commands.ts';
+import type { ComponentCommands } from './componentCommands.ts';
 import type { CommandHost } from './editorCommands.ts';
 import type { NodeActions } from './nodeActions.ts';
 import type { AddPalette, CommandPalette } from './palettes.ts';
@@ -53,6 +54,7 @@ export interface EditorParts {
   addNode(kind: OpKind): Promise<void>;
   frameSelection(): void;
   toggleProjection(): void;
+  readonly components: ComponentCommands;
 }
 
 /** What the command table acts on; built before the panels exist, so everything is read when a command runs. */
@@ -103,6 +105,7 @@ export function commandHostFor(app: EditorParts): CommandHost {
     gizmoSpace: () => app.gizmo?.toggleSpace(),
     showShortcuts: () => app.shortcutsOverlay.toggle(),
     showCommands: () => app.commandPalette.open(),
+    ...app.components.host(),
   };
 }
 

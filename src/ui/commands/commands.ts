@@ -6,7 +6,7 @@
  * written once: its label, keys, when it applies and what it does.
  */
 
-export type CommandCategory = 'File' | 'Edit' | 'Add' | 'Modifier' | 'Node' | 'Select' | 'View' | 'Gizmo' | 'Export' | 'Help';
+export type CommandCategory = 'File' | 'Edit' | 'Add' | 'Modifier' | 'Node' | 'Component' | 'Select' | 'View' | 'Gizmo' | 'Export' | 'Help';
 
 export interface Command {
   /** Stable id ("edit.undo"); menus and tests name commands by it. */

@@ -49,6 +49,14 @@ export interface CommandHost {
   gizmoSpace(): void;
   showShortcuts(): void;
   showCommands(): void;
+  makeComponent(): void;
+  openComponent(): void;
+  closeComponent(): void;
+  unlinkInstance(): void;
+  exportComponent(): void;
+  importComponent(): void;
+  keepComponent(): void;
+  editSource(): void;
 }
 
 /** Words that find an op in the palettes besides its label ("ball" finds Sphere). */
@@ -151,7 +159,8 @@ export function editorCommands(host: CommandHost): Command[] {
 
   const add: Command[] = [
     { id: 'add.palette', label: 'Add…', category: 'Add', keys: ['Shift+A'], description: 'Add a primitive, combiner or modifier: type to find it', aliases: ['new', 'insert', 'create'], run: () => host.openAdd() },
-    ...opKinds.map((kind) => {
+    // An instance is added from the palette's Components group, one entry per component.
+    ...opKinds.filter((kind) => kind !== 'instance').map((kind) => {
       const op = getOp(kind);
       return {
         id: addCommandId(kind), label: `Add ${op.label}`, category: 'Add' as const, description: op.description,
@@ -195,6 +204,37 @@ export function editorCommands(host: CommandHost): Command[] {
     { id: 'node.solo', label: 'Solo', category: 'Node', keys: ['Shift+H'], description: 'Show only the selection (again: show everything)', aliases: ['isolate'], run: () => host.toggleSolo() },
   ];
 
+  const selectedNode = () => (store.selection ? findNode(store.doc.root, store.selection) : null);
+  const instanceSelected = () => (selectedNode()?.kind === 'instance' ? null : 'select an instance first');
+  const componentAtHand = () => (selectedNode()?.kind === 'instance' || store.focus !== null ? null : 'select an instance, or open a component');
+  const component: Command[] = [
+    {
+      id: 'component.make', label: 'Make component…', category: 'Component', description: 'The selection becomes a component: an instance takes its place, and its numbers can become parameters',
+      aliases: ['prefab', 'reuse', 'symbol', 'block'],
+      unavailable: () => (store.selection && store.selection !== store.doc.root.id ? null : 'select the node to make a component of'),
+      run: () => host.makeComponent(),
+    },
+    { id: 'component.open', label: 'Open component', category: 'Component', description: 'Edit the selected instance\'s component; every instance follows', aliases: ['edit definition'], unavailable: instanceSelected, run: () => host.openComponent() },
+    {
+      id: 'component.close', label: 'Close component', category: 'Component', description: 'Back to the scene from a component\'s definition',
+      unavailable: () => (store.focus ? null : 'no component is open'), run: () => host.closeComponent(),
+    },
+    { id: 'component.unlink', label: 'Unlink instance', category: 'Component', description: 'Replace the selected instance with a plain copy of its component', aliases: ['break link', 'explode'], unavailable: instanceSelected, run: () => host.unlinkInstance() },
+    {
+      id: 'component.export', label: 'Export component…', category: 'Component', description: 'Download the component as an .isoform-component.json file',
+      unavailable: componentAtHand, run: () => host.exportComponent(),
+    },
+    { id: 'component.import', label: 'Import component…', category: 'Component', description: 'Bring a component from an .isoform-component.json file into this scene and the library', run: () => host.importComponent() },
+    {
+      id: 'component.keep', label: 'Keep component in the library', category: 'Component', description: 'Keep the component across scenes: the Add palette lists it under Components',
+      aliases: ['save component', 'library'], unavailable: componentAtHand, run: () => host.keepComponent(),
+    },
+    {
+      id: 'node.editSource', label: 'Edit source', category: 'Node', description: 'Edit the selected code node\'s source in the Code panel',
+      unavailable: () => (selectedNode()?.kind === 'code' ? null : 'select a code node first'), run: () => host.editSource(),
+    },
+  ];
+
   const view: Command[] = [
     { id: 'view.frame', label: 'Frame selection', category: 'View', keys: ['F'], description: 'Point the camera at the selection (nothing selected: the scene)', aliases: ['focus', 'zoom to'], run: () => host.frameSelection() },
     { id: 'view.reset', label: 'Reset view', category: 'View', keys: ['Home'], description: 'The camera back to the starting view', aliases: ['home', 'camera'], run: () => host.resetView() },
@@ -220,5 +260,5 @@ export function editorCommands(host: CommandHost): Command[] {
     { id: 'help.commands', label: 'Command palette', category: 'Help', keys: ['F3', 'Ctrl+K'], description: 'Find any command by name', aliases: ['search', 'find'], run: () => host.showCommands() },
   ];
 
-  return [...file, ...edit, ...select, ...add, ...node, ...view, ...gizmoCommands, ...exports, ...help];
+  return [...file, ...edit, ...select, ...add, ...node, ...component, ...view, ...gizmoCommands, ...exports, ...help];
 }

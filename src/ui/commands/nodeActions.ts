@@ -6,8 +6,8 @@
 import { Euler, MathUtils, Matrix4, Quaternion, Vector3 } from 'three';
 import { defaultParams, getModifier, getOp, type OpKind } from '../../ops/index.ts';
 import {
-  addModifier, addNode, deleteNode, duplicateNodes, findNode, findParent, groupNodes, insertNodes, makeNode, moveNode, parseClipboard,
-  setHidden, setTransform, typecheckScene, walk, withFreshIds, type EditResult, type SceneNode, type Transform,
+  addModifier, addNode, deleteNode, duplicateNodes, findComponent, findNode, findParent, groupNodes, insertNodes, makeInstance, makeNode, moveNode, parseClipboard,
+  setHidden, setTransform, typecheckScene, walk, withFreshIds, type EditResult, type SceneDocument, type SceneNode, type Transform,
 } from '../../scene/index.ts';
 import { worldMatrix, type FlatOf } from '../viewport/gizmo.ts';
 import type { Store } from '../pipeline/store.ts';
@@ -19,6 +19,12 @@ export const BOOLEAN_KINDS = ['subtraction', 'intersection', 'smoothSubtraction'
 export type BooleanKind = (typeof BOOLEAN_KINDS)[number];
 
 const round2 = (v: number) => Math.round(v * 100) / 100 || 0;
+
+/** Colours new primitives take, in turn (linear RGB): distinct hues of one lightness, each unlike the last. */
+export const NEW_NODE_COLORS: readonly Vec3[] = [
+  [0.8, 0.55, 0.35], [0.2, 0.45, 0.85], [0.35, 0.7, 0.3], [0.85, 0.25, 0.3], [0.75, 0.6, 0.15],
+  [0.55, 0.35, 0.8], [0.2, 0.65, 0.65], [0.85, 0.4, 0.65],
+];
 
 export class NodeActions {
   constructor(private readonly store: Store, private readonly flatOf: FlatOf) {}
@@ -54,6 +60,24 @@ export class NodeActions {
    * goes inside a combiner. Selects it.
    */
   addNode(kind: OpKind, at: Vec3 | null, into = this.selectionWantsChildren()): string | null {
+    return this.place((doc, transform) => {
+      const made = makeNode(doc, kind, undefined, transform);
+      // A new primitive gets a colour of its own, not its neighbours', so it can be told from them.
+      return getOp(kind).category === 'combiner' ? made : { ...made, material: { ...made.material, color: this.freshColor() } };
+    }, at, into, `Add ${getOp(kind).label}`);
+  }
+
+  /** Adds an instance of a component of the document where new nodes go, as addNode does. */
+  addInstance(componentId: string, at: Vec3 | null, into = this.selectionWantsChildren()): string | null {
+    const name = findComponent(this.store.doc, componentId)?.name ?? 'component';
+    return this.place((doc, transform) => {
+      const made = makeInstance(doc, componentId, transform);
+      return typeof made === 'string' ? null : made;
+    }, at, into, `Add ${name}`);
+  }
+
+  /** Puts a node made for a place (its transform there) where new nodes go, selects it, and returns its id. */
+  private place(make: (doc: SceneDocument, transform: Transform) => SceneNode | null, at: Vec3 | null, into: boolean, label: string): string | null {
     const doc = this.store.doc;
     const { parent, index } = this.insertionPoint(into);
     const inside = parent.id !== doc.root.id && parent.id === this.store.selection;
@@ -63,15 +87,29 @@ export class NodeActions {
       const local = new Vector3(...at).applyMatrix4(m ? m.clone().invert() : new Matrix4());
       position = [round2(local.x), round2(local.y), round2(local.z)];
     }
-    const made = makeNode(doc, kind, undefined, { position, rotation: [0, 0, 0], scale: 1 });
+    const made = make(doc, { position, rotation: [0, 0, 0], scale: 1 });
+    if (!made) return null;
     // A 2D shape added where a 3D field goes comes extruded, so it shows at once.
     const wants3d = typecheckScene(doc).nodes.get(parent.id)?.core !== 'sdf2';
-    const node = getOp(kind).category === 'primitive2d' && wants3d
+    const node = getOp(made.kind).category === 'primitive2d' && wants3d
       ? { ...made, modifiers: [{ kind: 'extrude' as const, params: defaultParams(getModifier('extrude')) }] }
       : made;
-    if (this.store.apply(`Add ${getOp(kind).label}`, (d) => addNode(d, parent.id, node, index)) !== null) return null;
+    if (this.store.apply(label, (d) => addNode(d, parent.id, node, index)) !== null) return null;
     this.store.select(node.id);
     return node.id;
+  }
+
+  /** The next colour of NEW_NODE_COLORS that no primitive of the scene has, or the next in turn. */
+  private freshColor(): Vec3 {
+    const used = new Set<string>();
+    let primitives = 0;
+    walk(this.store.doc.root, (n) => {
+      if (getOp(n.kind).category === 'combiner') return;
+      primitives++;
+      used.add(n.material.color.map((c) => c.toFixed(3)).join(','));
+    });
+    const free = NEW_NODE_COLORS.find((c) => !used.has(c.map((x) => x.toFixed(3)).join(',')));
+    return [...(free ?? NEW_NODE_COLORS[primitives % NEW_NODE_COLORS.length]!)] as Vec3;
   }
 
   deleteNode(id: string): void {

@@ -28,6 +28,9 @@ export interface AddTarget {
   wantsChildren(): boolean;
   /** The switch, while the palette is open; null once it closes. */
   setInside(inside: boolean | null): void;
+  /** Items beyond the command table (the Components group), and what choosing one does (false: not one of them). */
+  extraItems?(): PaletteItem[];
+  chooseExtra?(id: string): boolean;
 }
 
 export class AddPalette {
@@ -42,16 +45,17 @@ export class AddPalette {
     this.insideLabel = h('span', {});
     this.insideRow = h('label', { class: 'palette-switch', title: 'Unticked, the new node goes beside the selection, in its parent' }, this.insideBox, this.insideLabel);
     this.insideBox.addEventListener('change', () => target.setInside(this.insideBox.checked));
-    const items = (): PaletteItem[] => registry.commands
-      .filter((c) => (c.category === 'Add' && c.id !== 'add.palette') || c.category === 'Modifier')
-      .map((c) => this.item(c));
+    const items = (): PaletteItem[] => [
+      ...registry.commands.filter((c) => (c.category === 'Add' && c.id !== 'add.palette') || c.category === 'Modifier').map((c) => this.item(c)),
+      ...(target.extraItems?.() ?? []),
+    ];
     this.palette = new Palette({
       title: 'Add', placeholder: 'Find a shape, combiner or modifier ("ball", "cut", "twist")',
       items, recent: () => this.recent, extra: this.insideRow,
       choose: (item) => {
         this.recent = [item.id, ...this.recent.filter((id) => id !== item.id)].slice(0, RECENT_MAX);
         try { localStorage.setItem(RECENT_KEY, JSON.stringify(this.recent)); } catch { /* private mode: recents last this session */ }
-        registry.run(item.id, say);
+        if (!target.chooseExtra?.(item.id)) registry.run(item.id, say);
       },
     });
     this.palette.dialog.addEventListener('close', () => target.setInside(null));

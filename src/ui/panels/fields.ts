@@ -23,8 +23,26 @@ interface NumberOptions {
   readonly range?: readonly [number, number];
   readonly structural?: boolean;
   readonly help?: string;
+  /** A typed number (it replaces an expression). */
   readonly onInput: Accept<number>;
   readonly onCommit: () => void;
+  /**
+   * The expression the value comes from (shown as `=width / 2` with its value
+   * beside it), and what typing `=...` does: makes the field that expression.
+   * Without `onExpression` the field takes numbers and arithmetic only.
+   */
+  readonly expr?: string | null;
+  readonly onExpression?: Accept<string>;
+  /**
+   * A drag (slider, scrubbing the label, arrow keys): where the field is an
+   * expression this moves the parameter it names, or is refused. Absent: as typing.
+   */
+  readonly onDrag?: Accept<number>;
+}
+
+/** A number field that can show an expression. */
+export interface NumberField extends Field<number> {
+  update(value: number, expr?: string | null): void;
 }
 
 function fieldShell(label: string, id: string, help: string | undefined, structural: boolean, ...controls: HTMLElement[]) {
@@ -38,9 +56,18 @@ function fieldShell(label: string, id: string, help: string | undefined, structu
   return { el, labelEl, showError };
 }
 
-function formatNumber(v: number): string {
-  return String(Number(v.toFixed(4)));
+/** A number as a field shows it: what is stored, to six significant digits (no float noise such as 0.30000000000000004). */
+export function formatNumber(v: number): string {
+  if (v === 0) return '0';
+  const s = String(Number(v.toPrecision(6)));
+  return s === '-0' ? '0' : s;
 }
+
+/** Text typed into a number field that asks for an expression: `=width / 2`. */
+const expressionText = (text: string): string | null => {
+  const t = text.trim();
+  return t.startsWith('=') ? t.slice(1).trim() : null;
+};
 
 /** Parses a number field's text: a number or an arithmetic expression (`2*0.5`); NaN when it is neither. */
 export function parseNumber(text: string): number {
@@ -52,21 +79,31 @@ export function parseNumber(text: string): number {
  * A number input with drag-to-scrub on its label and, when a range is
  * declared, a slider beside it.
  */
-export function numberField(o: NumberOptions): Field<number> {
+export function numberField(o: NumberOptions): NumberField {
   const id = nextDomId('num');
   const input = h('input', { id, type: 'text', inputmode: 'decimal', class: 'number', value: formatNumber(o.value), spellcheck: 'false' });
   const slider = o.range
     ? h('input', { type: 'range', min: o.range[0], max: o.range[1], step: o.step ?? 0.01, value: o.value, 'aria-label': `${o.label} slider`, tabindex: -1 })
     : null;
-  const shell = fieldShell(o.label, id, o.help, !!o.structural, ...(slider ? [slider, input] : [input]));
+  const valueNote = h('span', { class: 'expr-value', hidden: true });
+  const shell = fieldShell(o.label, id, o.help, !!o.structural, ...(slider ? [slider, input] : [input]), valueNote);
   let current = o.value;
+  let expr: string | null = o.expr ?? null;
+  const showExpr = (): void => {
+    shell.el.classList.toggle('has-expr', expr !== null);
+    valueNote.hidden = expr === null;
+    valueNote.textContent = expr === null ? '' : `= ${formatNumber(current)}`;
+    input.title = expr === null ? '' : `${o.label} is the expression ${expr}; type a number to replace it`;
+    if (document.activeElement !== input) input.value = expr === null ? formatNumber(current) : `=${expr}`;
+  };
+  showExpr();
   // The value when the person started typing: an entry that does not parse whole, or that the
   // document refuses, puts this back, so a rejected entry leaves the document as it was.
   let committed = o.value;
   input.addEventListener('focus', () => { committed = current; });
 
   const propose = (v: number, fromText: boolean): string | null => {
-    const problem = o.onInput(v);
+    const problem = (fromText || !o.onDrag ? o.onInput : o.onDrag)(v);
     shell.showError(problem);
     if (problem === null) {
       current = v;
@@ -80,6 +117,14 @@ export function numberField(o: NumberOptions): Field<number> {
     shell.showError(message);
   };
   input.addEventListener('input', () => {
+    const asked = expressionText(input.value);
+    if (asked !== null) {
+      // `=...` makes the field an expression; while it is incomplete the field says why and nothing changes.
+      if (!o.onExpression) { shell.showError('this field takes a number (expressions name parameters, which it cannot use)'); return; }
+      if (asked === '') { shell.showError('type an expression after =, for example =width / 2'); return; }
+      shell.showError(o.onExpression(asked));
+      return;
+    }
     const r = evaluateExpression(input.value);
     if (!r.ok) refuse(`"${input.value}" is not a number (${r.error})`);
     else if (!Number.isFinite(r.value)) refuse(`"${input.value}" is not a finite number`);
@@ -91,7 +136,7 @@ export function numberField(o: NumberOptions): Field<number> {
   input.addEventListener('change', () => o.onCommit());
   input.addEventListener('blur', () => {
     if (shell.el.classList.contains('invalid')) return;
-    input.value = formatNumber(current);
+    input.value = expr === null ? formatNumber(current) : `=${expr}`;
   });
   input.addEventListener('keydown', (e) => {
     if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
@@ -123,11 +168,12 @@ export function numberField(o: NumberOptions): Field<number> {
 
   return {
     element: shell.el,
-    update(v) {
+    update(v, e) {
       current = v;
-      if (document.activeElement !== input) input.value = formatNumber(v);
+      if (e !== undefined) expr = e;
       if (slider) slider.value = String(v);
-      shell.showError(null);
+      showExpr();
+      if (!shell.el.classList.contains('invalid') || document.activeElement !== input) shell.showError(null);
     },
   };
 }
@@ -139,17 +185,39 @@ interface Vec3Options {
   readonly help?: string;
   readonly onInput: Accept<[number, number, number]>;
   readonly onCommit: () => void;
+  /** Each component's expression, and what typing `=...` into component i does. */
+  readonly exprs?: readonly (string | null)[];
+  readonly onExpression?: (component: number, text: string) => string | null;
+}
+
+/** Three numbers that can each show an expression. */
+export interface Vec3Field extends Field<readonly number[]> {
+  update(value: readonly number[], exprs?: readonly (string | null)[]): void;
 }
 
 /** Three number inputs (x, y, z) in one row. */
-export function vec3Field(o: Vec3Options): Field<readonly number[]> {
+export function vec3Field(o: Vec3Options): Vec3Field {
   const id = nextDomId('vec');
   let current = [...o.value] as [number, number, number];
   const inputs = ['x', 'y', 'z'].map((axis, i) => h('input', {
     id: i === 0 ? id : undefined, type: 'text', inputmode: 'decimal', class: 'number vec', value: formatNumber(current[i]!),
     'aria-label': `${o.label} ${axis}`, spellcheck: 'false',
   }));
+  const note = h('div', { class: 'expr-value vec-note', hidden: true });
   const shell = fieldShell(o.label, id, o.help, false, ...inputs);
+  shell.el.append(note);
+  let exprs: (string | null)[] = [...(o.exprs ?? [null, null, null])];
+  const showExprs = (): void => {
+    const any = exprs.some((e) => e !== null);
+    shell.el.classList.toggle('has-expr', any);
+    note.hidden = !any;
+    note.textContent = exprs.map((e, i) => (e === null ? '' : `${'xyz'[i]} = ${e} = ${formatNumber(current[i]!)}`)).filter(Boolean).join(' · ');
+    inputs.forEach((input, i) => {
+      input.classList.toggle('expr', exprs[i] !== null);
+      if (document.activeElement !== input) input.value = exprs[i] === null ? formatNumber(current[i]!) : `=${exprs[i]}`;
+    });
+  };
+  showExprs();
   // As in numberField: a refused entry puts back the value from before the person started typing.
   let committed = current;
   const refuse = (message: string): void => {
@@ -159,6 +227,13 @@ export function vec3Field(o: Vec3Options): Field<readonly number[]> {
   inputs.forEach((input, i) => {
     input.addEventListener('focus', () => { committed = [...current] as [number, number, number]; });
     input.addEventListener('input', () => {
+      const asked = expressionText(input.value);
+      if (asked !== null) {
+        if (!o.onExpression) { shell.showError('this field takes numbers (expressions name parameters, which it cannot use)'); return; }
+        if (asked === '') { shell.showError('type an expression after =, for example =width / 2'); return; }
+        shell.showError(o.onExpression(i, asked));
+        return;
+      }
       const r = evaluateExpression(input.value);
       if (!r.ok || !Number.isFinite(r.value)) {
         refuse(`"${input.value}" is not ${r.ok ? 'a finite number' : 'a number'}`);
@@ -173,14 +248,16 @@ export function vec3Field(o: Vec3Options): Field<readonly number[]> {
       } else refuse(problem);
     });
     input.addEventListener('change', () => o.onCommit());
+    input.addEventListener('blur', () => {
+      if (!shell.el.classList.contains('invalid')) input.value = exprs[i] === null ? formatNumber(current[i]!) : `=${exprs[i]}`;
+    });
   });
   return {
     element: shell.el,
-    update(v) {
+    update(v, e) {
       current = [...v] as [number, number, number];
-      inputs.forEach((input, i) => {
-        if (document.activeElement !== input) input.value = formatNumber(current[i]!);
-      });
+      if (e !== undefined) exprs = [...e];
+      showExprs();
       shell.showError(null);
     },
   };

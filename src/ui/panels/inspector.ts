@@ -1,30 +1,45 @@
 /**
  * The inspector: fields for the selected node, generated from its op's
  * parameter declarations. Runtime fields (values) and structural ones
- * (rebuild the shader) look different. The panel is rebuilt only when the
- * selection or the node's kind changes; otherwise fields update in place so
- * typing and dragging keep focus.
+ * (rebuild the shader) look different. Any runtime number may be an
+ * expression: typing `=width / 2` makes it one, the field shows the
+ * expression with its value, typing a number makes it a number again, and
+ * a drag (slider, scrubbing) on it moves the parameter it names
+ * (`dragNumbers`). The panel is rebuilt only when the selection or the
+ * node's kind changes; otherwise fields update in place so typing and
+ * dragging keep focus. Instances and code nodes get their own sections
+ * (inspectorSections.ts), the modifier stack its own (inspectorModifiers.ts).
  */
-import { getModifier, getOp, modifierKinds, opsInCategory, type ParamDecl, type ParamValue } from '../../ops/index.ts';
+import { getOp, opsInCategory, type ParamDecl, type ParamValue } from '../../ops/index.ts';
 import {
-  addModifier, changeKind, findNode, moveModifier, removeModifier, renameNode, setColor, setFinish, setModifierParam, setParam, setTransform,
-  finishOf, typecheckScene, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
+  changeKind, dragNumbers, findNode, renameNode, setColor, setExpression, setFinish, setParam, setTransform,
+  finishOf, nodeParamDecls, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from '../../scene/index.ts';
 import { h } from '../dom.ts';
 import { colorField, numberField, selectField, textField, vec3Field, type Field } from './fields.ts';
+import { buildModifiers } from './inspectorModifiers.ts';
+import { codeSection, instanceSection, type SectionHost } from './inspectorSections.ts';
 import type { Store } from '../pipeline/store.ts';
 
-const MODIFIER_TYPE = 'application/x-isoform-modifier';
-
 type Updater = (node: SceneNode) => void;
+export type Edit = (label: string, f: (d: SceneDocument) => EditResult, key: string | null) => string | null;
+export type AddField = <T>(field: Field<T>, read: (n: SceneNode) => T, extra?: (n: SceneNode) => void) => void;
+
+const exprAt = (n: SceneNode, key: string): string | null => n.exprs?.[key] ?? null;
+const exprsAt = (n: SceneNode, key: string): (string | null)[] => [0, 1, 2].map((i) => exprAt(n, `${key}[${i}]`));
+
+/** What the inspector asks of the editor beyond the store: open a code node's source. */
+export interface InspectorHost {
+  readonly editSource: (id: string) => void;
+}
 
 export class Inspector {
   private renderedFor: string | null = null;
   private updaters: Updater[] = [];
 
-  constructor(private readonly root: HTMLElement, private readonly store: Store) {
+  constructor(private readonly root: HTMLElement, private readonly store: Store, private readonly host: InspectorHost = { editSource: () => {} }) {
     store.subscribe((e) => {
-      if (e === 'document' || e === 'selection') this.refresh();
+      if (e === 'document' || e === 'selection' || e === 'focus') this.refresh();
     });
     this.refresh();
   }
@@ -32,8 +47,8 @@ export class Inspector {
   private refresh(): void {
     const id = this.store.selection;
     const node = id ? findNode(this.store.doc.root, id) : null;
-    // Adding, removing or reordering modifiers changes the panel's layout, so it rebuilds too.
-    const key = node ? `${node.id}:${node.kind}:${node.modifiers.map((m) => m.kind).join(',')}` : '';
+    // Adding, removing or reordering modifiers (or a code node's inputs) changes the panel's layout, so it rebuilds too.
+    const key = node ? `${this.store.focus}:${node.id}:${node.kind}:${node.modifiers.map((m) => m.kind).join(',')}:${node.kind === 'code' || node.kind === 'instance' ? Object.keys(node.params).join(',') : ''}` : '';
     if (key !== this.renderedFor) {
       this.renderedFor = key;
       this.build(node);
@@ -53,150 +68,114 @@ export class Inspector {
     const store = this.store;
     const id = node.id;
     // Each step names its node, so Undo and the history say what they take back ("Set Radius (Ball)").
-    const edit = (label: string, f: (d: SceneDocument) => EditResult, key: string | null) =>
-      store.apply(`${label} (${findNode(store.doc.root, id)?.name ?? node.name})`, f, key);
+    const edit: Edit = (label, f, key) => store.apply(`${label} (${findNode(store.doc.root, id)?.name ?? node.name})`, f, key);
     const commit = () => store.commit();
-    const add = <T>(field: Field<T>, read: (n: SceneNode) => T) => {
+    const add: AddField = (field, read, extra) => {
       this.root.append(field.element);
-      this.updaters.push((n) => field.update(read(n)));
+      this.updaters.push((n) => { field.update(read(n)); extra?.(n); });
     };
+    const expression = (key: string) => (text: string) => edit('Set expression', (d) => setExpression(d, id, key, text), `${id}:expr:${key}`);
+    const drag = (key: string) => (v: number) => edit('Drag', (d) => dragNumbers(d, id, { [key]: v }), `${id}:drag:${key}`);
 
     this.root.append(h('div', { class: 'node-heading' }, h('span', { class: `badge ${op.category}` }, op.label), h('code', {}, node.id)));
     add(textField({ label: 'Name', value: node.name, onChange: (v) => edit('Rename', (d) => renameNode(d, id, v), null) }), (n) => n.name);
-    add(selectField({
-      label: 'Kind', value: node.kind, structural: true,
-      help: 'Changing the kind rebuilds the shader.',
-      options: opsInCategory(op.category).map((o) => ({ value: o.kind, label: o.label })),
-      onChange: (v) => edit('Change kind', (d) => changeKind(d, id, v), null),
-    }), (n) => n.kind);
-
-    if (op.params.length > 0) this.root.append(h('h3', { class: 'section' }, 'Parameters'));
-    for (const decl of op.params) {
-      const set = (v: ParamValue) => edit(`Set ${decl.label}`, (d) => setParam(d, id, decl.name, v), `${id}:${decl.name}`);
-      add(this.paramField(decl, node.params[decl.name]!, set, commit), (n) => n.params[decl.name] as never);
+    if (node.kind !== 'code' && op.category !== 'instance') {
+      add(selectField({
+        label: 'Kind', value: node.kind, structural: true,
+        help: 'Changing the kind rebuilds the shader.',
+        options: opsInCategory(op.category).filter((o) => o.kind !== 'code').map((o) => ({ value: o.kind, label: o.label })),
+        onChange: (v) => edit('Change kind', (d) => changeKind(d, id, v), null),
+      }), (n) => n.kind);
     }
 
-    this.buildModifiers(node, edit, commit, add);
+    const host: SectionHost = { root: this.root, store, edit, commit, add, updaters: this.updaters, numberFieldFor: (...a) => this.paramField(...a), editSource: this.host.editSource };
+    if (op.category === 'instance') instanceSection(node, host);
+    else if (node.kind === 'code') codeSection(node, host);
+    else {
+      const decls = nodeParamDecls(node);
+      if (decls.length > 0) this.root.append(h('h3', { class: 'section' }, 'Parameters'));
+      for (const decl of decls) {
+        const set = (v: ParamValue) => edit(`Set ${decl.label}`, (d) => setParam(d, id, decl.name, v), `${id}:${decl.name}`);
+        const field = this.paramField(decl, node.params[decl.name]!, set, commit, node, `params.${decl.name}`, expression, drag);
+        add(field, (n) => n.params[decl.name] as never, (n) => this.showExprs(field, n, decl, `params.${decl.name}`, n.params[decl.name]));
+      }
+    }
+
+    buildModifiers(node, this.store.doc, { root: this.root, edit, commit, updaters: this.updaters, paramField: (...a) => this.paramField(...a), showExprs: (...a) => this.showExprs(...a) });
 
     this.root.append(h('h3', { class: 'section' }, 'Transform'));
     const tf = <V>(label: string, changes: (v: V) => Partial<Transform>, key: string) =>
       (v: V) => edit(label, (d) => setTransform(d, id, changes(v)), `${id}:${key}`);
-    add(vec3Field({ label: 'Position', value: node.transform.position, step: 0.01,
-      onInput: tf('Move', (v: Vec3) => ({ position: v }), 'position'), onCommit: commit }), (n) => n.transform.position);
-    add(vec3Field({ label: 'Rotation', value: node.transform.rotation, step: 1, help: 'Degrees about X, then Y, then Z.',
-      onInput: tf('Rotate', (v: Vec3) => ({ rotation: v }), 'rotation'), onCommit: commit }), (n) => n.transform.rotation);
-    add(numberField({ label: 'Scale', value: node.transform.scale, step: 0.01, range: [0.1, 4],
-      onInput: tf('Scale', (v: number) => ({ scale: v }), 'scale'), onCommit: commit }), (n) => n.transform.scale);
+    const vecExpr = (key: string) => (i: number, text: string) => expression(`${key}[${i}]`)(text);
+    const position = vec3Field({ label: 'Position', value: node.transform.position, step: 0.01, exprs: exprsAt(node, 'transform.position'), onExpression: vecExpr('transform.position'),
+      onInput: tf('Move', (v: Vec3) => ({ position: v }), 'position'), onCommit: commit });
+    add(position, (n) => n.transform.position, (n) => position.update(n.transform.position, exprsAt(n, 'transform.position')));
+    const rotation = vec3Field({ label: 'Rotation', value: node.transform.rotation, step: 1, help: 'Degrees about X, then Y, then Z.', exprs: exprsAt(node, 'transform.rotation'),
+      onExpression: vecExpr('transform.rotation'), onInput: tf('Rotate', (v: Vec3) => ({ rotation: v }), 'rotation'), onCommit: commit });
+    add(rotation, (n) => n.transform.rotation, (n) => rotation.update(n.transform.rotation, exprsAt(n, 'transform.rotation')));
+    const scale = numberField({ label: 'Scale', value: node.transform.scale, step: 0.01, range: [0.1, 4], expr: exprAt(node, 'transform.scale'),
+      onExpression: expression('transform.scale'), onDrag: drag('transform.scale'), onInput: tf('Scale', (v: number) => ({ scale: v }), 'scale'), onCommit: commit });
+    add(scale, (n) => n.transform.scale, (n) => scale.update(n.transform.scale, exprAt(n, 'transform.scale')));
 
     this.root.append(h('h3', { class: 'section' }, 'Material'));
+    const tint = op.category === 'combiner' || op.category === 'instance';
     add(colorField({
-      label: op.category === 'combiner' ? 'Tint' : 'Colour', value: node.material.color,
+      label: tint ? 'Tint' : 'Colour', value: node.material.color,
       onInput: (v) => edit('Colour', (d) => setColor(d, id, v), `${id}:color`), onCommit: commit,
     }), (n) => n.material.color);
-    if (op.category !== 'combiner') {
-      add(numberField({ label: 'Roughness', value: finishOf(node.material)[0], step: 0.01, range: [0, 1],
-        help: '0: a mirror-like polish, 1: chalk. Smooth blends mix it with their neighbours.',
-        onInput: (v) => edit('Roughness', (d) => setFinish(d, id, { roughness: v }), `${id}:roughness`), onCommit: commit }), (n) => finishOf(n.material)[0]);
-      add(numberField({ label: 'Metalness', value: finishOf(node.material)[1], step: 0.01, range: [0, 1],
-        help: '0: plastic, stone, paint; 1: a metal, whose reflections take its colour.',
-        onInput: (v) => edit('Metalness', (d) => setFinish(d, id, { metalness: v }), `${id}:metalness`), onCommit: commit }), (n) => finishOf(n.material)[1]);
+    const colorNote = h('p', { class: 'expr-value field-note', hidden: true });
+    this.root.append(colorNote);
+    const showColorExprs = (n: SceneNode) => {
+      const parts = exprsAt(n, 'material.color').map((e, i) => (e === null ? '' : `${'RGB'[i]} = ${e}`)).filter(Boolean);
+      colorNote.hidden = parts.length === 0;
+      colorNote.textContent = parts.length ? `${parts.join(' · ')} (picking a colour replaces them)` : '';
+    };
+    showColorExprs(node);
+    this.updaters.push(showColorExprs);
+    if (!tint) {
+      for (const [key, label, index, help] of [
+        ['roughness', 'Roughness', 0, '0: a mirror-like polish, 1: chalk. Smooth blends mix it with their neighbours.'],
+        ['metalness', 'Metalness', 1, '0: plastic, stone, paint; 1: a metal, whose reflections take its colour.'],
+      ] as const) {
+        const field = numberField({ label, value: finishOf(node.material)[index], step: 0.01, range: [0, 1], help, expr: exprAt(node, `material.${key}`),
+          onExpression: expression(`material.${key}`), onDrag: drag(`material.${key}`),
+          onInput: (v) => edit(label, (d) => setFinish(d, id, { [key]: v }), `${id}:${key}`), onCommit: commit });
+        add(field, (n) => finishOf(n.material)[index], (n) => field.update(finishOf(n.material)[index], exprAt(n, `material.${key}`)));
+      }
     }
   }
 
+  /** Brings a parameter field's expression (or expressions) up to date. */
+  private showExprs(field: Field<never>, n: SceneNode, decl: ParamDecl, key: string, value: unknown): void {
+    const f = field as unknown as { update(v: unknown, e?: unknown): void };
+    if (decl.type === 'float') f.update(value, exprAt(n, key));
+    else if (decl.type === 'vec3') f.update(value, exprsAt(n, key));
+  }
+
   /**
-   * Drag a modifier's heading onto another modifier to move it there (the
-   * upper half: before it, the lower: after it), as the arrow buttons do.
+   * A field for one parameter. `key` is its path in the owner's exprs (for
+   * a modifier's, the path with the modifier: `modifiers[0].params.k`);
+   * `expression` and `drag` make the edits for a key.
    */
-  private installModifierDrag(
-    box: HTMLElement, id: string, index: number,
-    edit: (label: string, f: (d: SceneDocument) => EditResult, key: string | null) => string | null,
-  ): void {
-    const heading = box.querySelector<HTMLElement>('.modifier-heading')!;
-    heading.draggable = true;
-    heading.addEventListener('dragstart', (e) => {
-      e.dataTransfer?.setData(MODIFIER_TYPE, String(index));
-      if (e.dataTransfer) e.dataTransfer.effectAllowed = 'move';
-      box.classList.add('dragging');
-    });
-    heading.addEventListener('dragend', () => box.classList.remove('dragging'));
-    const target = (e: DragEvent) => {
-      const r = box.getBoundingClientRect();
-      return e.clientY - r.top < r.height / 2 ? index : index + 1;
-    };
-    box.addEventListener('dragover', (e) => {
-      if (!e.dataTransfer?.types.includes(MODIFIER_TYPE)) return;
-      e.preventDefault();
-      const before = target(e) === index;
-      box.classList.toggle('drop-before', before);
-      box.classList.toggle('drop-after', !before);
-    });
-    box.addEventListener('dragleave', () => box.classList.remove('drop-before', 'drop-after'));
-    box.addEventListener('drop', (e) => {
-      box.classList.remove('drop-before', 'drop-after');
-      const from = Number(e.dataTransfer?.getData(MODIFIER_TYPE));
-      if (!e.dataTransfer?.types.includes(MODIFIER_TYPE) || !Number.isInteger(from)) return;
-      e.preventDefault();
-      // Moving down, the slot shifts up by the entry taken out.
-      let to = target(e);
-      if (to > from) to -= 1;
-      if (to !== from) edit('Move modifier', (d) => moveModifier(d, id, from, to - from), null);
-    });
-  }
-
-  /** The modifier stack: each entry with its parameters, move and remove buttons, then an Add menu. */
-  private buildModifiers(
-    node: SceneNode,
-    edit: (label: string, f: (d: SceneDocument) => EditResult, key: string | null) => string | null,
-    commit: () => void,
-    add: <T>(field: Field<T>, read: (n: SceneNode) => T) => void,
-  ): void {
-    const id = node.id;
-    this.root.append(h('h3', { class: 'section' }, 'Modifiers'));
-    const applied = new Set(typecheckScene(this.store.doc).nodes.get(id)?.modifiers.map((m) => m.index));
-    node.modifiers.forEach((m, i) => {
-      const mod = getModifier(m.kind);
-      const button = (label: string, title: string, run: () => void, disabled = false) => {
-        const b = h('button', { class: 'icon-button', title, 'aria-label': title }, label);
-        b.disabled = disabled;
-        b.addEventListener('click', run);
-        return b;
-      };
-      const box = h('div', { class: `modifier${applied.has(i) ? '' : ' skipped'}`, 'data-modifier': m.kind },
-        h('div', { class: 'modifier-heading' },
-          h('span', { class: 'modifier-label', title: mod.description }, `${i + 1}. ${mod.label}`),
-          button('↑', 'Move up', () => edit('Move modifier', (d) => moveModifier(d, id, i, -1), null), i === 0),
-          button('↓', 'Move down', () => edit('Move modifier', (d) => moveModifier(d, id, i, 1), null), i === node.modifiers.length - 1),
-          button('✕', `Remove ${mod.label}`, () => edit(`Remove ${mod.label}`, (d) => removeModifier(d, id, i), null))));
-      if (!applied.has(i)) box.append(h('p', { class: 'modifier-note' }, 'Skipped: it does not fit the field here (see Diagnostics).'));
-      this.installModifierDrag(box, id, i, edit);
-      this.root.append(box);
-      for (const decl of mod.params) {
-        const set = (v: ParamValue) => edit(`Set ${mod.label} ${decl.label}`, (d) => setModifierParam(d, id, i, decl.name, v), `${id}:m${i}:${decl.name}`);
-        const field = this.paramField(decl, m.params[decl.name]!, set, commit);
-        box.append(field.element);
-        this.updaters.push((n) => { const v = n.modifiers[i]?.params[decl.name]; if (v !== undefined) field.update(v as never); });
-      }
-    });
-    const typeLabel = (k: string) => {
-      const sig = getModifier(k).signature;
-      const from = sig.input.map((t) => (t === 'sdf3' ? '3D' : '2D')).join('/');
-      return sig.output === 'same' ? from : `${from} → ${sig.output === 'sdf3' ? '3D' : '2D'}`;
-    };
-    add(selectField({
-      label: 'Add', value: '', structural: true, help: 'Adds a modifier at the end of the stack; it applies after the ones above.',
-      options: [{ value: '', label: 'Add a modifier…' }, ...modifierKinds.map((k) => ({ value: k, label: `${getModifier(k).label} (${typeLabel(k)})` }))],
-      onChange: (v) => (v ? edit(`Add ${getModifier(v).label}`, (d) => addModifier(d, id, v), null) : null),
-    }), () => '');
-  }
-
-  private paramField(decl: ParamDecl, value: ParamValue, set: (v: ParamValue) => string | null, commit: () => void): Field<never> {
+  paramField(
+    decl: ParamDecl, value: ParamValue, set: (v: ParamValue) => string | null, commit: () => void,
+    node?: SceneNode, key?: string, expression?: (key: string) => (text: string) => string | null, drag?: (key: string) => (v: number) => string | null,
+    exprs?: Readonly<Record<string, string>>,
+  ): Field<never> {
+    const own = exprs ?? node?.exprs;
+    const local = key?.replace(/^modifiers\[\d+\]\./, '');
     switch (decl.type) {
       case 'float':
         return numberField({
           label: decl.label, value: value as number, step: decl.step, range: decl.range, help: decl.help, onInput: set, onCommit: commit,
-        }) as Field<never>;
+          ...(key && expression ? { expr: own?.[local!] ?? null, onExpression: expression(key) } : {}),
+          ...(key && drag ? { onDrag: drag(key) } : {}),
+        }) as unknown as Field<never>;
       case 'vec3':
-        return vec3Field({ label: decl.label, value: value as number[], help: decl.help, onInput: set, onCommit: commit }) as Field<never>;
+        return vec3Field({
+          label: decl.label, value: value as number[], help: decl.help, onInput: set, onCommit: commit,
+          ...(key && expression ? { exprs: [0, 1, 2].map((i) => own?.[`${local}[${i}]`] ?? null), onExpression: (i: number, text: string) => expression(`${key}[${i}]`)(text) } : {}),
+        }) as unknown as Field<never>;
       case 'enum':
         return selectField({ label: decl.label, value: value as string, options: decl.options, help: decl.help, onChange: set }) as Field<never>;
       case 'bool':

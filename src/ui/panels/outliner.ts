@@ -12,7 +12,7 @@
  */
 import { getModifier, getOp, modifierKinds, opsInCategory } from '../../ops/index.ts';
 import type { CommandRegistry } from '../commands/commands.ts';
-import { findNode, findParent, moveNode, renameNode, typecheckScene, walk, type SceneNode } from '../../scene/index.ts';
+import { findComponent, findNode, findParent, moveNode, renameNode, typecheckScene, walk, type SceneDocument, type SceneNode } from '../../scene/index.ts';
 import { h } from '../dom.ts';
 import type { Store } from '../pipeline/store.ts';
 
@@ -38,6 +38,12 @@ export interface OutlinerActions {
 const EYE = '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M1 8s2.5-5 7-5 7 5 7 5-2.5 5-7 5-7-5-7-5z" fill="none" stroke="currentColor" stroke-width="1.4"/><circle cx="8" cy="8" r="2.2" fill="currentColor"/></svg>';
 const EYE_OFF = '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M1 8s2.5-5 7-5 7 5 7 5-2.5 5-7 5-7-5-7-5z" fill="none" stroke="currentColor" stroke-width="1.4" opacity=".5"/><path d="M2 14L14 2" stroke="currentColor" stroke-width="1.6"/></svg>';
 
+/** What a row says a node is: its op, or for an instance, the component it stands for. */
+function kindLabel(doc: SceneDocument, n: SceneNode): string {
+  if (n.kind !== 'instance') return getOp(n.kind).label;
+  return findComponent(doc, n.component ?? '')?.name ?? 'Instance';
+}
+
 export class Outliner {
   private readonly tree: HTMLElement;
   private readonly collapsed = new Set<string>();
@@ -48,20 +54,39 @@ export class Outliner {
 
   constructor(private readonly root: HTMLElement, private readonly store: Store, private readonly actions: OutlinerActions) {
     this.tree = h('ul', { role: 'tree', 'aria-label': 'Scene tree', 'aria-multiselectable': 'true', class: 'tree' });
-    root.replaceChildren(h('h2', { class: 'panel-title' }, 'Scene'), this.tree);
+    // While a component's definition is open, the tree is the definition's: this bar says so and leads back.
+    this.focusPath = h('span', { class: 'focus-path' });
+    const close = h('button', { type: 'button', class: 'small-button', title: 'Back to the scene (every instance shows what you changed)' }, 'Close');
+    close.addEventListener('click', () => store.openComponent(null));
+    this.focusBar = h('div', { class: 'focus-bar', hidden: true }, this.focusPath, close);
+    this.title = h('h2', { class: 'panel-title' }, 'Scene');
+    root.replaceChildren(this.title, this.focusBar, this.tree);
     this.menu = new NodeMenu(store, actions, (id) => this.startRename(id), () => this.focusPrimary());
     store.subscribe((e) => {
-      if (e === 'document' || e === 'selection' || e === 'solo') this.render();
+      if (e === 'document' || e === 'selection' || e === 'solo' || e === 'focus') this.render();
     });
     this.tree.addEventListener('keydown', (e) => this.onKey(e));
     this.render();
+  }
+
+  private readonly focusBar: HTMLElement;
+  private readonly focusPath: HTMLElement;
+  private readonly title: HTMLElement;
+
+  private showFocus(): void {
+    const c = this.store.focus ? findComponent(this.store.fullDoc, this.store.focus) : null;
+    this.focusBar.hidden = c === null;
+    this.title.textContent = c ? 'Component' : 'Scene';
+    this.focusPath.textContent = c ? `Scene › ${c.name}` : '';
+    this.focusBar.title = c ? `Editing the component ${c.name}: every instance of it follows. Close goes back to the scene.` : '';
   }
 
   /** What the tree shows; value edits (every slider step) leave it alone, so the DOM is not rebuilt. */
   private shown = '';
 
   private render(force = false): void {
-    const parts: string[] = [this.store.selected.join(','), [...this.collapsed].join(','), this.renaming ?? '', this.store.solo.join(',')];
+    this.showFocus();
+    const parts: string[] = [this.store.focus ?? '', this.store.selected.join(','), [...this.collapsed].join(','), this.renaming ?? '', this.store.solo.join(',')];
     walk(this.store.doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${n.kind}:${n.name}:${n.hidden ? 'h' : ''}`));
     const shown = parts.join('\n');
     if (shown === this.shown && !force) return;
@@ -104,12 +129,12 @@ export class Outliner {
     const name = this.renaming === n.id ? this.renameInput(n) : h('span', { class: 'tree-name' }, n.name);
     const row = h('div', { class: 'tree-row', draggable: n.id !== this.store.doc.root.id ? 'true' : undefined },
       twisty,
-      h('span', { class: `tree-icon ${op.category}`, 'aria-hidden': 'true' }, op.category === 'combiner' ? '◆' : '●'),
+      h('span', { class: `tree-icon ${op.category}`, 'aria-hidden': 'true' }, op.category === 'combiner' ? '◆' : op.category === 'instance' ? '❖' : '●'),
       name,
-      // The kind, unless the name already says it ("Cylinder", "Cylinder copy").
-      ...(n.name.startsWith(op.label) ? [] : [h('span', { class: 'tree-kind' }, op.label)]),
+      // The kind, unless the name already says it ("Cylinder", "Cylinder copy"); an instance, its component.
+      ...(kindLabel(this.store.doc, n).startsWith(n.name) || n.name.startsWith(kindLabel(this.store.doc, n)) ? [] : [h('span', { class: 'tree-kind' }, kindLabel(this.store.doc, n))]),
     );
-    row.title = n.name === op.label ? op.label : `${n.name} (${op.label})`;
+    row.title = `${n.name} (${kindLabel(this.store.doc, n)})`;
     if (!isRoot) {
       const eye = h('button', {
         class: `tree-eye${n.hidden ? ' off' : ''}`, tabindex: -1,
@@ -395,6 +420,7 @@ class NodeMenu {
       items.push(
         ...this.command('node.subtraction'), ...this.command('node.intersection'),
         ...this.command('node.smoothSubtraction'), ...this.command('node.smoothIntersection'),
+        ...this.command('node.editSource'), ...this.command('component.make'), ...this.command('component.open'), ...this.command('component.unlink'),
         ...this.command('node.hide', allHidden ? 'Show' : 'Hide'), ...this.command('node.solo', soloNow ? 'Leave solo' : 'Solo'),
         ...(none ? [] : this.command('edit.delete')),
       );

@@ -12,7 +12,7 @@
  */
 import { Euler, MathUtils, Matrix4, Object3D, Quaternion, Scene, Vector2, Vector3, WebGLRenderer } from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import { findNode, setTransform, type SceneNode, type Transform } from '../../scene/index.ts';
+import { dragNumbers, findNode, type SceneNode, type Transform } from '../../scene/index.ts';
 import { h, roundDragged } from '../dom.ts';
 import type { Store } from '../pipeline/store.ts';
 import type { ViewportCamera } from './viewport.ts';
@@ -223,8 +223,23 @@ export class Gizmo {
       ? [old.rotation[0], old.rotation[1], roundDragged(e.z / DEG, 0.1)]
       : [roundDragged(e.x / DEG, 0.1), roundDragged(e.y / DEG, 0.1), roundDragged(e.z / DEG, 0.1)];
     const label = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' }[this.controls.mode as GizmoMode];
-    this.store.apply(`${label} ${node.name}`, (d) => setTransform(d, id, { position, rotation, scale }), `gizmo:${id}`);
+    // Only what this mode moves, and only what moved: a number given by an expression goes through its
+    // parameter (dragNumbers), so one that is not a single parameter refuses the drag only when it is dragged.
+    const values: Record<string, number> = {};
+    const put = (key: string, now: number, was: number) => { if (Math.abs(now - was) > 1e-9) values[key] = now; };
+    if (this.controls.mode === 'translate') position.forEach((v, i) => put(`transform.position[${i}]`, v, old.position[i]!));
+    else if (this.controls.mode === 'rotate') rotation.forEach((v, i) => put(`transform.rotation[${i}]`, v, old.rotation[i]!));
+    else put('transform.scale', scale, old.scale);
+    if (Object.keys(values).length === 0) return;
+    const refused = this.store.apply(`${label} ${node.name}`, (d) => dragNumbers(d, id, values), `gizmo:${id}`);
+    if (refused !== null) {
+      this.controls.reset();
+      this.onRefused?.(refused);
+    }
   }
+
+  /** Says why a drag was refused (the viewport's notice). */
+  onRefused: ((why: string) => void) | null = null;
 
   /** After the viewport switched camera (perspective / orthographic): the handles take the new one. */
   followCamera(): void {

@@ -15,7 +15,7 @@ import {
   findParam, getModifier, getOp, handleCircle, handleCurrent, handleLine, handlePoint, handleValue, modifierHandles, opHandles,
   type HandleDecl, type HandleVec, type ParamDecl, type ParamValues,
 } from '../../ops/index.ts';
-import { findNode, setModifierParam, setParam, type SceneNode } from '../../scene/index.ts';
+import { dragNumbers, findNode, type SceneNode } from '../../scene/index.ts';
 import { nearestOnScreen, pointerRay, toScreen } from './overlay.ts';
 import { h, roundDragged } from '../dom.ts';
 import { worldMatrix, type FlatOf } from './gizmo.ts';
@@ -361,16 +361,19 @@ export class ParamHandles {
     if (!node) return;
     const params = d.handle.modifier === null ? node.params : node.modifiers[d.handle.modifier]?.params;
     if (!params) return;
-    let next: number | readonly number[] = value as number | readonly number[];
-    if (decl.type === 'linear' && decl.component !== undefined) {
-      const v = [...(params[decl.param] as readonly number[])];
-      v[decl.component] = value as number;
-      next = v;
-    }
-    const key = d.handle.modifier === null ? decl.param : `m${d.handle.modifier}.${decl.param}`;
-    const label = `Drag ${node.name} ${d.handle.label}`;
+    // The numbers the handle moves, by path: through their parameter where an expression gives them (dragNumbers).
     const m = d.handle.modifier;
-    this.store.apply(label, (doc) => (m === null ? setParam(doc, d.nodeId, decl.param, next) : setModifierParam(doc, d.nodeId, m, decl.param, next)), `handle:${d.nodeId}:${key}`);
+    const base = `${m === null ? '' : `modifiers[${m}].`}params.${decl.param}`;
+    const values: Record<string, number> = {};
+    const current = params[decl.param];
+    if (typeof value === 'number') {
+      if (decl.type === 'linear' && decl.component !== undefined) values[`${base}[${decl.component}]`] = value;
+      else values[base] = value;
+    } else (value as readonly number[]).forEach((v, i) => { if (Array.isArray(current) && current[i] !== v) values[`${base}[${i}]`] = v; });
+    const key = m === null ? decl.param : `m${m}.${decl.param}`;
+    const label = `Drag ${node.name} ${d.handle.label}`;
+    const refused = this.store.apply(label, (doc) => dragNumbers(doc, d.nodeId, values), `handle:${d.nodeId}:${key}`);
+    if (refused !== null) this.onRefused?.(refused);
     // Follow the value: the handle moves with it (the document event rebuilt nothing while dragging).
     const updated = findNode(this.store.doc.root, d.nodeId);
     if (updated) {
@@ -380,6 +383,9 @@ export class ParamHandles {
       this.place();
     }
   }
+
+  /** Says why a drag was refused (the viewport's notice). */
+  onRefused: ((why: string) => void) | null = null;
 
   private showLabel(l: LiveHandle, value: number | HandleVec, e: { clientX: number; clientY: number }): void {
     const rect = this.viewport.getBoundingClientRect();

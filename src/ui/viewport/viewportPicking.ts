@@ -24,6 +24,9 @@ export interface PickContext {
   pickIds(): readonly string[];
 }
 
+/** The most the look point (where a new node goes) waits for the pipeline, then for the pick. */
+export const LOOK_WAIT_MS = 600;
+
 export class ViewportPicker {
   constructor(private readonly ctx: PickContext) {}
 
@@ -86,8 +89,11 @@ export class ViewportPicker {
     const fallback: [number, number, number] = [t.x, t.y, t.z];
     const r = this.ctx.renderer();
     if (!r) return fallback;
-    await r.whenBuilt();
-    const hit = await Promise.race([r.pick(0, 0), new Promise<null>((done) => setTimeout(() => done(null), 1500))]);
+    // Placing a node never waits on the GPU for more than a moment: a build that does not finish (a lost
+    // device, a slow compile) leaves the new node at the camera's target, and later adds do not queue behind it.
+    const within = <T>(p: Promise<T>, ms: number): Promise<T | null> => Promise.race([p, new Promise<null>((done) => setTimeout(() => done(null), ms))]);
+    if ((await within(r.whenBuilt().then(() => true), LOOK_WAIT_MS)) === null) return fallback;
+    const hit = await within(r.pick(0, 0).catch(() => null), LOOK_WAIT_MS);
     if (!hit || hit.t < 0) return fallback;
     // The pick marched the centre pixel's ray from the near plane: the same ray, as the handles take it.
     const cam = this.ctx.camera.camera;
