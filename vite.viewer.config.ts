@@ -1,6 +1,8 @@
 /**
  * The `<isoform-viewer>` library build: `dist/viewer/isoform-viewer.js` (an ES
- * module) and `isoform-viewer.iife.js` (one file for a plain script tag).
+ * module) and, with VIEWER_FORMAT=iife, `isoform-viewer.iife.js` (one file for
+ * a plain script tag), built separately so that the plain script has no
+ * `import.meta` (it finds its own URL from `document.currentScript`).
  * Prints each file's gzipped size, and copies the environment images beside
  * them (a viewer finds `environments/<name>.png` next to its script).
  */
@@ -9,6 +11,7 @@ import { gzipSync } from 'node:zlib';
 import { defineConfig, type Plugin } from 'vite';
 
 const outDir = 'dist/viewer';
+const iife = process.env.VIEWER_FORMAT === 'iife';
 
 function gzipReport(): Plugin {
   return {
@@ -26,15 +29,17 @@ function gzipReport(): Plugin {
 
 export default defineConfig({
   publicDir: false,
+  // A plain script has no import.meta: page.ts then takes document.currentScript.
+  define: iife ? { 'import.meta.url': 'undefined' } : {},
   build: {
     target: 'es2022',
     outDir,
-    emptyOutDir: true,
+    emptyOutDir: !iife,
     sourcemap: true,
     lib: {
       entry: 'src/viewer/index.ts',
       name: 'IsoformViewer',
-      formats: ['es', 'iife'],
+      formats: [iife ? 'iife' : 'es'],
       fileName: (format) => (format === 'es' ? 'isoform-viewer.js' : 'isoform-viewer.iife.js'),
     },
   },

@@ -5,6 +5,8 @@
  * they are scrolled to, and all of it under `script-src 'self'`.
  */
 import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { pixelDifference } from './helpers.ts';
 
 // The editor's service worker would answer the made-up pages these tests route themselves.
@@ -210,4 +212,16 @@ test('without WebGPU a viewer shows its fallback and the reason, and nothing thr
   await expect(first.getByRole('alert')).toContainText('does not expose WebGPU');
   expect(await page.evaluate(() => (document.getElementById('first') as Viewer).isLoaded)).toBe(false);
   expect(errors).toEqual([]);
+});
+
+test('docs/viewer.md gives the sizes this build makes, to the kilobyte', () => {
+  const table = readFileSync('docs/viewer.md', 'utf8');
+  for (const file of ['isoform-viewer.js', 'isoform-viewer.iife.js']) {
+    const row = new RegExp(`\\| \`${file.replace(/\./g, '\\.')}\` \\|[^|]*\\| (\\d+) KB, (\\d+) KB gzipped \\|`).exec(table);
+    expect(row, file).not.toBeNull();
+    const bytes = readFileSync(`dist/viewer/${file}`);
+    const kb = bytes.length / 1024, gz = gzipSync(bytes, { level: 9 }).length / 1024;
+    expect(Math.abs(Number(row![1]) - kb), `${file}: ${kb.toFixed(1)} KB`).toBeLessThanOrEqual(1);
+    expect(Math.abs(Number(row![2]) - gz), `${file}: ${gz.toFixed(1)} KB gzipped`).toBeLessThanOrEqual(1);
+  }
 });

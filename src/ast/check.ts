@@ -47,6 +47,9 @@ const builtinSpellings = new Set(`
   int2 int3 int4 uint2 uint3 uint4 float2x2 float3x3 float4x4 half true false Sample sceneDistance sceneSample values
 `.trim().split(/\s+/));
 
+/** Whether a name is a built-in function or type of some export target (declaring it would hide that there). */
+export const isBuiltinSpelling = (name: string): boolean => builtinSpellings.has(name);
+
 /** Why a declared name is refused, or null. */
 export function declaredNameProblem(name: string): string | null {
   if (name.length > 64) return `the name ${name.slice(0, 20)}... is longer than 64 characters`;

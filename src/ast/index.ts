@@ -12,4 +12,4 @@ export { commentLines, printComment, LINE_BREAKS } from './comment.ts';
 export { printJs } from './printJs.ts';
 export { glslReserved, hlslReserved, jsReserved, wgslReserved, reservedInAnyTarget, reservedPatterns, MAX_IDENTIFIER_LENGTH } from './reserved.ts';
 export { parseUserFunctions, INFERRED, MAX_LOOP_COUNT, type SourcePositions, type UserParse } from './parse.ts';
-export { checkUserFunctions, declaredNameProblem, typeName, type Global, type CheckedFunctions } from './check.ts';
+export { checkUserFunctions, declaredNameProblem, isBuiltinSpelling, typeName, type Global, type CheckedFunctions } from './check.ts';

@@ -11,7 +11,7 @@
  * `_3`, ... to the node's id part. So the module is collision-free by
  * construction, and the same module prints to WGSL, GLSL and HLSL.
  */
-import { identifiersOf, renameIdentifiers, reservedInAnyTarget, type Module } from '../ast/index.ts';
+import { identifiersOf, isBuiltinSpelling, renameIdentifiers, reservedInAnyTarget, type Module } from '../ast/index.ts';
 import type { SceneNode } from '../scene/index.ts';
 
 const OPEN = '\u0001';
@@ -110,7 +110,8 @@ export class NodeNames {
       const base = safeStart(this.params[i]!.replace(/_+$/, '') || 'param');
       for (let k = 1; ; k++) {
         const s = k === 1 ? base : `${base}_${k}`;
-        if (!near.has(s) && !paramSpellings.has(s) && !reservedInAnyTarget(s)) { paramSpellings.add(s); taken.add(s); spelling.set(placeholder, s); break; }
+        // Not a built-in's name either: a component's `length` would hide GLSL's length() in its functions.
+        if (!near.has(s) && !paramSpellings.has(s) && !reservedInAnyTarget(s) && !isBuiltinSpelling(s)) { paramSpellings.add(s); taken.add(s); spelling.set(placeholder, s); break; }
       }
     }
     for (const [i, rests] of [...byNode].sort((a, b) => a[0] - b[0])) {

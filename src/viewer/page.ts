@@ -31,7 +31,7 @@ export function sharedGpu(): Promise<Shared> {
  * module knows \`import.meta.url\`.
  */
 export const scriptBase: string = (typeof document !== 'undefined' && (document.currentScript as HTMLScriptElement | null)?.src)
-  || (import.meta as { url?: string }).url || (typeof document !== 'undefined' ? document.baseURI : '');
+  || import.meta.url || (typeof document !== 'undefined' ? document.baseURI : '');
 
 /** Environment images by URL, each fetched once for the page. */
 const environments = new Map<string, Promise<EnvironmentMap>>();

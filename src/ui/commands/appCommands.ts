@@ -93,7 +93,12 @@ export function commandHostFor(app: EditorParts): CommandHost {
     showAll: () => app.nodes.showAll(),
     toggleSolo: () => app.nodes.toggleSolo(),
     selectAll: () => app.nodes.selectAll(),
-    escape: () => { if (!app.modes.cancel() && !app.gizmo?.cancelDrag()) store.select(null); },
+    // Esc: a move or pick in progress first, then an open History panel, then the selection.
+    escape: () => {
+      if (app.modes.cancel() || app.gizmo?.cancelDrag()) return;
+      if (app.history.open) { app.history.toggle(false); return; }
+      store.select(null);
+    },
     frameSelection: () => app.frameSelection(),
     toggleProjection: () => app.toggleProjection(),
     toggleGrid: () => app.view.setGrid(!app.view.grid),

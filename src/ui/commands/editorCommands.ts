@@ -154,7 +154,7 @@ export function editorCommands(host: CommandHost): Command[] {
 
   const select: Command[] = [
     { id: 'select.all', label: 'Select all', category: 'Select', keys: ['Ctrl+A'], description: 'Select every top-level node', run: () => host.selectAll() },
-    { id: 'select.none', label: 'Cancel / select nothing', category: 'Select', keys: ['Escape'], description: 'Cancel a move or a pick in progress, else clear the selection', aliases: ['deselect', 'escape'], run: () => host.escape() },
+    { id: 'select.none', label: 'Cancel / select nothing', category: 'Select', keys: ['Escape'], description: 'Cancel a move or a pick in progress, close the History panel, else clear the selection', aliases: ['deselect', 'escape'], run: () => host.escape() },
   ];
 
   const add: Command[] = [

@@ -6,7 +6,7 @@
 import { Euler, MathUtils, Matrix4, Quaternion, Vector3 } from 'three';
 import { defaultParams, getModifier, getOp, type OpKind } from '../../ops/index.ts';
 import {
-  addModifier, addNode, deleteNode, duplicateNodes, findComponent, findNode, findParent, groupNodes, insertNodes, makeInstance, makeNode, moveNode, parseClipboard,
+  addModifier, addNode, deleteNode, duplicateNodes, findComponent, findNode, findParent, groupNodes, makeInstance, makeNode, moveNode, parseClipboard, pasteParsed,
   setHidden, setTransform, typecheckScene, walk, withFreshIds, type EditResult, type SceneDocument, type SceneNode, type Transform,
 } from '../../scene/index.ts';
 import { worldMatrix, type FlatOf } from '../viewport/gizmo.ts';
@@ -243,9 +243,14 @@ export class NodeActions {
       return false;
     }
     const { parent, index } = this.insertionPoint();
-    const nodes = withFreshIds(this.store.doc, parsed.nodes);
-    const label = nodes.length === 1 ? `Paste ${nodes[0]!.name}` : `Paste ${nodes.length} nodes`;
-    if (this.store.apply(label, (d) => insertNodes(d, parent.id, nodes, index)) === null) this.store.selectMany(nodes.map((n) => n.id));
+    const label = parsed.nodes.length === 1 ? `Paste ${parsed.nodes[0]!.name}` : `Paste ${parsed.nodes.length} nodes`;
+    let pasted: readonly string[] = [];
+    const error = this.store.apply(label, (d) => {
+      const r = pasteParsed(d, parsed, parent.id, index);
+      if (r.ok) pasted = r.ids ?? [];
+      return r;
+    });
+    if (error === null) this.store.selectMany(pasted);
     return true;
   }
 

@@ -63,7 +63,7 @@ export class ComponentDialog {
       const base = suggestedName(x.key);
       const n = (used.get(base) ?? 0) + 1;
       used.set(base, n);
-      const check = h('input', { type: 'checkbox', 'aria-label': `Make ${x.nodeName} ${x.key} a parameter` }) as HTMLInputElement;
+      const check = h('input', { type: 'checkbox', 'aria-label': `Make ${x.nodeName} ${describeKey(x.key)} a parameter` }) as HTMLInputElement;
       const name = h('input', { type: 'text', class: 'param-name', value: n === 1 ? base : `${base}${n}`, 'aria-label': `Parameter name for ${x.nodeName} ${x.key}`, spellcheck: 'false' }) as HTMLInputElement;
       return { check, name, nodeId: x.nodeId, key: x.key, label: `${x.nodeName} · ${describeKey(x.key)}`, value: x.value };
     }).map((r) => {
