@@ -12,8 +12,9 @@
  *  - picking, lighting and interaction (the editor, default scene), as before;
  *  - mesh (Node): `isoform mesh` of the Hello SDF dice at 161, 256 and 512 cells (the field from the
  *    JavaScript target in two worker threads), beside fogleman/sdf's figure for 161^3 on this machine.
- *  - render: `isoform render` of the twelve examples, a command each beside one batch (bench/render.ts).
- * BENCH=codegen,shaders,editor,mesh,render runs only the parts named.
+ *  - render: `isoform render` of the examples, a command each beside one batch (bench/render.ts).
+ *  - own: instances (3, 30, 300) beside plain nodes, and a parameter drag beside a plain value drag (bench/own.ts).
+ * BENCH=codegen,shaders,editor,mesh,render,own runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -24,6 +25,7 @@ import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
 import { differingPixels, frameUniforms, openTimingPage, timeScene, type TimingPage, type TimingRequest } from './shaderTiming.ts';
 import { scatterHandWritten, scatterScene, sceneS, sceneSHandWritten } from './scenes.ts';
 import { benchRender } from './render.ts';
+import { benchOwn } from './own.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -316,8 +318,8 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,editor,mesh,render (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor,mesh,render').split(','));
+// BENCH=codegen,shaders,editor,mesh,render,own (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor,mesh,render,own').split(','));
 if (parts.has('codegen')) benchCodegen();
 if (parts.has('shaders')) {
   const tp = await openTimingPage();
@@ -337,3 +339,4 @@ if (parts.has('editor')) {
 }
 if (parts.has('mesh')) await benchMesh();
 if (parts.has('render')) benchRender();
+if (parts.has('own')) await withEditor((browser) => benchOwn(browser, editorPage));

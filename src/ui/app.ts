@@ -5,26 +5,27 @@
  * commands (editorCommands.ts, appCommands.ts), the view's own state
  * (viewControls.ts); here, the GPU's lifecycle and the viewport's size.
  */
-import { exportShader, type CompiledScene, type ExportTarget } from '../codegen/index.ts';
+import type { CompiledScene, ExportTarget } from '../codegen/index.ts';
 import type { OpKind } from '../ops/index.ts';
-import { shareFragment, setRender, type SceneDocument } from '../scene/index.ts';
+import { setRender, type SceneDocument } from '../scene/index.ts';
 import {
   Renderer, requestGpu, PresentationError, WebGpuUnavailableError,
 } from '../renderer/index.ts';
 import { CodePanel } from './panels/codePanel.ts';
 import { DiagnosticsPanel } from './panels/diagnosticsPanel.ts';
-import { downloadText, h } from './dom.ts';
+import { h } from './dom.ts';
 import { commandHostFor, installKeyboard } from './commands/appCommands.ts';
+import { copyShareLink, downloadShader } from './commands/shareCommands.ts';
 import { CommandRegistry } from './commands/commands.ts';
 import { editorCommands } from './commands/editorCommands.ts';
 import { HistoryPanel } from './panels/historyPanel.ts';
 import { ViewportModes } from './viewport/modes.ts';
 import { NodeActions } from './commands/nodeActions.ts';
 import { AddPalette, CommandPalette } from './commands/palettes.ts';
-import { Gizmo } from './viewport/gizmo.ts';
+import type { Gizmo } from './viewport/gizmo.ts';
 import type { EmbedDialog } from './dialogs/embed.ts';
 import { SceneFiles } from './storage/files.ts';
-import { ParamHandles } from './viewport/handles.ts';
+import type { ParamHandles } from './viewport/handles.ts';
 import { Inspector } from './panels/inspector.ts';
 import { ParametersPanel } from './panels/parametersPanel.ts';
 import { ComponentCommands } from './commands/componentCommands.ts';
@@ -39,7 +40,7 @@ import { Toolbar } from './commands/toolbar.ts';
 import { ViewportCamera } from './viewport/viewport.ts';
 import { lightHandle, sliceHandles, ViewHandles, type SlicePlane, type ViewHandleHost } from './viewport/viewHandles.ts';
 import { ViewControls } from './viewport/viewControls.ts';
-import { ViewportNotice } from './viewport/notice.ts';
+import { viewportTools } from './viewport/tools.ts';
 import { ViewportPicker } from './viewport/viewportPicking.ts';
 import { ScenePipeline } from './pipeline/scenePipeline.ts';
 
@@ -197,8 +198,6 @@ export class App {
     return this.view.slice;
   }
 
-
-
   /** Switches between perspective and orthographic (O). */
   toggleProjection(): void {
     this.camera.setProjection(this.camera.projection === 'orthographic' ? 'perspective' : 'orthographic');
@@ -242,24 +241,15 @@ export class App {
       watchRatio();
     }, { once: true });
     watchRatio();
-    // The gizmo's pointer handlers go first, so a press on a handle is not also a pick.
-    this.gizmo = new Gizmo(this.el.viewport, this.overlayBar, this.el.canvas, this.camera, this.store, this.flatOf);
+    const tools = viewportTools({
+      viewport: this.el.viewport, overlayBar: this.overlayBar, canvas: this.el.canvas, camera: this.camera, store: this.store,
+      flatOf: this.flatOf, setInteracting: (on) => this.setInteracting(on),
+    });
+    this.gizmo = tools.gizmo;
+    this.viewHandles = tools.viewHandles;
+    this.handles = tools.handles;
     if (this.gizmo.unavailable) this.store.say({ kind: 'info', text: this.gizmo.unavailable });
-    else {
-      const gizmo = this.gizmo;
-      // Before the parameter handles: a press on the sun or the slice plane's dots is theirs.
-      this.viewHandles = new ViewHandles(this.el.viewport, this.el.canvas, () => this.camera.camera, gizmo.scene, () => gizmo.render());
-      this.viewHandles.onDragging = (on) => this.setInteracting(on);
-      this.showViewHandles();
-      this.handles = new ParamHandles(this.el.viewport, this.el.canvas, () => this.camera.camera, this.store, this.flatOf, gizmo.scene,
-        () => gizmo.render(), () => gizmo.controls.dragging);
-      this.handles.onDragging = (on) => this.setInteracting(on);
-      gizmo.controls.addEventListener('dragging-changed', (e) => this.setInteracting(!!e.value));
-      // A drag on a number given by an expression (other than one parameter) is refused: the view says why.
-      const notice = new ViewportNotice(this.el.viewport);
-      gizmo.onRefused = (why) => notice.show(`Not moved: ${why}`);
-      this.handles.onRefused = (why) => notice.show(`Not changed: ${why}`);
-    }
+    this.showViewHandles();
     new ResizeObserver(() => this.resize()).observe(this.el.viewport);
     this.picker.install();
     this.resize();
@@ -408,29 +398,14 @@ export class App {
 
   /** Downloads the scene as shader code for another tool. */
   exportShader(target: ExportTarget): void {
-    const e = exportShader(this.store.fullDoc, target);
-    downloadText(e.fileName, e.text, 'text/plain');
-    this.store.say({ kind: 'info', text: `Exported ${e.fileName}` });
+    downloadShader(this.store, target);
   }
 
-  /** Puts a link that opens this scene on the clipboard (and in `lastShareLink`). */
+  /** Puts a link that opens this scene on the clipboard and in `lastShareLink`, the last one made. */
+  lastShareLink: string | null = null;
   async shareLink(): Promise<void> {
-    const r = shareFragment(this.store.fullDoc);
-    if (!r.ok) {
-      this.store.say({ kind: 'error', text: r.error });
-      return;
-    }
-    const url = `${location.origin}${location.pathname}${r.fragment}`;
-    this.lastShareLink = url;
-    try {
-      await navigator.clipboard.writeText(url);
-      this.store.say({ kind: 'info', text: `Link copied (${url.length.toLocaleString('en')} characters)` });
-    } catch {
-      // No clipboard permission (an embed, an insecure origin): offer the link to copy by hand.
-      window.prompt('Copy this link to share the scene:', url);
-    }
+    this.lastShareLink = (await copyShareLink(this.store)) ?? this.lastShareLink;
   }
-
 
   /** Whether a node's frame is 2D. */
   private readonly flatOf = (id: string): boolean => this.pipeline.flatOf(id);
@@ -456,9 +431,6 @@ export class App {
   thumbnail(): string | null {
     return this.renderer?.snapshot(320, 200) ?? null;
   }
-
-  /** The last link `shareLink` made. */
-  lastShareLink: string | null = null;
 
   /** Duplicates the selection next to itself and selects the copies (no move; scripts and tests). */
   duplicateSelection(): void {

@@ -1,7 +1,7 @@
 /** Editor entry point. */
 import {
   addModifier, addNode, createDefaultScene, createEmptyScene, deleteNode, duplicateNodes, formatErrors, makeNode, noticeText, openShareFragment, parseDocument, renameNode, setColor, setParam,
-  serializeDocument, setTransform, SHARE_PREFIX, validateDocument, type SceneDocument,
+  serializeDocument, setParameterValue, setTransform, SHARE_PREFIX, validateDocument, type SceneDocument,
 } from '../scene/index.ts';
 import { App } from './app.ts';
 import { h, downloadText } from './dom.ts';
@@ -183,7 +183,7 @@ const hooks = {
   get scenes() { return scenes; },
   select: (id: string | null) => app.store.select(id),
   /** Pure document edits, for tests that drive the store directly (`app.store.apply(label, (d) => edits.setParam(d, …))`). */
-  edits: { addModifier, addNode, deleteNode, duplicateNodes, makeNode, renameNode, setColor, setParam, setTransform },
+  edits: { addModifier, addNode, deleteNode, duplicateNodes, makeNode, renameNode, setColor, setParam, setParameterValue, setTransform },
   breakNextCompile: () => app.breakNextCompile(),
   /** Replaces the document with a JSON value (benchmarks load their scenes this way). */
   load(json: unknown): void {
