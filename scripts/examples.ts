@@ -9,35 +9,10 @@ import { defaultSceneJson } from '../src/scene/defaultScene.ts';
 import { galleryDocument } from '../src/cli/opsDoc.ts';
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
 import { rng } from './random.ts';
-import { gearProfile, gyroidLamp, parametricFlange, resetOwnSerial, superquadrics } from './examplesOwn.ts';
+import { gearProfile, gyroidLamp, parametricFlange, superquadrics } from './examplesOwn.ts';
+import { n, resetSerial, type Json } from './exampleNodes.ts';
 
-type Json = Record<string, unknown>;
 type Vec = [number, number, number];
-
-interface NodeOptions {
-  name?: string;
-  at?: number[];
-  rot?: number[];
-  scale?: number;
-  color?: number[];
-  /** Roughness and metalness, when not the defaults. */
-  finish?: [number, number];
-  params?: Json;
-  mods?: [string, Json?][];
-  children?: Json[];
-}
-
-let serial = 0;
-function n(kind: string, o: NodeOptions = {}): Json {
-  return {
-    id: `n${++serial}`, kind, name: o.name ?? kind,
-    transform: { position: o.at ?? [0, 0, 0], rotation: o.rot ?? [0, 0, 0], scale: o.scale ?? 1 },
-    material: { color: o.color ?? [1, 1, 1], ...(o.finish ? { roughness: o.finish[0], metalness: o.finish[1] } : {}) },
-    params: o.params ?? {},
-    modifiers: (o.mods ?? []).map(([kind, params]) => ({ kind, params: params ?? {} })),
-    children: o.children ?? [],
-  };
-}
 
 function scene(root: Json, camera: { position: Vec; target: Vec; fov?: number }, render: Json = {}): Json {
   return {
@@ -379,11 +354,12 @@ function thousand(): Json {
 /** Every example, in gallery order. */
 export function examples(): Example[] {
   const make = (id: string, title: string, description: string, build: () => Json): Example => {
-    serial = 0;
+    resetSerial();
     return { id, title, description, doc: build() };
   };
   const own = (id: string, title: string, description: string, build: () => Json): Example => {
-    resetOwnSerial();
+    // Ids from 100, so that a component's nodes and the tree's never meet.
+    resetSerial(100);
     return { id, title, description, doc: build() };
   };
   return [

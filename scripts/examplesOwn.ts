@@ -4,38 +4,7 @@
  * superquadric and a gear written as a 2D profile). examples.ts lists them.
  */
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
-
-type Json = Record<string, unknown>;
-type Num = number | { expr: string };
-
-let serial = 0;
-/** Node ids start at 100 here, so that a component's nodes and the tree's never meet. */
-export function resetOwnSerial(): void { serial = 100; }
-
-interface Opts {
-  name?: string;
-  at?: Num[];
-  rot?: Num[];
-  scale?: Num;
-  color?: Num[];
-  finish?: [Num, Num];
-  params?: Json;
-  mods?: [string, Json?][];
-  children?: Json[];
-  extra?: Json;
-}
-
-function n(kind: string, o: Opts = {}): Json {
-  return {
-    id: `n${++serial}`, kind, name: o.name ?? kind,
-    transform: { position: o.at ?? [0, 0, 0], rotation: o.rot ?? [0, 0, 0], scale: o.scale ?? 1 },
-    material: { color: o.color ?? [1, 1, 1], ...(o.finish ? { roughness: o.finish[0], metalness: o.finish[1] } : {}) },
-    params: o.params ?? {},
-    modifiers: (o.mods ?? []).map(([kind, params]) => ({ kind, params: params ?? {} })),
-    children: o.children ?? [],
-    ...o.extra,
-  };
-}
+import { n, type Json, type NodeOptions } from './exampleNodes.ts';
 
 const e = (expr: string) => ({ expr });
 const ground = (color = [0.3, 0.32, 0.35]) => n('plane', { name: 'Ground', color, params: { normal: [0, 1, 0], height: 0 } });
@@ -97,7 +66,7 @@ export function parametricFlange(): Json {
   }, { environment: 'studio' });
 }
 
-const code = (name: string, source: string, params: Json, o: Opts = {}, exactness = 'approximate') =>
+const code = (name: string, source: string, params: Json, o: NodeOptions = {}, exactness = 'approximate') =>
   n('code', { name, ...o, params, extra: { source, exactness, ...o.extra } });
 
 /** A lamp: a gyroid-like sheet (a code node) clipped to a sphere shell, over a base. */

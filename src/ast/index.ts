@@ -13,3 +13,4 @@ export { printJs } from './printJs.ts';
 export { glslReserved, hlslReserved, jsReserved, wgslReserved, reservedInAnyTarget, reservedPatterns, MAX_IDENTIFIER_LENGTH } from './reserved.ts';
 export { parseUserFunctions, INFERRED, MAX_LOOP_COUNT, type SourcePositions, type UserParse } from './parse.ts';
 export { checkUserFunctions, declaredNameProblem, isBuiltinSpelling, typeName, type Global, type CheckedFunctions } from './check.ts';
+export { shortHash } from './hash.ts';

@@ -3,7 +3,7 @@
  * document (a program plan, its WGSL, the values packed for it), without the
  * export lowering, so the viewer element ships none of it.
  */
-import { printWgsl, type Module } from '../ast/index.ts';
+import { printWgsl, shortHash, type Module } from '../ast/index.ts';
 import { shownScene, walk, type Diagnostic, type SceneDocument, type SceneTyping } from '../scene/index.ts';
 import { lowerLive } from './lowerLive.ts';
 import { LayoutMismatchError, packDocument, packValues, pickIdsOf, type NodePlace, type ValueLayout } from './pack.ts';
@@ -81,20 +81,10 @@ export function lowerLiveScene(input: SceneDocument, options: CompileOptions = {
   return { ast: live.ast, layout, diagnostics, pickIds, functionNames, nodeEntries: live.nodeEntries, shape: plan.shape };
 }
 
-/** FNV-1a, 32 bits, as hex: a short name for a long text. */
-function hash(text: string): string {
-  let h = 0x811c9dc5;
-  for (let i = 0; i < text.length; i++) {
-    h ^= text.charCodeAt(i);
-    h = Math.imul(h, 0x01000193) >>> 0;
-  }
-  return h.toString(16).padStart(8, '0');
-}
-
 /** Prints a lowered module and names the program. */
 export function printScene(lowered: SceneModule): CompiledScene {
   const wgsl = printWgsl(lowered.ast);
-  return { ...lowered, structureKey: `${hash(lowered.shape)}-${hash(wgsl)}-${wgsl.length}`, wgsl };
+  return { ...lowered, structureKey: `${shortHash(lowered.shape)}-${shortHash(wgsl)}-${wgsl.length}`, wgsl };
 }
 
 /** The march's step where a scene holds a field declared approximate (a code node's default): shorter, so it rarely oversteps. */

@@ -14,7 +14,7 @@
  * share their functions.
  */
 import {
-  call, checkUserFunctions, fnDecl, ident, param, parseUserFunctions, requirement, rewriteCalls, types as t, WgslParseError,
+  call, checkUserFunctions, fnDecl, ident, param, parseUserFunctions, requirement, rewriteCalls, shortHash, types as t, WgslParseError,
   type Decl, type Global, type Requirement, type Type,
 } from '../ast/index.ts';
 import type { FieldType, FloatParam, NodeCode, ParamDecl, ParamValues, PrimitiveOp, Vec3Param } from './types.ts';
@@ -69,15 +69,6 @@ export function codeParamDecls(params: ParamValues): ParamDecl[] {
   });
 }
 
-function hash(text: string): string {
-  let h = 0x811c9dc5;
-  for (let i = 0; i < text.length; i++) {
-    h ^= text.charCodeAt(i);
-    h = Math.imul(h, 0x01000193) >>> 0;
-  }
-  return h.toString(16).padStart(8, '0');
-}
-
 const RENAMED = /^usr[0-9a-f]{8}_/;
 const cache = new Map<string, CodeResult>();
 const CACHE_LIMIT = 256;
@@ -89,7 +80,7 @@ const CACHE_LIMIT = 256;
  */
 export function compileCode(source: string, inputs: readonly CodeInput[]): CodeResult {
   const signature = inputs.map((i) => `${i.name}:${i.type}`).join(',');
-  const key = `${hash(source)}${hash(signature)}`;
+  const key = `${shortHash(source)}${shortHash(signature)}`;
   const cacheKey = `${signature}\n${source}`;
   const hit = cache.get(cacheKey);
   if (hit) return hit;

@@ -7,13 +7,10 @@ import { describe, expect, it } from 'vitest';
 import {
   componentView, deleteComponent, expandedScene, findNode, fromComponentView, importComponents, makeComponent, parseDocument,
   renameParameter, serializeDocument, setInstanceParam, setParameterValue, shownScene, sourceId, unlinkInstance, validateDocument, walk,
-  type EditResult, type SceneDocument, type SceneNode,
+  type SceneNode,
 } from '../../src/scene/index.ts';
+import { errors, fileNode as node, ok, transform as t } from './fileForm.ts';
 
-const t = (position: unknown[] = [0, 0, 0]) => ({ position, rotation: [0, 0, 0], scale: 1 });
-const node = (id: string, kind: string, params: Record<string, unknown> = {}, extra: Record<string, unknown> = {}) => ({
-  id, kind, name: id, transform: t(), material: { color: [0.5, 0.5, 0.5] }, params, modifiers: [], children: [], ...extra,
-});
 const peg = {
   id: 'c1', name: 'Peg', parameters: { height: { value: 0.5, min: 0.1, max: 3 }, cap: { value: { expr: 'height / 4' } } },
   root: node('n10', 'union', {}, { material: { color: [1, 1, 1] }, children: [
@@ -27,15 +24,6 @@ const file = (children: unknown[], extra: Record<string, unknown> = {}) => ({
 });
 const inst = (id: string, params: Record<string, unknown> = {}, extra: Record<string, unknown> = {}) =>
   node(id, 'instance', params, { component: 'c1', material: { color: [1, 1, 1] }, ...extra });
-const ok = (r: EditResult | ReturnType<typeof validateDocument>): SceneDocument => {
-  if (!r.ok) throw new Error('error' in r ? r.error : r.errors.map((e) => `${e.path}: ${e.message}`).join('\n'));
-  return r.doc;
-};
-const errors = (json: unknown) => {
-  const r = validateDocument(json);
-  if (r.ok) throw new Error('accepted');
-  return r.errors;
-};
 
 describe('components and instances', () => {
   it('expand into unions of the definition evaluated with each instance\'s values; defaults given by expressions follow', () => {

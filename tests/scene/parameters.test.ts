@@ -6,26 +6,14 @@
 import { describe, expect, it } from 'vitest';
 import {
   addParameter, deleteParameter, dragNumbers, parseDocument, renameParameter, serializeDocument, setExpression, setParam,
-  setParameterExpression, setParameterValue, setTransform, validateDocument, findNode, type EditResult, type SceneDocument,
+  setParameterExpression, setParameterValue, setTransform, validateDocument, findNode,
 } from '../../src/scene/index.ts';
+import { errors, fileNode as leaf, ok, transform as t } from './fileForm.ts';
 
-const t = (position: unknown[] = [0, 0, 0]) => ({ position, rotation: [0, 0, 0], scale: 1 });
-const leaf = (id: string, kind: string, params: Record<string, unknown>, extra: Record<string, unknown> = {}) => ({
-  id, kind, name: id, transform: t(), material: { color: [0.5, 0.5, 0.5] }, params, modifiers: [], children: [], ...extra,
-});
 const file = (parameters: Record<string, unknown>, children: unknown[]) => ({
   format: 'isoform-scene', version: 6, parameters,
   root: { id: 'n1', kind: 'union', name: 'Scene', transform: t(), material: { color: [1, 1, 1] }, params: {}, modifiers: [], children },
 });
-const ok = (r: EditResult | ReturnType<typeof validateDocument>): SceneDocument => {
-  if (!r.ok) throw new Error('error' in r ? r.error : r.errors.map((e) => `${e.path}: ${e.message}`).join('\n'));
-  return r.doc;
-};
-const errors = (json: unknown) => {
-  const r = validateDocument(json);
-  if (r.ok) throw new Error('accepted');
-  return r.errors;
-};
 
 const flange = file(
   { width: { value: 2, min: 0.1, max: 10, step: 0.01 }, half: { value: { expr: 'width / 2' } } },
