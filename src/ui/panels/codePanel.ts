@@ -58,7 +58,7 @@ export class CodePanel {
     const revert = h('button', { type: 'button', class: 'small-button', title: 'Throw away what does not compile: back to the source the node draws' }, 'Revert');
     revert.addEventListener('click', () => this.revert());
     this.sourceBox = h('div', { class: 'code-source-box' }, this.source, h('div', { class: 'code-status-row' }, this.status, revert));
-    this.panel = h('section', { class: 'code-panel', 'aria-label': 'Code', hidden: true },
+    this.panel = h('section', { class: 'code-panel', 'aria-label': 'Generated WGSL', hidden: true },
       h('div', { class: 'code-header' }, this.title, h('span', { class: 'code-tabs', role: 'tablist' }, this.tabs.source, this.tabs.generated), this.note),
       this.sourceBox, this.pre);
     viewport.append(this.panel);
@@ -154,6 +154,7 @@ export class CodePanel {
     this.pre.hidden = source;
     if (source) {
       this.title.textContent = `Source of ${node.name}`;
+      this.panel.setAttribute('aria-label', this.title.textContent);
       this.note.textContent = 'fn sdf(p: vec3f) -> f32, or p: vec2f for a 2D shape; the inputs by name';
       if (this.editing !== node.id || document.activeElement !== this.source) {
         const draft = this.drafts.get(node.id);
@@ -167,6 +168,7 @@ export class CodePanel {
     }
     this.editing = null;
     this.title.textContent = 'Generated WGSL';
+    this.panel.setAttribute('aria-label', 'Generated WGSL');
     this.note.textContent = 'read-only; values come from the buffer';
     const c = this.compiled();
     if (!c) return;
