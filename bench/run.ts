@@ -128,12 +128,15 @@ async function withEditor(run: (browser: Browser) => Promise<void>): Promise<voi
   assertChromium();
   const server = spawn('npx', ['vite', 'preview', '--port', '4174', '--strictPort'], { stdio: 'ignore', detached: true });
   try {
-    for (let i = 0; i < 50; i++) {
+    let up = false;
+    for (let i = 0; i < 50 && !up; i++) {
       try {
-        if ((await fetch('http://localhost:4174/')).ok) break;
+        up = (await fetch('http://localhost:4174/')).ok;
       } catch { /* not up yet */ }
-      await new Promise((r) => setTimeout(r, 200));
+      if (!up) await new Promise((r) => setTimeout(r, 200));
     }
+    // Vite refuses a second preview of one project: the usual cause is one left running by hand.
+    if (!up) throw new Error('vite preview did not start on port 4174 (is another vite preview of this project running? stop it)');
     const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
     try {
       await run(browser);
@@ -141,7 +144,8 @@ async function withEditor(run: (browser: Browser) => Promise<void>): Promise<voi
       await browser.close();
     }
   } finally {
-    if (server.pid) process.kill(-server.pid);
+    // The preview may be gone already (it failed to start, or exited): what went wrong above is what matters.
+    try { if (server.pid) process.kill(-server.pid); } catch { /* not running */ }
   }
 }
 
