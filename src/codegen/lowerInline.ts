@@ -22,7 +22,7 @@ import {
   extentOf, getModifier, getOp, sampleStruct, sampleType, wgslHelper, type EmitContext, type FieldType, type ParamDecl, type PrimitiveOp,
 } from '../ops/index.ts';
 import {
-  componentsOf, DEFAULT_METALNESS, DEFAULT_ROUGHNESS, finishOf, nodeParamDecls, parametersIn, parametersOf, walk,
+  componentsOf, DEFAULT_METALNESS, DEFAULT_ROUGHNESS, dependencyOrder, finishOf, nodeParamDecls, parametersIn, parametersOf, walk,
   type Component, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import { distanceForm, INNER, renameCalls } from './distanceForm.ts';
@@ -101,8 +101,10 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
   // The document's parameters: constants named after them, in dependency order (GLSL reads top down).
   const parameterDecls: Decl[] = [];
   const globalScope: ValueScope = { kind: 'global', parameter: (name) => ident(names.parameter('', name)), params: [], args: [] };
-  for (const name of dependencyOrder(parametersOf(doc))) {
-    const p = parametersOf(doc)[name]!;
+  const table = parametersOf(doc);
+  const dependsOn = (n: string) => (table[n]!.expr === undefined ? [] : parametersIn(table[n]!.expr!).filter((d) => d in table));
+  for (const name of dependencyOrder(Object.keys(table), dependsOn)) {
+    const p = table[name]!;
     const value = p.expr === undefined ? tidy(p.value) : expressionTextAst(p.expr, globalScope.parameter);
     parameterDecls.push({ kind: 'const', name: names.parameter('', name), type: t.f32, value, doc: null });
   }
@@ -346,19 +348,4 @@ function instanceArguments(c: Component, n: SceneNode, values: NodeValues, scope
 /** Whether any number in a subtree (its nodes' and modifiers') is an expression, or it holds an instance. */
 function hasExpressions(n: SceneNode): boolean {
   return n.exprs !== undefined || n.kind === 'instance' || n.modifiers.some((m) => m.exprs !== undefined) || n.children.some(hasExpressions);
-}
-
-/** A parameter table's names, each after the ones its expression names. */
-function dependencyOrder(table: Readonly<Record<string, { readonly expr?: string }>>): string[] {
-  const out: string[] = [];
-  const seen = new Set<string>();
-  const visit = (name: string): void => {
-    if (seen.has(name)) return;
-    seen.add(name);
-    const text = table[name]?.expr;
-    if (text !== undefined) for (const dep of parametersIn(text)) if (dep in table) visit(dep);
-    out.push(name);
-  };
-  for (const name of Object.keys(table)) visit(name);
-  return out;
 }

@@ -17,6 +17,7 @@ import { CURRENT_VERSION, FORMAT, componentsOf, identityTransform, parametersOf,
 import { formatErrors, validateDocument } from './validate.ts';
 import { componentJson, nodeJson, parametersJson } from './documentJson.ts';
 import { settleDocument, settledMessage } from './settle.ts';
+import { expressionTexts } from './numberFields.ts';
 
 export const CLIPBOARD_FORMAT = 'isoform-nodes';
 
@@ -33,7 +34,7 @@ export function copyNodes(doc: SceneDocument, ids: readonly string[]): string | 
   const want = (text: string): void => { for (const p of parametersIn(text)) if (!wanted.has(p) && p in table) { wanted.add(p); if (table[p]!.expr) want(table[p]!.expr!); } };
   const used = new Set<string>();
   for (const n of nodes) walk(n, (x) => {
-    for (const t of [...Object.values(x.exprs ?? {}), ...x.modifiers.flatMap((m) => Object.values(m.exprs ?? {}))]) want(t);
+    for (const t of expressionTexts(x)) want(t);
     if (x.kind === 'instance' && x.component) used.add(x.component);
   });
   const components: Component[] = [];

@@ -6,10 +6,10 @@
  */
 import { codeInputsOf, compileCode, type Exactness, type ParamValues } from '../ops/index.ts';
 import { declaredNameProblem } from '../ast/index.ts';
-import { fail, withNode, type EditResult } from './edits.ts';
+import { withNode, type EditResult } from './edits.ts';
 import { MAX_CODE_INPUTS, MAX_SOURCE_LENGTH } from './limits.ts';
 import { PARAMETER_NAME } from './parameters.ts';
-import { settleDocument, settledMessage } from './settle.ts';
+import { settledEdit } from './settle.ts';
 import { withExpr } from './numberFields.ts';
 import type { SceneDocument, SceneNode } from './types.ts';
 
@@ -28,9 +28,7 @@ function codeNode(doc: SceneDocument, id: string, f: (n: SceneNode) => SceneNode
     const problem = codeProblem(next.source ?? '', next.params);
     return problem ?? next;
   });
-  if (!r.ok) return r;
-  const s = settleDocument(r.doc);
-  return s.ok ? s : fail(settledMessage(s.errors));
+  return r.ok ? settledEdit(r.doc) : r;
 }
 
 /** Replaces a code node's source; refused (the old one kept) when it does not check. */

@@ -7,19 +7,14 @@ import { fail, withNode, type EditResult } from './edits.ts';
 import { evaluateSubtree } from './evaluate.ts';
 import { findComponent, instanceScope, instancesOf } from './components.ts';
 import { MAX_COMPONENTS, nameProblem } from './limits.ts';
-import { parseExpression, treeParameters } from './expression.ts';
-import { nodeNumberProblem, numberAt, withExpr } from './numberFields.ts';
-import { parameterNameProblem } from './parameters.ts';
-import { settleDocument, settledMessage } from './settle.ts';
+import { parametersIn } from './expression.ts';
+import { expressionTexts, nodeNumberProblem, numberAt, withExpr } from './numberFields.ts';
+import { parameterNameProblem, rangeOf } from './parameters.ts';
+import { settledEdit as settled, settleDocument, settledMessage } from './settle.ts';
 import { findNode, mapNode, nextNodeId, walk } from './tree.ts';
 import {
   componentsOf, identityTransform, parametersOf, type Component, type Parameter, type SceneDocument, type SceneNode, type Transform,
 } from './types.ts';
-
-const settled = (doc: SceneDocument): EditResult => {
-  const r = settleDocument(doc);
-  return r.ok ? r : fail(settledMessage(r.errors));
-};
 
 /** A number inside a subtree that becomes a parameter of the new component. */
 export interface ComponentParameterChoice {
@@ -43,16 +38,19 @@ export function nextComponentId(doc: SceneDocument): string {
 export function numbersIn(root: SceneNode): { nodeId: string; nodeName: string; key: string; value: number }[] {
   const out: { nodeId: string; nodeName: string; key: string; value: number }[] = [];
   walk(root, (n) => {
+    const add = (key: string, value: number) => out.push({ nodeId: n.id, nodeName: n.name, key, value });
+    // Parameters that take an expression (not structural ones); the root's frame moves to the instance.
+    const param = (key: string, value: number) => { if (nodeNumberProblem(n, key, n.params, value) === null) add(key, value); };
     for (const [name, v] of Object.entries(n.params)) {
-      if (typeof v === 'number') out.push({ nodeId: n.id, nodeName: n.name, key: `params.${name}`, value: v });
-      else if (Array.isArray(v)) v.forEach((x, i) => out.push({ nodeId: n.id, nodeName: n.name, key: `params.${name}[${i}]`, value: x as number }));
+      if (typeof v === 'number') param(`params.${name}`, v);
+      else if (Array.isArray(v)) v.forEach((x, i) => param(`params.${name}[${i}]`, x as number));
     }
     if (n !== root) {
-      n.transform.position.forEach((x, i) => out.push({ nodeId: n.id, nodeName: n.name, key: `transform.position[${i}]`, value: x }));
-      out.push({ nodeId: n.id, nodeName: n.name, key: 'transform.scale', value: n.transform.scale });
+      n.transform.position.forEach((x, i) => add(`transform.position[${i}]`, x));
+      add('transform.scale', n.transform.scale);
     }
   });
-  return out.filter((x) => nodeNumberProblem(findNode(root, x.nodeId)!, x.key, findNode(root, x.nodeId)!.params, x.value) === null || x.key.startsWith('transform'));
+  return out;
 }
 
 /**
@@ -78,17 +76,14 @@ export function makeComponent(
 
   // Document parameters the subtree's expressions name become the component's, passed on by the instance.
   const named = new Set<string>();
-  walk(node, (n) => {
-    const texts = [...Object.values(n.exprs ?? {}), ...n.modifiers.flatMap((m) => Object.values(m.exprs ?? {}))];
-    for (const t of texts) { const p = parseExpression(t); if (p.ok) treeParameters(p.tree).forEach((x) => named.add(x)); }
-  });
+  walk(node, (n) => { for (const t of expressionTexts(n)) parametersIn(t).forEach((x) => named.add(x)); });
   const parameters: Record<string, Parameter> = {};
   const instanceParams: Record<string, number> = {};
   let instanceExprs: Readonly<Record<string, string>> | undefined;
   for (const p of named) {
     const outer = parametersOf(doc)[p];
     if (!outer) continue;
-    parameters[p] = { value: outer.value, ...(outer.min !== undefined ? { min: outer.min } : {}), ...(outer.max !== undefined ? { max: outer.max } : {}), ...(outer.step !== undefined ? { step: outer.step } : {}) };
+    parameters[p] = { value: outer.value, ...rangeOf(outer) };
     instanceParams[p] = outer.value;
     instanceExprs = withExpr(instanceExprs, `params.${p}`, p);
   }
@@ -111,9 +106,7 @@ export function makeComponent(
         return exprs ? { ...rest, exprs } : rest;
       });
     }
-    parameters[choice.name] = {
-      value: value!, ...(choice.min !== undefined ? { min: choice.min } : {}), ...(choice.max !== undefined ? { max: choice.max } : {}), ...(choice.step !== undefined ? { step: choice.step } : {}),
-    };
+    parameters[choice.name] = { value: value!, ...rangeOf(choice) };
   }
   const component: Component = { id: componentId, name: name.trim(), parameters, root };
   const instance: SceneNode = {

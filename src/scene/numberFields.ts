@@ -58,18 +58,51 @@ export function numberAt(node: SceneNode, key: string): number | undefined {
   return readComponent(group[p.field], p.component);
 }
 
-/** Why a value cannot go at a path of a node, or null. `params` are checked against the node's declarations. */
-export function nodeNumberProblem(node: Pick<SceneNode, 'kind' | 'params'>, key: string, params: ParamValues, value: number): string | null {
+const STRUCTURAL = 'is structural (it changes the shader), so it takes a number, not an expression';
+
+/** Why a declared parameter cannot be given by an expression at `component` (null: the whole value), or null. */
+function expressionShapeProblem(decl: ParamDecl, component: number | null): string | null {
+  if (!takesExpressions(decl)) return STRUCTURAL;
+  if ((decl.type === 'vec3') !== (component !== null)) return decl.type === 'vec3' ? 'is a vector: give each component its own expression' : 'is a single number';
+  return null;
+}
+
+/** For the validator: why a field of these declarations takes no expression (a structural one), or null. */
+export const structuralRefusal = (decls: readonly ParamDecl[] | null) => (field: string): string | null => {
+  const d = decls?.find((x) => x.name === field);
+  return d && !takesExpressions(d) ? STRUCTURAL : null;
+};
+
+/** The parsed path of a node's number and its declaration (none for an instance's or a transform's), or why there is none. */
+function nodeTarget(node: Pick<SceneNode, 'kind' | 'params'>, key: string, params: ParamValues): { p: FieldPath; decl: ParamDecl | null } | string {
   const p = parseFieldPath(key);
   if (!p) return `${key} is not a number of a node`;
-  if (p.group === 'params') {
-    const decl = nodeParamDecls({ kind: node.kind, params }).find((d) => d.name === p.field);
-    if (!decl) return node.kind === 'instance' ? null : `is not a parameter of ${node.kind}`;
-    if (!takesExpressions(decl)) return 'is structural (it changes the shader), so it takes a number, not an expression';
-    if ((decl.type === 'vec3') !== (p.component !== null)) return decl.type === 'vec3' ? 'is a vector: give each component its own expression' : 'is a single number';
-    return checkParamValue(decl, withComponent(params[p.field], p.component, value));
-  }
-  return transformOrMaterialProblem(p, value);
+  if (p.group !== 'params') return { p, decl: null };
+  const decl = nodeParamDecls({ kind: node.kind, params }).find((d) => d.name === p.field);
+  if (!decl) return node.kind === 'instance' ? { p, decl: null } : `is not a parameter of ${node.kind}`;
+  return { p, decl };
+}
+
+/** Why a number of a node cannot be given by an expression (a structural parameter, a vector as a whole), or null. */
+export function nodeExpressionProblem(node: Pick<SceneNode, 'kind' | 'params'>, key: string): string | null {
+  const t = nodeTarget(node, key, node.params);
+  if (typeof t === 'string') return t;
+  return t.decl ? expressionShapeProblem(t.decl, t.p.component) : null;
+}
+
+/** Why a value cannot go at a path of a node as a number (its range), or null. `params` are checked against the node's declarations. */
+export function nodeValueProblem(node: Pick<SceneNode, 'kind' | 'params'>, key: string, params: ParamValues, value: number): string | null {
+  const t = nodeTarget(node, key, params);
+  if (typeof t === 'string') return t;
+  if (t.p.group !== 'params') return transformOrMaterialProblem(t.p, value);
+  return t.decl ? checkParamValue(t.decl, withComponent(params[t.p.field], t.p.component, value)) : null;
+}
+
+/** Why an expression's value cannot go at a path of a node, or null: it must take an expression, and the value must fit. */
+export function nodeNumberProblem(node: Pick<SceneNode, 'kind' | 'params'>, key: string, params: ParamValues, value: number): string | null {
+  const t = nodeTarget(node, key, params);
+  if (typeof t === 'string') return t;
+  return (t.decl ? expressionShapeProblem(t.decl, t.p.component) : null) ?? nodeValueProblem(node, key, params, value);
 }
 
 /** The limits of transform and material numbers (the validator states the same). */
@@ -108,15 +141,34 @@ export function modifierWithNumberAt(entry: ModifierEntry, key: string, value: n
   return { ...entry, params: Object.freeze({ ...entry.params, [p.field]: withComponent(entry.params[p.field], p.component, value) as number }) };
 }
 
-/** Why a value cannot go at a path of a modifier entry, or null. */
-export function modifierNumberProblem(entry: ModifierEntry, key: string, value: number): string | null {
+/** The parsed path of a modifier's number and its declaration, or why there is none. */
+function modifierTarget(entry: ModifierEntry, key: string): { p: FieldPath; decl: ParamDecl } | string {
   const p = parseFieldPath(key);
   if (!p || p.group !== 'params') return `${key} is not a parameter of a modifier`;
   const decl = getModifier(entry.kind).params.find((d) => d.name === p.field);
-  if (!decl) return `is not a parameter of ${entry.kind}`;
-  if (!takesExpressions(decl)) return 'is structural (it changes the shader), so it takes a number, not an expression';
-  if ((decl.type === 'vec3') !== (p.component !== null)) return decl.type === 'vec3' ? 'is a vector: give each component its own expression' : 'is a single number';
-  return checkParamValue(decl, withComponent(entry.params[p.field], p.component, value));
+  return decl ? { p, decl } : `is not a parameter of ${entry.kind}`;
+}
+
+/** Why a number of a modifier entry cannot be given by an expression, or null. */
+export function modifierExpressionProblem(entry: ModifierEntry, key: string): string | null {
+  const t = modifierTarget(entry, key);
+  return typeof t === 'string' ? t : expressionShapeProblem(t.decl, t.p.component);
+}
+
+/** Why a value cannot go at a path of a modifier entry as a number (its range), or null. */
+export function modifierValueProblem(entry: ModifierEntry, key: string, value: number): string | null {
+  const t = modifierTarget(entry, key);
+  return typeof t === 'string' ? t : checkParamValue(t.decl, withComponent(entry.params[t.p.field], t.p.component, value));
+}
+
+/** Why an expression's value cannot go at a path of a modifier entry, or null. */
+export function modifierNumberProblem(entry: ModifierEntry, key: string, value: number): string | null {
+  return modifierExpressionProblem(entry, key) ?? modifierValueProblem(entry, key, value);
+}
+
+/** Every expression text of a node and its modifiers (not its children's). */
+export function expressionTexts(n: SceneNode): string[] {
+  return [...Object.values(n.exprs ?? {}), ...n.modifiers.flatMap((m) => Object.values(m.exprs ?? {}))];
 }
 
 /** The exprs map with a key set (text) or removed (null); undefined when empty. */

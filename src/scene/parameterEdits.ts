@@ -8,16 +8,14 @@
 import { parseExpression, renameInExpression, singleParameter, treeParameters } from './expression.ts';
 import { fail, withNode, type EditResult } from './edits.ts';
 import { findComponent } from './components.ts';
-import { modifierNumberProblem, modifierWithNumberAt, nodeNumberProblem, numberAt, parseFieldPath, withExpr, withNumberAt } from './numberFields.ts';
-import { parameterNameProblem, parameterRangeProblem } from './parameters.ts';
+import {
+  modifierExpressionProblem, modifierValueProblem, modifierWithNumberAt, nodeExpressionProblem, nodeValueProblem, numberAt, parseFieldPath, withExpr, withNumberAt,
+} from './numberFields.ts';
+import { findNode } from './tree.ts';
+import { parameterNameProblem, parameterRangeProblem, rangeOf } from './parameters.ts';
 import { MAX_PARAMETERS } from './limits.ts';
-import { settleDocument, settledMessage } from './settle.ts';
+import { settledEdit as settled } from './settle.ts';
 import { componentsOf, parametersOf, type Component, type Parameter, type Parameters, type SceneDocument, type SceneNode } from './types.ts';
-
-const settled = (doc: SceneDocument): EditResult => {
-  const r = settleDocument(doc);
-  return r.ok ? r : fail(settledMessage(r.errors));
-};
 
 /** The table of a scope, or why there is none. */
 function tableOf(doc: SceneDocument, scope: string): Parameters | string {
@@ -93,7 +91,7 @@ export function setParameterRange(doc: SceneDocument, name: string, range: Pick<
   if (range.min !== undefined && range.max !== undefined && range.min > range.max) return fail(`${name}: the minimum ${range.min} is above the maximum ${range.max}`);
   if (range.step !== undefined && range.step <= 0) return fail(`${name}: the step must be above 0`);
   const { min: _a, max: _b, step: _c, ...rest } = p;
-  const next: Parameter = { ...rest, ...(range.min !== undefined ? { min: range.min } : {}), ...(range.max !== undefined ? { max: range.max } : {}), ...(range.step !== undefined ? { step: range.step } : {}) };
+  const next: Parameter = { ...rest, ...rangeOf(range) };
   return settled(withTable(doc, scope, { ...table, [name]: Object.freeze(next) }));
 }
 
@@ -229,8 +227,8 @@ export function setExpression(doc: SceneDocument, id: string, fullKey: string, t
   const r = withNode(doc, id, (n) => {
     if (modifier === null) {
       if (numberAt(n, key) === undefined) return `${n.name} has no number ${key}`;
-      const problem = text === null ? null : nodeNumberProblem(n, key, n.params, numberAt(n, key)!);
-      if (problem && /structural|vector|single/.test(problem)) return `${key}: ${problem}`;
+      const problem = text === null ? null : nodeExpressionProblem(n, key);
+      if (problem) return `${key}: ${problem}`;
       const exprs = withExpr(n.exprs, key, text === null ? null : text.trim());
       const { exprs: _, ...rest } = n;
       return exprs ? { ...rest, exprs } : rest;
@@ -242,8 +240,8 @@ export function setExpression(doc: SceneDocument, id: string, fullKey: string, t
     if (current === undefined) return `${m.kind} has no parameter ${p.field}`;
     const value = p.component === null ? current : (current as readonly number[])[p.component];
     if (typeof value !== 'number') return `${fullKey} is not a number`;
-    const problem = text === null ? null : modifierNumberProblem(m, key, value);
-    if (problem && /structural|vector|single/.test(problem)) return `${fullKey}: ${problem}`;
+    const problem = text === null ? null : modifierExpressionProblem(m, key);
+    if (problem) return `${fullKey}: ${problem}`;
     const exprs = withExpr(m.exprs, key, text === null ? null : text.trim());
     const { exprs: _, ...rest } = m;
     const modifiers = [...n.modifiers];
@@ -260,11 +258,8 @@ export function setExpression(doc: SceneDocument, id: string, fullKey: string, t
  * expression refuses the drag, saying why.
  */
 export function dragNumbers(doc: SceneDocument, id: string, values: Readonly<Record<string, number>>, scope = ''): EditResult {
-  let node: SceneNode | null = null;
-  const visit = (n: SceneNode): void => { if (n.id === id) node = n; else n.children.forEach(visit); };
-  visit(doc.root);
-  if (!node) return fail(`no node with id "${id}"`);
-  const n = node as SceneNode;
+  const n = findNode(doc.root, id);
+  if (!n) return fail(`no node with id "${id}"`);
   let next = doc;
   const plain: Record<string, number> = {};
   for (const [fullKey, value] of Object.entries(values)) {
@@ -290,13 +285,13 @@ export function dragNumbers(doc: SceneDocument, id: string, values: Readonly<Rec
     for (const [fullKey, value] of Object.entries(plain)) {
       const { modifier, key } = splitKey(fullKey);
       if (modifier === null) {
-        const problem = nodeNumberProblem(out, key, out.params, value);
-        if (problem && !/structural/.test(problem)) return `${describeKey(fullKey)}: ${problem}`;
+        const problem = nodeValueProblem(out, key, out.params, value);
+        if (problem) return `${describeKey(fullKey)}: ${problem}`;
         out = withNumberAt(out, key, value);
       } else {
         const entry = out.modifiers[modifier];
         if (!entry) return `${m.name} has no modifier number ${modifier + 1}`;
-        const problem = modifierNumberProblem(entry, key, value);
+        const problem = modifierValueProblem(entry, key, value);
         if (problem) return `${describeKey(fullKey)}: ${problem}`;
         const modifiers = [...out.modifiers];
         modifiers[modifier] = modifierWithNumberAt(entry, key, value);

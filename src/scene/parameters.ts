@@ -42,12 +42,41 @@ export function evaluateIn(scope: Scope, text: string): { ok: true; value: numbe
   return evaluateTree(parsed.tree, (n) => scope.values.get(n));
 }
 
+/** A parameter's slider range and step, only the parts it declares. */
+export function rangeOf(p: Pick<Parameter, 'min' | 'max' | 'step'>): Pick<Parameter, 'min' | 'max' | 'step'> {
+  return { ...(p.min !== undefined ? { min: p.min } : {}), ...(p.max !== undefined ? { max: p.max } : {}), ...(p.step !== undefined ? { step: p.step } : {}) };
+}
+
 /** Why a value does not fit a parameter's declared range, or null. */
 export function parameterRangeProblem(p: Pick<Parameter, 'min' | 'max'>, value: number): string | null {
   if (Math.abs(value) > NUMBER_LIMIT) return `${value} is beyond ±${NUMBER_LIMIT}`;
   if (p.min !== undefined && value < p.min) return `${value} is below the parameter's minimum ${p.min}`;
   if (p.max !== undefined && value > p.max) return `${value} is above the parameter's maximum ${p.max}`;
   return null;
+}
+
+/**
+ * Names in dependency order: each after those it depends on (`deps`). The
+ * names on a cycle are left out; `onCycle` hears each cycle found, as its
+ * members with the first repeated at the end.
+ */
+export function dependencyOrder(names: readonly string[], deps: (name: string) => readonly string[], onCycle: (cycle: string[]) => void = () => {}): string[] {
+  const order: string[] = [];
+  const state = new Map<string, 'open' | 'done'>();
+  const visit = (name: string, trail: string[]): boolean => {
+    if (state.get(name) === 'done') return true;
+    if (state.get(name) === 'open') {
+      onCycle([...trail.slice(trail.indexOf(name)), name]);
+      return false;
+    }
+    state.set(name, 'open');
+    const ok = deps(name).every((dep) => visit(dep, [...trail, name]));
+    state.set(name, 'done');
+    if (ok) order.push(name);
+    return ok;
+  };
+  for (const name of names) if (state.get(name) !== 'done') visit(name, []);
+  return order;
 }
 
 /**
@@ -71,23 +100,9 @@ export function evaluateParameters(table: Parameters, path: string): { table: Pa
     trees.set(name, parsed.tree);
   }
   // Dependency order; a cycle names every member's path.
-  const order: string[] = [];
-  const state = new Map<string, 'open' | 'done'>();
-  const visit = (name: string, trail: string[]): boolean => {
-    if (state.get(name) === 'done') return true;
-    if (state.get(name) === 'open') {
-      const cycle = [...trail.slice(trail.indexOf(name)), name];
-      errors.push({ path: `${keyPath(path, name)}.value`, message: `the parameters ${cycle.slice(0, -1).join(', ')} are defined in a cycle: ${cycle.map((n) => `${keyPath(path, n)}.value`).join(' → ')}` });
-      return false;
-    }
-    state.set(name, 'open');
-    const tree = trees.get(name);
-    const ok = !tree || treeParameters(tree).every((dep) => visit(dep, [...trail, name]));
-    state.set(name, 'done');
-    if (ok) order.push(name);
-    return ok;
-  };
-  for (const name of names) if (state.get(name) !== 'done') visit(name, []);
+  const order = dependencyOrder(names, (name) => { const tree = trees.get(name); return tree ? treeParameters(tree) : []; }, (cycle) => {
+    errors.push({ path: `${keyPath(path, cycle[0]!)}.value`, message: `the parameters ${cycle.slice(0, -1).join(', ')} are defined in a cycle: ${cycle.map((n) => `${keyPath(path, n)}.value`).join(' → ')}` });
+  });
   const values = new Map<string, number>();
   const next: Record<string, Parameter> = {};
   let changed = false;

@@ -7,6 +7,7 @@
  * the number, and the last good document stays.
  */
 import type { ValidationError } from './checker.ts';
+import { fail, type EditResult } from './edits.ts';
 import { expansionProblems } from './components.ts';
 import { documentScope, evaluateComponent, evaluateSubtree } from './evaluate.ts';
 import { componentsOf, type SceneDocument } from './types.ts';
@@ -34,6 +35,12 @@ export function settleDocument(doc: SceneDocument): Settled {
   const expansion = expansionProblems(next);
   if (expansion.length > 0) return { ok: false, errors: expansion };
   return { ok: true, doc: next };
+}
+
+/** An edit's document settled (`settleDocument`), or refused with the first problem as its message. */
+export function settledEdit(doc: SceneDocument): EditResult {
+  const r = settleDocument(doc);
+  return r.ok ? r : fail(settledMessage(r.errors));
 }
 
 /** The first problem of a settle, as an edit's message. */

@@ -8,7 +8,7 @@ import { expansionProblems } from './components.ts';
 import { MAX_COMPONENTS, MAX_ID_LENGTH, nameProblem } from './limits.ts';
 import { migrate } from './migrate.ts';
 import { describe } from './paramCheck.ts';
-import { emptyScope, evaluateParameters, parameterNameProblem } from './parameters.ts';
+import { emptyScope, evaluateParameters, parameterNameProblem, rangeOf } from './parameters.ts';
 import { checkNode } from './validateNode.ts';
 import { documentJson } from './documentJson.ts';
 import {
@@ -156,7 +156,7 @@ function checkParameters(c: Checker, v: unknown, path: string): Parameters | nul
     if (min === null || max === null || step === null) { ok = false; continue; }
     if (min !== undefined && max !== undefined && min > max) { c.fail(`${at}.min`, `${min} is above the maximum ${max}`); ok = false; continue; }
     if (step !== undefined && step <= 0) { c.fail(`${at}.step`, `must be above 0, got ${step}`); ok = false; continue; }
-    const range = { ...(min !== undefined ? { min } : {}), ...(max !== undefined ? { max } : {}), ...(step !== undefined ? { step } : {}) };
+    const range = rangeOf({ min, max, step });
     const value = p.value;
     if (typeof value === 'object' && value !== null && !Array.isArray(value)) {
       const e = value as Record<string, unknown>;

@@ -13,7 +13,7 @@ import {
 import { declaredNameProblem } from '../ast/index.ts';
 import { keyPath, quote, type Checker } from './checker.ts';
 import { MAX_ID_LENGTH, MAX_SOURCE_LENGTH, nameProblem } from './limits.ts';
-import { takesExpressions } from './numberFields.ts';
+import { structuralRefusal } from './numberFields.ts';
 import { checkParamValue, describe } from './paramCheck.ts';
 import { evaluateIn, PARAMETER_NAME, type Scope } from './parameters.ts';
 import type { Exprs, Material, ModifierEntry, SceneNode, Transform } from './types.ts';
@@ -161,13 +161,9 @@ export function checkNode(c: Checker, v: unknown, path: string, depth: number, c
   // Expressions become their values here; their texts go to `exprs`.
   const exprs: Record<string, string> = {};
   const decls = known && kind !== 'code' && kind !== 'instance' ? getOp(kind).params : null;
-  const paramAllowed = (field: string): string | null => {
-    const d = decls?.find((x) => x.name === field);
-    return d && !takesExpressions(d) ? 'is structural (it changes the shader), so it takes a number, not an expression' : null;
-  };
   const o: Json = {
     ...raw,
-    params: substitute(c, ctx.scope, raw.params, 'params', `${path}.params`, exprs, paramAllowed),
+    params: substitute(c, ctx.scope, raw.params, 'params', `${path}.params`, exprs, structuralRefusal(decls)),
     transform: substitute(c, ctx.scope, raw.transform, 'transform', `${path}.transform`, exprs, () => null),
     material: substitute(c, ctx.scope, raw.material, 'material', `${path}.material`, exprs, () => null),
   };
@@ -216,10 +212,7 @@ export function checkNode(c: Checker, v: unknown, path: string, depth: number, c
     }
     const mdecls = getModifier(mkind).params;
     const mexprs: Record<string, string> = {};
-    const mparamsRaw = substitute(c, ctx.scope, mo.params ?? {}, 'params', `${mpath}.params`, mexprs, (field) => {
-      const d = mdecls.find((x) => x.name === field);
-      return d && !takesExpressions(d) ? 'is structural (it changes the shader), so it takes a number, not an expression' : null;
-    });
+    const mparamsRaw = substitute(c, ctx.scope, mo.params ?? {}, 'params', `${mpath}.params`, mexprs, structuralRefusal(mdecls));
     const mparams = checkParams(c, mparamsRaw, mdecls, `${mpath}.params`, mkind);
     const me = frozenExprs(mexprs);
     if (mparams) modifiers.push(Object.freeze({ kind: mkind, params: Object.freeze(mparams), ...(me ? { exprs: me } : {}) }));
