@@ -5,7 +5,7 @@
  * description). Opening an example makes a new scene of it, so the example
  * itself is never changed.
  */
-import { h } from '../dom.ts';
+import { h, renameInPlace } from '../dom.ts';
 import type { DocumentLibrary, LibraryEntry } from '../storage/library.ts';
 
 export interface ExampleInfo {
@@ -114,29 +114,14 @@ export class ScenesDialog {
     }, [rename, remove]);
     if (isOpen) card.classList.add('scene-current');
     rename.addEventListener('click', () => {
-      const input = h('input', { class: 'scene-rename', value: e.name, 'aria-label': `New name for ${e.name}` }) as HTMLInputElement;
-      const nameEl = card.querySelector('.scene-name')!;
-      nameEl.replaceWith(input);
-      input.focus();
-      input.select();
-      let done = false;
-      const finish = (keep: boolean) => {
-        if (done) return;
-        done = true;
-        const name = input.value.trim();
-        if (keep && name && name !== e.name) {
+      renameInPlace(card.querySelector('.scene-name')!, {
+        value: e.name, label: `New name for ${e.name}`, className: 'scene-rename',
+        commit: (name) => {
           if (isOpen) this.actions.renamedOpen(name);
           void this.library!.rename(e.key, name);
-        } else {
-          input.replaceWith(nameEl);
-        }
-      };
-      input.addEventListener('keydown', (k) => {
-        k.stopPropagation();
-        if (k.key === 'Enter') finish(true);
-        if (k.key === 'Escape') { k.preventDefault(); finish(false); }
+          return true;
+        },
       });
-      input.addEventListener('blur', () => finish(true));
     });
     remove.addEventListener('click', () => {
       if (!window.confirm(`Delete "${e.name}" from this browser? This cannot be undone.`)) return;

@@ -63,11 +63,21 @@ export function formatNumber(v: number): string {
   return s === '-0' ? '0' : s;
 }
 
-/** Text typed into a number field that asks for an expression: `=width / 2`. */
-const expressionText = (text: string): string | null => {
+/**
+ * Text typed as `=width / 2` asks for an expression: it goes to `onExpression`
+ * (absent: the field takes numbers only) and what came of it is shown.
+ * Returns false for any other text, which is a number to read.
+ */
+function typedExpression(text: string, onExpression: ((text: string) => string | null) | undefined, show: (message: string | null) => void): boolean {
   const t = text.trim();
-  return t.startsWith('=') ? t.slice(1).trim() : null;
-};
+  if (!t.startsWith('=')) return false;
+  const asked = t.slice(1).trim();
+  // While it is incomplete the field says why and nothing changes.
+  if (!onExpression) show('this field takes numbers (expressions name parameters, which it cannot use)');
+  else if (asked === '') show('type an expression after =, for example =width / 2');
+  else show(onExpression(asked));
+  return true;
+}
 
 /** Parses a number field's text: a number or an arithmetic expression (`2*0.5`); NaN when it is neither. */
 export function parseNumber(text: string): number {
@@ -117,14 +127,7 @@ export function numberField(o: NumberOptions): NumberField {
     shell.showError(message);
   };
   input.addEventListener('input', () => {
-    const asked = expressionText(input.value);
-    if (asked !== null) {
-      // `=...` makes the field an expression; while it is incomplete the field says why and nothing changes.
-      if (!o.onExpression) { shell.showError('this field takes a number (expressions name parameters, which it cannot use)'); return; }
-      if (asked === '') { shell.showError('type an expression after =, for example =width / 2'); return; }
-      shell.showError(o.onExpression(asked));
-      return;
-    }
+    if (typedExpression(input.value, o.onExpression, shell.showError)) return;
     const r = evaluateExpression(input.value);
     if (!r.ok) refuse(`"${input.value}" is not a number (${r.error})`);
     else if (!Number.isFinite(r.value)) refuse(`"${input.value}" is not a finite number`);
@@ -227,13 +230,7 @@ export function vec3Field(o: Vec3Options): Vec3Field {
   inputs.forEach((input, i) => {
     input.addEventListener('focus', () => { committed = [...current] as [number, number, number]; });
     input.addEventListener('input', () => {
-      const asked = expressionText(input.value);
-      if (asked !== null) {
-        if (!o.onExpression) { shell.showError('this field takes numbers (expressions name parameters, which it cannot use)'); return; }
-        if (asked === '') { shell.showError('type an expression after =, for example =width / 2'); return; }
-        shell.showError(o.onExpression(i, asked));
-        return;
-      }
+      if (typedExpression(input.value, o.onExpression && ((text) => o.onExpression!(i, text)), shell.showError)) return;
       const r = evaluateExpression(input.value);
       if (!r.ok || !Number.isFinite(r.value)) {
         refuse(`"${input.value}" is not ${r.ok ? 'a finite number' : 'a number'}`);

@@ -10,8 +10,8 @@
  * The eye on each row hides or shows that node; right-click (or Shift+F10)
  * opens the node menu: wrap in a combiner, add a modifier, hide, solo.
  */
-import { getModifier, getOp, modifierKinds, opsInCategory } from '../../ops/index.ts';
-import type { CommandRegistry } from '../commands/commands.ts';
+import { getOp } from '../../ops/index.ts';
+import { NodeMenu, type NodeMenuActions } from './nodeMenu.ts';
 import { findComponent, findNode, findParent, moveNode, renameNode, typecheckScene, walk, type SceneDocument, type SceneNode } from '../../scene/index.ts';
 import { h } from '../dom.ts';
 import type { Store } from '../pipeline/store.ts';
@@ -27,12 +27,9 @@ interface DropTarget {
 }
 
 /** What the tree's buttons and node menu do; the editor carries them out on the selection. */
-export interface OutlinerActions {
+export interface OutlinerActions extends NodeMenuActions {
   delete(id: string): void;
   toggleHidden(ids: readonly string[]): void;
-  /** The command table: the node menu is drawn from it. */
-  readonly registry: CommandRegistry;
-  say(why: string): void;
 }
 
 const EYE = '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M1 8s2.5-5 7-5 7 5 7 5-2.5 5-7 5-7-5-7-5z" fill="none" stroke="currentColor" stroke-width="1.4"/><circle cx="8" cy="8" r="2.2" fill="currentColor"/></svg>';
@@ -87,7 +84,8 @@ export class Outliner {
   private render(force = false): void {
     this.showFocus();
     const parts: string[] = [this.store.focus ?? '', this.store.selected.join(','), [...this.collapsed].join(','), this.renaming ?? '', this.store.solo.join(',')];
-    walk(this.store.doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${n.kind}:${n.name}:${n.hidden ? 'h' : ''}`));
+    const doc = this.store.doc;
+    walk(doc.root, (n, depth) => parts.push(`${depth}:${n.id}:${kindLabel(doc, n)}:${n.name}:${n.hidden ? 'h' : ''}`));
     const shown = parts.join('\n');
     if (shown === this.shown && !force) return;
     this.shown = shown;
@@ -127,14 +125,15 @@ export class Outliner {
       this.setOpen(n.id, !open);
     });
     const name = this.renaming === n.id ? this.renameInput(n) : h('span', { class: 'tree-name' }, n.name);
+    const kind = kindLabel(this.store.doc, n);
     const row = h('div', { class: 'tree-row', draggable: n.id !== this.store.doc.root.id ? 'true' : undefined },
       twisty,
       h('span', { class: `tree-icon ${op.category}`, 'aria-hidden': 'true' }, op.category === 'combiner' ? '◆' : op.category === 'instance' ? '❖' : '●'),
       name,
       // The kind, unless the name already says it ("Cylinder", "Cylinder copy"); an instance, its component.
-      ...(kindLabel(this.store.doc, n).startsWith(n.name) || n.name.startsWith(kindLabel(this.store.doc, n)) ? [] : [h('span', { class: 'tree-kind' }, kindLabel(this.store.doc, n))]),
+      ...(kind.startsWith(n.name) || n.name.startsWith(kind) ? [] : [h('span', { class: 'tree-kind' }, kind)]),
     );
-    row.title = `${n.name} (${kindLabel(this.store.doc, n)})`;
+    row.title = `${n.name} (${kind})`;
     if (!isRoot) {
       const eye = h('button', {
         class: `tree-eye${n.hidden ? ' off' : ''}`, tabindex: -1,
@@ -351,102 +350,5 @@ export class Outliner {
       }
       if (this.store.apply(`Move ${name}`, (d) => moveNode(d, id, t.parentId, t.index)) === null) this.store.select(id);
     });
-  }
-}
-
-/**
- * The node menu (right-click a row, or Shift+F10): acts on the selection.
- * "Wrap in" and "Add modifier" open a second page with every combiner or
- * modifier; Esc or a click elsewhere closes it; arrow keys move through it.
- */
-class NodeMenu {
-  private readonly el: HTMLElement;
-
-  constructor(
-    private readonly store: Store, private readonly actions: OutlinerActions,
-    private readonly rename: (id: string) => void, private readonly refocus: () => void,
-  ) {
-    this.el = h('div', { class: 'menu context-menu', role: 'menu', 'aria-label': 'Node', hidden: '' });
-    document.body.append(this.el);
-    this.el.addEventListener('keydown', (e) => this.onKey(e));
-    document.addEventListener('pointerdown', (e) => {
-      if (!this.el.hidden && !this.el.contains(e.target as Node)) this.close(false);
-    }, { capture: true });
-  }
-
-  open(x: number, y: number): void {
-    this.page('main');
-    this.el.hidden = false;
-    const w = this.el.offsetWidth, hgt = this.el.offsetHeight;
-    this.el.style.left = `${Math.max(4, Math.min(x, innerWidth - w - 4))}px`;
-    this.el.style.top = `${Math.max(4, Math.min(y, innerHeight - hgt - 4))}px`;
-    this.el.querySelector<HTMLElement>('[role="menuitem"]')?.focus();
-  }
-
-  close(refocus = true): void {
-    if (this.el.hidden) return;
-    this.el.hidden = true;
-    if (refocus) this.refocus();
-  }
-
-  private item(label: string, hint: string, run: () => void, keepOpen = false): HTMLElement {
-    const b = h('button', { class: 'menu-item', role: 'menuitem', tabindex: -1 }, h('span', {}, label), h('span', { class: 'menu-hint' }, hint));
-    b.addEventListener('click', () => {
-      if (!keepOpen) this.close();
-      run();
-    });
-    return b;
-  }
-
-  /** An item for a command of the table, when it applies now. */
-  private command(id: string, label?: string): HTMLElement[] {
-    const r = this.actions.registry;
-    if (r.unavailable(id)) return [];
-    return [this.item(label ?? r.get(id).label, r.keyLabel(id), () => r.run(id, (why) => this.actions.say(why)))];
-  }
-
-  private page(which: 'main' | 'wrap' | 'modifier'): void {
-    const doc = this.store.doc;
-    const ids = this.store.selected.filter((id) => id !== doc.root.id);
-    const nodes = ids.map((id) => findNode(doc.root, id)).filter((n): n is SceneNode => n !== null);
-    const none = nodes.length === 0;
-    const items: HTMLElement[] = [];
-    if (which === 'main') {
-      const allHidden = !none && nodes.every((n) => n.hidden);
-      const soloNow = !none && ids.length === this.store.solo.length && ids.every((id) => this.store.solo.includes(id));
-      items.push(...this.command('node.rename'), ...this.command('node.addInside'), ...this.command('edit.duplicate'), ...this.command('node.group'));
-      if (!none) items.push(this.item('Wrap in…', '▸', () => this.show('wrap'), true));
-      if (this.store.selection) items.push(this.item('Add modifier…', '▸', () => this.show('modifier'), true));
-      items.push(
-        ...this.command('node.subtraction'), ...this.command('node.intersection'),
-        ...this.command('node.smoothSubtraction'), ...this.command('node.smoothIntersection'),
-        ...this.command('node.editSource'), ...this.command('component.make'), ...this.command('component.open'), ...this.command('component.unlink'),
-        ...this.command('node.hide', allHidden ? 'Show' : 'Hide'), ...this.command('node.solo', soloNow ? 'Leave solo' : 'Solo'),
-        ...(none ? [] : this.command('edit.delete')),
-      );
-    } else {
-      items.push(this.item('Back', '◂', () => this.show('main'), true));
-      if (which === 'wrap') for (const o of opsInCategory('combiner')) items.push(...this.command(`node.wrap.${o.kind}`, o.label));
-      else for (const k of modifierKinds) items.push(...this.command(`modifier.${k}`, getModifier(k).label));
-    }
-    const title = which === 'main' ? (nodes.length > 1 ? `${nodes.length} nodes` : nodes[0]?.name ?? doc.root.name) : which === 'wrap' ? 'Wrap in' : 'Add modifier';
-    this.el.replaceChildren(h('div', { class: 'menu-heading' }, title), ...items);
-  }
-
-  private show(which: 'main' | 'wrap' | 'modifier'): void {
-    this.page(which);
-    this.el.querySelector<HTMLElement>('[role="menuitem"]')?.focus();
-  }
-
-  private onKey(e: KeyboardEvent): void {
-    const items = [...this.el.querySelectorAll<HTMLElement>('[role="menuitem"]')];
-    const at = items.indexOf(document.activeElement as HTMLElement);
-    if (e.key === 'ArrowDown') items[(at + 1) % items.length]?.focus();
-    else if (e.key === 'ArrowUp') items[(at - 1 + items.length) % items.length]?.focus();
-    else if (e.key === 'Escape') this.close();
-    else if (e.key === 'Tab') this.close();
-    else return;
-    e.preventDefault();
-    e.stopPropagation();
   }
 }

@@ -10,7 +10,7 @@ import {
   addParameter, deleteParameter, findComponent, freeParameterName, parametersOf, renameParameter, setParameterExpression, setParameterRange,
   setParameterValue, type Parameter, type SceneDocument,
 } from '../../scene/index.ts';
-import { h } from '../dom.ts';
+import { h, renameInPlace } from '../dom.ts';
 import { numberField, type NumberField } from './fields.ts';
 import type { Store } from '../pipeline/store.ts';
 
@@ -122,23 +122,9 @@ export class ParametersPanel {
     const row = this.list.querySelector<HTMLElement>(`[data-parameter="${CSS.escape(name)}"]`);
     const label = row?.querySelector('label');
     if (!row || !label) return;
-    const input = h('input', { type: 'text', class: 'rename-input', value: name, 'aria-label': `New name for ${name}`, spellcheck: 'false' }) as HTMLInputElement;
-    label.replaceWith(input);
-    input.focus();
-    input.select();
-    let done = false;
-    const finish = (apply: boolean) => {
-      if (done) return;
-      done = true;
-      const next = input.value.trim();
-      if (apply && next && next !== name && this.edit(`Rename ${name} to ${next}`, (d) => renameParameter(d, name, next)) === null) return;
-      input.replaceWith(label);
-    };
-    input.addEventListener('keydown', (e) => {
-      e.stopPropagation();
-      if (e.key === 'Enter') finish(true);
-      if (e.key === 'Escape') finish(false);
+    renameInPlace(label, {
+      value: name, label: `New name for ${name}`, className: 'rename-input',
+      commit: (next) => this.edit(`Rename ${name} to ${next}`, (d) => renameParameter(d, name, next)) === null,
     });
-    input.addEventListener('blur', () => finish(true));
   }
 }
