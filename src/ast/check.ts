@@ -21,7 +21,8 @@
 import { binary, call, construct, float, fnDecl, for_, ident, if_, index, int, intrinsic, let_, member, assign, ret, types as T, unary, var_ } from './factory.ts';
 import type { Decl, Expr, Intrinsic, ScalarName, Stmt, Type } from './nodes.ts';
 import { INFERRED, WgslParseError, type UserParse } from './parse.ts';
-import { reservedInAnyTarget } from './reserved.ts';
+import { elemOf, isInt, isNumeric, rules, same, scalarOf, scalarPart, show, sizeOf, typeIntrinsic, withSize } from './checkIntrinsics.ts';
+import { declaredNameProblem } from './reserved.ts';
 
 type Fn = Decl & { kind: 'fn' };
 
@@ -36,47 +37,6 @@ export interface CheckedFunctions {
   readonly functions: readonly Fn[];
 }
 
-/** Built-in functions and types of the export targets: a declared name must not be one (it would hide it there). */
-const builtinSpellings = new Set(`
-  abs acos acosh all any asin asinh atan atan2 atanh ceil clamp cos cosh cross degrees determinant distance dot exp exp2
-  faceForward floor fma fract frexp inverseSqrt inversesqrt ldexp length log log2 max min mix modf normalize pow radians
-  reflect refract round roundEven saturate select sign sin sinh smoothstep sqrt step tan tanh transpose trunc lerp frac rsqrt
-  mul fmod mod atan2 mulMatVec ddx ddy texture isnan isinf floatBitsToUint uintBitsToFloat asuint asfloat
-  f32 i32 u32 bool f16 vec2f vec3f vec4f vec2i vec3i vec4i vec2u vec3u vec4u mat2x2f mat3x3f mat4x4f
-  float int uint vec2 vec3 vec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4 bvec2 bvec3 bvec4 mat2 mat3 mat4 float2 float3 float4
-  int2 int3 int4 uint2 uint3 uint4 float2x2 float3x3 float4x4 half true false Sample sceneDistance sceneSample values
-`.trim().split(/\s+/));
-
-/** Whether a name is a built-in function or type of some export target (declaring it would hide that there). */
-export const isBuiltinSpelling = (name: string): boolean => builtinSpellings.has(name);
-
-/** Why a declared name is refused, or null. */
-export function declaredNameProblem(name: string): string | null {
-  if (name.length > 64) return `the name ${name.slice(0, 20)}... is longer than 64 characters`;
-  if (/^gl_/.test(name) || name.includes('__')) return `"${name}" is reserved: names may not start with gl_ or hold __`;
-  if (builtinSpellings.has(name)) return `"${name}" is the name of a built-in function or type in one of the export targets; choose another`;
-  if (reservedInAnyTarget(name)) return `"${name}" is a reserved word in WGSL, GLSL, HLSL or JavaScript; choose another`;
-  return null;
-}
-
-const show = (t: Type): string => {
-  switch (t.kind) {
-    case 'scalar': return t.name;
-    case 'vec': return `vec${t.size}${t.elem === 'f32' ? 'f' : t.elem === 'i32' ? 'i' : t.elem === 'u32' ? 'u' : '<bool>'}`;
-    case 'mat': return `mat${t.cols}x${t.rows}f`;
-    case 'struct': return t.name;
-    case 'array': return 'array';
-  }
-};
-const same = (a: Type, b: Type): boolean => show(a) === show(b);
-const scalarOf = (name: ScalarName): Type => ({ kind: 'scalar', name });
-const elemOf = (t: Type): ScalarName | null => (t.kind === 'scalar' ? t.name : t.kind === 'vec' ? t.elem : t.kind === 'mat' ? 'f32' : null);
-const isNumeric = (t: Type): boolean => (t.kind === 'scalar' || t.kind === 'vec') && elemOf(t) !== 'bool';
-const isFloat = (t: Type): boolean => (t.kind === 'scalar' || t.kind === 'vec') && elemOf(t) === 'f32';
-const isInt = (t: Type): boolean => t.kind === 'scalar' && (t.name === 'i32' || t.name === 'u32');
-const withSize = (elem: ScalarName, size: number): Type => (size === 1 ? scalarOf(elem) : { kind: 'vec', size: size as 2 | 3 | 4, elem });
-const sizeOf = (t: Type): number => (t.kind === 'vec' ? t.size : 1);
-
 interface Local {
   readonly type: Type;
   readonly mutable: boolean;
@@ -84,20 +44,6 @@ interface Local {
   /** A loop counter: its loop steps it, nothing else may. */
   readonly counter?: boolean;
 }
-
-/** Arity and typing of the intrinsics a person may call. `splat`: scalars beside a vector are spread to it. */
-type Rule = { readonly arity: number; readonly kind: 'sameF' | 'sameN' | 'mix' | 'length' | 'dot' | 'cross' | 'normalize' | 'select'; readonly splat?: boolean };
-const rules: Partial<Record<Intrinsic, Rule>> = {
-  ...Object.fromEntries(['sqrt', 'inverseSqrt', 'sin', 'cos', 'tan', 'asin', 'acos', 'exp', 'log', 'floor', 'ceil', 'fract', 'round', 'trunc', 'sign']
-    .map((f) => [f, { arity: 1, kind: 'sameF' }])),
-  abs: { arity: 1, kind: 'sameN' },
-  min: { arity: 2, kind: 'sameN', splat: true }, max: { arity: 2, kind: 'sameN', splat: true }, clamp: { arity: 3, kind: 'sameN', splat: true },
-  step: { arity: 2, kind: 'sameF', splat: true }, smoothstep: { arity: 3, kind: 'sameF', splat: true },
-  pow: { arity: 2, kind: 'sameF', splat: true }, atan2: { arity: 2, kind: 'sameF', splat: true },
-  mix: { arity: 3, kind: 'mix' },
-  length: { arity: 1, kind: 'length' }, dot: { arity: 2, kind: 'dot' }, cross: { arity: 2, kind: 'cross' }, normalize: { arity: 1, kind: 'normalize' },
-  select: { arity: 3, kind: 'select' },
-};
 
 class Checker {
   private readonly scopes: Map<string, Local>[] = [];
@@ -360,50 +306,7 @@ class Checker {
     const checked: ({ e: Expr; t: Type } | null)[] = e.args.map((a) => (literal(a) ? null : this.expr(a, null)));
     const lead = checked.find((c) => c !== null)?.t ?? null;
     const args = e.args.map((a, i) => checked[i] ?? this.expr(a, lead ? scalarPart(lead) : T.f32));
-    const name = e.fn;
-    const wantF = (t: Type) => { if (!isFloat(t)) this.fail(`${name} takes floats (f32 or vecNf), not a ${show(t)}`, e); };
-    switch (rule.kind) {
-      case 'sameF':
-      case 'sameN': {
-        const widest = args.reduce((w, a) => (sizeOf(a.t) > sizeOf(w.t) ? a : w)).t;
-        const spread = args.map((a) => (rule.splat && a.t.kind === 'scalar' && widest.kind === 'vec' && a.t.name === widest.elem ? { e: construct(widest, a.e), t: widest } : a));
-        for (const a of spread) {
-          if (rule.kind === 'sameF') wantF(a.t);
-          else if (!isNumeric(a.t)) this.fail(`${name} takes numbers, not a ${show(a.t)}`, e);
-          if (!same(a.t, widest)) this.fail(`the arguments of ${name} must have one type; got ${args.map((x) => show(x.t)).join(', ')}`, e);
-        }
-        return { e: intrinsic(e.fn, ...spread.map((a) => a.e)), t: widest };
-      }
-      case 'mix': {
-        const [a, b, t] = args as [{ e: Expr; t: Type }, { e: Expr; t: Type }, { e: Expr; t: Type }];
-        const widest = sizeOf(a.t) >= sizeOf(b.t) ? a.t : b.t;
-        const spread = [a, b].map((x) => (x.t.kind === 'scalar' && widest.kind === 'vec' ? { e: construct(widest, x.e), t: widest } : x));
-        for (const x of spread) { wantF(x.t); if (!same(x.t, widest)) this.fail(`mix blends two values of one type; got ${show(a.t)} and ${show(b.t)}`, e); }
-        wantF(t.t);
-        if (!same(t.t, widest) && !same(t.t, T.f32)) this.fail(`mix's third argument is an f32 or a ${show(widest)}`, e);
-        return { e: intrinsic('mix', spread[0]!.e, spread[1]!.e, t.e), t: widest };
-      }
-      case 'length':
-        wantF(args[0]!.t);
-        return { e: intrinsic('length', args[0]!.e), t: T.f32 };
-      case 'normalize':
-        if (args[0]!.t.kind !== 'vec' || args[0]!.t.elem !== 'f32') this.fail(`normalize takes a float vector, not a ${show(args[0]!.t)}`, e);
-        return { e: intrinsic('normalize', args[0]!.e), t: args[0]!.t };
-      case 'dot':
-      case 'cross': {
-        const [a, b] = args as [{ e: Expr; t: Type }, { e: Expr; t: Type }];
-        if (a.t.kind !== 'vec' || a.t.elem !== 'f32' || !same(a.t, b.t)) this.fail(`${name} takes two float vectors of one size; got ${show(a.t)} and ${show(b.t)}`, e);
-        if (rule.kind === 'cross' && sizeOf(a.t) !== 3) this.fail('cross takes two vec3f', e);
-        return { e: intrinsic(e.fn, a.e, b.e), t: rule.kind === 'dot' ? T.f32 : a.t };
-      }
-      case 'select': {
-        // The parser put WGSL's (ifFalse, ifTrue, cond) into the AST's (cond, ifTrue, ifFalse).
-        const [c, yes, no] = args as [{ e: Expr; t: Type }, { e: Expr; t: Type }, { e: Expr; t: Type }];
-        if (!same(c.t, T.bool)) this.fail(`select's condition (its third argument) is a bool, not a ${show(c.t)}`, e);
-        if (!same(yes.t, no.t)) this.fail(`select chooses between two values of one type; got ${show(no.t)} and ${show(yes.t)}`, e);
-        return { e: intrinsic('select', c.e, yes.e, no.e), t: yes.t };
-      }
-    }
+    return typeIntrinsic(e.fn, rule, args, (message) => this.fail(message, e));
   }
 
   private constructor_(e: Expr & { kind: 'construct' }): { e: Expr; t: Type } {
@@ -471,12 +374,6 @@ class Checker {
     for (const f of fns) visit(f.name);
     return out;
   }
-}
-
-/** The scalar type a whole-number literal beside a value of type t takes. */
-function scalarPart(t: Type): Type | null {
-  const e = elemOf(t);
-  return e === null || e === 'bool' ? null : scalarOf(e);
 }
 
 /** Whether every way through the statements ends in a return. */

@@ -12,5 +12,6 @@ export { commentLines, printComment, LINE_BREAKS } from './comment.ts';
 export { printJs } from './printJs.ts';
 export { glslReserved, hlslReserved, jsReserved, wgslReserved, reservedInAnyTarget, reservedPatterns, MAX_IDENTIFIER_LENGTH } from './reserved.ts';
 export { parseUserFunctions, INFERRED, MAX_LOOP_COUNT, type SourcePositions, type UserParse } from './parse.ts';
-export { checkUserFunctions, declaredNameProblem, isBuiltinSpelling, typeName, type Global, type CheckedFunctions } from './check.ts';
+export { checkUserFunctions, typeName, type Global, type CheckedFunctions } from './check.ts';
+export { declaredNameProblem, isBuiltinSpelling } from './reserved.ts';
 export { shortHash } from './hash.ts';

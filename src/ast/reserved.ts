@@ -89,3 +89,27 @@ export function reservedInAnyTarget(name: string): boolean {
 
 /** The longest identifier every target accepts (GLSL ES 3.00 allows 1024 characters). */
 export const MAX_IDENTIFIER_LENGTH = 1024;
+
+/** Built-in functions and types of the export targets: a declared name must not be one (it would hide it there). */
+const builtinSpellings = new Set(`
+  abs acos acosh all any asin asinh atan atan2 atanh ceil clamp cos cosh cross degrees determinant distance dot exp exp2
+  faceForward floor fma fract frexp inverseSqrt inversesqrt ldexp length log log2 max min mix modf normalize pow radians
+  reflect refract round roundEven saturate select sign sin sinh smoothstep sqrt step tan tanh transpose trunc lerp frac rsqrt
+  mul fmod mod atan2 mulMatVec ddx ddy texture isnan isinf floatBitsToUint uintBitsToFloat asuint asfloat
+  f32 i32 u32 bool f16 vec2f vec3f vec4f vec2i vec3i vec4i vec2u vec3u vec4u mat2x2f mat3x3f mat4x4f
+  float int uint vec2 vec3 vec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4 bvec2 bvec3 bvec4 mat2 mat3 mat4 float2 float3 float4
+  int2 int3 int4 uint2 uint3 uint4 float2x2 float3x3 float4x4 half true false Sample sceneDistance sceneSample values
+`.trim().split(/\s+/));
+
+/** Whether a name is a built-in function or type of some export target (declaring it would hide that there). */
+export const isBuiltinSpelling = (name: string): boolean => builtinSpellings.has(name);
+
+/** Why a declared name is refused, or null. */
+export function declaredNameProblem(name: string): string | null {
+  if (name.length > 64) return `the name ${name.slice(0, 20)}... is longer than 64 characters`;
+  if (/^gl_/.test(name) || name.includes('__')) return `"${name}" is reserved: names may not start with gl_ or hold __`;
+  if (builtinSpellings.has(name)) return `"${name}" is the name of a built-in function or type in one of the export targets; choose another`;
+  if (reservedInAnyTarget(name)) return `"${name}" is a reserved word in WGSL, GLSL, HLSL or JavaScript; choose another`;
+  return null;
+}
+
