@@ -6,7 +6,7 @@
  */
 import type { Page } from 'playwright-core';
 import { PerspectiveCamera, Vector3 } from 'three';
-import { invert4, pixelFootprint } from '../../src/renderer/renderer.ts';
+import { invert4, pixelFootprint } from '../../src/renderer/cameraMath.ts';
 import { FRAME_UNIFORM_BYTES, raymarchWgsl } from '../../src/renderer/raymarchShader.ts';
 import type { SceneDocument } from '../../src/scene/index.ts';
 

@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { PerspectiveCamera, OrthographicCamera, Vector3 } from 'three';
 import { equirectDirection, evalIrradiance, irradianceOf, prepareEnvironment } from '../../src/renderer/environment.ts';
-import { pixelFootprint } from '../../src/renderer/renderer.ts';
+import { pixelFootprint } from '../../src/renderer/cameraMath.ts';
 
 /** An equirectangular RGBA8 image whose every pixel is f(direction). */
 function image(w: number, h: number, f: (d: [number, number, number]) => number): Uint8Array {

@@ -1,7 +1,7 @@
 /** The renderer's fixed shaders compile, and its matrix inverse gives three.js's projection * view back. */
 import { Matrix4, PerspectiveCamera } from 'three';
 import { describe, expect, it } from 'vitest';
-import { invert4 } from '../../src/renderer/renderer.ts';
+import { invert4 } from '../../src/renderer/cameraMath.ts';
 import { meshWgsl } from '../../src/renderer/raymarchShader.ts';
 import { tintErrors } from '../helpers/gpu.ts';
 
