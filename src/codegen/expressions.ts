@@ -1,5 +1,5 @@
 /**
- * Document expressions (scene/expression.ts) as shader AST, for exports:
+ * Document expressions (scene/parameters/expression.ts) as shader AST, for exports:
  * a parameter becomes the identifier its scope gives it (a named constant,
  * or a component function's argument), and every operator and function the
  * language has becomes what every target computes the same way. The text of

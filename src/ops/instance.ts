@@ -1,6 +1,6 @@
 /**
  * The `instance` node kind: one use of a component, with values for its
- * parameters (scene/components.ts). Its parameters are the component's, so
+ * parameters (scene/components/components.ts). Its parameters are the component's, so
  * the op declares none; its field is the component's, moved by its
  * transform, tinted by its colour and changed by its modifiers.
  */

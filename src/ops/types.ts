@@ -167,7 +167,7 @@ export interface PrimitiveOp extends OpBase {
 }
 
 /**
- * An instance of a component (scene/components.ts): a node that stands for
+ * An instance of a component (scene/components/components.ts): a node that stands for
  * the component's definition with its own values for the component's
  * parameters. Codegen never sees one: instances are expanded first
  * (`expandedScene`), or in exports called as the component's function.

@@ -8,9 +8,9 @@ import { codeInputsOf, compileCode, type Exactness, type ParamValues } from '../
 import { declaredNameProblem } from '../ast/index.ts';
 import { withNode, type EditResult } from './edits.ts';
 import { MAX_CODE_INPUTS, MAX_SOURCE_LENGTH } from './limits.ts';
-import { PARAMETER_NAME } from './parameters.ts';
-import { settledEdit } from './settle.ts';
-import { withExpr } from './numberFields.ts';
+import { PARAMETER_NAME } from './parameters/parameters.ts';
+import { settledEdit } from './parameters/settle.ts';
+import { withExpr } from './parameters/numberFields.ts';
 import type { SceneDocument, SceneNode } from './types.ts';
 
 /** Why a source and inputs do not make a code node (`line:column: message`), or null. */

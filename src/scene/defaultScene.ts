@@ -1,5 +1,5 @@
 /** The scene a new document starts with: a ground plane and a few blended shapes. */
-import { validateDocument } from './validate.ts';
+import { validateDocument } from './file/validate.ts';
 import { CURRENT_VERSION, FORMAT, defaultCamera, defaultRender, type SceneDocument } from './types.ts';
 
 const t = (position: number[], rotation: number[] = [0, 0, 0], scale = 1) => ({ position, rotation, scale });

@@ -5,11 +5,11 @@
  */
 import { DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, defaultParams, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
 import { checkParamValue, rangeProblem } from './paramCheck.ts';
-import { nodeParamDecls, reconcileExprs } from './numberFields.ts';
+import { nodeParamDecls, reconcileExprs } from './parameters/numberFields.ts';
 import { nameProblem } from './limits.ts';
 import { findNode, findParent, mapNode, nextNodeId } from './tree.ts';
 import { identityTransform, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
-import { validateRender } from './validate.ts';
+import { validateRender } from './file/validate.ts';
 
 export type EditResult =
   | { readonly ok: true; readonly doc: SceneDocument }

@@ -59,5 +59,5 @@ export const MAX_COMPONENT_DEPTH = 8;
 export const MAX_INSTANCES = 4096;
 /** Most nodes drawn once instances are expanded. */
 export const MAX_EXPANDED_NODES = 65_536;
-export { MAX_EXPRESSION_DEPTH, MAX_EXPRESSION_LENGTH } from './expression.ts';
+export { MAX_EXPRESSION_DEPTH, MAX_EXPRESSION_LENGTH } from './parameters/expression.ts';
 export { MAX_SOURCE_LENGTH, MAX_CODE_INPUTS } from '../ops/index.ts';

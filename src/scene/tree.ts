@@ -1,5 +1,5 @@
 /** Tree helpers for immutable scene nodes. */
-import { expandedScene } from './components.ts';
+import { expandedScene } from './components/components.ts';
 import { componentsOf, type SceneDocument, type SceneNode } from './types.ts';
 
 export function findNode(root: SceneNode, id: string): SceneNode | null {

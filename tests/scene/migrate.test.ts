@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { migrate, type MigrationSteps } from '../../src/scene/migrate.ts';
+import { migrate, type MigrationSteps } from '../../src/scene/file/migrate.ts';
 import { defaultSceneJson, validateDocument } from '../../src/scene/index.ts';
 
 describe('migrate', () => {

@@ -1,7 +1,7 @@
 /**
  * The component library: components kept across scenes, in IndexedDB (a
  * database of their own, `isoform-components`), each as its component file
- * (scene/componentFile.ts), so what is stored is what a file would hold and
+ * (scene/components/componentFile.ts), so what is stored is what a file would hold and
  * reads back through the same validator. The Add palette lists them under
  * "Components"; choosing one copies it into the open document.
  */

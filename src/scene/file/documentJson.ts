@@ -4,8 +4,8 @@
  * everything else as it is. `serializeDocument`, share links, the clipboard
  * and the embed snippet all write this form, and the validator reads it.
  */
-import { parseFieldPath } from './numberFields.ts';
-import type { Component, Exprs, ModifierEntry, Parameters, SceneDocument, SceneNode } from './types.ts';
+import { parseFieldPath } from '../parameters/numberFields.ts';
+import type { Component, Exprs, ModifierEntry, Parameters, SceneDocument, SceneNode } from '../types.ts';
 
 type Json = Record<string, unknown>;
 

@@ -6,11 +6,11 @@
  * or a value out of its field's range refuses the edit, with the path of
  * the number, and the last good document stays.
  */
-import type { ValidationError } from './checker.ts';
-import { fail, type EditResult } from './edits.ts';
-import { expansionProblems } from './components.ts';
+import type { ValidationError } from '../file/checker.ts';
+import { fail, type EditResult } from '../edits.ts';
+import { expansionProblems } from '../components/components.ts';
 import { documentScope, evaluateComponent, evaluateSubtree } from './evaluate.ts';
-import { componentsOf, type SceneDocument } from './types.ts';
+import { componentsOf, type SceneDocument } from '../types.ts';
 
 export type Settled = { readonly ok: true; readonly doc: SceneDocument } | { readonly ok: false; readonly errors: readonly ValidationError[] };
 

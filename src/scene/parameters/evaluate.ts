@@ -7,10 +7,10 @@
  * parameter, an expression or an instance end with `settleDocument`
  * (settle.ts).
  */
-import { quote, type ValidationError } from './checker.ts';
+import { quote, type ValidationError } from '../file/checker.ts';
 import { evaluateIn, evaluateParameters, type Scope } from './parameters.ts';
 import { modifierNumberProblem, modifierWithNumberAt, nodeNumberProblem, withNumberAt } from './numberFields.ts';
-import { parametersOf, type Component, type ModifierEntry, type SceneDocument, type SceneNode } from './types.ts';
+import { parametersOf, type Component, type ModifierEntry, type SceneDocument, type SceneNode } from '../types.ts';
 
 /** One expression's number in a scope, checked where it goes; `problem` says why it cannot go there. */
 function evaluateKey(

@@ -5,11 +5,11 @@
  * can; `validate.ts` checks the same and what a schema cannot (unique ids,
  * tree depth, non-zero directions) and names the JSON path of each problem.
  */
-import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../ops/index.ts';
-import { CURRENT_VERSION, ENVIRONMENTS, FORMAT } from './types.ts';
+import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../../ops/index.ts';
+import { CURRENT_VERSION, ENVIRONMENTS, FORMAT } from '../types.ts';
 import {
   FORBIDDEN_NAME_CHARS, MAX_COMPONENTS, MAX_EXPRESSION_LENGTH, MAX_ID_LENGTH, MAX_NAME_LENGTH, MAX_PARAMETERS, MAX_SOURCE_LENGTH, numberRange,
-} from './limits.ts';
+} from '../limits.ts';
 
 type Schema = Record<string, unknown>;
 /** A number: its declared range, always within ±NUMBER_LIMIT. */
@@ -51,7 +51,7 @@ export function sceneSchema(): Schema {
     $schema: 'https://json-schema.org/draft/2020-12/schema',
     $id: 'https://isoform.app/scene.schema.json',
     title: `Isoform scene, format version ${CURRENT_VERSION}`,
-    description: 'Generated from the op declarations (src/scene/schema.ts); docs/scene-format.md explains it.',
+    description: 'Generated from the op declarations (src/scene/file/schema.ts); docs/scene-format.md explains it.',
     type: 'object',
     required: ['format', 'version', 'root'],
     additionalProperties: false,

@@ -3,7 +3,7 @@
  * into version v+1. A new format version adds one step here and never edits
  * an old one.
  */
-import { MAX_ID_LENGTH, nameProblem, NUMBER_LIMIT, repairName } from './limits.ts';
+import { MAX_ID_LENGTH, nameProblem, NUMBER_LIMIT, repairName } from '../limits.ts';
 
 type Json = Record<string, unknown>;
 /** A step; `note` records a change the person should hear about (a name repaired, a number clamped). */

@@ -6,9 +6,9 @@
  * table's values (`Scope`).
  */
 import { evaluateTree, isBuiltinName, parseExpression, treeParameters, type ExprTree } from './expression.ts';
-import { keyPath, quote, type ValidationError } from './checker.ts';
-import { MAX_PARAMETERS, NUMBER_LIMIT } from './limits.ts';
-import type { Parameter, Parameters } from './types.ts';
+import { keyPath, quote, type ValidationError } from '../file/checker.ts';
+import { MAX_PARAMETERS, NUMBER_LIMIT } from '../limits.ts';
+import type { Parameter, Parameters } from '../types.ts';
 
 /** What a parameter may be called: a letter, then letters, digits and _, at most 64 in all. */
 export const PARAMETER_NAME = /^[A-Za-z][A-Za-z0-9_]{0,63}$/;

@@ -9,14 +9,14 @@
 import {
   compileCode, codeInputsOf, defaultParams, findParam, getModifier, getOp, isModifierKind, isOpKind, modifierKinds, opKinds,
   type Exactness, type ParamDecl, type ParamValue,
-} from '../ops/index.ts';
-import { declaredNameProblem } from '../ast/index.ts';
+} from '../../ops/index.ts';
+import { declaredNameProblem } from '../../ast/index.ts';
 import { keyPath, quote, type Checker } from './checker.ts';
-import { MAX_ID_LENGTH, MAX_SOURCE_LENGTH, nameProblem } from './limits.ts';
-import { structuralRefusal } from './numberFields.ts';
-import { checkParamValue, describe } from './paramCheck.ts';
-import { evaluateIn, PARAMETER_NAME, type Scope } from './parameters.ts';
-import type { Exprs, Material, ModifierEntry, SceneNode, Transform } from './types.ts';
+import { MAX_ID_LENGTH, MAX_SOURCE_LENGTH, nameProblem } from '../limits.ts';
+import { structuralRefusal } from '../parameters/numberFields.ts';
+import { checkParamValue, describe } from '../paramCheck.ts';
+import { evaluateIn, PARAMETER_NAME, type Scope } from '../parameters/parameters.ts';
+import type { Exprs, Material, ModifierEntry, SceneNode, Transform } from '../types.ts';
 
 /** Longest node chain accepted; deeper trees would overflow the shader compiler anyway. */
 export const MAX_DEPTH = 64;

@@ -3,8 +3,8 @@
  * values of the expected shape, returning null (and a recorded problem)
  * otherwise. Shared by the document, node and parameter checks.
  */
-import { describe, isFiniteNumber, rangeProblem } from './paramCheck.ts';
-import type { Vec3 } from './types.ts';
+import { describe, isFiniteNumber, rangeProblem } from '../paramCheck.ts';
+import type { Vec3 } from '../types.ts';
 
 export interface ValidationError {
   readonly path: string;

@@ -4,17 +4,17 @@
  * fresh, frozen document; the input is never modified.
  */
 import { Checker, keyPath, quote, type ValidationError } from './checker.ts';
-import { expansionProblems } from './components.ts';
-import { MAX_COMPONENTS, MAX_ID_LENGTH, nameProblem } from './limits.ts';
+import { expansionProblems } from '../components/components.ts';
+import { MAX_COMPONENTS, MAX_ID_LENGTH, nameProblem } from '../limits.ts';
 import { migrate } from './migrate.ts';
-import { describe } from './paramCheck.ts';
-import { emptyScope, evaluateParameters, parameterNameProblem, rangeOf } from './parameters.ts';
+import { describe } from '../paramCheck.ts';
+import { emptyScope, evaluateParameters, parameterNameProblem, rangeOf } from '../parameters/parameters.ts';
 import { checkNode } from './validateNode.ts';
 import { documentJson } from './documentJson.ts';
 import {
   CURRENT_VERSION, ENVIRONMENTS, FORMAT, defaultCamera, defaultRender,
   type CameraState, type Component, type Parameter, type Parameters, type RenderSettings, type SceneDocument,
-} from './types.ts';
+} from '../types.ts';
 
 export type { ValidationError } from './checker.ts';
 export { keyPath, quote } from './checker.ts';

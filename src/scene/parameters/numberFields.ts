@@ -7,9 +7,9 @@
  * done here once, for the validator, the edits and the evaluation after a
  * parameter changes.
  */
-import { codeParamDecls, getModifier, getOp, isOpKind, type ParamDecl, type ParamValues } from '../ops/index.ts';
-import { checkParamValue, rangeProblem } from './paramCheck.ts';
-import type { ModifierEntry, SceneNode, Transform, Material } from './types.ts';
+import { codeParamDecls, getModifier, getOp, isOpKind, type ParamDecl, type ParamValues } from '../../ops/index.ts';
+import { checkParamValue, rangeProblem } from '../paramCheck.ts';
+import type { ModifierEntry, SceneNode, Transform, Material } from '../types.ts';
 
 /** A number's path within a node or modifier: its group, field and (for a vector) component. */
 export interface FieldPath {

@@ -8,16 +8,16 @@
  * fresh ids, so a paste never collides with what is there; parameters the
  * document lacks are added, and components come in with fresh ids.
  */
-import { addNode, fail, type EditResult } from './edits.ts';
-import { componentClosure } from './componentFile.ts';
-import { importComponents } from './componentEdits.ts';
-import { parametersIn } from './expression.ts';
-import { findNode, findParent, nextNodeId, walk } from './tree.ts';
-import { CURRENT_VERSION, FORMAT, componentsOf, identityTransform, parametersOf, type Component, type Parameters, type SceneDocument, type SceneNode } from './types.ts';
+import { addNode, fail, type EditResult } from '../edits.ts';
+import { componentClosure } from '../components/componentFile.ts';
+import { importComponents } from '../components/componentEdits.ts';
+import { parametersIn } from '../parameters/expression.ts';
+import { findNode, findParent, nextNodeId, walk } from '../tree.ts';
+import { CURRENT_VERSION, FORMAT, componentsOf, identityTransform, parametersOf, type Component, type Parameters, type SceneDocument, type SceneNode } from '../types.ts';
 import { formatErrors, validateDocument } from './validate.ts';
 import { componentJson, nodeJson, parametersJson } from './documentJson.ts';
-import { settleDocument, settledMessage } from './settle.ts';
-import { expressionTexts } from './numberFields.ts';
+import { settleDocument, settledMessage } from '../parameters/settle.ts';
+import { expressionTexts } from '../parameters/numberFields.ts';
 
 export const CLIPBOARD_FORMAT = 'isoform-nodes';
 

@@ -8,11 +8,11 @@
  * Reading one validates it as a scene that holds one instance of it, so it
  * is checked exactly as a document is, and errors name its JSON paths.
  */
-import { quote } from './checker.ts';
+import { quote } from '../file/checker.ts';
 import { findComponent } from './components.ts';
-import { componentJson } from './documentJson.ts';
-import { CURRENT_VERSION, FORMAT, identityTransform, componentsOf, type Component, type SceneDocument, type SceneNode } from './types.ts';
-import { formatErrors, validateDocument } from './validate.ts';
+import { componentJson } from '../file/documentJson.ts';
+import { CURRENT_VERSION, FORMAT, identityTransform, componentsOf, type Component, type SceneDocument, type SceneNode } from '../types.ts';
+import { formatErrors, validateDocument } from '../file/validate.ts';
 
 export const COMPONENT_FORMAT = 'isoform-component';
 export const COMPONENT_FILE_SUFFIX = '.isoform-component.json';

@@ -5,7 +5,7 @@
  */
 import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
 import { formatErrors, parseDocument } from './validate.ts';
-import type { SceneDocument } from './types.ts';
+import type { SceneDocument } from '../types.ts';
 import { documentJson } from './documentJson.ts';
 
 export const SHARE_PREFIX = '#scene=';

@@ -14,11 +14,11 @@
  * signature, so codegen evaluates them with one function, in a loop over
  * their values: adding one builds nothing.
  */
-import { keyPath, quote, type ValidationError } from './checker.ts';
-import { evaluateSubtree } from './evaluate.ts';
-import { MAX_COMPONENT_DEPTH, MAX_EXPANDED_NODES, MAX_INSTANCES } from './limits.ts';
-import { evaluateParameters, parameterRangeProblem, type Scope } from './parameters.ts';
-import { componentsOf, type Component, type Parameter, type Parameters, type SceneDocument, type SceneNode } from './types.ts';
+import { keyPath, quote, type ValidationError } from '../file/checker.ts';
+import { evaluateSubtree } from '../parameters/evaluate.ts';
+import { MAX_COMPONENT_DEPTH, MAX_EXPANDED_NODES, MAX_INSTANCES } from '../limits.ts';
+import { evaluateParameters, parameterRangeProblem, type Scope } from '../parameters/parameters.ts';
+import { componentsOf, type Component, type Parameter, type Parameters, type SceneDocument, type SceneNode } from '../types.ts';
 
 /** The separator between an instance's id and the ids of its component's nodes in the expanded scene. */
 export const INSTANCE_SEPARATOR = '.';

@@ -6,16 +6,16 @@
  * refused with that number's path.
  */
 import { parseExpression, renameInExpression, singleParameter, treeParameters } from './expression.ts';
-import { fail, withNode, type EditResult } from './edits.ts';
-import { findComponent } from './components.ts';
+import { fail, withNode, type EditResult } from '../edits.ts';
+import { findComponent } from '../components/components.ts';
 import {
   modifierExpressionProblem, modifierValueProblem, modifierWithNumberAt, nodeExpressionProblem, nodeValueProblem, numberAt, parseFieldPath, withExpr, withNumberAt,
 } from './numberFields.ts';
-import { findNode } from './tree.ts';
+import { findNode } from '../tree.ts';
 import { parameterNameProblem, parameterRangeProblem, rangeOf } from './parameters.ts';
-import { MAX_PARAMETERS } from './limits.ts';
+import { MAX_PARAMETERS } from '../limits.ts';
 import { settledEdit as settled } from './settle.ts';
-import { componentsOf, parametersOf, type Component, type Parameter, type Parameters, type SceneDocument, type SceneNode } from './types.ts';
+import { componentsOf, parametersOf, type Component, type Parameter, type Parameters, type SceneDocument, type SceneNode } from '../types.ts';
 
 /** The table of a scope, or why there is none. */
 function tableOf(doc: SceneDocument, scope: string): Parameters | string {

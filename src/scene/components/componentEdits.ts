@@ -3,18 +3,18 @@
  * subtree, place, set and unlink instances, rename, delete and import
  * components, and the view a person edits a definition through (`Open`).
  */
-import { fail, withNode, type EditResult } from './edits.ts';
-import { evaluateSubtree } from './evaluate.ts';
+import { fail, withNode, type EditResult } from '../edits.ts';
+import { evaluateSubtree } from '../parameters/evaluate.ts';
 import { findComponent, instanceScope, instancesOf } from './components.ts';
-import { MAX_COMPONENTS, nameProblem } from './limits.ts';
-import { parametersIn } from './expression.ts';
-import { expressionTexts, nodeNumberProblem, numberAt, withExpr } from './numberFields.ts';
-import { parameterNameProblem, rangeOf } from './parameters.ts';
-import { settledEdit as settled, settleDocument, settledMessage } from './settle.ts';
-import { findNode, mapNode, nextNodeId, walk } from './tree.ts';
+import { MAX_COMPONENTS, nameProblem } from '../limits.ts';
+import { parametersIn } from '../parameters/expression.ts';
+import { expressionTexts, nodeNumberProblem, numberAt, withExpr } from '../parameters/numberFields.ts';
+import { parameterNameProblem, rangeOf } from '../parameters/parameters.ts';
+import { settledEdit as settled, settleDocument, settledMessage } from '../parameters/settle.ts';
+import { findNode, mapNode, nextNodeId, walk } from '../tree.ts';
 import {
   componentsOf, identityTransform, parametersOf, type Component, type Parameter, type SceneDocument, type SceneNode, type Transform,
-} from './types.ts';
+} from '../types.ts';
 
 /** A number inside a subtree that becomes a parameter of the new component. */
 export interface ComponentParameterChoice {
