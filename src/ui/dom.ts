@@ -65,3 +65,12 @@ export function renameInPlace(shown: Element, o: { value: string; label: string;
   input.addEventListener('blur', () => finish(true));
   return input;
 }
+
+/** Asks for one file with the browser's picker (a hidden file input); `chosen` gets it, if one is chosen. */
+export function pickFile(accept: string, chosen: (file: File) => void): void {
+  const input = document.createElement('input');
+  input.type = 'file';
+  input.accept = accept;
+  input.addEventListener('change', () => { const f = input.files?.[0]; if (f) chosen(f); });
+  input.click();
+}

@@ -10,7 +10,7 @@ import {
   type ParsedComponent,
 } from '../../scene/index.ts';
 import { ComponentDialog } from '../dialogs/componentDialog.ts';
-import { downloadText } from '../dom.ts';
+import { downloadText, pickFile } from '../dom.ts';
 import type { Store } from '../pipeline/store.ts';
 import type { ComponentLibrary } from '../storage/componentLibrary.ts';
 import type { CommandHost } from './editorCommands.ts';
@@ -102,17 +102,10 @@ export class ComponentCommands {
         this.store.say({ kind: 'info', text: `Exported ${file}` });
       },
       importComponent: () => {
-        const input = document.createElement('input');
-        input.type = 'file';
-        input.accept = '.json,application/json';
-        input.addEventListener('change', () => {
-          const file = input.files?.[0];
-          if (file) void file.text().then((text) => this.bring(parseComponentFile(text)).then(() => {
-            const added = componentsOf(this.store.fullDoc).at(-1);
-            if (added) void this.keep(added.id, false);
-          }));
-        });
-        input.click();
+        pickFile('.json,application/json', (file) => void file.text().then((text) => this.bring(parseComponentFile(text)).then(() => {
+          const added = componentsOf(this.store.fullDoc).at(-1);
+          if (added) void this.keep(added.id, false);
+        })));
       },
       keepComponent: () => {
         const cid = this.componentAtHand();

@@ -8,7 +8,7 @@
  */
 import { formatErrors, noticeText, parseDocument, serializeDocument, type SceneDocument } from '../../scene/index.ts';
 import type { Store } from '../pipeline/store.ts';
-import { downloadText } from '../dom.ts';
+import { downloadText, pickFile } from '../dom.ts';
 
 interface FileHandle {
   readonly name: string;
@@ -97,11 +97,7 @@ export class SceneFiles {
       if (h) await this.openFile(await h.getFile(), h);
       return;
     }
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.accept = '.json,application/json';
-    input.addEventListener('change', () => { const f = input.files?.[0]; if (f) void this.openFile(f, null); });
-    input.click();
+    pickFile('.json,application/json', (f) => void this.openFile(f, null));
   }
 
   /** Loads a file's text as the document, or reports why it cannot and keeps the open one. */
