@@ -14,16 +14,19 @@
  *    JavaScript target in two worker threads), beside fogleman/sdf's figure for 161^3 on this machine.
  *  - render: `isoform render` of the examples, a command each beside one batch (bench/render.ts).
  *  - own: instances (3, 30, 300) beside plain nodes, and a parameter drag beside a plain value drag (bench/own.ts).
- * BENCH=codegen,shaders,editor,mesh,render,own runs only the parts named.
+ *  - brushes: one smooth union of 16 to 4,096 brushes (clay), beside a hand-written loop over every brush.
+ *  - rest: every example with its buffer pipeline and its rest pipeline (values inlined), with build times.
+ * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
-import { compileScene, packValues } from '../src/codegen/index.ts';
-import { createDefaultScene, serializeDocument, type SceneDocument } from '../src/scene/index.ts';
+import { compileScene, packValues, restModule } from '../src/codegen/index.ts';
+import { examples } from '../scripts/examples.ts';
+import { createDefaultScene, serializeDocument, validateDocument, type SceneDocument } from '../src/scene/index.ts';
 import { sceneOfSize } from '../tests/helpers/scenes.ts';
 import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
 import { differingPixels, frameUniforms, openTimingPage, timeScene, type TimingPage, type TimingRequest } from './shaderTiming.ts';
-import { scatterHandWritten, scatterScene, sceneS, sceneSHandWritten } from './scenes.ts';
+import { brushHandWritten, brushScene, scatterHandWritten, scatterScene, sceneS, sceneSHandWritten } from './scenes.ts';
 import { benchRender } from './render.ts';
 import { benchOwn } from './own.ts';
 
@@ -121,6 +124,57 @@ async function benchScatter(tp: TimingPage): Promise<void> {
   for (const x of rows) {
     console.log(`  N = ${String(x.n).padStart(4)}: live ${ms(x.live).padStart(9)} (${ratio(x.live, base.live)} N=16)   hand-written loop per kind ${ms(x.hand).padStart(9)} (${ratio(x.hand, base.hand)})   `
       + `pipeline build ${ms(x.build)}, first frame ${ms(x.first)}, ${x.lines} WGSL lines`);
+  }
+}
+
+/** Clay: one smooth union of N brushes (spheres and boxes alternating), pruned by region in document order. */
+async function benchBrushes(tp: TimingPage): Promise<void> {
+  const W = 160, H = 120;
+  console.log(`smooth union of N brushes (spheres and boxes alternating, quadratic, k 0.1, a lump of constant density; ${W}x${H}, shadows and occlusion off, fastest of 2 rounds)`);
+  const rows: { n: number; live: number; hand: number | null; build: number; first: number; lines: number; packMs: number; diff: number | null }[] = [];
+  for (const n of [16, 256, 1024, 4096]) {
+    const doc = brushScene(n);
+    const frame = frameUniforms(doc, W, H);
+    const live = compileScene(doc);
+    const t0 = performance.now();
+    const values = packValues(doc, live.layout);
+    const packMs = performance.now() - t0;
+    const base = { frame, width: W, height: H, frames: 3 };
+    const requests: Record<string, TimingRequest> = { live: { ...base, sceneWgsl: live.wgsl, buffers: { 1: padded(values, live.layout.slotCount) } } };
+    // Every brush at every step: past 256 a frame takes minutes here.
+    if (n <= 256) { const hand = brushHandWritten(doc); requests.hand = { ...base, sceneWgsl: hand.wgsl, buffers: { 1: hand.values } }; }
+    const r = await fastest(tp, requests, 2);
+    const lv = r.get('live')!, hd = r.get('hand');
+    rows.push({ n, live: lv.minMs, hand: hd?.minMs ?? null, build: lv.buildMs, first: lv.firstFrameMs, lines: live.wgsl.split('\n').length, packMs, diff: hd ? differingPixels(hd.pixels, lv.pixels) : null });
+    const x = rows[rows.length - 1]!, at16 = rows[0]!;
+    const hand = x.hand === null ? 'hand-written loop over every brush: not run' : `hand-written loop over every brush ${ms(x.hand).padStart(9)} (${ratio(x.hand, at16.hand!)}), ${x.diff} pixels differ`;
+    console.log(`  N = ${String(x.n).padStart(4)}: live ${ms(x.live).padStart(9)} (${ratio(x.live, at16.live)} N=16)   ${hand}   `
+      + `pipeline build ${ms(x.build)}, first frame ${ms(x.first)}, ${x.lines} WGSL lines, packValues with the grid ${ms(x.packMs)}`);
+  }
+}
+
+/** Every example drawn with its buffer pipeline and with its rest pipeline (values inlined), shadows and occlusion as the document says. */
+async function benchRest(tp: TimingPage): Promise<void> {
+  const W = 240, H = 160;
+  console.log(`rest pipelines: every example with the values buffer and with its values inlined (${W}x${H}, its own settings, fastest of 2 rounds)`);
+  for (const e of examples()) {
+    const checked = validateDocument(e.doc);
+    if (!checked.ok) continue;
+    const doc = checked.doc;
+    const live = compileScene(doc);
+    const t0 = performance.now();
+    const rest = restModule(doc, live);
+    const lowerMs = performance.now() - t0;
+    const frame = frameUniforms(doc, W, H, { shadows: doc.render.shadows, ao: doc.render.ambientOcclusion });
+    const base = { frame, width: W, height: H, frames: 3 };
+    const requests: Record<string, TimingRequest> = { buffer: { ...base, sceneWgsl: live.wgsl, buffers: { 1: padded(packValues(doc, live.layout), live.layout.slotCount) } } };
+    if (rest) requests.rest = { ...base, sceneWgsl: `var<private> fieldCost: f32;\n${rest}`, buffers: {} };
+    const r = await fastest(tp, requests, 2);
+    const b = r.get('buffer')!, x = r.get('rest');
+    const what = x
+      ? `rest ${ms(x.minMs).padStart(9)} (${ratio(x.minMs, b.minMs)} buffer), lowering ${ms(lowerMs)}, build ${ms(x.buildMs)}, first frame ${ms(x.firstFrameMs)}, ${differingPixels(b.pixels, x.pixels)} pixels differ`
+      : 'no rest pipeline (a pruned union: the buffer module is faster)';
+    console.log(`  ${e.id.padEnd(20)} buffer ${ms(b.minMs).padStart(9)} (build ${ms(b.buildMs)})   ${what}`);
   }
 }
 
@@ -322,14 +376,18 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,editor,mesh,render,own (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,editor,mesh,render,own').split(','));
+// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own').split(','));
 if (parts.has('codegen')) benchCodegen();
-if (parts.has('shaders')) {
+if (parts.has('shaders') || parts.has('brushes') || parts.has('rest')) {
   const tp = await openTimingPage();
   try {
-    await benchSceneS(tp);
-    await benchScatter(tp);
+    if (parts.has('shaders')) {
+      await benchSceneS(tp);
+      await benchScatter(tp);
+    }
+    if (parts.has('brushes')) await benchBrushes(tp);
+    if (parts.has('rest')) await benchRest(tp);
   } finally {
     await tp.close();
   }

@@ -176,3 +176,39 @@ test('a reference mesh half inside an SDF sphere is cut by it: depth is shared w
   const gone = await colour([0.8, 0, 0.2]);
   expect(gone[1]!).toBeLessThan(gone[2]! + 10);
 });
+
+test('orbiting draws with a rest pipeline (values inlined); a value edit draws with the buffer at once, and the picture agrees', async ({ page }) => {
+  const stats = () => page.evaluate(`({ ...${app}.renderer.stats, atRest: ${app}.renderer.atRest })`) as Promise<{ restBuilds: number; restFrames: number; pipelineBuilds: number; atRest: boolean }>;
+  const still = await canvasShot(page);
+  const before = await stats();
+  const box = (await page.locator('canvas.viewport-canvas').boundingBox())!;
+  const orbit = async (dx: number) => {
+    await page.mouse.move(box.x + 20, box.y + 60);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; i++) {
+      await page.mouse.move(box.x + 20 + (dx * i) / 6, box.y + 60, { steps: 2 });
+      await page.waitForTimeout(120);
+    }
+    await page.mouse.up();
+  };
+  await orbit(40);
+  await orbit(-40);
+  await expect.poll(async () => (await stats()).atRest, { timeout: 20_000 }).toBe(true);
+  await page.evaluate(`${app}.renderer.requestRender()`);
+  await idle(page);
+  const rested = await stats();
+  expect(rested.restBuilds).toBeGreaterThan(before.restBuilds);
+  expect(rested.restFrames).toBeGreaterThan(0);
+  // A rest pipeline is not a structural build.
+  expect(rested.pipelineBuilds).toBe(before.pipelineBuilds);
+  // Back where it started, the rest pipeline's picture is the buffer pipeline's.
+  expect(pixelDifference(still, await canvasShot(page))).toBeLessThan(0.01);
+  // A value edit: the next frame is the buffer pipeline's, with the new value.
+  await page.getByRole('treeitem', { name: /^Ring/ }).locator('> .tree-row').click();
+  await page.getByLabel('Ring radius', { exact: true }).fill('0.7');
+  expect((await stats()).atRest).toBe(false);
+  await idle(page);
+  expect((await stats()).atRest).toBe(false);
+  expect(pixelDifference(still, await canvasShot(page))).toBeGreaterThan(0.005);
+  expect((await stats()).pipelineBuilds).toBe(before.pipelineBuilds);
+});

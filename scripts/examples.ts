@@ -351,6 +351,47 @@ function thousand(): Json {
   }), { position: [4, 6.5, 22], target: [0, 2.2, 0] }, { fog: 0.0006 });
 }
 
+/**
+ * A boulder sculpted from a thousand clay brushes: spheres and rounded boxes
+ * pressed onto a lumpy core, in one smooth union (the order they were laid
+ * down is the blend's order), moss where the surface faces up.
+ */
+function clayBoulder(): Json {
+  const r = rng(1000);
+  const round = (x: number) => Number(x.toFixed(3));
+  // A lumpy core: an ellipsoid whose radius wobbles with a few low-frequency waves.
+  const radius = (x: number, y: number, z: number) => 1 + 0.14 * Math.sin(3 * x + 1.3) * Math.cos(2 * z - 0.4) + 0.08 * Math.sin(4 * y + 2 * x);
+  const axes = [2.1, 1.15, 1.55];
+  const brushes: Json[] = [];
+  for (let i = 0; i < 1000; i++) {
+    // A direction over the upper part of the rock (it sits in the ground), a depth under the surface.
+    let d: number[];
+    do d = [r() * 2 - 1, r() * 2 - 1, r() * 2 - 1]; while (Math.hypot(d[0]!, d[1]!, d[2]!) > 1 || d[1]! < -0.4);
+    const len = Math.hypot(d[0]!, d[1]!, d[2]!);
+    const u = d.map((x) => x / len);
+    const inner = i < 40;
+    const depth = inner ? 0.2 + 0.35 * r() : 0.86 + 0.12 * r();
+    const k = radius(u[0]!, u[1]!, u[2]!) * depth;
+    const at = [round(u[0]! * axes[0]! * k), round(u[1]! * axes[1]! * k + 0.35), round(u[2]! * axes[2]! * k)];
+    // Moss where the surface faces up, a few rusty lichen spots, grey stone elsewhere.
+    const up = (u[1]! * axes[0]!) / axes[1]!;
+    const grey = 0.3 + 0.16 * r();
+    const color = up > 1.1 && r() < 0.85 ? [round(0.22 + 0.1 * r()), round(0.38 + 0.14 * r()), round(0.14 + 0.06 * r())]
+      : r() < 0.04 ? [0.72, 0.45, 0.18] : [round(grey + 0.05), round(grey), round(grey - 0.06)];
+    const s = inner ? 0.45 + 0.15 * r() : 0.1 + 0.2 * r();
+    const rot = [Math.round(r() * 90), Math.round(r() * 180), Math.round(r() * 90)];
+    brushes.push(inner || i % 4 === 0
+      ? n('sphere', { name: `Dab ${i}`, at, color, params: { radius: round(inner ? s : s * 0.9) } })
+      : n('roundBox', { name: `Chip ${i}`, at, rot, color, params: { halfExtents: [round(s), round(s * 0.55), round(s * 0.85)], radius: round(s * 0.15) } }));
+  }
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.46, 0.42, 0.36]),
+      n('smoothUnion', { name: 'Boulder', params: { k: 0.035 }, children: brushes }),
+    ],
+  }), { position: [4.2, 3, 5.4], target: [0, 0.6, 0] });
+}
+
 /** Every example, in gallery order. */
 export function examples(): Example[] {
   const make = (id: string, title: string, description: string, build: () => Json): Example => {
@@ -375,6 +416,7 @@ export function examples(): Example[] {
     make('mechanical-part', 'Mechanical part', 'A flange with chamfered joints, a bore, a keyway and six bolt holes.', mechanicalPart),
     make('materials', 'Materials', 'Roughness from polished to chalky, plastic and metal, a gold block blended into rough paint, lit by the studio.', materials),
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
+    make('clay-boulder', 'Clay boulder', 'A boulder of 1,000 clay brushes (spheres and rounded boxes) in one smooth union, in the order they were laid down: pruned by region.', clayBoulder),
     make('thousand', 'A thousand shapes', '900 shapes of seven kinds over a ground and an arch of 100 linked tori: one shader function per kind, pruned by region.', thousand),
     own('parametric-flange', 'Parametric flange', 'A flange whose holes, bolt circle, thickness and bore are parameters; its bolts are instances of one component.', parametricFlange),
     own('gyroid-lamp', 'Gyroid lamp', 'A code node: a gyroid-like sheet, clipped to a spherical shell.', gyroidLamp),

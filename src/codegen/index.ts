@@ -21,6 +21,8 @@ export function compileScene(doc: SceneDocument, options: CompileOptions = {}): 
 
 export { exportShader, exportTargets, type ExportedShader, type ExportTarget } from './export.ts';
 
+export { restModule, REST_MAX_LINES } from './rest.ts';
+
 /**
  * The scene as a JavaScript ES module (values inlined), exporting
  * `sceneDistance(p)` and `sceneSample(p)` with `p` an array [x, y, z]: the

@@ -179,7 +179,7 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
       coreS = [ret(construct(sampleType, d, color, pickId, finish))];
     } else {
       // Children in the live module's order; those that do not fit still get functions, uncalled.
-      const ordered = shapes.childGroups(n).flatMap((g) => g.members);
+      const ordered = shapes.foldOrder(n);
       const childNames = ordered.map((c) => lowerNode(c, scope));
       for (const c of n.children) if (!ordered.includes(c)) lowerNode(c, scope);
       if (childNames.length === 0) {

@@ -9,7 +9,7 @@
  */
 import {
   add, arrayType, bindingDecl, bitcast, call, construct, declComment, div, float, fnDecl, for_, ident, index, int, intrinsic, let_,
-  lt, member, module, mul, param, parseFunctions, privateDecl, ret, RequirementSet, sub, types as t, var_, assign, binary,
+  lt, member, module, mul, param, parseFunctions, privateDecl, ret, RequirementSet, sub, types as t, var_, assign, binary, if_,
   type Decl, type Expr, type Module, type Stmt, type Type,
 } from '../ast/index.ts';
 import { getModifier, sampleStruct, sampleType, wgslHelper, type CombinerOp, type EmitContext, type PrimitiveOp } from '../ops/index.ts';
@@ -123,7 +123,10 @@ export function lowerLive(
       return out;
     }
     let start = 0;
-    if (p.grid !== null) out.push(...gridStart(p, mode, x));
+    if (p.ordered) {
+      out.push(...gridStart(p, mode, x), ...orderedLoop(p, mode, x, combine, type, far(1)));
+      start = p.groups.length;
+    } else if (p.grid !== null) out.push(...gridStart(p, mode, x));
     else if (op.grouping.kind === 'any' && p.groups[0]!.mode !== 'single') out.push(var_('acc', type, far(op.grouping.identity === 'outside' ? 1 : -1)));
     else {
       // A lone first child starts the fold (for `any`, folding it into the identity gives it back unchanged).
@@ -178,6 +181,29 @@ export function lowerLive(
     return out;
   };
 
+  /**
+   * An ordered fold's one loop over its cell's list, in document order: each
+   * entry is its group (over 2^24) and its record's slot; with several
+   * groups the body branches on the group.
+   */
+  const orderedLoop = (p: NodePlan, mode: Mode, x: Expr, combine: (a: Expr, b: Expr) => Expr, type: Type, far: Expr): Stmt[] => {
+    usesWord = true;
+    const e = ident('entry');
+    const fnOf = (gi: number) => `${p.groups[gi]!.member.fn}_${mode}`;
+    const body: Stmt[] = [let_('entry', u32, word(add(ident('list'), ident('i'))))];
+    if (p.groups.length === 1) body.push(assign(ident('acc'), combine(ident('acc'), call(fnOf(0), x, e))));
+    else {
+      const r = ident('member');
+      body.push(let_('member', u32, binary('%', e, u(1 << 24))), let_('group', u32, div(e, u(1 << 24))), var_('next', type, far));
+      let chain: Stmt[] = [assign(ident('next'), call(fnOf(p.groups.length - 1), x, r))];
+      for (let gi = p.groups.length - 2; gi >= 0; gi--) {
+        chain = [if_(binary('==', ident('group'), u(gi)), [assign(ident('next'), call(fnOf(gi), x, r))], chain)];
+      }
+      body.push(...chain, assign(ident('acc'), combine(ident('acc'), ident('next'))));
+    }
+    return [let_('list', u32, word(ident('cellTable'))), for_('i', u32, u(0), word(add(ident('cellTable'), u(1))), body)];
+  };
+
   /** A pruned union's start: its grid cell at `x` (or the outside), and the accumulator there. */
   const gridStart = (p: NodePlan, mode: Mode, x: Expr): Stmt[] => {
     const g = p.grid!;
@@ -198,7 +224,7 @@ export function lowerLive(
       let_('inGrid', t.bool, inside),
       let_('cellIndex', vec3u, construct(vec3u, intrinsic('max', cf, construct(t.vec3f, float(0))))),
       // Outside the grid only unbounded children count; the bounded ones are at least this far.
-      let_('cellTable', u32, add(member(g1, 'w'), mul(intrinsic('select', ident('inGrid'), flat, outsideCell), u(2 * p.groups.length)))),
+      let_('cellTable', u32, add(member(g1, 'w'), mul(intrinsic('select', ident('inGrid'), flat, outsideCell), u(2 * (p.ordered ? 1 : p.groups.length))))),
       var_('acc', mode === 'd' ? t.f32 : sampleType, mode === 'd' ? bound : farSample(bound)),
     ];
   };

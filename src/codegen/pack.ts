@@ -4,13 +4,13 @@
  * group's static slots and extras, and the pruning grids of pruned unions.
  * Runs on every value edit; never changes the code.
  */
-import { extentOf, getModifier, getOp, type Aabb, type PrimitiveOp } from '../ops/index.ts';
+import { extentOf, getModifier, getOp, type Aabb, type CombinerOp, type PrimitiveOp } from '../ops/index.ts';
 import { finishOf, shownScene, walk, type SceneDocument, type SceneNode } from '../scene/index.ts';
 import {
   applyFrame2, applyFrame3, boxToAnchor, compose2, compose3, frame2Of, frame3Of, identity2, identity3, quatConjugate, unapplyFrame3,
   type Frame2, type Frame3,
 } from './frames.ts';
-import { buildGrid, type GridMember } from './grid.ts';
+import { buildGrid, type GridMember, type GridOptions } from './grid.ts';
 import { FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
 
 export interface ValueLayout {
@@ -90,6 +90,31 @@ export class Bounds {
     if (!b) return null;
     const flat = this.shapes.typeOf(n).output === 'sdf2';
     return flat ? boxToAnchor(b, (p) => applyFrame2(frame2Of(n.transform), p)) : boxToAnchor(b, (p) => applyFrame3(frame3Of(n.transform), p));
+  }
+
+  /**
+   * Outside its box the field is at least this many times the distance to
+   * it: 1 for an exact field, what a primitive claims otherwise
+   * (`outsideFactor`), 0 where nothing is known (a modifier that is not
+   * exact, most combiners). A union or smooth union takes the least of its
+   * children's, an intersection the most, a subtraction its base's.
+   */
+  outsideFactor(n: SceneNode): number {
+    const op = getOp(n.kind);
+    const ty = this.shapes.typeOf(n);
+    if (ty.modifiers.some((m) => getModifier(n.modifiers[m.index]!.kind).exactness !== 'exact')) return 0;
+    if (op.category === 'combiner') {
+      const kids = ty.children;
+      if (kids.length === 0) return 0;
+      if (n.kind === 'union' || n.kind === 'smoothUnion') return Math.min(...kids.map((c) => this.outsideFactor(c)));
+      if (n.kind === 'intersection' || n.kind === 'smoothIntersection') return Math.max(...kids.map((c) => this.outsideFactor(c)));
+      if (n.kind === 'subtraction' || n.kind === 'smoothSubtraction') return this.outsideFactor(kids[0]!);
+      return 0;
+    }
+    if (op.category === 'instance') return 0;
+    const exactness = n.exactness ?? op.exactnessFor?.(n.params) ?? op.exactness;
+    if (exactness === 'exact') return 1;
+    return Math.max(0, Math.min(1, (op as PrimitiveOp).outsideFactor?.(n.params) ?? 0));
   }
 
   /** The field never exceeds the distance to a non-empty shape inside its box. */
@@ -214,28 +239,38 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
       throw new LayoutMismatchError(`layout does not match the document at node "${n.id}"`);
     }
     const gridMembers: GridMember[] = [];
+    // An ordered fold's lists keep document order, and name each member's group and record.
+    const order = plan.ordered ? new Map(shapes.foldOrder(n).map((c, i) => [c, i])) : null;
     groups.forEach((g, gi) => {
       const gp = plan.groups[gi]!;
       if (gp.mode === 'single') {
         pack(g.members[0]!, gp.member, base + gp.first, childAnchor);
         // A lone child of a pruned union is always evaluated, and bounds the others.
-        if (plan.grid !== null) gridMembers.push({ ...gridMember(g.members[0]!, gi, 0, childAnchor as Frame3), fixed: true });
+        if (plan.grid !== null) gridMembers.push({ ...gridMember(g.members[0]!, gi, 0, 0, childAnchor as Frame3), fixed: true });
         return;
       }
       const statics = Math.min(gp.staticCount, g.members.length);
       const extras = g.members.length - statics;
       const first = extras > 0 ? w.alloc(extras * gp.stride) : 0;
       g.members.forEach((c, j) => {
-        pack(c, gp.member, j < statics ? base + gp.first + j * gp.stride : first + (j - statics) * gp.stride, childAnchor);
-        if (plan.grid !== null) gridMembers.push(gridMember(c, gi, j, childAnchor as Frame3));
+        const slot = j < statics ? base + gp.first + j * gp.stride : first + (j - statics) * gp.stride;
+        pack(c, gp.member, slot, childAnchor);
+        if (plan.grid === null) return;
+        if (order) {
+          if (slot >= 1 << 24) throw new LayoutMismatchError('layout does not match the document: a smooth union\'s member lies beyond the 2^24 slots its lists can name');
+          gridMembers.push(gridMember(c, gi, ((gi << 24) | slot) >>> 0, order.get(c)!, childAnchor as Frame3));
+        } else gridMembers.push(gridMember(c, gi, j, 0, childAnchor as Frame3));
       });
       const h = (base + gp.header!) * 4;
       w.u32[h] = first; w.u32[h + 1] = extras; w.u32[h + 2] = statics; w.u32[h + 3] = 0;
     });
-    if (plan.grid !== null) packGrid(base + plan.grid, gridMembers, groups.length);
+    if (plan.grid !== null) {
+      const reach = (getOp(n.kind) as CombinerOp).reach?.(n.params) ?? 0;
+      packGrid(base + plan.grid, gridMembers, groups.length, { ordered: plan.ordered, reach: reach ?? 0, keepAll: plan.exhaustive });
+    }
   };
 
-  const gridMember = (c: SceneNode, group: number, index: number, anchor: Frame3): GridMember => {
+  const gridMember = (c: SceneNode, group: number, word: number, order: number, anchor: Frame3): GridMember => {
     const frame = compose3(anchor, frame3Of(c.transform));
     const local = bounds.local(c);
     const op = getOp(c.kind);
@@ -243,11 +278,16 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     const linear = plain && (op as PrimitiveOp).linearField
       ? (p: readonly [number, number, number]) => frame.s * (op as PrimitiveOp).linearField!(c.params, unapplyFrame3(frame, p))
       : null;
-    return { group, index, box: local && boxToAnchor(local, (p) => applyFrame3(frame, p)), upper: bounds.upperSafe(c), linear, fixed: false };
+    const ball = plain ? (op as PrimitiveOp).innerBall?.(c.params) : undefined;
+    const inner = ball ? { centre: applyFrame3(frame, ball.centre), radius: ball.radius * frame.s } : null;
+    return {
+      group, word, order, box: local && boxToAnchor(local, (p) => applyFrame3(frame, p)), upper: bounds.upperSafe(c), outside: bounds.outsideFactor(c),
+      inner, linear, fixed: false,
+    };
   };
 
-  const packGrid = (header: number, members: GridMember[], groupCount: number): void => {
-    const grid = buildGrid(members, groupCount);
+  const packGrid = (header: number, members: GridMember[], groupCount: number, options: GridOptions): void => {
+    const grid = buildGrid(members, groupCount, options);
     const words = grid.table.length + grid.lists.length;
     const at = w.alloc(Math.ceil(words / 4));
     const { f32, u32 } = w;

@@ -46,6 +46,13 @@ export const EXTENT_KEYS = ['extentMin', 'extentMax'] as const;
 export const STATIC_MAX = 8;
 /** A union of at least this many children is pruned by region (codegen/grid.ts). */
 export const PRUNE_MIN = 12;
+/**
+ * Most signatures an ordered fold (a smooth union) of PRUNE_MIN children or
+ * more may have and still be one loop over its cell's list in document order
+ * (every iteration pays for every signature's branch on SwiftShader); beyond
+ * it, its runs are groups as in a small one.
+ */
+export const MIXED_MAX_SIGNATURES = 32;
 /** The smallest values capacity, in vec4 slots (64 KiB). */
 export const MIN_CAPACITY = 4096;
 
@@ -116,6 +123,16 @@ export interface NodePlan {
   readonly groups: readonly GroupPlan[];
   /** Slot of the pruning grid's header (three slots), for a union pruned by region. */
   readonly grid: number | null;
+  /**
+   * An ordered fold pruned by region (a smooth union of many children): each
+   * cell has one list, in document order, of every group's members, each
+   * entry its group (high 8 bits) and its record's slot; the loop over it
+   * branches on the group. So the fold keeps document order among the
+   * children kept, and the module does not grow with the children.
+   */
+  readonly ordered: boolean;
+  /** Lists every child in every cell (the unpruned reference the tests compare with). */
+  readonly exhaustive: boolean;
   readonly recordSlots: number;
 }
 
@@ -159,6 +176,7 @@ export class Shapes {
   readonly typing: SceneTyping;
   private readonly sigs = new Map<string, string>();
   private readonly groups = new Map<string, readonly ChildGroup[]>();
+  private readonly mixedNodes = new Map<string, boolean>();
 
   constructor(readonly doc: SceneDocument) {
     this.typing = typecheckScene(doc);
@@ -177,15 +195,48 @@ export class Shapes {
       const entry = n.modifiers[m.index]!;
       return `${entry.kind}${optionsKey(getModifier(entry.kind).params, entry.params)}`;
     }).join('|');
-    // A group of several is marked (`*`): it has a loop that a lone child does not.
+    // A group of several is marked (`*`): it has a loop that a lone child does not. An ordered fold
+    // pruned by region (`~`) loops over every group.
+    const mixed = this.mixed(n);
     const children = op.category === 'combiner'
-      ? `[${this.childGroups(n).map((g) => (g.positional ? `@${g.sig}` : isSingle(g) ? g.sig : `${g.sig}*`)).join(',')}]` : '';
+      ? `[${mixed ? '~' : ''}${this.childGroups(n).map((g) => (g.positional ? `@${g.sig}` : isSingle(g) && !mixed ? g.sig : `${g.sig}*`)).join(',')}]` : '';
     s = `${n.kind}${optionsKey(nodeParamDecls(n), n.params)}${codeKey(n)}${mods ? `<${mods}>` : ''}${children}`;
     this.sigs.set(n.id, s);
     return s;
   }
 
-  /** The groups of a combiner's children (those that fit), in the order the shader folds them. */
+  /**
+   * An ordered fold (the smooth blends with a finite reach) of PRUNE_MIN
+   * children or more, of at most MIXED_MAX_SIGNATURES signatures, in 3D: its
+   * groups are its signatures wherever the children sit (like a union's), and
+   * the shader folds the members kept in a cell in document order
+   * (`NodePlan.ordered`).
+   */
+  mixed(n: SceneNode): boolean {
+    const known = this.mixedNodes.get(n.id);
+    if (known !== undefined) return known;
+    const op = getOp(n.kind);
+    let out = false;
+    if (op.category === 'combiner' && op.grouping.kind === 'any' && op.grouping.ordered) {
+      const reach = op.reach?.(n.params);
+      const ty = this.typeOf(n);
+      if (typeof reach === 'number' && Number.isFinite(reach) && ty.core === 'sdf3' && ty.children.length >= PRUNE_MIN) {
+        const sigs = new Set(ty.children.map((c) => this.sig(c)));
+        out = sigs.size <= MIXED_MAX_SIGNATURES;
+      }
+    }
+    this.mixedNodes.set(n.id, out);
+    return out;
+  }
+
+  /** A combiner's children (those that fit) in the order its fold takes them. */
+  foldOrder(n: SceneNode): readonly SceneNode[] {
+    if (!this.mixed(n)) return this.childGroups(n).flatMap((g) => g.members);
+    const kept = new Set(this.childGroups(n).flatMap((g) => g.members));
+    return this.typeOf(n).children.filter((c) => kept.has(c));
+  }
+
+  /** The groups of a combiner's children (those that fit), in the order the shader folds them (but see `mixed`). */
   childGroups(n: SceneNode): readonly ChildGroup[] {
     const cached = this.groups.get(n.id);
     if (cached) return cached;
@@ -217,7 +268,7 @@ export class Shapes {
     if (op.grouping.kind === 'positional') {
       for (const c of used) out.push({ sig: this.sig(c), members: [c], positional: true });
     } else {
-      const group = op.grouping.ordered ? runs : byShared;
+      const group = op.grouping.ordered && !this.mixed(n) ? runs : byShared;
       if (op.grouping.kind === 'afterFirst') {
         if (used.length > 0) out.push({ sig: this.sig(used[0]!), members: [used[0]!], positional: true });
         out.push(...group(used.slice(1)));
@@ -291,10 +342,12 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
 
     // Groups: the same for every instance (they share a signature), members pooled.
     const groupSpecs: { sig: string; single: boolean; members: SceneNode[]; most: number }[] = [];
+    // Instances share a signature, so all of them are ordered folds pruned by region or none.
+    const ordered = combiner && shapes.mixed(n0);
     if (combiner) {
       for (const inst of instances) {
         shapes.childGroups(inst).forEach((g, gi) => {
-          const spec = groupSpecs[gi] ??= { sig: g.sig, single: isSingle(g), members: [], most: 0 };
+          const spec = groupSpecs[gi] ??= { sig: g.sig, single: isSingle(g) && !ordered, members: [], most: 0 };
           spec.members.push(...g.members);
           spec.most = Math.max(spec.most, g.members.length);
         });
@@ -303,8 +356,10 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     // A union of many children loops over its grid cell's members, group by group; a lone child stays
     // at its fixed place (always evaluated, as a loop would be at least once), and can still bound the others.
     const total = Math.max(0, ...instances.map((inst) => (combiner ? shapes.typeOf(inst).children.length : 0)));
-    const pruned = options.prune !== false && combiner && coreDim === 3 && (op as CombinerOp).grouping.kind === 'any' && (op as CombinerOp).reach?.(n0.params) === 0
-      && total >= PRUNE_MIN && groupSpecs.some((g) => !g.single);
+    // An ordered fold of many children needs its grid for the order, so unpruned it lists every child everywhere.
+    const pruned = ordered || (options.prune !== false && combiner && coreDim === 3 && (op as CombinerOp).grouping.kind === 'any' && (op as CombinerOp).reach?.(n0.params) === 0
+      && total >= PRUNE_MIN && groupSpecs.some((g) => !g.single));
+    const exhaustive = ordered && options.prune === false;
 
     let slot = 0;
     const headers = groupSpecs.map((g) => (g.single ? null : slot++));
@@ -347,7 +402,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
 
     const key = JSON.stringify([
       n0.kind, structuralOptions(decls, n0.params), codeKey(n0), modifiers, dim, coreDim, framed, foldScale, rotates,
-      packed.fields.map((f) => [f.key, f.slot, f.comp, f.scaled]), material, grid,
+      packed.fields.map((f) => [f.key, f.slot, f.comp, f.scaled]), material, grid, ordered, exhaustive,
       groups.map((g) => [g.member.key, g.mode, g.header, g.first, g.staticCount]),
     ]);
     const existing = plans.get(key);
@@ -356,7 +411,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     counters.set(n0.kind, count + 1);
     const plan: NodePlan = {
       key, fn: `${n0.kind}_${count}`, sig: shapes.sig(n0), op, options: structuralOptions(decls, n0.params), code: codeProgramOf(n0),
-      dim, coreDim, framed, foldScale, rotates, modifiers, fields: packed.fields, material, groups, grid, recordSlots: slot,
+      dim, coreDim, framed, foldScale, rotates, modifiers, fields: packed.fields, material, groups, grid, ordered, exhaustive, recordSlots: slot,
     };
     plans.set(key, plan);
     order.push(plan);

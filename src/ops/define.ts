@@ -35,6 +35,10 @@ interface PrimitiveSpec {
   readonly bounds: (params: ParamValues) => Aabb | null;
   /** The field does not change when the point turns about the node origin. */
   readonly isotropic?: boolean;
+  /** See PrimitiveOp.outsideFactor. */
+  readonly outsideFactor?: (params: ParamValues) => number;
+  /** See PrimitiveOp.innerBall. */
+  readonly innerBall?: PrimitiveOp['innerBall'];
 }
 
 function define(spec: PrimitiveSpec, dim: 2 | 3): PrimitiveOp {

@@ -137,6 +137,12 @@ interface OpBase {
 }
 
 /** A primitive: parameters in, a 3D or 2D distance field out. */
+/** A ball: centre and radius. */
+export interface Ball {
+  readonly centre: readonly [number, number, number];
+  readonly radius: number;
+}
+
 export interface PrimitiveOp extends OpBase {
   readonly category: 'primitive' | 'primitive2d';
   readonly signature: { readonly children: 'none'; readonly output: FieldType };
@@ -155,6 +161,20 @@ export interface PrimitiveOp extends OpBase {
    * Region pruning uses it; other unbounded fields are never pruned.
    */
   readonly linearField?: (params: ParamValues, p: readonly [number, number, number]) => number;
+  /**
+   * Outside its bounds the field is at least this many times the distance to
+   * them (claimed for a field that is not exact, checked in
+   * tests/ops/claims.test.ts; an exact field is 1, one without this 0:
+   * unknown). Pruning a smooth blend needs it: there a child changes the
+   * result wherever its value, not its shape, comes within the blend's reach.
+   */
+  readonly outsideFactor?: (params: ParamValues) => number;
+  /**
+   * A ball inside the shape (local frame), so that near it the field is at
+   * most the distance to the ball: region pruning bounds a child by it where
+   * its box alone would say only "somewhere in here". Absent: not known.
+   */
+  readonly innerBall?: (params: ParamValues) => Ball;
   /** The field type a node gives where it depends on the node (a code node's source), not on the op alone. */
   readonly outputOf?: (node: NodeCode) => FieldType;
   /**

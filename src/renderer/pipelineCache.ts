@@ -89,11 +89,12 @@ export class PipelineCache {
    * raymarcher is appended here). Rejects with ShaderCompileError, whose
    * lines are counted in the scene module or the raymarcher.
    */
-  pipeline(sceneSource: string, label: string): Promise<{ module: GPUShaderModule; pipeline: GPURenderPipeline }> {
+  pipeline(sceneSource: string, label: string, keep = true): Promise<{ module: GPUShaderModule; pipeline: GPURenderPipeline }> {
     const hit = this.shared ? this.entries.get(sceneSource) : undefined;
     if (hit) return hit;
     const built = this.compile(sceneSource, label);
-    if (this.shared) {
+    // A rest pipeline (values inlined) is for one set of values: kept by its renderer only while they hold.
+    if (this.shared && keep) {
       this.entries.set(sceneSource, built);
       // A failure is not kept: the next try compiles again.
       built.catch(() => this.entries.delete(sceneSource));

@@ -16,6 +16,12 @@ import { DEPTH_FORMAT, PipelineCache } from './pipelineCache.ts';
 import { PresentationError } from './gpu.ts';
 import { invert4, pixelFootprint } from './cameraMath.ts';
 
+/** Frames drawn with unchanged values before a rest pipeline is asked for (see maybeRest). */
+const REST_AFTER_FRAMES = 3;
+
+/** The debug view that counts evaluations (DEBUG_VIEWS 'cost'); the rest pipeline cannot draw it. */
+const COST_VIEW = 9;
+
 /** A triangle mesh in world space to draw with the scene (a reference for scale or tracing). */
 export interface ReferenceMesh {
   /** x, y, z per vertex, three vertices per triangle (not indexed). */
@@ -62,6 +68,9 @@ export interface MarchSettings {
 
 export interface RendererStats {
   pipelineBuilds: number;
+  /** Rest pipelines built (values inlined), and frames drawn with one. */
+  restBuilds: number;
+  restFrames: number;
   failedBuilds: number;
   frames: number;
   valueWrites: number;
@@ -88,7 +97,9 @@ export interface PickResult {
 }
 
 export class Renderer {
-  readonly stats: RendererStats = { pipelineBuilds: 0, failedBuilds: 0, frames: 0, valueWrites: 0, lastSwapMs: 0 };
+  readonly stats: RendererStats = { pipelineBuilds: 0, restBuilds: 0, restFrames: 0, failedBuilds: 0, frames: 0, valueWrites: 0, lastSwapMs: 0 };
+  /** How long values must stay unchanged before a rest pipeline is built (ms). */
+  restDelayMs = 300;
   /** Called after each frame is submitted. */
   onFrame: (() => void) | null = null;
   /** Test hook: rewrites generated source before compiling (to simulate a broken shader). */
@@ -110,6 +121,14 @@ export class Renderer {
   private environment: EnvironmentTexture;
   private readonly environmentSampler: GPUSampler;
   private picking: Promise<unknown> = Promise.resolve();
+  /** The scene module with the current values inlined, or null not to specialise (see setRestSource). */
+  private restSource: (() => string | null) | null = null;
+  /** Counts value writes and swaps: a rest pipeline is for the version it was asked for. */
+  private valuesVersion = 0;
+  private restAsked = false;
+  private framesSinceValues = 0;
+  private valuesChangedAt = 0;
+  private rest: { readonly key: string; readonly version: number; readonly pipeline: GPURenderPipeline } | null = null;
 
   /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
   constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat, cache?: PipelineCache) {
@@ -205,6 +224,7 @@ export class Renderer {
       this.pendingValues = null;
       this.swapStartedAt = startedAt;
       old?.values.destroy();
+      this.valuesChanged();
       this.requestRender();
     } catch (e) {
       if (generation === this.buildGeneration) {
@@ -258,7 +278,73 @@ export class Renderer {
     if (!this.current || key !== this.current.key) return;
     this.device.queue.writeBuffer(this.current.values, 0, values.buffer, values.byteOffset, Math.min(values.byteLength, this.current.values.size));
     this.stats.valueWrites++;
+    this.valuesChanged();
     this.requestRender();
+  }
+
+  /**
+   * Frames at rest: once values have not changed for `restDelayMs` and frames
+   * keep coming (see maybeRest), `source` gives the scene module with those
+   * values inlined (codegen's restModule), or null where that would not pay,
+   * and a pipeline is built from it in the background. Frames draw with it once it is ready, until the next
+   * value write or swap, which draws with the buffer pipeline again at once
+   * (the buffer always holds the values). One rest pipeline is kept at a time.
+   */
+  setRestSource(source: (() => string | null) | null): void {
+    this.restSource = source;
+    this.valuesChanged();
+  }
+
+  /** Whether the frames now draw with a rest pipeline. */
+  get atRest(): boolean {
+    return this.rest !== null && this.rest.key === this.current?.key && this.rest.version === this.valuesVersion;
+  }
+
+  private valuesChanged(): void {
+    this.valuesVersion++;
+    this.rest = null;
+    this.restAsked = false;
+    this.framesSinceValues = 0;
+    this.valuesChangedAt = performance.now();
+  }
+
+  /**
+   * A rest pipeline pays only for frames drawn with it: one is asked for once
+   * REST_AFTER_FRAMES frames have been drawn with unchanged values (the
+   * camera moving, an animation), at least `restDelayMs` after the change;
+   * a still picture after an edit builds nothing.
+   */
+  private maybeRest(): void {
+    this.framesSinceValues++;
+    if (this.restAsked || !this.restSource || this.framesSinceValues < REST_AFTER_FRAMES) return;
+    if (performance.now() - this.valuesChangedAt < this.restDelayMs) return;
+    this.restAsked = true;
+    this.buildRest();
+  }
+
+  private buildRest(): void {
+    const program = this.current, version = this.valuesVersion;
+    if (!program || !this.restSource || this.pendingKey !== null) {
+      this.restAsked = false;
+      return;
+    }
+    let source: string | null;
+    try {
+      source = this.restSource();
+    } catch {
+      source = null;
+    }
+    if (!source) return;
+    // The raymarcher's cost view reads the live module's counter; an inlined module has none.
+    const code = source.includes('var<private> fieldCost') ? source : `var<private> fieldCost: f32;\n${source}`;
+    this.cache.pipeline(code, `rest ${program.key.slice(0, 40)}`, false).then(({ pipeline }) => {
+      if (program !== this.current || version !== this.valuesVersion) return;
+      this.stats.restBuilds++;
+      this.rest = { key: program.key, version, pipeline };
+      this.requestRender();
+    }, () => {
+      // A module that does not build (a limit on a real GPU) only means no rest pipeline: the buffer one draws.
+    });
   }
 
   setCamera(camera: CameraUniforms): void {
@@ -477,8 +563,11 @@ export class Renderer {
       colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
       depthStencilAttachment: { view: this.depthView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store' },
     });
-    pass.setPipeline(this.current.pipeline);
+    // The cost view counts the live module's evaluations, which an inlined module does not.
+    const rest = this.atRest && this.frameData[35] !== COST_VIEW ? this.rest : null;
+    pass.setPipeline(rest ? rest.pipeline : this.current.pipeline);
     pass.setBindGroup(0, this.current.bindGroup);
+    if (rest) this.stats.restFrames++;
     pass.draw(3);
     if (this.meshes.length > 0) {
       pass.setPipeline(this.cache.meshPipeline().pipeline);
@@ -495,6 +584,7 @@ export class Renderer {
       this.swapStartedAt = 0;
     }
     this.stats.frames++;
+    this.maybeRest();
     this.onFrame?.();
   }
 
@@ -522,6 +612,8 @@ export class Renderer {
   /** Releases this renderer's buffers and its canvas (the shared cache stays); it draws no more. */
   destroy(): void {
     this.buildGeneration++;
+    this.restSource = null;
+    this.rest = null;
     this.current?.values.destroy();
     this.current = null;
     this.frameBuffer.destroy();

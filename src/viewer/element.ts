@@ -14,7 +14,9 @@
  * finished on the GPU, its environment image included; `rendered` is also a
  * promise property), `error` ({ type, message }), `camera-change`. For
  * snapshot tests, `globalThis.ISOFORM_VIEWER_STILL = true` (set before the
- * script runs; `isoform/testing` does it) keeps auto-rotate from turning.
+ * script runs; `isoform/testing` does it) keeps auto-rotate from turning
+ * and keeps the buffer pipeline at rest, so a snapshot never meets the swap
+ * to the rest pipeline (whose pixels may differ in the last bit).
  *
  * Every viewer on a page shares one GPUDevice and one pipeline cache (page.ts), so a
  * scene structure shown by several viewers compiles once. Nothing here
@@ -22,6 +24,7 @@
  * (the `fallback` slot, the poster, and the reason).
  */
 import { marchStepOf, prepareScene, type CompiledScene } from '../codegen/live.ts';
+import { restModule } from '../codegen/rest.ts';
 import { findParam, getOp } from '../ops/index.ts';
 import {
   DEBUG_VIEWS, PresentationError, Renderer, ShaderCompileError, WebGpuUnavailableError,
@@ -315,7 +318,12 @@ export class IsoformViewer extends HTMLElement {
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;
       const { compiled, values } = prepareScene(doc, this.compiled);
-      this.renderer ??= new Renderer(gpu.device, this.canvas, gpu.format, cache);
+      if (!this.renderer) {
+        this.renderer = new Renderer(gpu.device, this.canvas, gpu.format, cache);
+        // At rest (nothing set for a moment) the frames draw with the values inlined; setValue goes back to the buffer.
+        this.renderer.setRestSource(() => (this.doc && this.compiled && !(globalThis as { ISOFORM_VIEWER_STILL?: boolean }).ISOFORM_VIEWER_STILL
+          ? restModule(this.doc, this.compiled) : null));
+      }
       const first = !this.doc;
       this.doc = doc;
       this.compiled = compiled;

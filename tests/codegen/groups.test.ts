@@ -4,7 +4,7 @@
  * groups (codegen/plan.ts).
  */
 import { describe, expect, it } from 'vitest';
-import { compileScene, packValues, prepareScene, STATIC_MAX, structureKey } from '../../src/codegen/index.ts';
+import { compileScene, packValues, prepareScene, PRUNE_MIN, STATIC_MAX, structureKey } from '../../src/codegen/index.ts';
 import { addNode, deleteNode, duplicateNodes, makeNode, setTransform, type EditResult, type SceneDocument } from '../../src/scene/index.ts';
 import { evaluateScene } from '../helpers/gpu.ts';
 import { makeDoc, type NodeSpec } from '../helpers/scenes.ts';
@@ -51,15 +51,22 @@ describe('groups of one signature', () => {
     expect(compileScene(field(3)).wgsl.match(/fn sphere_\d+_d\(/g)).toHaveLength(1);
   });
 
-  for (const kind of ['union', 'smoothUnion'] as const) {
-    it(`in a ${kind}: adding, duplicating and deleting members keep the program and draw what a fresh compile draws`, async () => {
-      const base = field(4, kind);
+  // A smooth union of PRUNE_MIN children or more is an ordered fold pruned by region (one loop over
+  // its cell's list in document order): reaching that size builds once; past it, as below it, edits do not.
+  const cases: [string, 'union' | 'smoothUnion', number, number][] = [
+    ['union', 'union', 4, 4 + STATIC_MAX + 6],
+    ['smoothUnion', 'smoothUnion', 4, PRUNE_MIN - 2],
+    ['smoothUnion of PRUNE_MIN children or more', 'smoothUnion', PRUNE_MIN + 4, PRUNE_MIN + 10],
+  ];
+  for (const [label, kind, size, grown] of cases) {
+    it(`in a ${label}: adding, duplicating and deleting members keep the program and draw what a fresh compile draws`, async () => {
+      const base = field(size, kind);
       const program = compileScene(base);
       const edits: [string, SceneDocument][] = [
         ['an added sphere', ok(addNode(base, 'g', { ...makeNode(base, 'sphere'), transform: { position: [1, 0.5, 1], rotation: [0, 0, 0], scale: 1 } }))],
         ['a duplicated sphere, moved', ok(setTransform(ok(duplicateNodes(base, ['s1'])), 's1', { position: [-1, 0, 0] }))],
         ['a deleted sphere', ok(deleteNode(base, 's2'))],
-        [`${STATIC_MAX + 6} more spheres than static slots`, field(4 + STATIC_MAX + 6, kind)],
+        [`${grown - size} more spheres`, field(grown, kind)],
       ];
       for (const [what, doc] of edits) {
         const prepared = prepareScene(doc, program);
@@ -140,6 +147,37 @@ describe('fold order', () => {
       const parts = [sph(p, [-0.3, 0, 0], 0.5), box(p, [0.2, 0.1, 0], [0.4, 0.4, 0.4]), sph(p, [0.3, -0.2, 0.1], 0.45), box(p, [0, 0.4, -0.2], [0.3, 0.2, 0.3])];
       const want = parts.slice(1).reduce((acc, d) => smin.quadratic!(acc, d, 0.3).d, parts[0]!);
       expect(got[i]!.d, `at ${p}`).toBeCloseTo(want, 5);
+    });
+  });
+
+  it('a smooth union of many brushes of alternating kinds is one loop in document order: its module does not grow with them', async () => {
+    const brushes = (n: number) => {
+      const r = rng(n);
+      const children = Array.from({ length: n }, (_, i): NodeSpec => (i % 2
+        ? { kind: 'box', id: `c${i}`, position: [r() * 4 - 2, r(), r() * 4 - 2], params: { halfExtents: [0.2, 0.15, 0.2] } }
+        : { kind: 'sphere', id: `c${i}`, position: [r() * 4 - 2, r(), r() * 4 - 2], params: { radius: 0.25 } }));
+      return makeDoc({ kind: 'smoothUnion', id: 'clay', params: { k: 0.1 }, children });
+    };
+    const small = compileScene(brushes(16));
+    expect(small.shape).toContain('[~box*,sphere*]');
+    for (const n of [256, 1024]) expect(code(compileScene(brushes(n)).wgsl), `${n} brushes`).toBe(code(small.wgsl));
+    // Below PRUNE_MIN, runs keep their own places, as before.
+    expect(compileScene(brushes(PRUNE_MIN - 1)).shape).not.toContain('~');
+    // The fold is the document's order, as a plain left fold over every brush computes it.
+    const doc = brushes(64);
+    const c = compileScene(doc);
+    const points = randomPoints(4, 200).map((p) => [p[0] / 2, p[1] / 2 + 0.4, p[2] / 2] as V);
+    const got = await evaluateScene(c.wgsl, packValues(doc, c.layout), points);
+    const kids = doc.root.children;
+    points.forEach((p, i) => {
+      const parts = kids.map((k) => {
+        const at = k.transform.position as V;
+        const q: V = [p[0] - at[0], p[1] - at[1], p[2] - at[2]];
+        return k.kind === 'box' ? primitives3d.box!(q, k.params) : primitives3d.sphere!(q, k.params);
+      });
+      const want = parts.slice(1).reduce((acc, d) => smin.quadratic!(acc, d, 0.1).d, parts[0]!);
+      // Pruned, within 1e-4 of the whole fold near the surface (docs/performance.md).
+      if (Math.abs(want) < 0.1) expect(Math.abs(got[i]!.d - want), `at ${p}`).toBeLessThan(1e-4);
     });
   });
 });

@@ -63,7 +63,9 @@ describe('the JavaScript target', () => {
   it('every example: node --check passes, and the distances are the GPU\'s at 4,096 points', async () => {
     const report: string[] = [];
     const figures: string[] = [];
-    for (const e of examples().filter((x) => x.id !== 'thousand')) {
+    // The two of a thousand shapes: their inlined WGSL is one fold of a thousand calls, which SwiftShader's
+    // compiler gives up on (the GPU process is lost); the JavaScript of the same lowering is checked below.
+    for (const e of examples().filter((x) => x.id !== 'thousand' && x.id !== 'clay-boulder')) {
       const r = validateDocument(e.doc);
       if (!r.ok) throw new Error(`${e.id} is invalid`);
       const { worst, ids, beyond } = await compare(r.doc, 4096, 7);
@@ -74,6 +76,17 @@ describe('the JavaScript target', () => {
     console.log(`JS vs GPU, worst relative difference: ${figures.join(', ')}`);
     expect(report).toEqual([]);
   }, 240_000);
+
+  it('the thousand-brush boulder prints a module that passes node --check and gives a field', async () => {
+    const e = examples().find((x) => x.id === 'clay-boulder')!;
+    const r = validateDocument(e.doc);
+    if (!r.ok) throw new Error('clay-boulder is invalid');
+    const js = await load(r.doc);
+    // Inside the rock, on the ground beside it, above it.
+    expect(js.sceneDistance([0, 0.6, 0])).toBeLessThan(0);
+    expect(js.sceneDistance([0, 0.05, 3.5])).toBeGreaterThan(0);
+    expect(js.sceneDistance([0, 4, 0])).toBeGreaterThan(1);
+  });
 
   it('random scene trees with every op and modifier compute the WGSL\'s distances', async () => {
     const report: string[] = [];

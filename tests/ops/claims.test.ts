@@ -8,7 +8,7 @@
  *   bounds -> the declared box holds every surface sample.
  */
 import { describe, expect, it } from 'vitest';
-import { getModifier, getOp, isOpKind, type Aabb, type Exactness } from '../../src/ops/index.ts';
+import { getModifier, getOp, isOpKind, type Aabb, type Exactness, type PrimitiveOp } from '../../src/ops/index.ts';
 import { primitives3d } from '../reference/primitives3d.ts';
 import { shapes2d } from '../reference/shapes2d.ts';
 import { combinerCases, combinerChildBounds, kernelCases, modifierClaimCases, primitiveCases, rng, type OpCase } from './cases.ts';
@@ -94,6 +94,28 @@ describe('primitives are homogeneous in the point and their lengths (what scale 
   it('3D primitives and 2D shapes', () => {
     const cases = [...primitiveCases('primitive'), ...primitiveCases('primitive2d')];
     expect(cases.flatMap((c, i) => homogeneityProblems(c, 900 + i))).toEqual([]);
+  });
+});
+
+describe('a primitive that claims an outside factor keeps to it (smooth-blend pruning needs it)', () => {
+  it('outside its box its field is at least that many times the distance to the box', () => {
+    const problems: string[] = [];
+    const cases = primitiveCases('primitive').filter((c) => (getOp(c.kind) as PrimitiveOp).outsideFactor);
+    expect(cases.length).toBeGreaterThan(0);
+    cases.forEach((c, i) => {
+      const op = getOp(c.kind) as PrimitiveOp;
+      const box = op.bounds(c.params)!;
+      const factor = op.outsideFactor!(c.params);
+      const r = rng(700 + i);
+      for (let j = 0; j < 4000; j++) {
+        const p = [0, 1, 2].map((k) => (r() * 2 - 1) * 4 * Math.max(1, box.max[k]! - box.min[k]!));
+        const gap = Math.hypot(...p.map((x, k) => Math.max(0, box.min[k]! - x, x - box.max[k]!)));
+        if (gap < 1e-3) continue;
+        const f = c.reference(p);
+        if (f < factor * gap - 1e-6) { problems.push(`${c.label}: ${f} < ${factor} x ${gap} at ${p.map((x) => x.toFixed(3))}`); break; }
+      }
+    });
+    expect(problems).toEqual([]);
   });
 });
 

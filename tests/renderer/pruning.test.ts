@@ -19,14 +19,41 @@ const W = 64, H = 48;
 const TOLERANCE = 26;
 const MAX_SHARE = 0.02;
 
-async function compare(doc: SceneDocument): Promise<{ differing: number; pruned: boolean }> {
+const sameValues = (a: Float32Array, b: Float32Array) => a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+
+async function compare(doc: SceneDocument, lit = true): Promise<{ differing: number; pruned: boolean }> {
   const pruned = compileScene(doc);
   const whole = compileScene(doc, { prune: false });
-  if (pruned.wgsl === whole.wgsl) return { differing: 0, pruned: false };
-  const frame = frameUniforms(doc, W, H);
-  const a = await renderPicture(pruned.wgsl, packValues(doc, pruned.layout), frame, W, H);
-  const b = await renderPicture(whole.wgsl, packValues(doc, whole.layout), frame, W, H);
+  const [va, vb] = [packValues(doc, pruned.layout), packValues(doc, whole.layout)];
+  // An ordered fold (a smooth union) has the same code both ways: unpruned, its lists hold every child.
+  if (pruned.wgsl === whole.wgsl && sameValues(va, vb)) return { differing: 0, pruned: false };
+  const frame = frameUniforms(doc, W, H, lit ? {} : { shadows: false, ao: false });
+  const a = await renderPicture(pruned.wgsl, va, frame, W, H);
+  const b = await renderPicture(whole.wgsl, vb, frame, W, H);
   return { differing: differingPixels(a, b, TOLERANCE), pruned: true };
+}
+
+/**
+ * Clay: one smooth union of many brushes of alternating kinds (so the fold
+ * order matters and the groups interleave), some scaled and turned, a few
+ * smooth-subtracted pairs among them, in a union with a ground plane.
+ */
+function brushes(seed: number, count = 48): SceneDocument {
+  const r = rng(seed);
+  const kinds: OpKind[] = ['sphere', 'box', 'roundBox', 'capsule', 'ellipsoid'];
+  const children: NodeSpec[] = [];
+  for (let i = 0; i < count; i++) {
+    const kind = kinds[i % kinds.length]!;
+    const at: [number, number, number] = [r() * 3 - 1.5, r() * 1.2, r() * 3 - 1.5];
+    const style = { id: `b${i}`, position: at, rotation: [r() * 60, r() * 360, 0] as [number, number, number], scale: 0.25 + r() * 0.3, color: [r(), r(), r()] as [number, number, number] };
+    if (i % 16 === 7) {
+      children.push({ kind: 'smoothSubtraction', ...style, params: { k: 0.05 }, children: [
+        { kind: 'sphere', id: `b${i}a`, params: { radius: 0.8 } }, { kind: 'box', id: `b${i}b`, position: [0.5, 0.4, 0], params: { halfExtents: [0.4, 0.4, 0.4] } }] });
+    } else children.push({ kind, ...style, params: randomParams(getOp(kind).params, r) });
+  }
+  const clay: NodeSpec = { kind: 'smoothUnion', id: 'clay', params: { k: 0.08 + r() * 0.1 }, children };
+  const doc = makeDoc({ kind: 'union', id: 'root', children: [{ kind: 'plane', id: 'ground', position: [0, -0.3, 0], color: [0.4, 0.4, 0.4] }, clay] });
+  return { ...doc, camera: { ...doc.camera, position: [3, 2.5, 4], target: [0, 0.4, 0] } };
 }
 
 /** A union of many children of a few kinds (so it is pruned), some rotated and scaled, over a plane, with a subtree and a twisted one. */
@@ -81,6 +108,34 @@ describe('region pruning changes no picture', () => {
         near++;
         expect(s.d, `scene ${seed} at ${points[i]}`).toBeCloseTo(y[i]!.d, 4);
         expect(s.id, `scene ${seed} at ${points[i]}`).toBe(y[i]!.id);
+      });
+      expect(near).toBeGreaterThan(5);
+    }
+  }, 240_000);
+
+  it('on random smooth unions of many brushes: pictures, distances near the surfaces, and the document-order fold', async () => {
+    for (const seed of [5, 23, 47]) {
+      const doc = brushes(seed);
+      // Unpruned, the fold also blends far clusters of brushes into the field away from the surfaces
+      // (where shadow and occlusion rays go, darkening them); pruned, it does not: compared unlit.
+      const { differing, pruned } = await compare(doc, false);
+      expect(pruned, `scene ${seed}`).toBe(true);
+      expect(differing, `scene ${seed}`).toBeLessThanOrEqual(MAX_SHARE * W * H);
+      // Unpruned live, pruned live, and the export (every child folded in document order, constants inlined).
+      const a = compileScene(doc), b = compileScene(doc, { prune: false }), e = compileScene(doc, { values: 'inline' });
+      expect(a.wgsl).toContain('cellTable');
+      const r = rng(seed);
+      const points = Array.from({ length: 600 }, () => [r() * 4 - 2, r() * 2 - 0.3, r() * 4 - 2] as [number, number, number]);
+      const [x, y, z] = [
+        await evaluateScene(a.wgsl, packValues(doc, a.layout), points), await evaluateScene(b.wgsl, packValues(doc, b.layout), points),
+        await evaluateScene(e.wgsl, new Float32Array(4), points)];
+      let near = 0;
+      x.forEach((s, i) => {
+        expect(y[i]!.d, `unpruned against the export, scene ${seed} at ${points[i]}`).toBeCloseTo(z[i]!.d, 4);
+        if (Math.abs(y[i]!.d) > 0.05) return;
+        near++;
+        expect(Math.abs(s.d - y[i]!.d), `scene ${seed} at ${points[i]}`).toBeLessThan(1e-4);
+        s.color.forEach((c, k) => expect(c, `colour, scene ${seed} at ${points[i]}`).toBeCloseTo(y[i]!.color[k]!, 3));
       });
       expect(near).toBeGreaterThan(5);
     }

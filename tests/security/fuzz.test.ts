@@ -20,8 +20,8 @@ afterAll(closeGpu);
 
 describe('fuzzing hostile documents', () => {
   it(`${DOCUMENTS.toLocaleString('en')} mutated documents: no throw, paths on every error, accepted ones compile and export clean`, async () => {
-    // The thousand-shape example is left out for time: it is the others' kinds, a thousand times.
-    const bases = examples().filter((e) => e.id !== 'thousand').map((e) => e.doc as unknown as Record<string, unknown>);
+    // The thousand-shape examples are left out for time: they are the others' kinds, a thousand times.
+    const bases = examples().filter((e) => e.id !== 'thousand' && e.id !== 'clay-boulder').map((e) => e.doc as unknown as Record<string, unknown>);
     const figures = { tried: 0, accepted: 0, refused: 0, crashes: 0, injected: 0 };
     const problems: string[] = [];
     const accepted: SceneDocument[] = [];

@@ -27,6 +27,7 @@ export const box: PrimitiveOp = {
     ctx.require(sdBox);
     return call('sdBox', ctx.p, ctx.param('halfExtents'));
   },
+  innerBall: (p) => ({ centre: [0, 0, 0], radius: Math.min(...(p.halfExtents as number[])) }),
   bounds: (params) => {
     const [x, y, z] = params.halfExtents as readonly number[];
     return { min: [-x!, -y!, -z!], max: [x!, y!, z!] };

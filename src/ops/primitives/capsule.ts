@@ -32,6 +32,7 @@ export const capsule: PrimitiveOp = {
     ctx.require(sdCapsule);
     return call('sdCapsule', ctx.p, ctx.param('a'), ctx.param('b'), ctx.param('radius'));
   },
+  innerBall: (p) => ({ centre: [...(p.a as [number, number, number])], radius: p.radius as number }),
   bounds: (params) => {
     const a = params.a as readonly number[];
     const b = params.b as readonly number[];

@@ -31,6 +31,7 @@ export const cylinder: PrimitiveOp = {
     ctx.require(sdCylinder);
     return call('sdCylinder', ctx.p, ctx.param('radius'), ctx.param('halfHeight'));
   },
+  innerBall: (p) => ({ centre: [0, 0, 0], radius: Math.min(p.radius as number, p.halfHeight as number) }),
   bounds: (params) => {
     const r = params.radius as number;
     const h = params.halfHeight as number;

@@ -24,5 +24,8 @@ export const ellipsoid = primitive3d({
   citation: iq('sdEllipsoid (bound)'),
   helper,
   args: (ctx) => [ctx.param('radii')],
+  innerBall: (p) => ({ centre: [0, 0, 0], radius: Math.min(...(p.radii as number[])) }),
   bounds: (p) => { const [x, y, z] = v3(p, 'radii'); return symmetricBox(x, y, z); },
+  // Far off the axes the estimate falls short of the distance, by as much as the radii differ.
+  outsideFactor: (p) => { const r = v3(p, 'radii'); return Math.min(...r) / Math.max(...r); },
 });

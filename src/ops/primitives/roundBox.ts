@@ -29,6 +29,7 @@ export const roundBox: PrimitiveOp = {
     ctx.require(sdRoundBox);
     return call('sdRoundBox', ctx.p, ctx.param('halfExtents'), ctx.param('radius'));
   },
+  innerBall: (p) => ({ centre: [0, 0, 0], radius: Math.min(...(p.halfExtents as number[])) }),
   bounds: (params) => {
     const [x, y, z] = params.halfExtents as readonly number[];
     return { min: [-x!, -y!, -z!], max: [x!, y!, z!] };

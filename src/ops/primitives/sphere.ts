@@ -21,6 +21,7 @@ export const sphere: PrimitiveOp = {
     return call('sdSphere', ctx.p, ctx.param('radius'));
   },
   isotropic: true,
+  innerBall: (p) => ({ centre: [0, 0, 0], radius: p.radius as number }),
   bounds: (params) => {
     const r = params.radius as number;
     return { min: [-r, -r, -r], max: [r, r, r] };

@@ -25,6 +25,7 @@ export const torus: PrimitiveOp = {
     ctx.require(sdTorus);
     return call('sdTorus', ctx.p, ctx.param('majorRadius'), ctx.param('minorRadius'));
   },
+  innerBall: (p) => ({ centre: [p.majorRadius as number, 0, 0], radius: p.minorRadius as number }),
   bounds: (params) => {
     const R = params.majorRadius as number;
     const r = params.minorRadius as number;

@@ -7,7 +7,7 @@
  * render settings go to the renderer as values (the environment image loaded
  * once).
  */
-import { marchStepOf, packValues, pickIdsOf, prepareScene, type CompiledScene } from '../../codegen/index.ts';
+import { marchStepOf, packValues, pickIdsOf, prepareScene, restModule, type CompiledScene } from '../../codegen/index.ts';
 import { loadEnvironment, ShaderCompileError, type EnvironmentMap, type Renderer } from '../../renderer/index.ts';
 import { countNodes, findNode, shownScene, soloScene, valueDiagnostics, type Environment, type SceneDocument } from '../../scene/index.ts';
 import type { DiagnosticsPanel } from '../panels/diagnosticsPanel.ts';
@@ -58,6 +58,8 @@ export class ScenePipeline {
     const fresh = this.freshDocument;
     this.freshDocument = false;
     renderer.setMarchStep(marchStepOf(doc));
+    // At rest the frames draw with the values inlined (what a hand-written shader would be).
+    renderer.setRestSource(() => (this.compiled === compiled && this.rendered === doc ? restModule(doc, compiled) : null));
     renderer.setScene(compiled, values, fresh).then(
       () => structural && this.diagnostics.setCompileErrors([]),
       (e: unknown) => {
