@@ -22,7 +22,7 @@ import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
 import { compileScene, packValues, restModule } from '../src/codegen/index.ts';
 import { examples } from '../scripts/examples.ts';
-import { createDefaultScene, serializeDocument, validateDocument, type SceneDocument } from '../src/scene/index.ts';
+import { createDefaultScene, serializeDocument, setTransform, validateDocument, type SceneDocument } from '../src/scene/index.ts';
 import { sceneOfSize } from '../tests/helpers/scenes.ts';
 import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
 import { differingPixels, frameUniforms, openTimingPage, timeScene, type TimingPage, type TimingRequest } from './shaderTiming.ts';
@@ -131,7 +131,7 @@ async function benchScatter(tp: TimingPage): Promise<void> {
 async function benchBrushes(tp: TimingPage): Promise<void> {
   const W = 160, H = 120;
   console.log(`smooth union of N brushes (spheres and boxes alternating, quadratic, k 0.1, a lump of constant density; ${W}x${H}, shadows and occlusion off, fastest of 2 rounds)`);
-  const rows: { n: number; live: number; hand: number | null; build: number; first: number; lines: number; packMs: number; diff: number | null }[] = [];
+  const rows: { n: number; live: number; hand: number | null; build: number; first: number; lines: number; packMs: number; stepMs: number; diff: number | null }[] = [];
   for (const n of [16, 256, 1024, 4096]) {
     const doc = brushScene(n);
     const frame = frameUniforms(doc, W, H);
@@ -139,17 +139,29 @@ async function benchBrushes(tp: TimingPage): Promise<void> {
     const t0 = performance.now();
     const values = packValues(doc, live.layout);
     const packMs = performance.now() - t0;
+    // A drag step: one brush moved a little, packed after the unmoved document (its grid updated, not rebuilt).
+    const id = `b${Math.floor(n / 2)}`;
+    const brush = doc.root.children.find((c) => c.id === id)!;
+    const p = brush.transform.position;
+    const stepMs: number[] = [];
+    for (let i = 1; i <= 5; i++) {
+      const r = setTransform(doc, id, { position: [p[0] + 0.01 * i, p[1], p[2] - 0.01 * i] });
+      if (!r.ok) throw new Error(r.error);
+      const t1 = performance.now();
+      packValues(r.doc, live.layout);
+      stepMs.push(performance.now() - t1);
+    }
     const base = { frame, width: W, height: H, frames: 3 };
     const requests: Record<string, TimingRequest> = { live: { ...base, sceneWgsl: live.wgsl, buffers: { 1: padded(values, live.layout.slotCount) } } };
     // Every brush at every step: past 256 a frame takes minutes here.
     if (n <= 256) { const hand = brushHandWritten(doc); requests.hand = { ...base, sceneWgsl: hand.wgsl, buffers: { 1: hand.values } }; }
     const r = await fastest(tp, requests, 2);
     const lv = r.get('live')!, hd = r.get('hand');
-    rows.push({ n, live: lv.minMs, hand: hd?.minMs ?? null, build: lv.buildMs, first: lv.firstFrameMs, lines: live.wgsl.split('\n').length, packMs, diff: hd ? differingPixels(hd.pixels, lv.pixels) : null });
+    rows.push({ n, live: lv.minMs, hand: hd?.minMs ?? null, build: lv.buildMs, first: lv.firstFrameMs, lines: live.wgsl.split('\n').length, packMs, stepMs: median(stepMs), diff: hd ? differingPixels(hd.pixels, lv.pixels) : null });
     const x = rows[rows.length - 1]!, at16 = rows[0]!;
     const hand = x.hand === null ? 'hand-written loop over every brush: not run' : `hand-written loop over every brush ${ms(x.hand).padStart(9)} (${ratio(x.hand, at16.hand!)}), ${x.diff} pixels differ`;
     console.log(`  N = ${String(x.n).padStart(4)}: live ${ms(x.live).padStart(9)} (${ratio(x.live, at16.live)} N=16)   ${hand}   `
-      + `pipeline build ${ms(x.build)}, first frame ${ms(x.first)}, ${x.lines} WGSL lines, packValues with the grid ${ms(x.packMs)}`);
+      + `pipeline build ${ms(x.build)}, first frame ${ms(x.first)}, ${x.lines} WGSL lines; packValues with the grid ${ms(x.packMs)}, a drag step (one brush moved) ${ms(x.stepMs)}`);
   }
 }
 

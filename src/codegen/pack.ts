@@ -10,7 +10,7 @@ import {
   applyFrame2, applyFrame3, boxToAnchor, compose2, compose3, frame2Of, frame3Of, identity2, identity3, quatConjugate, unapplyFrame3,
   type Frame2, type Frame3,
 } from './frames.ts';
-import { buildGrid, type GridMember, type GridOptions } from './grid.ts';
+import { buildGrid, type GridCache, type GridMember, type GridOptions } from './grid.ts';
 import { FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
 
 export interface ValueLayout {
@@ -165,6 +165,23 @@ export function contentBounds(doc: SceneDocument): Aabb | null {
   return b && boxToAnchor(b, (p) => applyFrame3(frame3Of(shown.root.transform), p));
 }
 
+/**
+ * The last grids built, by node: a drag repacks the same union with one
+ * child moved, and buildGrid then redoes only the cells it touches. An entry
+ * is only a hint (buildGrid checks that it fits the members), so documents
+ * sharing a node id cost at most a full build. A few are kept.
+ */
+const gridCaches = new Map<string, GridCache>();
+const GRID_CACHES = 8;
+function gridCache(key: string): GridCache {
+  let c = gridCaches.get(key);
+  if (c) gridCaches.delete(key);
+  else c = {};
+  gridCaches.set(key, c);
+  while (gridCaches.size > GRID_CACHES) gridCaches.delete(gridCaches.keys().next().value!);
+  return c;
+}
+
 /** Where a node's record is, and the plan it follows. */
 export interface NodePlace {
   readonly plan: NodePlan;
@@ -266,7 +283,7 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     });
     if (plan.grid !== null) {
       const reach = (getOp(n.kind) as CombinerOp).reach?.(n.params) ?? 0;
-      packGrid(base + plan.grid, gridMembers, groups.length, { ordered: plan.ordered, reach: reach ?? 0, keepAll: plan.exhaustive });
+      packGrid(base + plan.grid, gridMembers, groups.length, { ordered: plan.ordered, reach: reach ?? 0, keepAll: plan.exhaustive }, `${n.id}|${plan.fn}|${base}`);
     }
   };
 
@@ -286,8 +303,8 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     };
   };
 
-  const packGrid = (header: number, members: GridMember[], groupCount: number, options: GridOptions): void => {
-    const grid = buildGrid(members, groupCount, options);
+  const packGrid = (header: number, members: GridMember[], groupCount: number, options: GridOptions, cacheKey: string): void => {
+    const grid = buildGrid(members, groupCount, options, gridCache(cacheKey));
     const words = grid.table.length + grid.lists.length;
     const at = w.alloc(Math.ceil(words / 4));
     const { f32, u32 } = w;

@@ -87,7 +87,8 @@ export async function tintErrors(code: string): Promise<string[]> {
 
 interface ComputeRequest {
   code: string;
-  buffers: { binding: number; data: number[] }[];
+  /** Each buffer's floats as base64 (millions of values cross to the page in a string, not a JSON array), and its size. */
+  buffers: { binding: number; data: string; bytes: number }[];
   workgroups: number;
   resultBinding: number;
   resultBytes: number;
@@ -102,10 +103,12 @@ async function compute(req: ComputeRequest): Promise<number[]> {
     if (errors.length > 0) return `WGSL errors: ${errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('; ')}`;
     d.pushErrorScope('validation');
     const pipeline = await d.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'main' } });
-    const entries: GPUBindGroupEntry[] = req.buffers.map(({ binding, data }) => {
-      const f = new Float32Array(data);
-      const buffer = d.createBuffer({ size: Math.max(16, f.byteLength), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
-      d.queue.writeBuffer(buffer, 0, f);
+    const entries: GPUBindGroupEntry[] = req.buffers.map(({ binding, data, bytes }) => {
+      const raw = atob(data);
+      const u8 = new Uint8Array(raw.length);
+      for (let i = 0; i < raw.length; i++) u8[i] = raw.charCodeAt(i);
+      const buffer = d.createBuffer({ size: Math.max(16, Math.ceil(bytes / 16) * 16), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+      if (u8.byteLength > 0) d.queue.writeBuffer(buffer, 0, u8);
       return { binding, resource: { buffer } };
     });
     const results = d.createBuffer({ size: req.resultBytes, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
@@ -172,13 +175,14 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
   results[i * 2u + 1u] = vec4f(f32(s.id), s.finish, 0.0);
 }
 `;
-  const buffers = [{ binding: 2, data: points.flatMap((ps) => ps.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0])) }];
-  // The live module's values array has a fixed size: the buffer bound must hold all of it.
+  const base64 = (f: Float32Array) => Buffer.from(f.buffer, f.byteOffset, f.byteLength).toString('base64');
+  const pts = Float32Array.from(points.flatMap((ps) => ps.flatMap((p) => [p[0]!, p[1]!, p[2] ?? 0, 0])));
+  const buffers = [{ binding: 2, data: base64(pts), bytes: pts.byteLength }];
+  // The live module's values array has a fixed size: the buffer bound must hold all of it (the rest is zero).
   const capacity = /values: array<vec4f, (\d+)>/.exec(sceneWgsl);
   if (capacity) {
-    const padded = new Float32Array(Number(capacity[1]) * 4);
-    padded.set(values.subarray(0, padded.length));
-    buffers.push({ binding: 1, data: Array.from(padded) });
+    const bytes = Number(capacity[1]) * 16;
+    buffers.push({ binding: 1, data: base64(values.subarray(0, bytes / 4)), bytes });
   }
   const out = await compute({ code, buffers, workgroups: Math.ceil(total / 64), resultBinding: 3, resultBytes: total * 32 });
   return calls.map((_, c) => points[c]!.map((_, i) => {

@@ -66,7 +66,10 @@ export interface TimingResult {
 /** Builds the raymarch pipeline for a scene module, draws one frame and `frames` more (timed), and reads the last back. */
 export async function renderOnPage(page: Page, req: TimingRequest): Promise<TimingResult> {
   const code = `${req.sceneWgsl}\n${req.raymarcher ?? raymarchWgsl}`;
-  const buffers = Object.entries(req.buffers).map(([b, data]) => ({ binding: Number(b), data: Array.from(data), u32: data instanceof Uint32Array }));
+  // As base64: millions of values cross to the page in a string far faster than in a JSON array.
+  const buffers = Object.entries(req.buffers).map(([b, data]) => ({
+    binding: Number(b), data: Buffer.from(data.buffer, data.byteOffset, data.byteLength).toString('base64'), u32: data instanceof Uint32Array,
+  }));
   const out = await page.evaluate(async ({ code, buffers, frame, width, height, frames }) => {
     const d = (globalThis as unknown as { device: GPUDevice }).device;
     const t0 = performance.now();
@@ -98,15 +101,18 @@ export async function renderOnPage(page: Page, req: TimingRequest): Promise<Timi
       { binding: 4, resource: d.createSampler({ magFilter: 'linear', minFilter: 'linear' }) },
     ];
     for (const b of buffers) {
+      const raw = atob(b.data);
+      const bytes = new Uint8Array(raw.length);
+      for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
       if (b.binding === 6) {
-        const texels = b.data.length / 4;
+        const texels = bytes.byteLength / 16;
         const tex = d.createTexture({ size: [texels, 1], format: 'rgba32float', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
-        d.queue.writeTexture({ texture: tex }, new Float32Array(b.data), { bytesPerRow: texels * 16 }, [texels, 1]);
+        d.queue.writeTexture({ texture: tex }, new Float32Array(bytes.buffer), { bytesPerRow: texels * 16 }, [texels, 1]);
         entries.push({ binding: 6, resource: tex.createView() });
         continue;
       }
       const uniform = b.binding === 5 && !b.u32;
-      const data = b.u32 ? new Uint32Array(b.data) : new Float32Array(b.data);
+      const data = b.u32 ? new Uint32Array(bytes.buffer) : new Float32Array(bytes.buffer);
       const buf = d.createBuffer({ size: Math.max(16, Math.ceil(data.byteLength / 16) * 16), usage: (uniform ? GPUBufferUsage.UNIFORM : GPUBufferUsage.STORAGE) | GPUBufferUsage.COPY_DST });
       d.queue.writeBuffer(buf, 0, data);
       entries.push({ binding: b.binding, resource: { buffer: buf } });

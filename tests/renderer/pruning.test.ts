@@ -80,7 +80,9 @@ describe('region pruning changes no picture', () => {
   it('on every example (those with a pruned union drawn both ways)', async () => {
     const results: string[] = [];
     let drawn = 0;
-    for (const e of examples()) {
+    // The boulder unpruned evaluates a thousand brushes at every step of every ray: too slow to draw
+    // here (SwiftShader loses the GPU process); its distances are compared below.
+    for (const e of examples().filter((x) => x.id !== 'clay-boulder')) {
       const checked = validateDocument(e.doc);
       if (!checked.ok) throw new Error(`${e.id} is invalid`);
       const { differing, pruned } = await compare(checked.doc);
@@ -112,6 +114,29 @@ describe('region pruning changes no picture', () => {
       expect(near).toBeGreaterThan(5);
     }
   }, 240_000);
+
+  it('on the clay boulder (1,000 brushes in one smooth union): distances near its surface', async () => {
+    const checked = validateDocument(examples().find((x) => x.id === 'clay-boulder')!.doc);
+    if (!checked.ok) throw new Error('clay-boulder is invalid');
+    const doc = checked.doc;
+    const a = compileScene(doc), b = compileScene(doc, { prune: false });
+    expect(a.wgsl).toContain('cellTable');
+    // Points on rays from above the rock down to its core: many lie near the surface.
+    const r = rng(9);
+    const points: [number, number, number][] = [];
+    for (let i = 0; i < 60; i++) {
+      const x = r() * 3.6 - 1.8, z = r() * 2.8 - 1.4;
+      for (let j = 0; j < 12; j++) points.push([x, 1.9 - j * 0.12, z]);
+    }
+    const [x, y] = [await evaluateScene(a.wgsl, packValues(doc, a.layout), points), await evaluateScene(b.wgsl, packValues(doc, b.layout), points)];
+    let near = 0;
+    x.forEach((s, i) => {
+      if (Math.abs(y[i]!.d) > 0.05) return;
+      near++;
+      expect(Math.abs(s.d - y[i]!.d), `at ${points[i]}`).toBeLessThan(1e-4);
+    });
+    expect(near).toBeGreaterThan(20);
+  }, 120_000);
 
   it('on random smooth unions of many brushes: pictures, distances near the surfaces, and the document-order fold', async () => {
     for (const seed of [5, 23, 47]) {
