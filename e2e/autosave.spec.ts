@@ -109,3 +109,40 @@ test('a share link opens its scene in a fresh editor, keeping the work it replac
   await expect(cut.locator('.diagnostics')).toContainText('damaged');
   expect(await ballRadius(cut)).toBe(0.55);
 });
+
+test('a thumbnail is taken when the scene changes, not when only the view does', async ({ page }) => {
+  await openEditor(page);
+  await idle(page);
+  // Count the thumbnails the autosave takes from here on.
+  await page.evaluate(async () => {
+    const lib = await (window as unknown as { __isoform: { library: Promise<{ thumbnailer: (() => unknown) | null } | null> } }).__isoform.library;
+    const take = lib!.thumbnailer!;
+    (window as unknown as { thumbs: number }).thumbs = 0;
+    lib!.thumbnailer = () => { (window as unknown as { thumbs: number }).thumbs++; return take(); };
+  });
+  const thumbs = () => page.evaluate(() => (window as unknown as { thumbs: number }).thumbs);
+  const flush = () => page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.flushAutosave());
+  // An edit (past the three seconds a thumbnail waits after another): the entry's thumbnail shows it.
+  await page.waitForTimeout(3100);
+  await selectInOutliner(page, 'Ball');
+  await page.getByLabel('Radius', { exact: true }).fill('0.33');
+  await idle(page);
+  await flush();
+  const first = await thumbs();
+  expect(first).toBe(1);
+  // Thumbnails are at most every three seconds: wait that out, then move only the view.
+  await page.waitForTimeout(3100);
+  const box = (await page.locator('canvas.viewport-canvas').boundingBox())!;
+  await page.mouse.move(box.x + 20, box.y + 60);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 90, box.y + 70, { steps: 4 });
+  await page.mouse.up();
+  await page.waitForTimeout(400);
+  await flush();
+  expect(await thumbs()).toBe(first);
+  // Another edit takes one again.
+  await page.getByLabel('Radius', { exact: true }).fill('0.36');
+  await idle(page);
+  await flush();
+  expect(await thumbs()).toBe(first + 1);
+});

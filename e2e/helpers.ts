@@ -7,6 +7,13 @@ export async function openEditor(page: Page): Promise<void> {
   await page.goto('/');
   await page.waitForFunction(() => '__isoform' in window);
   await idle(page);
+  // Rest pipelines (values inlined, built in the background while frames come with unchanged values)
+  // would compile after every drag here, on the same two cores as the tests: only the test of them
+  // (renderer.spec.ts) lets them build.
+  await page.evaluate(() => {
+    const r = (window as unknown as { __isoform: { app: { renderer: { restDelayMs: number } | null } } }).__isoform.app.renderer;
+    if (r) r.restDelayMs = 1e9;
+  });
 }
 
 /** Waits until builds have settled and the last frame is on screen. */

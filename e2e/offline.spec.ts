@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { canvasShot, idle, openEditor, pipelineBuilds, pixelDifference, selectInOutliner, addFromPalette } from './helpers.ts';
 
@@ -39,7 +40,8 @@ test('after one visit the editor works with the network off: reload, build, edit
   // The example gallery is precached too: thumbnails show and an example opens.
   await page.getByRole('button', { name: 'Scenes' }).click();
   const gallery = page.getByRole('list', { name: 'Examples' });
-  await expect(gallery.getByRole('listitem')).toHaveCount(17);
+  const examples = (JSON.parse(readFileSync('public/examples/index.json', 'utf8')) as { examples: unknown[] }).examples.length;
+  await expect(gallery.getByRole('listitem')).toHaveCount(examples);
   await expect.poll(() => gallery.locator('img').evaluateAll((imgs) => imgs.every((i) => (i as HTMLImageElement).naturalWidth > 0))).toBe(true);
   await gallery.getByRole('button', { name: 'Open Mechanical part', exact: true }).click();
   await expect(page.getByRole('tree', { name: 'Scene tree' })).toContainText('Bolt holes');

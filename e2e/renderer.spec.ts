@@ -179,6 +179,7 @@ test('a reference mesh half inside an SDF sphere is cut by it: depth is shared w
 
 test('orbiting draws with a rest pipeline (values inlined); a value edit draws with the buffer at once, and the picture agrees', async ({ page }) => {
   const stats = () => page.evaluate(`({ ...${app}.renderer.stats, atRest: ${app}.renderer.atRest })`) as Promise<{ restBuilds: number; restFrames: number; pipelineBuilds: number; atRest: boolean }>;
+  await page.evaluate(`${app}.renderer.restDelayMs = 300`);
   const still = await canvasShot(page);
   const before = await stats();
   const box = (await page.locator('canvas.viewport-canvas').boundingBox())!;

@@ -97,6 +97,16 @@ async function upgradeFromV1(tx: IDBPTransaction<unknown, string[], 'versionchan
   storage.set(key);
 }
 
+/** A stored document's text without its camera: what a thumbnail depends on, besides the view. */
+function contentOf(json: string): string {
+  try {
+    const { camera: _camera, ...rest } = JSON.parse(json) as Record<string, unknown>;
+    return JSON.stringify(rest);
+  } catch {
+    return json;
+  }
+}
+
 export class DocumentLibrary {
   private timer: ReturnType<typeof setTimeout> | null = null;
   private pending: { key: string; doc: SceneDocument; name: string; origin?: string | null } | null = null;
@@ -104,6 +114,8 @@ export class DocumentLibrary {
   private readonly origins = new Map<string, { key: string; json: string }>();
   private lastWritten: { key: string; json: string; name: string } | null = null;
   private lastThumbnailAt = 0;
+  /** The document's content (without its camera) when the open entry's thumbnail was taken: a view change alone takes none. */
+  private thumbnailContent: string | null = null;
   private _openKey: string | null;
   /** The savedAt of the open entry as this tab last read or wrote it (a later one means another tab wrote it). */
   private knownSavedAt: number | null = null;
@@ -280,6 +292,7 @@ export class DocumentLibrary {
     this.lastWritten = { key, json: stored.json, name };
     this.knownSavedAt = stored.savedAt;
     this.lastThumbnailAt = stored.thumbnail ? Date.now() : 0;
+    this.thumbnailContent = stored.thumbnail ? contentOf(stored.json) : null;
     return { ok: true, doc: r.doc, name, elsewhere: !mine };
   }
 
@@ -306,6 +319,7 @@ export class DocumentLibrary {
       });
       void this.claim(same.key);
       this.lastThumbnailAt = 0;
+      this.thumbnailContent = null;
       this.schedule(doc, name, origin);
       return this.flush(false);
     }
@@ -314,6 +328,7 @@ export class DocumentLibrary {
     this.knownSavedAt = null;
     void this.claim(key);
     this.lastThumbnailAt = 0;
+    this.thumbnailContent = null;
     this.schedule(doc, name, origin);
     return this.flush(false);
   }
@@ -326,6 +341,7 @@ export class DocumentLibrary {
     const thumbnail = this.thumbnailer();
     if (!thumbnail) return this.settled;
     this.lastThumbnailAt = Date.now();
+    this.thumbnailContent = this.lastWritten?.key === key ? contentOf(this.lastWritten.json) : null;
     this.settled = this.settled.then(async () => {
       const old = (await this.db.get(STORE, key)) as StoredDocument | undefined;
       if (!old) return;
@@ -366,8 +382,14 @@ export class DocumentLibrary {
     this.lastWritten = { key: p.key, json, name: p.name };
     // A new thumbnail at most every few seconds: taking one draws a frame and waits for it.
     const now = Date.now();
-    const thumbnail = withThumbnail && now - this.lastThumbnailAt > 3000 ? this.thumbnailer?.() ?? null : null;
-    if (thumbnail) this.lastThumbnailAt = now;
+    // And only when what the scene holds changed: a camera move alone keeps the thumbnail it has.
+    const content = contentOf(json);
+    const changed = content !== this.thumbnailContent || p.key !== this._openKey;
+    const thumbnail = withThumbnail && changed && now - this.lastThumbnailAt > 3000 ? this.thumbnailer?.() ?? null : null;
+    if (thumbnail) {
+      this.lastThumbnailAt = now;
+      this.thumbnailContent = content;
+    }
     this.settled = this.settled.then(async () => {
       let key = p.key;
       let name = p.name;
