@@ -543,28 +543,7 @@ class Builder {
 
   private full(): Grid {
     this.bin();
-    const { bx, by, bz } = this;
-    const blockCount = bx * by * bz;
-    const blockBest = new Float64Array(blockCount);
-    const blockStart = new Int32Array(blockCount + 1);
-    const items = new Words(blockCount * 8);
-    for (let iz = 0; iz < bz; iz++) for (let iy = 0; iy < by; iy++) for (let ix = 0; ix < bx; ix++) {
-      const id = ix + bx * (iy + by * iz);
-      blockBest[id] = this.searchBlock(ix, iy, iz, items);
-      blockStart[id + 1] = items.length;
-    }
-    const blockItems = new Int32Array(items.done().buffer);
-    const [nx, ny, nz] = this.dims;
-    const cellCount = nx * ny * nz;
-    const table = new Uint32Array((cellCount + 1) * this.G * 2);
-    const cellBest = new Float64Array(cellCount);
-    const lists = new Words(cellCount * 8);
-    for (let iz = 0; iz < nz; iz++) for (let iy = 0; iy < ny; iy++) for (let ix = 0; ix < nx; ix++) {
-      cellBest[ix + nx * (iy + ny * iz)] = this.refineCell(ix, iy, iz, blockStart, blockItems, lists, table);
-    }
-    this.cellsFound = cellCount;
-    this.outsideCell(lists, table);
-    return this.finish(table, lists, blockBest, blockStart, blockItems, cellBest);
+    return this.find(null, []);
   }
 
   /** Whether the last grid can be updated: the same members, options and facts, and no plane or unbounded child changed. */
@@ -600,10 +579,20 @@ class Builder {
       return prev.grid;
     }
     this.bin();
+    return this.find(prev, changed);
+  }
+
+  /**
+   * Finds the blocks' and cells' lists: all of them (no last grid), or those
+   * where a changed child's old or new L is within the old threshold, the
+   * rest copied from the last grid.
+   */
+  private find(prev: GridState | null, changed: readonly number[]): Grid {
     const { bx, by, bz, reach } = this;
     const bsize = B * this.cell;
     // A list can change only where a moved child's old or new L is within the old threshold.
     const touches = (x0: number, y0: number, z0: number, size: number, threshold: number): boolean => {
+      if (!prev) return true;
       for (const i of changed) {
         if (this.lowerOfBox(prev.bmin, prev.bmax, prev.outside[i]!, i, x0, y0, z0, size) <= threshold) return true;
         if (this.lowerOfBox(this.bmin, this.bmax, this.factor[i]!, i, x0, y0, z0, size) <= threshold) return true;
@@ -613,11 +602,11 @@ class Builder {
     const blockCount = bx * by * bz;
     const blockBest = new Float64Array(blockCount);
     const blockStart = new Int32Array(blockCount + 1);
-    const items = new Words(prev.blockItems.length + 64);
+    const items = new Words(prev ? prev.blockItems.length + 64 : blockCount * 8);
     for (let iz = 0; iz < bz; iz++) for (let iy = 0; iy < by; iy++) for (let ix = 0; ix < bx; ix++) {
       const id = ix + bx * (iy + by * iz);
       const x0 = this.origin[0] + ix * bsize, y0 = this.origin[1] + iy * bsize, z0 = this.origin[2] + iz * bsize;
-      if (touches(x0, y0, z0, bsize, prev.blockBest[id]! + reach)) blockBest[id] = this.searchBlock(ix, iy, iz, items);
+      if (!prev || touches(x0, y0, z0, bsize, prev.blockBest[id]! + reach)) blockBest[id] = this.searchBlock(ix, iy, iz, items);
       else {
         blockBest[id] = prev.blockBest[id]!;
         items.copy(prev.blockItems, prev.blockStart[id]!, prev.blockStart[id + 1]! - prev.blockStart[id]!);
@@ -629,12 +618,13 @@ class Builder {
     const cellCount = nx * ny * nz;
     const table = new Uint32Array((cellCount + 1) * this.G * 2);
     const cellBest = new Float64Array(cellCount);
-    const lists = new Words(prev.grid.lists.length + 64);
+    const lists = new Words(prev ? prev.grid.lists.length + 64 : cellCount * 8);
     const cell = this.cell;
+    this.cellsFound = 0;
     for (let iz = 0; iz < nz; iz++) for (let iy = 0; iy < ny; iy++) for (let ix = 0; ix < nx; ix++) {
       const id = ix + nx * (iy + ny * iz);
       const x0 = this.origin[0] + ix * cell, y0 = this.origin[1] + iy * cell, z0 = this.origin[2] + iz * cell;
-      if (touches(x0, y0, z0, cell, prev.cellBest[id]! + reach)) {
+      if (!prev || touches(x0, y0, z0, cell, prev.cellBest[id]! + reach)) {
         cellBest[id] = this.refineCell(ix, iy, iz, blockStart, blockItems, lists, table);
         this.cellsFound++;
       } else {
@@ -642,7 +632,8 @@ class Builder {
         this.copyCell(prev.grid, lists, table, id);
       }
     }
-    this.copyCell(prev.grid, lists, table, cellCount);
+    if (prev) this.copyCell(prev.grid, lists, table, cellCount);
+    else this.outsideCell(lists, table);
     return this.finish(table, lists, blockBest, blockStart, blockItems, cellBest);
   }
 }
