@@ -15,9 +15,7 @@ import { uploadEnvironment, type EnvironmentMap, type EnvironmentTexture } from 
 import { DEPTH_FORMAT, PipelineCache } from './pipelineCache.ts';
 import { PresentationError } from './gpu.ts';
 import { invert4, pixelFootprint } from './cameraMath.ts';
-
-/** Frames drawn with unchanged values before a rest pipeline is asked for (see maybeRest). */
-const REST_AFTER_FRAMES = 3;
+import { RestPipelines } from './restPipeline.ts';
 
 /** The debug view that counts evaluations (DEBUG_VIEWS 'cost'); the rest pipeline cannot draw it. */
 const COST_VIEW = 9;
@@ -98,8 +96,6 @@ export interface PickResult {
 
 export class Renderer {
   readonly stats: RendererStats = { pipelineBuilds: 0, restBuilds: 0, restFrames: 0, failedBuilds: 0, frames: 0, valueWrites: 0, lastSwapMs: 0 };
-  /** How long values must stay unchanged before a rest pipeline is built (ms). */
-  restDelayMs = 300;
   /** Called after each frame is submitted. */
   onFrame: (() => void) | null = null;
   /** Test hook: rewrites generated source before compiling (to simulate a broken shader). */
@@ -121,14 +117,7 @@ export class Renderer {
   private environment: EnvironmentTexture;
   private readonly environmentSampler: GPUSampler;
   private picking: Promise<unknown> = Promise.resolve();
-  /** The scene module with the current values inlined, or null not to specialise (see setRestSource). */
-  private restSource: (() => string | null) | null = null;
-  /** Counts value writes and swaps: a rest pipeline is for the version it was asked for. */
-  private valuesVersion = 0;
-  private restAsked = false;
-  private framesSinceValues = 0;
-  private valuesChangedAt = 0;
-  private rest: { readonly key: string; readonly version: number; readonly pipeline: GPURenderPipeline } | null = null;
+  private readonly rest: RestPipelines;
 
   /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
   constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat, cache?: PipelineCache) {
@@ -141,6 +130,10 @@ export class Renderer {
       throw new PresentationError(`configuring the canvas failed: ${(e as Error).message.replace(/\.$/, '')}`);
     }
     this.cache = cache ?? new PipelineCache(device, format);
+    this.rest = new RestPipelines((code, label) => this.cache.pipeline(code, label, false), () => {
+      this.stats.restBuilds++;
+      this.requestRender();
+    });
     this.frameBuffer = device.createBuffer({ size: FRAME_UNIFORM_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });
     this.pickRead = device.createBuffer({ size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST, label: 'pick readback' });
@@ -224,7 +217,7 @@ export class Renderer {
       this.pendingValues = null;
       this.swapStartedAt = startedAt;
       old?.values.destroy();
-      this.valuesChanged();
+      this.rest.changed();
       this.requestRender();
     } catch (e) {
       if (generation === this.buildGeneration) {
@@ -278,73 +271,35 @@ export class Renderer {
     if (!this.current || key !== this.current.key) return;
     this.device.queue.writeBuffer(this.current.values, 0, values.buffer, values.byteOffset, Math.min(values.byteLength, this.current.values.size));
     this.stats.valueWrites++;
-    this.valuesChanged();
+    this.rest.changed();
     this.requestRender();
   }
 
   /**
    * Frames at rest: once values have not changed for `restDelayMs` and frames
-   * keep coming (see maybeRest), `source` gives the scene module with those
-   * values inlined (codegen's restModule), or null where that would not pay,
-   * and a pipeline is built from it in the background. Frames draw with it once it is ready, until the next
-   * value write or swap, which draws with the buffer pipeline again at once
-   * (the buffer always holds the values). One rest pipeline is kept at a time.
+   * keep coming, `source` gives the scene module with those values inlined
+   * (codegen's restModule), or null where that would not pay, and a pipeline
+   * is built from it in the background (restPipeline.ts). Frames draw with it
+   * once it is ready, until the next value write or swap, which draws with
+   * the buffer pipeline again at once (the buffer always holds the values).
    */
   setRestSource(source: (() => string | null) | null): void {
-    this.restSource = source;
-    this.valuesChanged();
+    this.rest.source = source;
+    this.rest.changed();
+  }
+
+  /** How long values must stay unchanged before a rest pipeline is built (ms). */
+  get restDelayMs(): number {
+    return this.rest.delayMs;
+  }
+
+  set restDelayMs(ms: number) {
+    this.rest.delayMs = ms;
   }
 
   /** Whether the frames now draw with a rest pipeline. */
   get atRest(): boolean {
-    return this.rest !== null && this.rest.key === this.current?.key && this.rest.version === this.valuesVersion;
-  }
-
-  private valuesChanged(): void {
-    this.valuesVersion++;
-    this.rest = null;
-    this.restAsked = false;
-    this.framesSinceValues = 0;
-    this.valuesChangedAt = performance.now();
-  }
-
-  /**
-   * A rest pipeline pays only for frames drawn with it: one is asked for once
-   * REST_AFTER_FRAMES frames have been drawn with unchanged values (the
-   * camera moving, an animation), at least `restDelayMs` after the change;
-   * a still picture after an edit builds nothing.
-   */
-  private maybeRest(): void {
-    this.framesSinceValues++;
-    if (this.restAsked || !this.restSource || this.framesSinceValues < REST_AFTER_FRAMES) return;
-    if (performance.now() - this.valuesChangedAt < this.restDelayMs) return;
-    this.restAsked = true;
-    this.buildRest();
-  }
-
-  private buildRest(): void {
-    const program = this.current, version = this.valuesVersion;
-    if (!program || !this.restSource || this.pendingKey !== null) {
-      this.restAsked = false;
-      return;
-    }
-    let source: string | null;
-    try {
-      source = this.restSource();
-    } catch {
-      source = null;
-    }
-    if (!source) return;
-    // The raymarcher's cost view reads the live module's counter; an inlined module has none.
-    const code = source.includes('var<private> fieldCost') ? source : `var<private> fieldCost: f32;\n${source}`;
-    this.cache.pipeline(code, `rest ${program.key.slice(0, 40)}`, false).then(({ pipeline }) => {
-      if (program !== this.current || version !== this.valuesVersion) return;
-      this.stats.restBuilds++;
-      this.rest = { key: program.key, version, pipeline };
-      this.requestRender();
-    }, () => {
-      // A module that does not build (a limit on a real GPU) only means no rest pipeline: the buffer one draws.
-    });
+    return this.rest.pipelineFor(this.current) !== null;
   }
 
   setCamera(camera: CameraUniforms): void {
@@ -564,8 +519,8 @@ export class Renderer {
       depthStencilAttachment: { view: this.depthView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store' },
     });
     // The cost view counts the live module's evaluations, which an inlined module does not.
-    const rest = this.atRest && this.frameData[35] !== COST_VIEW ? this.rest : null;
-    pass.setPipeline(rest ? rest.pipeline : this.current.pipeline);
+    const rest = this.frameData[35] !== COST_VIEW ? this.rest.pipelineFor(this.current) : null;
+    pass.setPipeline(rest ?? this.current.pipeline);
     pass.setBindGroup(0, this.current.bindGroup);
     if (rest) this.stats.restFrames++;
     pass.draw(3);
@@ -584,7 +539,7 @@ export class Renderer {
       this.swapStartedAt = 0;
     }
     this.stats.frames++;
-    this.maybeRest();
+    this.rest.framed(() => this.current, this.pendingKey !== null);
     this.onFrame?.();
   }
 
@@ -612,8 +567,7 @@ export class Renderer {
   /** Releases this renderer's buffers and its canvas (the shared cache stays); it draws no more. */
   destroy(): void {
     this.buildGeneration++;
-    this.restSource = null;
-    this.rest = null;
+    this.rest.clear();
     this.current?.values.destroy();
     this.current = null;
     this.frameBuffer.destroy();
