@@ -165,6 +165,11 @@ export function constDecl(name: string, type: Type, value: Expr, doc: string | n
   return freeze({ kind: 'const', name, type, value, doc });
 }
 
+/** A 3D float texture and the function `name(uvw)` sampling it (see the `gridTexture` declaration). */
+export function gridTextureDecl(name: string, group: number, binding: number, samplerBinding: number): Decl {
+  return freeze({ kind: 'gridTexture', name, group, binding, samplerBinding });
+}
+
 export function bindingDecl(
   name: string, space: 'uniform' | 'storage', group: number, binding: number, type: Type,
 ): Decl {

@@ -99,6 +99,13 @@ export type Decl =
       readonly type: Type;
     }
   | { readonly kind: 'comment'; readonly text: string }
+  /**
+   * A 3D texture of floats the host provides (an imported mesh's distance grid, in an atlas),
+   * and the function `name(uvw: vec3f) -> f32` that samples it: trilinear, clamped to the edge,
+   * level 0. WGSL binds the texture at `binding` and a linear sampler at `samplerBinding`;
+   * every other target declares it its own way (docs/import.md).
+   */
+  | { readonly kind: 'gridTexture'; readonly name: string; readonly group: number; readonly binding: number; readonly samplerBinding: number }
   /** A module-level variable private to each invocation (a counter), starting at zero. */
   | { readonly kind: 'private'; readonly name: string; readonly type: Type };
 

@@ -39,6 +39,11 @@ export interface CTarget {
   readonly constKeyword: string;
   /** Bindings (buffers) have no spelling in exported modules: they must be inlined first. */
   readonly bindingError: string;
+  /**
+   * A 3D float texture and its sampling function `name(uvw)` (the `gridTexture` declaration), as
+   * lines; null where the target has no 3D texture to bind (the message says so).
+   */
+  readonly gridTexture: (name: string) => string[] | string;
   /** The function that reinterprets bits as the element type (`floatBitsToUint`, `asuint`). */
   readonly bitcast: Readonly<Record<ScalarName, string>>;
   /** Words the target reserves that generated names must not use (reserved.ts). */
@@ -214,6 +219,12 @@ function printDecl(t: CTarget, d: Decl, out: string[]): void {
       return;
     case 'binding':
       throw new Error(t.bindingError);
+    case 'gridTexture': {
+      const lines = t.gridTexture(checkName(t, d.name));
+      if (typeof lines === 'string') throw new Error(lines);
+      out.push(...lines);
+      return;
+    }
     case 'private':
       out.push(`${t.privateKeyword}${printCType(t, d.type)} ${checkName(t, d.name)};`);
       return;

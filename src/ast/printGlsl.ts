@@ -32,6 +32,11 @@ export const glsl: CTarget = {
   privateKeyword: '',
   constKeyword: 'const',
   bindingError: 'GLSL output needs the values inlined (compile with values: "inline")',
+  gridTexture: (name) => [
+    `// An imported mesh's distance grid: bind a 3D texture (R8, linear filtering, clamp to edge) to ${name}Texture.`,
+    `uniform highp sampler3D ${name}Texture;`,
+    `float ${name}(vec3 uvw) {`, `  return textureLod(${name}Texture, uvw, 0.0).x;`, '}',
+  ],
   reserved: glslReserved,
   reservedPattern: reservedPatterns.glsl,
 };

@@ -42,6 +42,12 @@ export const hlsl: CTarget = {
   privateKeyword: 'static ',
   constKeyword: 'static const',
   bindingError: 'HLSL output needs the values inlined (compile with values: "inline")',
+  // Unity's convention names a texture's sampler sampler_<texture>; Texture3D<float> takes an R8 texture.
+  gridTexture: (name) => [
+    `// An imported mesh's distance grid: bind a 3D texture (R8, linear filtering, clamp to edge) to ${name}Texture.`,
+    `Texture3D<float> ${name}Texture;`, `SamplerState sampler_${name}Texture;`,
+    `float ${name}(float3 uvw) {`, `  return ${name}Texture.SampleLevel(sampler_${name}Texture, uvw, 0);`, '}',
+  ],
   reserved: hlslReserved,
   reservedPattern: reservedPatterns.hlsl,
 };

@@ -55,6 +55,18 @@ const $vec = (n, args) => { const xs = $flat(args); return xs.length === 1 ? Arr
 const $mat = (cols, rows, args) => { const xs = $flat(args); return Array.from({ length: cols }, (_, c) => xs.slice(c * rows, c * rows + rows)); };
 const $u32 = (x) => (x < 0 ? 0 : Math.min(Math.trunc(x), 4294967295)) >>> 0;
 const $i32 = (x) => (Number.isFinite(x) ? Math.trunc(x) | 0 : 0);
+const $sampleGrid = (g, uvw) => {
+  const [nx, ny, nz] = g.size, d = g.data;
+  const fx = uvw[0] * nx - 0.5, fy = uvw[1] * ny - 0.5, fz = uvw[2] * nz - 0.5;
+  const x0 = Math.floor(fx), y0 = Math.floor(fy), z0 = Math.floor(fz);
+  const tx = fx - x0, ty = fy - y0, tz = fz - z0;
+  const cx = (i) => Math.min(Math.max(i, 0), nx - 1), cy = (i) => Math.min(Math.max(i, 0), ny - 1), cz = (i) => Math.min(Math.max(i, 0), nz - 1);
+  const xa = cx(x0), xb = cx(x0 + 1), ya = cy(y0) * nx, yb = cy(y0 + 1) * nx, za = cz(z0) * nx * ny, zb = cz(z0 + 1) * nx * ny;
+  const l = (a, b, t) => a + (b - a) * t;
+  const v = l(l(l(d[xa + ya + za], d[xb + ya + za], tx), l(d[xa + yb + za], d[xb + yb + za], tx), ty),
+    l(l(d[xa + ya + zb], d[xb + ya + zb], tx), l(d[xa + yb + zb], d[xb + yb + zb], tx), ty), tz);
+  return $F(v / 255);
+};
 `;
 
 /**
@@ -131,6 +143,8 @@ class JsPrinter {
   private readonly structs = new Map<string, readonly { name: string; type: Type }[]>();
   private readonly fns = new Map<string, Type | null>();
   private readonly globals: Scope = { vars: new Map(), parent: null };
+  /** Exported grid holders (`<name>Grid`) the host fills before calling (gridTexture declarations). */
+  private readonly grids: string[] = [];
 
   constructor(private readonly m: Module) {
     for (const d of m.decls) {
@@ -138,6 +152,7 @@ class JsPrinter {
       else if (d.kind === 'fn') this.fns.set(d.name, d.returnType);
       else if (d.kind === 'const' || d.kind === 'private') this.globals.vars.set(d.name, d.type);
       else if (d.kind === 'binding') throw new Error('JavaScript output needs the values inlined (compile with values: "inline")');
+      else if (d.kind === 'gridTexture') { this.fns.set(d.name, f32); this.grids.push(`${d.name}Grid`); }
     }
   }
 
@@ -390,6 +405,14 @@ class JsPrinter {
         return;
       case 'binding':
         throw new Error('JavaScript output needs the values inlined (compile with values: "inline")');
+      case 'gridTexture': {
+        const n = checkName(d.name);
+        out.push(`// An imported mesh's distance grid: set ${n}Grid.size ([x, y, z] texels) and ${n}Grid.data (a Uint8Array, x fastest)`);
+        out.push(`// before calling; ${n}(uvw) filters it as a GPU does (trilinear between texel centres, clamped to the edge).`);
+        out.push(`const ${n}Grid = { size: [1, 1, 1], data: new Uint8Array([255]) };`);
+        out.push(`function ${n}(uvw) {`, `  return $sampleGrid(${n}Grid, uvw);`, '}');
+        return;
+      }
       default:
         assertNever(d);
     }
@@ -401,7 +424,7 @@ class JsPrinter {
       this.decl(d, out);
       out.push('');
     }
-    const present = exports.filter((x) => this.fns.has(x));
+    const present = [...exports.filter((x) => this.fns.has(x)), ...this.grids];
     if (present.length) out.push(`export { ${present.join(', ')} };`);
     return `${out.join('\n')}\n`;
   }

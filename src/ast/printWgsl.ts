@@ -206,6 +206,14 @@ function printDecl(d: Decl, out: string[]): void {
     case 'private':
       out.push(`var<private> ${checkName(d.name)}: ${printWgslType(d.type)};`);
       return;
+    case 'gridTexture': {
+      const n = checkName(d.name);
+      out.push(`@group(${d.group}) @binding(${d.binding}) var ${n}Texture: texture_3d<f32>;`);
+      out.push(`@group(${d.group}) @binding(${d.samplerBinding}) var ${n}Sampler: sampler;`);
+      out.push('', `// Trilinear, clamped to the edge: a grid sample between texel centres.`);
+      out.push(`fn ${n}(uvw: vec3f) -> f32 {`, `${indentUnit}return textureSampleLevel(${n}Texture, ${n}Sampler, uvw, 0.0).x;`, '}');
+      return;
+    }
     default:
       assertNever(d);
   }

@@ -5,6 +5,7 @@
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
  *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
  *   isoform render / snapshot: pictures of scenes, headless (renderCommand.ts)
+ *   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>]
  *   isoform ops [--json]
  *   isoform --help
  * Exit codes (`exitCodes`, printed by --help): 0 done, 1 the input is invalid
@@ -13,7 +14,9 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { printGlsl, printHlsl } from '../ast/index.ts';
-import { compileJs, compileScene, exportShader, exportTargets, lowerScene, type ExportTarget } from '../codegen/index.ts';
+import { compileJs, compileScene, exportShader, ExportRefused, exportTargets, lowerScene, type ExportedShader, type ExportTarget } from '../codegen/index.ts';
+import { dirname, join } from 'node:path';
+import { runImport } from './importCommand.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parametersOf, parseDocument, sceneDiagnostics, setParameterValue, type SceneDocument } from '../scene/index.ts';
 import { defaultMeshBounds, formatOf, meshFormats, meshScene, partsOf, writeGlb, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
@@ -35,6 +38,7 @@ const usage = `usage:
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
 ${renderUsage}
+  isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>]
   isoform ops [--json]
   isoform --help
 
@@ -131,6 +135,7 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
       return 0;
     }
     if (args[0] === 'mesh') return runMesh(args.slice(1), io).catch(internal);
+    if (args[0] === 'import') return runImport(args.slice(1), io, (path) => load(path, io), usage).catch(internal);
     if (args[0] === 'render' || args[0] === 'snapshot') return runRenderCommand(args[0], args.slice(1), io, (path) => loadScene(path, args.slice(1), io)).catch(internal);
     return runCommand(args, io);
   } catch (e) {
@@ -301,17 +306,30 @@ function runCommand(args: readonly string[], io: Io): number {
       const loaded = loadScene(positional[0], rest, io);
       if (!('doc' in loaded)) return loaded.status;
       const doc = loaded.doc;
-      const e = exportShader(doc, to as ExportTarget);
+      let e: ExportedShader;
+      try {
+        e = exportShader(doc, to as ExportTarget);
+      } catch (err) {
+        if (!(err instanceof ExportRefused)) throw err;
+        io.err(`${positional[0]}: ${err.message}`);
+        return 1;
+      }
       const out = option('--out');
       if (out) {
+        // Imported meshes: the grid atlas goes beside the shader, named after it.
+        const atlasPath = e.atlas ? join(dirname(out), e.atlas.fileName) : null;
         try {
           writeFileSync(out, e.text);
+          if (atlasPath) writeFileSync(atlasPath, e.atlas!.bytes);
         } catch (err) {
           io.err(`${out}: cannot write the file: ${(err as Error).message}`);
           return 1;
         }
-        io.out(`${out}: ${to} export of ${positional[0]}`);
-      } else io.out(e.text.trimEnd());
+        io.out(`${out}: ${to} export of ${positional[0]}${atlasPath ? `; grid atlas ${atlasPath} (${e.atlas!.size.join(' x ')} texels)` : ''}`);
+      } else {
+        if (e.atlas) io.err(`${positional[0]}: the scene holds imported meshes; give --out to write their grid atlas (${e.atlas.fileName}) beside the shader`);
+        io.out(e.text.trimEnd());
+      }
       return 0;
     }
     case 'ops': {

@@ -10,7 +10,8 @@
  *   wgsl       the standalone WGSL module
  */
 import { printComment, printGlsl, printHlsl, printWgsl } from '../ast/index.ts';
-import type { SceneDocument } from '../scene/index.ts';
+import { visibleScene, type SceneDocument } from '../scene/index.ts';
+import { atlasLayout, atlasTexels } from './atlas.ts';
 import { lowerScene } from './compile.ts';
 import { nameHint } from './names.ts';
 
@@ -22,6 +23,18 @@ export interface ExportedShader {
   /** A file name that says what it is. */
   readonly fileName: string;
   readonly text: string;
+  /**
+   * A scene with imported meshes: the grid atlas the module samples as a 3D
+   * texture (`meshAtlasTexture`, one byte a texel, x fastest, then y, then z;
+   * R8 unorm, linear filtering, clamp to edge), to ship beside it
+   * (docs/import.md).
+   */
+  readonly atlas?: { readonly fileName: string; readonly size: readonly [number, number, number]; readonly bytes: Uint8Array };
+}
+
+/** A scene that holds imported meshes cannot go to Shadertoy, which takes no 3D texture of one's own. */
+export class ExportRefused extends Error {
+  override readonly name = 'ExportRefused';
 }
 
 const fmt = (x: number): string => (Number.isInteger(x) ? `${x}.0` : String(Number(x.toFixed(6))));
@@ -129,8 +142,19 @@ function guarded(doc: SceneDocument, body: string, suffix: string): string {
   return `#ifndef ${guard}\n#define ${guard}\n\n${body.trimEnd()}\n\n#endif // ${guard}\n`;
 }
 
-/** Exports a validated document for a target. */
+/** Exports a validated document for a target. Throws ExportRefused where the target cannot take the scene. */
 export function exportShader(doc: SceneDocument, target: ExportTarget): ExportedShader {
+  const atlas = atlasLayout(visibleScene(doc));
+  if (atlas.entries.length === 0) return exportText(doc, target);
+  if (target === 'shadertoy') {
+    throw new ExportRefused('this scene holds imported meshes, whose grids are 3D textures, and Shadertoy takes none of one\'s own: export GLSL, WGSL, HLSL or Unity (with the atlas file), or a mesh');
+  }
+  const e = exportText(doc, target);
+  const note = printComment(`Imported meshes: bind the grid atlas ${baseName(doc)}.atlas.bin (${atlas.size.join(' x ')} texels, one byte each, x fastest) as a 3D texture, R8 unorm, linear filtering, clamp to edge, to meshAtlasTexture (docs/import.md of Isoform shows a loader).`, '', target !== 'wgsl').join('\n');
+  return { ...e, text: `${note}\n${e.text}`, atlas: { fileName: `${baseName(doc)}.atlas.bin`, size: atlas.size as [number, number, number], bytes: atlasTexels(atlas) } };
+}
+
+function exportText(doc: SceneDocument, target: ExportTarget): ExportedShader {
   const name = baseName(doc);
   switch (target) {
     case 'shadertoy':

@@ -3,7 +3,9 @@
  * and the values packed for a program.
  */
 import { printJs } from '../ast/index.ts';
-import type { SceneDocument } from '../scene/index.ts';
+import { visibleScene, type SceneDocument } from '../scene/index.ts';
+import { MESH_ATLAS } from '../ops/index.ts';
+import { atlasLayout, atlasTexels } from './atlas.ts';
 import { lowerScene, type CompileOptions } from './compile.ts';
 import { printScene, type CompiledScene } from './live.ts';
 
@@ -19,7 +21,7 @@ export function compileScene(doc: SceneDocument, options: CompileOptions = {}): 
   return printScene(lowerScene(doc, options));
 }
 
-export { exportShader, exportTargets, type ExportedShader, type ExportTarget } from './export.ts';
+export { exportShader, exportTargets, ExportRefused, type ExportedShader, type ExportTarget } from './export.ts';
 
 export { restModule, REST_MAX_LINES } from './rest.ts';
 
@@ -29,5 +31,19 @@ export { restModule, REST_MAX_LINES } from './rest.ts';
  * field on the CPU, in f32 as the GPU computes it (src/ast/printJs.ts).
  */
 export function compileJs(doc: SceneDocument): string {
-  return printJs(lowerScene(doc, { values: 'inline' }).ast);
+  const source = printJs(lowerScene(doc, { values: 'inline' }).ast);
+  const atlas = atlasLayout(visibleScene(doc));
+  if (atlas.entries.length === 0) return source;
+  // Imported meshes: the atlas goes in the module (base64, one byte a texel), so it stands alone.
+  const texels = atlasTexels(atlas);
+  let binary = '';
+  for (let i = 0; i < texels.length; i += 0x8000) binary += String.fromCharCode(...texels.subarray(i, i + 0x8000));
+  return `${source}
+// The grid atlas of the imported meshes: ${atlas.size.join(' x ')} texels.
+${MESH_ATLAS}Grid.size = [${atlas.size.join(', ')}];
+${MESH_ATLAS}Grid.data = Uint8Array.from(atob('${btoa(binary)}'), (c) => c.charCodeAt(0));
+`;
 }
+
+export { MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING } from '../ops/index.ts';
+export { atlasLayout, atlasTexels, hasMeshes, meshAtlasData, meshValues, sameAtlas, AtlasError, type AtlasLayout, type MeshAtlasData } from './atlas.ts';

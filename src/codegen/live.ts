@@ -5,6 +5,7 @@
  */
 import { printWgsl, shortHash, type Module } from '../ast/index.ts';
 import { shownScene, walk, type Diagnostic, type SceneDocument, type SceneTyping } from '../scene/index.ts';
+import { meshAtlasData, type MeshAtlasData } from './atlas.ts';
 import { lowerLive } from './lowerLive.ts';
 import { LayoutMismatchError, packDocument, packValues, pickIdsOf, type NodePlace, type ValueLayout } from './pack.ts';
 import { MIN_CAPACITY, planProgram, Shapes, type ProgramPlan } from './plan.ts';
@@ -111,18 +112,19 @@ export function marchStepOf(doc: SceneDocument): number {
  * previous`) that no pipeline needs building. `typing` is the shown
  * document's type check, done once here for every use of this edit.
  */
-export function prepareScene(doc: SceneDocument, previous: CompiledScene | null, options: CompileOptions = {}): { compiled: CompiledScene; values: Float32Array; typing: SceneTyping } {
+export function prepareScene(doc: SceneDocument, previous: CompiledScene | null, options: CompileOptions = {}): { compiled: CompiledScene; values: Float32Array; typing: SceneTyping; atlas: MeshAtlasData } {
   const shapes = new Shapes(shownScene(doc));
+  const atlas = meshAtlasData(shapes.doc);
   if (previous && previous.shape === shapes.shape()) {
     try {
-      return { compiled: previous, values: packValues(doc, previous.layout, shapes), typing: shapes.typing };
+      return { compiled: previous, values: packValues(doc, previous.layout, shapes), typing: shapes.typing, atlas };
     } catch (e) {
       if (!(e instanceof LayoutMismatchError)) throw e;
       // Outgrew the program's values array: build one with more room.
     }
   }
   const compiled = printScene(lowerLiveScene(doc, options, shapes));
-  return { compiled, values: packValues(doc, compiled.layout, shapes), typing: shapes.typing };
+  return { compiled, values: packValues(doc, compiled.layout, shapes), typing: shapes.typing, atlas };
 }
 
 /**

@@ -25,6 +25,7 @@ import {
   componentsOf, DEFAULT_METALNESS, DEFAULT_ROUGHNESS, dependencyOrder, finishOf, nodeParamDecls, parametersIn, parametersOf, walk,
   type Component, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
+import { atlasLayout, meshValues } from './atlas.ts';
 import { distanceForm, INNER, renameCalls } from './distanceForm.ts';
 import { expressionTextAst, tidy } from './expressions.ts';
 import { NodeValues, type ValueScope } from './inlineValues.ts';
@@ -150,6 +151,13 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
       require: (r) => reqs.add(r),
     };
     const lets = op.category === 'instance' ? [] : paramLets(nodeParamDecls(n), n.params, n.exprs, '', true);
+    if (n.grid) {
+      // An imported mesh: its grid's box and place in the atlas, as constants (codegen/atlas.ts).
+      const derived = meshValues(n.grid, atlasLayout(doc));
+      for (const [key, v] of Object.entries(derived)) {
+        lets.push(let_(local(key), typeof v === 'number' ? t.f32 : t.vec3f, typeof v === 'number' ? tidy(v) : construct(t.vec3f, ...v.map(tidy))));
+      }
+    }
     const colorKeys = [0, 1, 2].map((i) => `material.color[${i}]`);
     const color = values.named('color', t.vec3f, construct(t.vec3f, ...values.vector(n.exprs, 'material.color', n.material.color)), values.hasExpr(n.exprs, ...colorKeys));
     // The finish (roughness, metalness): a named value only where it is not the default, to keep exports short.

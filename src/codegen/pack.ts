@@ -10,6 +10,7 @@ import {
   applyFrame2, applyFrame3, boxToAnchor, compose2, compose3, frame2Of, frame3Of, identity2, identity3, quatConjugate, unapplyFrame3,
   type Frame2, type Frame3,
 } from './frames.ts';
+import { atlasLayout, meshValues } from './atlas.ts';
 import { buildGrid, type GridCache, type GridMember, type GridOptions } from './grid.ts';
 import { FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
 
@@ -76,7 +77,7 @@ export class Bounds {
     const op = getOp(n.kind);
     if (op.category === 'instance') throw new Error('instances are expanded before bounds are taken (shownScene)');
     const ty = this.shapes.typeOf(n);
-    let b = op.category === 'combiner' ? op.bounds(n.params, ty.children.map((c) => this.inParent(c))) : op.bounds(n.params);
+    let b = op.category === 'combiner' ? op.bounds(n.params, ty.children.map((c) => this.inParent(c))) : op.nodeBounds ? op.nodeBounds(n) : op.bounds(n.params);
     for (const m of ty.modifiers.slice(0, j + 1)) {
       const entry = n.modifiers[m.index]!;
       b = getModifier(entry.kind).bounds(entry.params, finite(b));
@@ -238,7 +239,8 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
           if (!e) { e = extentOf(bounds.afterModifier(n, j)); extents.set(key, e); }
           v = name === 'extentMin' ? e.min : e.max;
         } else v = entry.params[name] as number | readonly number[];
-      } else v = n.params[f.key] as number | readonly number[];
+      } else if (n.grid && !(f.key in n.params)) v = meshValues(n.grid, atlasLayout(doc))[f.key]!;
+      else v = n.params[f.key] as number | readonly number[];
       const k = f.scaled ? s : 1;
       if (typeof v === 'number') f32[at] = v * k;
       else for (let i = 0; i < f.size; i++) f32[at + i] = (v[i] ?? 0) * k;

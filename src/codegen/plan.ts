@@ -337,7 +337,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     const coreDim = dimOf(ty.core);
     const combiner = op.category === 'combiner';
     const framed = !combiner || modifiers.length > 0;
-    const foldScale = framed && !combiner && modifiers.length === 0 && !(op as PrimitiveOp).documentParams;
+    const foldScale = framed && !combiner && modifiers.length === 0 && !(op as PrimitiveOp).documentParams && !(op as PrimitiveOp).derivedParams;
     const rotates = framed && !(modifiers.length === 0 && !combiner && op.isotropic === true);
 
     // Groups: the same for every instance (they share a signature), members pooled.
@@ -374,7 +374,7 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     }
     const scaleParams = foldScale || !framed;
     const decls = nodeParamDecls(n0);
-    for (const p of decls) {
+    for (const p of [...decls, ...(combiner ? [] : (op as PrimitiveOp).derivedParams ?? [])]) {
       if (p.structural) continue;
       items.push({ key: p.name, size: p.type === 'vec3' ? 3 : 1, scaled: scaleParams && p.unit === 'length' });
     }

@@ -9,3 +9,4 @@ export {
   code, codeInputsOf, codeOutput, codeParamDecls, compileCode, DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, MAX_CODE_INPUTS, MAX_SOURCE_LENGTH,
   type CodeInput, type CodeProgram, type CodeResult,
 } from './code.ts';
+export { MESH_ATLAS, MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING, MESH_DERIVED, meshAtlasRequirement } from './primitives/mesh.ts';

@@ -42,6 +42,7 @@ import { dodecahedron } from './primitives/dodecahedron.ts';
 import { icosahedron } from './primitives/icosahedron.ts';
 import { gyroid } from './primitives/gyroid.ts';
 import { code } from './code.ts';
+import { mesh } from './primitives/mesh.ts';
 import { instance } from './instance.ts';
 import { circle } from './shapes2d/circle.ts';
 import { rectangle } from './shapes2d/rectangle.ts';
@@ -91,7 +92,7 @@ const declarations = {
   hexPrism, triPrism, capsule, verticalCapsule, cylinder, cappedCylinder, roundedCylinder, cappedCone,
   cappedConeSegment, solidAngle, cutSphere, cutHollowSphere, deathStar, roundCone, roundConeSegment,
   ellipsoid, vesicaSegment, rhombus, octahedron, pyramid, triangle, quad, tetrahedron, dodecahedron,
-  icosahedron, gyroid, code,
+  icosahedron, gyroid, code, mesh,
   circle, rectangle, roundedRectangle, equilateralTriangle, isoscelesTriangle, hexagon, regularPolygon, star,
   pie, arc, ring, vesica, roundedX, trapezoid, parallelogram, heart, cross,
   union, intersection, subtraction, xor, smoothUnion, smoothIntersection, smoothSubtraction, chamferUnion,

@@ -98,10 +98,24 @@ export interface PrimitiveEmitContext extends EmitContext {
   readonly code?: CodeProgram;
 }
 
-/** What a node carries for an op whose field comes from the document (a code node). */
+/**
+ * What an imported mesh node's grid declares about itself (scene/meshGrid.ts
+ * holds the samples): `size` samples per axis spanning the box `min`..`max`
+ * (sample i at min + i (max - min) / (size - 1)), each value clamped to
+ * ±`band`.
+ */
+export interface GridInfo {
+  readonly size: readonly [number, number, number];
+  readonly min: readonly [number, number, number];
+  readonly max: readonly [number, number, number];
+  readonly band: number;
+}
+
+/** What a node carries for an op whose field comes from the document (a code node, an imported mesh). */
 export interface NodeCode {
   readonly source?: string;
   readonly params: ParamValues;
+  readonly grid?: GridInfo;
 }
 
 /**
@@ -184,6 +198,16 @@ export interface PrimitiveOp extends OpBase {
    * scales the point instead).
    */
   readonly documentParams?: true;
+  /** Bounds that come from the node rather than its parameters (an imported mesh's grid box). */
+  readonly nodeBounds?: (node: NodeCode) => Aabb | null;
+  /**
+   * Values its field reads that codegen computes from the node and the
+   * document (an imported mesh's place in the grid atlas, codegen/atlas.ts),
+   * never set by a person: packed like parameters, inlined in exports.
+   */
+  readonly derivedParams?: readonly ParamDecl[];
+  /** Nodes of this kind come from a file (Import mesh…), not from the Add menu. */
+  readonly fromFile?: true;
 }
 
 /**

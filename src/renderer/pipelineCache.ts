@@ -5,6 +5,7 @@
  * pipeline; with `shared`, one pipeline per distinct scene source.
  */
 import { meshWgsl, raymarchWgsl } from './raymarchShader.ts';
+import { MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING } from '../codegen/index.ts';
 
 /** The depth buffer the raymarch writes and reference meshes test against. */
 export const DEPTH_FORMAT: GPUTextureFormat = 'depth24plus';
@@ -71,6 +72,9 @@ export class PipelineCache {
         { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
         { binding: 3, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'float' } },
         { binding: 4, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
+        // The imported meshes' grid atlas and its sampler (renderer/meshAtlas.ts).
+        { binding: MESH_ATLAS_BINDING, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'float', viewDimension: '3d' } },
+        { binding: MESH_ATLAS_SAMPLER_BINDING, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
       ],
     });
     this.pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.bindGroupLayout] });
@@ -79,6 +83,8 @@ export class PipelineCache {
         { binding: 0, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
         { binding: 1, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'read-only-storage' } },
         { binding: 2, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'storage' } },
+        { binding: MESH_ATLAS_BINDING, visibility: GPUShaderStage.COMPUTE, texture: { sampleType: 'float', viewDimension: '3d' } },
+        { binding: MESH_ATLAS_SAMPLER_BINDING, visibility: GPUShaderStage.COMPUTE, sampler: { type: 'filtering' } },
       ],
     });
     this.pickPipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [this.pickLayout] });

@@ -6,7 +6,8 @@
  * while the current one keeps drawing; it is swapped in when ready. A build
  * that fails leaves the current program in place and reports the error.
  */
-import type { CompiledScene } from '../codegen/index.ts';
+import { MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING, type CompiledScene, type MeshAtlasData } from '../codegen/index.ts';
+import { atlasSampler, uploadAtlas, type AtlasTexture } from './meshAtlas.ts';
 import {
   FRAME_ENVIRONMENT_OFFSET, FRAME_FOOTPRINT_OFFSET, FRAME_HIGHLIGHT_OFFSET, FRAME_IRRADIANCE_OFFSET, FRAME_OVERLAY_OFFSET,
   FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES,
@@ -72,6 +73,8 @@ export interface RendererStats {
   failedBuilds: number;
   frames: number;
   valueWrites: number;
+  /** Grid atlases uploaded (imported meshes added, removed or hidden). */
+  atlasUploads: number;
   /** Milliseconds from the last structural `setScene` to its first frame. */
   lastSwapMs: number;
 }
@@ -84,7 +87,9 @@ interface Program {
   /** Remade when the environment texture changes. */
   bindGroup: GPUBindGroup;
   /** The picking pipeline, built on the first pick. */
-  pick?: Promise<{ pipeline: GPUComputePipeline; bindGroup: GPUBindGroup }>;
+  pick?: Promise<GPUComputePipeline>;
+  /** The pick pass's bindings (made again when the atlas changes). */
+  pickBindGroup?: GPUBindGroup;
 }
 
 /** What a pick found: the pick id (0: nothing) and the ray distance, for the program with `key`. */
@@ -95,7 +100,7 @@ export interface PickResult {
 }
 
 export class Renderer {
-  readonly stats: RendererStats = { pipelineBuilds: 0, restBuilds: 0, restFrames: 0, failedBuilds: 0, frames: 0, valueWrites: 0, lastSwapMs: 0 };
+  readonly stats: RendererStats = { pipelineBuilds: 0, restBuilds: 0, restFrames: 0, failedBuilds: 0, frames: 0, valueWrites: 0, atlasUploads: 0, lastSwapMs: 0 };
   /** Called after each frame is submitted. */
   onFrame: (() => void) | null = null;
   /** Test hook: rewrites generated source before compiling (to simulate a broken shader). */
@@ -118,6 +123,8 @@ export class Renderer {
   private readonly environmentSampler: GPUSampler;
   private picking: Promise<unknown> = Promise.resolve();
   private readonly rest: RestPipelines;
+  private atlas: AtlasTexture;
+  private readonly atlasSampler: GPUSampler;
 
   /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
   constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat, cache?: PipelineCache) {
@@ -138,6 +145,8 @@ export class Renderer {
     this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });
     this.pickRead = device.createBuffer({ size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST, label: 'pick readback' });
     this.environment = uploadEnvironment(device, null);
+    this.atlas = uploadAtlas(device, null);
+    this.atlasSampler = atlasSampler(device);
     // Round the world in u; clamped at the poles in v.
     this.environmentSampler = device.createSampler({
       addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear',
@@ -237,8 +246,29 @@ export class Renderer {
         { binding: 1, resource: { buffer: values } },
         { binding: 3, resource: this.environment.texture.createView() },
         { binding: 4, resource: this.environmentSampler },
+        { binding: MESH_ATLAS_BINDING, resource: this.atlas.view },
+        { binding: MESH_ATLAS_SAMPLER_BINDING, resource: this.atlasSampler },
       ],
     });
+  }
+
+  /**
+   * The imported meshes' grids (codegen's meshAtlasData for the document
+   * drawn). Equal keys keep the texture; a new atlas is a texture and a bind
+   * group, never a pipeline.
+   */
+  setMeshAtlas(data: MeshAtlasData): void {
+    if (data.key === this.atlas.key) return;
+    const old = this.atlas;
+    this.atlas = uploadAtlas(this.device, data);
+    this.stats.atlasUploads++;
+    if (this.current) {
+      this.current.bindGroup = this.drawBindGroup(this.current.values);
+      this.current.pickBindGroup = undefined;
+    }
+    this.rest.changed();
+    old.texture.destroy();
+    this.requestRender();
   }
 
   /**
@@ -335,19 +365,19 @@ export class Renderer {
       program.pick ??= this.device.createComputePipelineAsync({
         layout: this.cache.pickPipelineLayout,
         compute: { module: program.module, entryPoint: 'cs_pick' },
-      }).then((pipeline) => ({
-        pipeline,
-        bindGroup: this.device.createBindGroup({
-          layout: this.cache.pickLayout,
-          entries: [
-            { binding: 0, resource: { buffer: this.frameBuffer } },
-            { binding: 1, resource: { buffer: program.values } },
-            { binding: 2, resource: { buffer: this.pickIo } },
-          ],
-        }),
-      }));
-      const { pipeline, bindGroup } = await program.pick;
+      });
+      const pipeline = await program.pick;
       if (program !== this.current) return null; // swapped while the pipeline was built
+      const bindGroup = program.pickBindGroup ??= this.device.createBindGroup({
+        layout: this.cache.pickLayout,
+        entries: [
+          { binding: 0, resource: { buffer: this.frameBuffer } },
+          { binding: 1, resource: { buffer: program.values } },
+          { binding: 2, resource: { buffer: this.pickIo } },
+          { binding: MESH_ATLAS_BINDING, resource: this.atlas.view },
+          { binding: MESH_ATLAS_SAMPLER_BINDING, resource: this.atlasSampler },
+        ],
+      });
       this.writeFrame();
       this.device.queue.writeBuffer(this.pickIo, 0, new Float32Array([ndcX, ndcY, 0, -1]));
       const encoder = this.device.createCommandEncoder();

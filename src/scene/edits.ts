@@ -6,7 +6,8 @@
 import { DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, defaultParams, getOp, isOpKind, type OpKind, type ParamValue } from '../ops/index.ts';
 import { checkParamValue, rangeProblem } from './paramCheck.ts';
 import { nodeParamDecls, reconcileExprs } from './parameters/numberFields.ts';
-import { nameProblem } from './limits.ts';
+import { nameProblem, repairName } from './limits.ts';
+import type { MeshGrid } from './meshGrid.ts';
 import { findNode, findParent, mapNode, nextNodeId } from './tree.ts';
 import { identityTransform, type RenderSettings, type SceneDocument, type SceneNode, type Transform, type Vec3 } from './types.ts';
 import { validateRender } from './file/validate.ts';
@@ -128,6 +129,7 @@ export function changeKind(doc: SceneDocument, id: string, kind: string): EditRe
     if (op.category !== getOp(n.kind).category) return `a ${n.kind} cannot become a ${kind}: they are of different categories`;
     // A code node's field is its source, an instance's its component: neither is a kind among others.
     if (kind === 'code' || n.kind === 'code') return 'a code node and a catalogue primitive do not turn into each other: add a code node, or replace it';
+    if (kind === 'mesh' || n.kind === 'mesh') return 'an imported mesh comes from its file: import one (Import mesh…), or replace it';
     const params = defaultParams(op);
     for (const decl of op.params) {
       const old = n.params[decl.name];
@@ -154,6 +156,12 @@ export function makeNode(doc: SceneDocument, kind: OpKind, name?: string, transf
     children: [],
     ...(kind === 'code' ? { source: DEFAULT_CODE_SOURCE } : {}),
   };
+}
+
+/** A new imported-mesh node holding `grid` (not yet in any document), named after its file. */
+export function makeMeshNode(doc: SceneDocument, grid: MeshGrid, name?: string): SceneNode {
+  const base = name ?? grid.file?.replace(/\.[^.]*$/, '') ?? 'Imported mesh';
+  return { ...makeNode(doc, 'mesh', repairName(base)), grid };
 }
 
 /** Inserts a node as a child of a combiner, at `index` (default: last). */

@@ -23,3 +23,4 @@ export * from './parameters/parameterEdits.ts';
 export * from './components/componentEdits.ts';
 export * from './codeEdits.ts';
 export * from './components/componentFile.ts';
+export * from './meshGrid.ts';

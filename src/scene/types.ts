@@ -11,11 +11,12 @@
  * expressions back in place.
  */
 import type { Exactness, ModifierKind, OpKind, ParamValues } from '../ops/index.ts';
+import type { MeshGrid } from './meshGrid.ts';
 
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 6;
+export const CURRENT_VERSION = 7;
 
 /** Expression texts by the path of the number they give, relative to their owner (version 6). */
 export type Exprs = Readonly<Record<string, string>>;
@@ -78,6 +79,8 @@ export interface SceneNode {
   readonly source?: string;
   /** A `code` node: how far its field is from a distance, as its author declares; absent means approximate. */
   readonly exactness?: Exactness;
+  /** A `mesh` node: its distance grid (version 7, scene/meshGrid.ts). */
+  readonly grid?: MeshGrid;
 }
 
 /**

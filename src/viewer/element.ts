@@ -317,7 +317,7 @@ export class IsoformViewer extends HTMLElement {
       });
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;
-      const { compiled, values } = prepareScene(doc, this.compiled);
+      const { compiled, values, atlas } = prepareScene(doc, this.compiled);
       if (!this.renderer) {
         this.renderer = new Renderer(gpu.device, this.canvas, gpu.format, cache);
         // At rest (nothing set for a moment) the frames draw with the values inlined; setValue goes back to the buffer.
@@ -331,6 +331,7 @@ export class IsoformViewer extends HTMLElement {
       this.resize();
       this.pushSettings();
       this.renderer.setMarchStep(marchStepOf(doc));
+      this.renderer.setMeshAtlas(atlas);
       await this.renderer.setScene(compiled, values).catch((e: unknown) => {
         throw new ViewerError('compile', e instanceof ShaderCompileError ? e.message : `the pipeline could not be built: ${(e as Error).message}`);
       });

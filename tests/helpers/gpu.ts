@@ -92,6 +92,13 @@ interface ComputeRequest {
   workgroups: number;
   resultBinding: number;
   resultBytes: number;
+  /** Imported meshes' grid atlas (codegen's meshAtlasData), bound at 7 (texture) and 8 (sampler). */
+  atlas?: { size: readonly [number, number, number]; data: string };
+}
+
+/** An atlas for a compute request (base64 of its texels). */
+export function atlasRequest(atlas: { size: readonly [number, number, number]; texels: Uint8Array | null } | undefined): ComputeRequest['atlas'] {
+  return atlas?.texels ? { size: atlas.size, data: Buffer.from(atlas.texels).toString('base64') } : undefined;
 }
 
 /** Runs a compute shader (entry point `main`) and reads back the result buffer as floats. */
@@ -114,6 +121,16 @@ async function compute(req: ComputeRequest): Promise<number[]> {
     const results = d.createBuffer({ size: req.resultBytes, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
     const readback = d.createBuffer({ size: req.resultBytes, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
     entries.push({ binding: req.resultBinding, resource: { buffer: results } });
+    if (req.atlas) {
+      const raw = atob(req.atlas.data);
+      const u8 = new Uint8Array(raw.length);
+      for (let i = 0; i < raw.length; i++) u8[i] = raw.charCodeAt(i);
+      const [w, h, z] = req.atlas.size;
+      const texture = d.createTexture({ size: { width: w, height: h, depthOrArrayLayers: z }, dimension: '3d', format: 'r8unorm', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+      d.queue.writeTexture({ texture }, u8, { bytesPerRow: w, rowsPerImage: h }, { width: w, height: h, depthOrArrayLayers: z });
+      entries.push({ binding: 7, resource: texture.createView({ dimension: '3d' }) });
+      entries.push({ binding: 8, resource: d.createSampler({ magFilter: 'linear', minFilter: 'linear' }) });
+    }
     const enc = d.createCommandEncoder();
     const pass = enc.beginComputePass();
     pass.setPipeline(pipeline);
@@ -154,6 +171,7 @@ export interface NodeCall {
  */
 export async function evaluateNodes(
   sceneWgsl: string, values: Float32Array, calls: readonly NodeCall[], points: readonly (readonly (readonly number[])[])[],
+  atlas?: ComputeRequest['atlas'],
 ): Promise<EvaluatedSample[][]> {
   const perCase = points[0]!.length;
   if (points.some((p) => p.length !== perCase)) throw new Error('every call needs the same number of points');
@@ -184,7 +202,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
     const bytes = Number(capacity[1]) * 16;
     buffers.push({ binding: 1, data: base64(values.subarray(0, bytes / 4)), bytes });
   }
-  const out = await compute({ code, buffers, workgroups: Math.ceil(total / 64), resultBinding: 3, resultBytes: total * 32 });
+  const out = await compute({ code, buffers, workgroups: Math.ceil(total / 64), resultBinding: 3, resultBytes: total * 32, ...(atlas ? { atlas } : {}) });
   return calls.map((_, c) => points[c]!.map((_, i) => {
     const o = (c * perCase + i) * 8;
     return { d: out[o]!, color: [out[o + 1]!, out[o + 2]!, out[o + 3]!] as [number, number, number], id: out[o + 4]!, finish: [out[o + 5]!, out[o + 6]!] as [number, number] };
@@ -193,9 +211,9 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
 
 /** Runs `sceneSample` of a scene module at each point and returns distance, colour and picking id. */
 export async function evaluateScene(
-  sceneWgsl: string, values: Float32Array, points: readonly (readonly [number, number, number])[],
+  sceneWgsl: string, values: Float32Array, points: readonly (readonly [number, number, number])[], atlas?: ComputeRequest['atlas'],
 ): Promise<EvaluatedSample[]> {
-  const [out] = await evaluateNodes(sceneWgsl, values, [{ fn: 'sceneSample', dim: 3 }], [points]);
+  const [out] = await evaluateNodes(sceneWgsl, values, [{ fn: 'sceneSample', dim: 3 }], [points], atlas);
   return out!;
 }
 

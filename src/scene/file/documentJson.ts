@@ -44,6 +44,7 @@ export function nodeJson(n: SceneNode): Json {
   if (n.component !== undefined) out.component = n.component;
   if (n.source !== undefined) out.source = n.source;
   if (n.exactness !== undefined) out.exactness = n.exactness;
+  if (n.grid !== undefined) out.grid = n.grid;
   return out;
 }
 

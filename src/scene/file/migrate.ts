@@ -30,6 +30,8 @@ const steps: MigrationSteps = {
   // Version 6 added parameters, expressions in number fields, components and instances, and code
   // nodes; a version-5 file has none of them, so it reads as it is.
   5: (doc) => doc,
+  // Version 7 added imported meshes (a node of kind mesh holding its grid); a version-6 file has none.
+  6: (doc) => doc,
 };
 
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);

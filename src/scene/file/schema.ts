@@ -6,6 +6,7 @@
  * tree depth, non-zero directions) and names the JSON path of each problem.
  */
 import { allDeclarations, type AnyOpDecl, type ParamDecl } from '../../ops/index.ts';
+import { GRID_ENCODING, MAX_GRID_AXIS, MAX_GRID_DATA, MIN_GRID_AXIS } from '../meshGrid.ts';
 import { CURRENT_VERSION, ENVIRONMENTS, FORMAT } from '../types.ts';
 import {
   FORBIDDEN_NAME_CHARS, MAX_COMPONENTS, MAX_EXPRESSION_LENGTH, MAX_ID_LENGTH, MAX_NAME_LENGTH, MAX_PARAMETERS, MAX_SOURCE_LENGTH, numberRange,
@@ -125,6 +126,22 @@ export function sceneSchema(): Schema {
           modifiers: { type: 'array', items: { $ref: '#/$defs/modifier' } },
           children: { type: 'array', items: { $ref: '#/$defs/node' } },
           hidden: { type: 'boolean', description: 'Left out of the picture and of exports, with its subtree (absent: shown).' },
+          grid: {
+            type: 'object', additionalProperties: false, required: ['size', 'min', 'max', 'band', 'encoding', 'data', 'triangles', 'closed'],
+            description: 'An imported mesh: its signed distance samples (docs/import.md).',
+            properties: {
+              size: { type: 'array', items: { type: 'integer', minimum: MIN_GRID_AXIS, maximum: MAX_GRID_AXIS }, minItems: 3, maxItems: 3 },
+              min: { type: 'array', items: { type: 'number' }, minItems: 3, maxItems: 3 },
+              max: { type: 'array', items: { type: 'number' }, minItems: 3, maxItems: 3 },
+              band: { type: 'number', exclusiveMinimum: 0 },
+              encoding: { const: GRID_ENCODING },
+              data: { type: 'string', maxLength: MAX_GRID_DATA, contentEncoding: 'base64' },
+              triangles: { type: 'integer', minimum: 1 },
+              closed: { type: 'boolean' },
+              file: { type: 'string', maxLength: 200 },
+              shell: { type: 'number', exclusiveMinimum: 0 },
+            },
+          },
         },
         allOf: [
           ...declared.map((op) => ({ if: { properties: { kind: { const: op.kind } } }, then: { properties: { params: paramsOf(op) } } })),
@@ -136,6 +153,7 @@ export function sceneSchema(): Schema {
               properties: { params: { type: 'object', propertyNames: { pattern: parameterName }, additionalProperties: { anyOf: [numOrExpr(), vec3OrExpr()] } } },
             },
           },
+          { if: { properties: { kind: { const: 'mesh' } } }, then: { required: ['grid'] }, else: { not: { required: ['grid'] } } },
           {
             if: { properties: { kind: { const: 'instance' } } },
             then: { required: ['component'], properties: { params: { type: 'object', propertyNames: { pattern: parameterName }, additionalProperties: numOrExpr() } } },

@@ -11,6 +11,7 @@ import {
   type Exactness, type ParamDecl, type ParamValue,
 } from '../../ops/index.ts';
 import { declaredNameProblem } from '../../ast/index.ts';
+import { checkMeshGrid, type MeshGrid } from '../meshGrid.ts';
 import { keyPath, quote, type Checker } from './checker.ts';
 import { MAX_ID_LENGTH, MAX_SOURCE_LENGTH, nameProblem } from '../limits.ts';
 import { structuralRefusal } from '../parameters/numberFields.ts';
@@ -21,7 +22,7 @@ import type { Exprs, Material, ModifierEntry, SceneNode, Transform } from '../ty
 /** Longest node chain accepted; deeper trees would overflow the shader compiler anyway. */
 export const MAX_DEPTH = 64;
 
-const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children', 'hidden', 'component', 'source', 'exactness'];
+const nodeFields = ['id', 'kind', 'name', 'transform', 'material', 'params', 'modifiers', 'children', 'hidden', 'component', 'source', 'exactness', 'grid'];
 const EXACTNESS: readonly Exactness[] = ['exact', 'bound', 'approximate'];
 
 type Json = Record<string, unknown>;
@@ -171,7 +172,7 @@ export function checkNode(c: Checker, v: unknown, path: string, depth: number, c
   const material = checkMaterial(c, o.material, `${path}.material`);
 
   let params: Record<string, ParamValue> | null = null;
-  const special: { component?: string; source?: string; exactness?: Exactness } = {};
+  const special: { component?: string; source?: string; exactness?: Exactness; grid?: MeshGrid } = {};
   if (kind === 'instance') {
     params = checkFreeParams(c, o.params, `${path}.params`, false);
     const component = c.string(raw.component, `${path}.component`);
@@ -195,6 +196,13 @@ export function checkNode(c: Checker, v: unknown, path: string, depth: number, c
     if (raw.source !== undefined) c.fail(`${path}.source`, 'only a code node has a source');
     if (raw.exactness !== undefined) c.fail(`${path}.exactness`, 'only a code node declares its exactness (ops declare theirs)');
   }
+  if (kind === 'mesh') {
+    if (raw.grid === undefined) c.fail(`${path}.grid`, 'an imported mesh holds its grid (import the file again)');
+    else {
+      const grid = checkMeshGrid(c, raw.grid, `${path}.grid`);
+      if (grid) special.grid = grid;
+    }
+  } else if (raw.grid !== undefined) c.fail(`${path}.grid`, 'only an imported mesh holds a grid');
   if (decls) params = checkParams(c, o.params, decls, `${path}.params`, kind!);
 
   const modifiers: ModifierEntry[] = [];
@@ -234,6 +242,7 @@ export function checkNode(c: Checker, v: unknown, path: string, depth: number, c
   if (id === null || kind === null || !known || name === null || !transform || !material || !params) return null;
   if (kind === 'instance' && special.component === undefined) return null;
   if (kind === 'code' && special.source === undefined) return null;
+  if (kind === 'mesh' && special.grid === undefined) return null;
   const e = frozenExprs(exprs);
   return Object.freeze({
     id, kind, name, transform, material, params: Object.freeze(params),

@@ -7,7 +7,7 @@
  * render settings go to the renderer as values (the environment image loaded
  * once).
  */
-import { marchStepOf, packValues, pickIdsOf, prepareScene, restModule, type CompiledScene } from '../../codegen/index.ts';
+import { marchStepOf, meshAtlasData, packValues, pickIdsOf, prepareScene, restModule, type CompiledScene } from '../../codegen/index.ts';
 import { loadEnvironment, ShaderCompileError, type EnvironmentMap, type Renderer } from '../../renderer/index.ts';
 import { countNodes, findNode, shownScene, soloScene, valueDiagnostics, type Environment, type SceneDocument } from '../../scene/index.ts';
 import type { DiagnosticsPanel } from '../panels/diagnosticsPanel.ts';
@@ -38,7 +38,7 @@ export class ScenePipeline {
     const full = this.store.doc;
     const doc = this.store.solo.length > 0 ? soloScene(full, this.store.solo) : full;
     this.rendered = doc;
-    const { compiled, values, typing } = prepareScene(doc, this.compiled);
+    const { compiled, values, typing, atlas } = prepareScene(doc, this.compiled);
     const structural = compiled !== this.compiled;
     this.compiled = compiled;
     const pickIds = pickIdsOf(doc);
@@ -58,6 +58,7 @@ export class ScenePipeline {
     const fresh = this.freshDocument;
     this.freshDocument = false;
     renderer.setMarchStep(marchStepOf(doc));
+    renderer.setMeshAtlas(atlas);
     // At rest the frames draw with the values inlined (what a hand-written shader would be).
     renderer.setRestSource(() => (this.compiled === compiled && this.rendered === doc ? restModule(doc, compiled) : null));
     renderer.setScene(compiled, values, fresh).then(
@@ -99,6 +100,7 @@ export class ScenePipeline {
     const renderer = this.renderer();
     const compiled = this.compiled;
     this.pushHighlight();
+    if (compiled && renderer) renderer.setMeshAtlas(meshAtlasData(shownScene(this.rendered)));
     if (compiled && renderer) await renderer.setScene(compiled, packValues(this.rendered, compiled.layout)).catch(() => undefined);
   }
 
