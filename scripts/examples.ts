@@ -5,6 +5,8 @@
  * test keeps the committed files equal to what this module builds, and an e2e
  * test renders each against its reference image.
  */
+import { readFileSync } from 'node:fs';
+import { meshField, weld } from '../src/import/index.ts';
 import { defaultSceneJson } from '../src/scene/defaultScene.ts';
 import { galleryDocument } from '../src/cli/opsDoc.ts';
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
@@ -228,6 +230,46 @@ function mechanicalPart(): Json {
   }), { position: [1.7, 1.9, 2.3], target: [0, 0.2, 0] }, { environment: 'studio' });
 }
 
+/**
+ * An imported mesh: the gear of public/meshes/gear.stl (made with manifold-3d by scripts/makeMeshes.ts),
+ * imported as `isoform import` does at 96 samples, standing on a post it is smooth-blended into, with
+ * a capsule axle through its bore and a sphere cut from its face.
+ */
+function importedGear(): Json {
+  const grid = importedGrid('public/meshes/gear.stl', 96);
+  const brass = [0.8, 0.58, 0.28];
+  const steel = [0.6, 0.62, 0.66];
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.24, 0.26, 0.3]),
+      n('smoothSubtraction', {
+        name: 'Gear on its stand', params: { k: 0.04 }, children: [
+          n('smoothUnion', {
+            name: 'Stand', params: { k: 0.12 }, children: [
+              n('mesh', { name: 'Gear', at: [0, 1.15, 0], color: brass, finish: [0.3, 1], extra: { grid } }),
+              n('capsule', { name: 'Axle', at: [0, 1.15, 0], color: steel, finish: [0.25, 1], params: { a: [0, 0, -0.4], b: [0, 0, 0.4], radius: 0.14 } }),
+              n('cylinder', { name: 'Post', at: [0, 0.6, -0.32], color: steel, finish: [0.25, 1], params: { radius: 0.1, halfHeight: 0.55 } }),
+              n('roundBox', { name: 'Base', at: [0, 0.08, -0.2], color: [0.2, 0.22, 0.26], params: { halfExtents: [0.55, 0.08, 0.4], radius: 0.05 } }),
+            ],
+          }),
+          n('sphere', { name: 'Dimple', at: [0, 1.15, 0.42], color: brass, params: { radius: 0.2 } }),
+        ],
+      }),
+    ],
+  }), { position: [1.9, 1.8, 2.6], target: [0, 0.85, 0] }, { environment: 'studio' });
+}
+
+/** A binary STL of the repository imported as a grid (the CLI's path: weld, then the field). */
+function importedGrid(path: string, resolution: number): Json {
+  const bytes = readFileSync(path);
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const count = view.getUint32(80, true);
+  const soup = new Float32Array(count * 9);
+  for (let t = 0; t < count; t++) for (let k = 0; k < 9; k++) soup[t * 9 + k] = view.getFloat32(84 + t * 50 + 12 + k * 4, true);
+  const file = path.split('/').pop()!;
+  return meshField(weld(soup), { resolution, file }).grid as unknown as Json;
+}
+
 /** Roughness across, metalness down, and a smooth blend of gold into rough red paint, in the studio. */
 function materials(): Json {
   const balls: Json[] = [];
@@ -416,6 +458,7 @@ export function examples(): Example[] {
     make('mechanical-part', 'Mechanical part', 'A flange with chamfered joints, a bore, a keyway and six bolt holes.', mechanicalPart),
     make('materials', 'Materials', 'Roughness from polished to chalky, plastic and metal, a gold block blended into rough paint, lit by the studio.', materials),
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
+    make('imported-gear', 'Imported gear', 'A gear from an STL file (made with manifold-3d), imported as a distance grid, smooth-blended into a stand and an axle and carved.', importedGear),
     make('clay-boulder', 'Clay boulder', 'A boulder of 1,000 clay brushes (spheres and rounded boxes) in one smooth union, in the order they were laid down: pruned by region.', clayBoulder),
     make('thousand', 'A thousand shapes', '900 shapes of seven kinds over a ground and an arch of 100 linked tori: one shader function per kind, pruned by region.', thousand),
     own('parametric-flange', 'Parametric flange', 'A flange whose holes, bolt circle, thickness and bore are parameters; its bolts are instances of one component.', parametricFlange),

@@ -3,6 +3,8 @@
  * op's thumbnail is rendered from (scripts/docsOps.ts renders them in the
  * editor). A unit test keeps the committed page equal to `opsMarkdown()`.
  */
+import { IcosahedronGeometry } from 'three';
+import { meshField, weld } from '../import/index.ts';
 import {
   allDeclarations, categoryLabels, DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, defaultParams, getModifier, getOp, isOpKind, type AnyOpDecl, type ParamDecl,
 } from '../ops/index.ts';
@@ -38,6 +40,7 @@ function signature(op: AnyOpDecl): string {
   }
   if (op.category === 'instance') return 'values for its component\'s parameters → the component\'s field';
   if (op.kind === 'code') return 'its inputs (numbers and vec3s) → a 3D field, or a 2D one when its sdf takes a vec2f';
+  if (op.kind === 'mesh') return 'a mesh file (STL, OBJ, PLY, glTF), imported as a grid → a 3D field (docs/import.md)';
   return `parameters → ${word(op.signature.output)}`;
 }
 
@@ -123,6 +126,12 @@ function instanceThumbnail(): Json {
 }
 const at = (position: number[]) => ({ position, rotation: [0, 0, 0], scale: 1 });
 
+/** The imported mesh of the mesh op's thumbnail: an icosahedron split once, at 48 samples. */
+function thumbnailGrid(): Json {
+  const g = new IcosahedronGeometry(0.75, 1);
+  return meshField(weld(new Float32Array(g.getAttribute('position').array)), { resolution: 48, file: 'icosahedron.stl' }).grid as unknown as Json;
+}
+
 /** A scene showing one op on its own, with a camera framing it. */
 export function thumbnailDocument(kind: string): Json {
   serial = 0;
@@ -132,7 +141,10 @@ export function thumbnailDocument(kind: string): Json {
   let target = [0, 0, 0];
   if (isOpKind(kind)) {
     const op = getOp(kind);
-    if (op.category === 'primitive') {
+    if (op.kind === 'mesh') {
+      // A faceted ball (an icosahedron split once), imported as a person would.
+      subject = { ...node(kind), grid: thumbnailGrid() };
+    } else if (op.category === 'primitive') {
       subject = node(kind);
       if (op.bounds(defaultParams(op)) === null) {
         // Unbounded fields are shown cut to a box.
@@ -203,7 +215,8 @@ export function thumbnailDocument(kind: string): Json {
  */
 export function galleryDocument(): Json {
   serial = 0;
-  const kinds = allDeclarations().filter((o) => o.category === 'primitive' || o.category === 'primitive2d');
+  // An imported mesh comes from a file: the gallery shows the catalogue's own shapes.
+  const kinds = allDeclarations().filter((o) => (o.category === 'primitive' && !o.fromFile) || o.category === 'primitive2d');
   const cols = 9, spacing = 1.25;
   const rows = Math.ceil(kinds.length / cols);
   const children = kinds.map((op, i) => {

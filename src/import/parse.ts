@@ -90,7 +90,9 @@ function stl(name: string, bytes: Uint8Array): Float32Array {
       throw new MeshFileError(`${name}: its header claims ${count.toLocaleString('en')} triangles, which take ${mb(need)}, but the file holds ${mb(bytes.length)} (truncated, or not an STL)`);
     }
   } else if (!looksAscii) throw new MeshFileError(`${name} is ${bytes.length} bytes: too short for a binary STL (84 bytes of header) and not ASCII STL`);
-  const geometry = new STLLoader().parse(text(bytes));
+  if (!/facet/.test(text(bytes))) throw new MeshFileError(`${name} holds no triangles`);
+  // three.js's loader reads a binary header's worth of bytes first: a short ASCII file is padded to it.
+  const geometry = new STLLoader().parse(`${text(bytes)}${' '.repeat(100)}`);
   return soupOf(geometryRoot(geometry), name);
 }
 
@@ -110,7 +112,16 @@ function obj(name: string, bytes: Uint8Array): Float32Array {
   const lines = source.split(/\r?\n/);
   for (let l = 0; l < lines.length; l++) {
     const line = lines[l]!.trim();
-    if (line.startsWith('v ')) vertices++;
+    if (line.startsWith('v ')) {
+      vertices++;
+      for (const part of line.slice(2).trim().split(/\s+/).slice(0, 3)) {
+        const v = Number(part);
+        if (!Number.isFinite(v) || Math.abs(v) > MAX_COORDINATE) {
+          const what = Number.isNaN(v) ? `${part}, not a number` : !Number.isFinite(v) || Math.abs(v) > 3.4e38 ? `${part}, past the float range` : part;
+          throw new MeshFileError(`${name}, line ${l + 1}: vertex ${vertices} has the coordinate ${what}; coordinates must be finite and within ±${MAX_COORDINATE}`);
+        }
+      }
+    }
     else if (line.startsWith('f ')) {
       for (const part of line.slice(2).trim().split(/\s+/)) {
         const i = Number.parseInt(part.split('/')[0]!, 10);

@@ -4,6 +4,7 @@
  * batch of points. It needs only a `GPUDevice`: the editor's mesh worker
  * asks for one of its own, a caller with the renderer's device can pass it.
  */
+import { MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING, type MeshAtlasData } from '../codegen/index.ts';
 import type { FieldBatch } from './extract.ts';
 
 /** Points per dispatch at most (the storage buffers' size: 12 bytes in, 4 out, each). */
@@ -32,12 +33,16 @@ export interface GpuField {
   destroy(): void;
 }
 
-/** Compiles the entry for a scene module (with its values inlined) on a device. Rejects with the compiler's message. */
-export async function gpuField(device: GPUDevice, sceneWgsl: string): Promise<GpuField> {
+/**
+ * Compiles the entry for a scene module (with its values inlined) on a device. Rejects with the compiler's message.
+ * `atlas`: the imported meshes' grids the module samples (codegen's meshAtlasData of the document).
+ */
+export async function gpuField(device: GPUDevice, sceneWgsl: string, atlas?: MeshAtlasData): Promise<GpuField> {
   const module = device.createShaderModule({ code: gpuFieldWgsl(sceneWgsl) });
   const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === 'error');
   if (errors.length > 0) throw new Error(`the field's compute shader did not compile: ${errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('; ')}`);
   const pipeline = await device.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'isoformMeshField' } });
+  const grids = atlas?.texels ? uploadGrids(device, atlas) : null;
   const run = async (points: Float32Array, out: Float32Array, count: number): Promise<void> => {
     const input = device.createBuffer({ size: Math.max(16, count * 12), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
     const result = device.createBuffer({ size: Math.max(16, count * 4), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
@@ -46,7 +51,10 @@ export async function gpuField(device: GPUDevice, sceneWgsl: string): Promise<Gp
       device.queue.writeBuffer(input, 0, points.buffer, points.byteOffset, count * 12);
       const bind = device.createBindGroup({
         layout: pipeline.getBindGroupLayout(0),
-        entries: [{ binding: 0, resource: { buffer: input } }, { binding: 1, resource: { buffer: result, size: count * 4 } }],
+        entries: [
+          { binding: 0, resource: { buffer: input } }, { binding: 1, resource: { buffer: result, size: count * 4 } },
+          ...(grids ? [{ binding: MESH_ATLAS_BINDING, resource: grids.view }, { binding: MESH_ATLAS_SAMPLER_BINDING, resource: grids.sampler }] : []),
+        ],
       });
       const encoder = device.createCommandEncoder();
       const pass = encoder.beginComputePass();
@@ -73,4 +81,12 @@ export async function gpuField(device: GPUDevice, sceneWgsl: string): Promise<Gp
     }
   };
   return { field, destroy: () => { /* buffers are per dispatch; the pipeline goes with the device */ } };
+}
+
+/** The grid atlas as a 3D texture and a linear sampler (as the renderer binds it). */
+function uploadGrids(device: GPUDevice, atlas: MeshAtlasData): { view: GPUTextureView; sampler: GPUSampler } {
+  const [w, h, d] = atlas.size;
+  const texture = device.createTexture({ size: { width: w, height: h, depthOrArrayLayers: d }, dimension: '3d', format: 'r8unorm', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+  device.queue.writeTexture({ texture }, atlas.texels as Uint8Array<ArrayBuffer>, { bytesPerRow: w, rowsPerImage: h }, { width: w, height: h, depthOrArrayLayers: d });
+  return { view: texture.createView({ dimension: '3d' }), sampler: device.createSampler({ magFilter: 'linear', minFilter: 'linear' }) };
 }

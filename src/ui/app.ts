@@ -13,7 +13,9 @@ import {
 } from '../renderer/index.ts';
 import { CodePanel } from './panels/codePanel.ts';
 import { DiagnosticsPanel } from './panels/diagnosticsPanel.ts';
-import { h } from './dom.ts';
+import { h, pickFile } from './dom.ts';
+import { ImportDialog } from './dialogs/importDialog.ts';
+import { MESH_EXTENSIONS } from '../import/parse.ts';
 import { commandHostFor, installKeyboard } from './commands/appCommands.ts';
 import { copyShareLink, downloadShader } from './commands/shareCommands.ts';
 import { CommandRegistry } from './commands/commands.ts';
@@ -94,6 +96,7 @@ export class App {
     el.outliner.append(new ParametersPanel(this.store).element);
     new Inspector(el.inspector, this.store, { editSource: (id) => this.code.editSource(id) });
     this.files = new SceneFiles(this.store);
+    this.files.onMeshFile = (file) => this.importMesh(file);
     const toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.view.setDebugView(v), say });
     this.history = new HistoryPanel(el.viewport, this.store);
     this.history.onToggle = (open) => toolbar.setHistoryOpen(open);
@@ -378,6 +381,22 @@ export class App {
   /** Adds a node of `kind` where the person is looking (beside the selection, or inside the combiner the add palette says). */
   addNode(kind: OpKind): Promise<void> {
     return this.addWhereLooking((at, into) => { this.nodes.addNode(kind, at, into); });
+  }
+
+  /** The import dialog (made on first use). */
+  private importDialog: ImportDialog | null = null;
+
+  /** Import mesh…: the dialog on `file`, or on one chosen now. */
+  importMesh(file?: File): void {
+    if (!file) { pickFile(MESH_EXTENSIONS.join(','), (f) => this.importMesh(f)); return; }
+    this.importDialog ??= new ImportDialog({
+      addMesh: (grid, fit) => {
+        const error = this.nodes.addMesh(grid);
+        if (!error && fit) void this.idle().then(() => this.frameSelection());
+        return error;
+      },
+    });
+    void this.importDialog.open(file);
   }
 
   /** Adds an instance of a component of the document, as addNode adds a node. */

@@ -10,9 +10,9 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
-import { compileJs, compileScene } from '../../src/codegen/index.ts';
-import { validateDocument, type SceneDocument } from '../../src/scene/index.ts';
-import { closeGpu, evaluateScene } from '../helpers/gpu.ts';
+import { compileJs, compileScene, meshAtlasData } from '../../src/codegen/index.ts';
+import { validateDocument, visibleScene, type SceneDocument } from '../../src/scene/index.ts';
+import { atlasRequest, closeGpu, evaluateScene } from '../helpers/gpu.ts';
 import { randomScenes } from '../helpers/randomScenes.ts';
 import { rng } from '../ops/cases.ts';
 
@@ -44,7 +44,7 @@ async function compare(doc: SceneDocument, count: number, seed: number): Promise
   const js = await load(doc);
   const r = rng(seed);
   const points = Array.from({ length: count }, () => [r() * 6 - 3, r() * 3 - 0.5, r() * 6 - 3] as [number, number, number]);
-  const gpu = await evaluateScene(compileScene(doc, { values: 'inline' }).wgsl, new Float32Array(4), points);
+  const gpu = await evaluateScene(compileScene(doc, { values: 'inline' }).wgsl, new Float32Array(4), points, atlasRequest(meshAtlasData(visibleScene(doc))));
   let worst = 0;
   let ids = 0;
   let beyond = 0;

@@ -47,7 +47,7 @@ describe('random scene trees', () => {
     }
     expect(problems).toEqual([]);
     // Code nodes and instances are not drawn at random: tests/ops/code.test.ts and tests/codegen/instances.test.ts build them.
-    const unused = [...opKinds, ...modifierKinds].filter((k) => !used.has(k) && k !== 'code' && k !== 'instance');
+    const unused = [...opKinds, ...modifierKinds].filter((k) => !used.has(k) && k !== 'code' && k !== 'mesh' && k !== 'instance');
     expect(unused).toEqual([]);
   }, 300_000);
 });

@@ -9,7 +9,7 @@
 import { createServer, type Server } from 'node:http';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { assertChromium, chromiumArgs, chromiumPath } from '../../e2e/chromium.ts';
-import { renderOnPage } from './render.ts';
+import { renderOnPage, type TimingRequest } from './render.ts';
 
 export interface WgslMessage {
   readonly type: string;
@@ -334,7 +334,9 @@ void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
  * Draws one frame of a scene module with the editor's raymarcher, offscreen
  * (tests/helpers/render.ts), and returns its RGBA8 pixels.
  */
-export async function renderPicture(sceneWgsl: string, values: Float32Array, frame: Float32Array, width: number, height: number): Promise<Uint8Array> {
+export async function renderPicture(
+  sceneWgsl: string, values: Float32Array, frame: Float32Array, width: number, height: number, atlas?: TimingRequest['atlas'],
+): Promise<Uint8Array> {
   const capacity = /values: array<vec4f, (\d+)>/.exec(sceneWgsl);
   const buffers: Record<number, Float32Array> = {};
   if (capacity) {
@@ -342,7 +344,7 @@ export async function renderPicture(sceneWgsl: string, values: Float32Array, fra
     padded.set(values.subarray(0, padded.length));
     buffers[1] = padded;
   }
-  const r = await renderOnPage(await page(), { sceneWgsl, buffers, frame, width, height, frames: 0 });
+  const r = await renderOnPage(await page(), { sceneWgsl, buffers, frame, width, height, frames: 0, ...(atlas ? { atlas } : {}) });
   if (r.error) throw new Error(r.error);
   return r.pixels;
 }

@@ -9,7 +9,7 @@ import { randomParams, rng } from '../ops/cases.ts';
 import { makeDoc, type NodeSpec } from './scenes.ts';
 
 // Code nodes and instances need more than parameters (a source, a component): their own tests build them.
-const kindsOf = (category: string) => opKinds.filter((k) => getOp(k).category === category && k !== 'code');
+const kindsOf = (category: string) => opKinds.filter((k) => getOp(k).category === category && k !== 'code' && k !== 'mesh');
 const prims3 = kindsOf('primitive');
 const prims2 = kindsOf('primitive2d');
 const combiners = kindsOf('combiner');

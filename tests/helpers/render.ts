@@ -47,6 +47,8 @@ export interface TimingRequest {
   readonly frames: number;
   /** The raymarcher to prepend the scene to (default: the editor's). */
   readonly raymarcher?: string;
+  /** Imported meshes' grid atlas (codegen's meshAtlasData), bound at 7 (texture) and 8 (sampler). */
+  readonly atlas?: { readonly size: readonly [number, number, number]; readonly texels: Uint8Array | null };
 }
 
 export interface TimingResult {
@@ -70,7 +72,8 @@ export async function renderOnPage(page: Page, req: TimingRequest): Promise<Timi
   const buffers = Object.entries(req.buffers).map(([b, data]) => ({
     binding: Number(b), data: Buffer.from(data.buffer, data.byteOffset, data.byteLength).toString('base64'), u32: data instanceof Uint32Array,
   }));
-  const out = await page.evaluate(async ({ code, buffers, frame, width, height, frames }) => {
+  const atlas = req.atlas?.texels ? { size: req.atlas.size, data: Buffer.from(req.atlas.texels).toString('base64') } : null;
+  const out = await page.evaluate(async ({ code, buffers, frame, width, height, frames, atlas }) => {
     const d = (globalThis as unknown as { device: GPUDevice }).device;
     const t0 = performance.now();
     const module = d.createShaderModule({ code });
@@ -82,6 +85,10 @@ export async function renderOnPage(page: Page, req: TimingRequest): Promise<Timi
       { binding: 4, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
       ...buffers.map((b) => (b.binding === 6 ? { binding: 6, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'unfilterable-float' as const } }
         : { binding: b.binding, visibility: GPUShaderStage.FRAGMENT, buffer: { type: b.binding === 5 && !b.u32 ? 'uniform' as const : 'read-only-storage' as const } })),
+      ...(atlas ? [
+        { binding: 7, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'float' as const, viewDimension: '3d' as const } },
+        { binding: 8, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' as const } },
+      ] : []),
     ];
     const bgl = d.createBindGroupLayout({ entries: bindings });
     const pipeline = await d.createRenderPipelineAsync({
@@ -100,6 +107,15 @@ export async function renderOnPage(page: Page, req: TimingRequest): Promise<Timi
       { binding: 3, resource: env.createView() },
       { binding: 4, resource: d.createSampler({ magFilter: 'linear', minFilter: 'linear' }) },
     ];
+    if (atlas) {
+      const raw = atob(atlas.data);
+      const u8 = new Uint8Array(raw.length);
+      for (let i = 0; i < raw.length; i++) u8[i] = raw.charCodeAt(i);
+      const [w, h, z] = atlas.size;
+      const texture = d.createTexture({ size: { width: w, height: h, depthOrArrayLayers: z }, dimension: '3d', format: 'r8unorm', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+      d.queue.writeTexture({ texture }, u8, { bytesPerRow: w, rowsPerImage: h }, { width: w, height: h, depthOrArrayLayers: z });
+      entries.push({ binding: 7, resource: texture.createView({ dimension: '3d' }) }, { binding: 8, resource: d.createSampler({ magFilter: 'linear', minFilter: 'linear' }) });
+    }
     for (const b of buffers) {
       const raw = atob(b.data);
       const bytes = new Uint8Array(raw.length);
@@ -154,7 +170,7 @@ export async function renderOnPage(page: Page, req: TimingRequest): Promise<Timi
     read.unmap();
     for (const t of [target, depth, env]) t.destroy();
     return { buildMs, firstFrameMs, frameMs: times[Math.floor(times.length / 2)]!, minMs: times[0]!, pixels: btoa(px) };
-  }, { code, buffers, frame: Array.from(req.frame), width: req.width, height: req.height, frames: req.frames });
+  }, { code, buffers, frame: Array.from(req.frame), width: req.width, height: req.height, frames: req.frames, atlas });
   if ('error' in out) return { buildMs: 0, firstFrameMs: 0, frameMs: Number.NaN, minMs: Number.NaN, pixels: new Uint8Array(), error: out.error };
   return { ...out, pixels: new Uint8Array(Buffer.from(out.pixels, 'base64')) };
 }

@@ -6,9 +6,9 @@
 import { build } from 'esbuild';
 import { describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
-import { compileJs, compileScene } from '../../src/codegen/index.ts';
+import { compileJs, compileScene, meshAtlasData, type MeshAtlasData } from '../../src/codegen/index.ts';
 import { batchOf, extractSurface, importSceneModule, type FieldBatch } from '../../src/mesh/index.ts';
-import { validateDocument } from '../../src/scene/index.ts';
+import { validateDocument, visibleScene } from '../../src/scene/index.ts';
 import { page } from '../helpers/gpu.ts';
 
 const bundle = (await build({
@@ -16,13 +16,16 @@ const bundle = (await build({
 })).outputFiles[0]!.text;
 
 /** A FieldBatch that runs gpuField on the test page's device. */
-async function pageField(wgsl: string): Promise<FieldBatch> {
+async function pageField(wgsl: string, atlas: MeshAtlasData): Promise<FieldBatch> {
   const p = await page();
-  await p.evaluate(async ({ bundle, wgsl }) => {
-    const g = globalThis as unknown as { isoformGpuField?: { gpuField: (d: GPUDevice, w: string) => Promise<{ field: (p: Float32Array, o: Float32Array, n: number) => Promise<void> }> }; device: GPUDevice; meshField?: unknown };
+  const grids = atlas.texels ? { size: atlas.size, data: Buffer.from(atlas.texels).toString('base64') } : null;
+  await p.evaluate(async ({ bundle, wgsl, grids }) => {
+    type Atlas = { key: string; size: readonly number[]; texels: Uint8Array | null };
+    const g = globalThis as unknown as { isoformGpuField?: { gpuField: (d: GPUDevice, w: string, a?: Atlas) => Promise<{ field: (p: Float32Array, o: Float32Array, n: number) => Promise<void> }> }; device: GPUDevice; meshField?: unknown };
     g.isoformGpuField ??= new Function(`${bundle}; return isoformGpuField;`)();
-    g.meshField = (await g.isoformGpuField!.gpuField(g.device, wgsl)).field;
-  }, { bundle, wgsl });
+    const atlas = grids ? { key: 'test', size: grids.size, texels: Uint8Array.from(atob(grids.data), (c) => c.charCodeAt(0)) } : undefined;
+    g.meshField = (await g.isoformGpuField!.gpuField(g.device, wgsl, atlas)).field;
+  }, { bundle, wgsl, grids });
   return async (points, out, count) => {
     const d = await p.evaluate(async ({ pts, count }) => {
       const out = new Float32Array(count);
@@ -40,7 +43,7 @@ describe('the GPU field', () => {
     for (const e of examples().filter((x) => x.id !== 'clay-boulder')) {
       const v = validateDocument(e.doc);
       if (!v.ok) throw new Error(`${e.id} is invalid`);
-      const gpu = await pageField(compileScene(v.doc, { values: 'inline' }).wgsl);
+      const gpu = await pageField(compileScene(v.doc, { values: 'inline' }).wgsl, meshAtlasData(visibleScene(v.doc)));
       const js = batchOf(await importSceneModule(compileJs(v.doc)));
       const random = (() => { let x = 11; return () => ((x = (x * 16807) % 2147483647) / 2147483647); })();
       const points = Float32Array.from({ length: 4096 * 3 }, () => random() * 4 - 2);
@@ -65,7 +68,7 @@ describe('the GPU field', () => {
     const v = validateDocument(hello.doc);
     if (!v.ok) throw new Error('invalid');
     const bounds = { min: [-1.5, -0.5, -1.5], max: [1.5, 1.5, 1.5] } as const;
-    const fromGpu = await extractSurface(await pageField(compileScene(v.doc, { values: 'inline' }).wgsl), { bounds, resolution: 32 });
+    const fromGpu = await extractSurface(await pageField(compileScene(v.doc, { values: 'inline' }).wgsl, meshAtlasData(visibleScene(v.doc))), { bounds, resolution: 32 });
     const fromJs = await extractSurface(batchOf(await importSceneModule(compileJs(v.doc))), { bounds, resolution: 32 });
     expect(fromGpu.mesh.indices.length).toBe(fromJs.mesh.indices.length);
     let apart = 0;

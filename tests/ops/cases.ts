@@ -99,7 +99,8 @@ const id = () => `n${nextId++}`;
 
 export function primitiveCases(category: 'primitive' | 'primitive2d'): OpCase[] {
   // A code node's field is its source's: tests/ops/code.test.ts checks it.
-  return opKinds.filter((k) => getOp(k).category === category && k !== 'code').flatMap((kind) => {
+  // Code nodes and imported meshes take their fields from the document (tests/ops/code.test.ts, tests/import/).
+  return opKinds.filter((k) => getOp(k).category === category && k !== 'code' && k !== 'mesh').flatMap((kind) => {
     const op = getOp(kind);
     const dim = category === 'primitive' ? 3 : 2;
     return setsFor(kind, op.params).map((params, i) => {

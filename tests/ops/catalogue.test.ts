@@ -8,10 +8,10 @@ import { checkParamValue, validateDocument } from '../../src/scene/index.ts';
 const all = allDeclarations();
 
 describe('the op catalogue', () => {
-  it('holds all 33 of Quilez\'s 3D primitives plus the platonic solids, a gyroid and code, 17 2D shapes, 17 combiners, instances, 14 modifiers', () => {
+  it('holds all 33 of Quilez\'s 3D primitives plus the platonic solids, a gyroid, code and imported meshes, 17 2D shapes, 17 combiners, instances, 14 modifiers', () => {
     const count = (c: string) => all.filter((o) => o.category === c).length;
     expect({ primitive: count('primitive'), primitive2d: count('primitive2d'), combiner: count('combiner'), instance: count('instance'), modifier: count('modifier') })
-      .toEqual({ primitive: 38, primitive2d: 17, combiner: 17, instance: 1, modifier: 14 });
+      .toEqual({ primitive: 39, primitive2d: 17, combiner: 17, instance: 1, modifier: 14 });
   });
 
   it('declares every op completely: label, description, citation, help on each parameter, valid defaults', () => {
@@ -36,7 +36,7 @@ describe('the op catalogue', () => {
     for (const op of all) expect(existsSync(`docs/ops/${op.kind}.png`), `docs/ops/${op.kind}.png`).toBe(true);
   });
 
-  it('the gallery example holds every primitive and 2D shape and is a valid, up-to-date document', () => {
+  it('the gallery example holds every primitive and 2D shape (but an imported mesh, which comes from a file) and is a valid, up-to-date document', () => {
     const committed = JSON.parse(readFileSync('public/examples/gallery.json', 'utf8'));
     expect(committed).toEqual(galleryDocument());
     const r = validateDocument(committed);
@@ -44,7 +44,7 @@ describe('the op catalogue', () => {
     const kinds = new Set<string>();
     const walk = (n: { kind: string; children: unknown[] }) => { kinds.add(n.kind); n.children.forEach((c) => walk(c as typeof n)); };
     walk(committed.root);
-    const wanted = all.filter((o) => o.category === 'primitive' || o.category === 'primitive2d').map((o) => o.kind);
+    const wanted = all.filter((o) => (o.category === 'primitive' && !o.fromFile) || o.category === 'primitive2d').map((o) => o.kind);
     expect(wanted.filter((k) => !kinds.has(k))).toEqual([]);
   });
 });

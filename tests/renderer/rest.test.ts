@@ -6,8 +6,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
-import { compileScene, packValues, restModule } from '../../src/codegen/index.ts';
-import { validateDocument } from '../../src/scene/index.ts';
+import { compileScene, meshAtlasData, packValues, restModule } from '../../src/codegen/index.ts';
+import { shownScene, validateDocument } from '../../src/scene/index.ts';
 import { renderPicture } from '../helpers/gpu.ts';
 import { differingPixels, frameUniforms } from '../helpers/render.ts';
 
@@ -32,8 +32,9 @@ describe('rest pipelines', () => {
       }
       drawn++;
       const frame = frameUniforms(doc, W, H);
-      const a = await renderPicture(live.wgsl, packValues(doc, live.layout), frame, W, H);
-      const b = await renderPicture(`var<private> fieldCost: f32;\n${rest}`, new Float32Array(4), frame, W, H);
+      const atlas = meshAtlasData(shownScene(doc));
+      const a = await renderPicture(live.wgsl, packValues(doc, live.layout), frame, W, H, atlas);
+      const b = await renderPicture(`var<private> fieldCost: f32;\n${rest}`, new Float32Array(4), frame, W, H, atlas);
       const differing = differingPixels(a, b, TOLERANCE);
       if (differing > 0.01 * W * H) problems.push(`${e.id}: ${differing} of ${W * H} pixels differ`);
     }

@@ -52,6 +52,8 @@ export interface EditorParts {
   shareLink(): Promise<void> | void;
   exportShader(target: ExportTarget): void;
   addNode(kind: OpKind): Promise<void>;
+  /** Opens the import dialog on a mesh file (none: a file chooser first). */
+  importMesh(file?: File): void;
   frameSelection(): void;
   toggleProjection(): void;
   readonly components: ComponentCommands;
@@ -85,6 +87,7 @@ export function commandHostFor(app: EditorParts): CommandHost {
     toggleHistory: () => app.history.toggle(),
     openAdd: (inside) => app.addPalette.open(inside),
     add: (kind) => void app.addNode(kind),
+    importMesh: () => app.importMesh(),
     addModifier: (kind) => app.nodes.addModifierToSelection(kind),
     rename: () => { if (store.selection) app.outliner.startRename(store.selection); },
     group: (kind) => app.nodes.groupSelection(kind),

@@ -29,6 +29,8 @@ export interface CommandHost {
   toggleHistory(): void;
   openAdd(inside?: boolean): void;
   add(kind: OpKind): void;
+  /** Import mesh…: a file chooser, then the import dialog. */
+  importMesh(): void;
   addModifier(kind: string): void;
   rename(): void;
   group(kind: OpKind): void;
@@ -162,6 +164,14 @@ export function editorCommands(host: CommandHost): Command[] {
     // An instance is added from the palette's Components group, one entry per component.
     ...opKinds.filter((kind) => kind !== 'instance').map((kind) => {
       const op = getOp(kind);
+      // An imported mesh comes from a file: its add command chooses one.
+      if (op.category === 'primitive' && op.fromFile) {
+        return {
+          id: addCommandId(kind), label: 'Import mesh…', category: 'Add' as const,
+          description: 'A mesh file (STL, OBJ, PLY, glTF) as a shape to blend, carve and round; or drop the file on the viewport',
+          aliases: [categoryLabels[op.category], 'mesh', 'stl', 'obj', 'ply', 'gltf', 'glb', 'scan', 'load'], run: () => host.importMesh(),
+        };
+      }
       return {
         id: addCommandId(kind), label: `Add ${op.label}`, category: 'Add' as const, description: op.description,
         aliases: [categoryLabels[op.category], ...(OP_ALIASES[kind] ?? [])], run: () => host.add(kind),

@@ -6,8 +6,8 @@
 import { Euler, MathUtils, Matrix4, Quaternion, Vector3 } from 'three';
 import { defaultParams, getModifier, getOp, type OpKind } from '../../ops/index.ts';
 import {
-  addModifier, addNode, deleteNode, duplicateNodes, findComponent, findNode, findParent, groupNodes, makeInstance, makeNode, moveNode, parseClipboard, pasteParsed,
-  setHidden, setTransform, typecheckScene, walk, withFreshIds, type EditResult, type SceneDocument, type SceneNode, type Transform,
+  addModifier, addNode, deleteNode, duplicateNodes, findComponent, findNode, findParent, groupNodes, makeInstance, makeMeshNode, makeNode, moveNode, parseClipboard, pasteParsed,
+  setHidden, setTransform, typecheckScene, walk, withFreshIds, type EditResult, type MeshGrid, type SceneDocument, type SceneNode, type Transform,
 } from '../../scene/index.ts';
 import { worldMatrix, type FlatOf } from '../viewport/gizmo.ts';
 import type { Store } from '../pipeline/store.ts';
@@ -65,6 +65,20 @@ export class NodeActions {
       // A new primitive gets a colour of its own, not its neighbours', so it can be told from them.
       return getOp(kind).category === 'combiner' ? made : { ...made, material: { ...made.material, color: this.freshColor() } };
     }, at, into, `Add ${getOp(kind).label}`);
+  }
+
+  /**
+   * Adds an imported mesh at the top of the scene, where the file's coordinates are the world's
+   * (no recentring), selects it, and returns why it could not, or null.
+   */
+  addMesh(grid: MeshGrid): string | null {
+    const doc = this.store.doc;
+    if (getOp(doc.root.kind).category !== 'combiner') return `the scene's root is a ${getOp(doc.root.kind).label}, which holds no children`;
+    const node = { ...makeMeshNode(doc, grid), material: { color: this.freshColor() } };
+    const error = this.store.apply(`Import ${node.name}`, (d) => addNode(d, d.root.id, node));
+    if (error !== null) return error;
+    this.store.select(node.id);
+    return null;
   }
 
   /** Adds an instance of a component of the document where new nodes go, as addNode does. */

@@ -5,11 +5,11 @@
  * from the scene's JavaScript module and the editor stays usable; then the figures, the
  * mesh drawn over the field, and Download. Nothing here changes the document.
  */
-import { compileJs, compileScene } from '../../codegen/index.ts';
+import { compileJs, compileScene, meshAtlasData } from '../../codegen/index.ts';
 import { defaultMeshBounds, gridFor, partsOf, type Box, type MeshFormat } from '../../mesh/index.ts';
 import type { MeshJob, MeshWorkerMessage } from './meshWorker.ts';
 import type { ReferenceMesh } from '../../renderer/index.ts';
-import type { SceneDocument } from '../../scene/index.ts';
+import { visibleScene, type SceneDocument } from '../../scene/index.ts';
 import { downloadText, h } from '../dom.ts';
 
 export interface MeshDialogHost {
@@ -145,7 +145,7 @@ export class MeshDialog {
     const format = this.format.value as MeshFormat;
     const job: MeshJob = {
       parts: (format === 'glb' && this.parts.checked ? partsOf(this.host.doc) : [{ name: this.host.doc.root.name, doc: this.host.doc }])
-        .map((p) => ({ name: p.name, source: compileJs(p.doc), wgsl: compileScene(p.doc, { values: 'inline' }).wgsl })),
+        .map((p) => ({ name: p.name, source: compileJs(p.doc), wgsl: compileScene(p.doc, { values: 'inline' }).wgsl, atlas: meshAtlasData(visibleScene(p.doc)) })),
       bounds: s.bounds, resolution: s.resolution, format,
       colors: this.colors.checked && formats.find((f) => f.value === format)!.colors,
       sharp: this.edges.value === 'sharp',

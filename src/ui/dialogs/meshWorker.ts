@@ -4,6 +4,7 @@
  * and answers with the file's bytes, the preview's triangles and the
  * figures; the dialog cancels by terminating it.
  */
+import type { MeshAtlasData } from '../../codegen/index.ts';
 import {
   batchOf, checkMesh, gpuField, importSceneModule, surfaceOf, vertexColors, writeGlb, writeMesh,
   type Box, type ColoredMesh, type ExtractFigures, type MeshFormat, type SharpFigures,
@@ -15,6 +16,8 @@ export interface MeshPartJob {
   readonly source: string;
   /** The part's WGSL module with its values inlined: the field on this worker's own GPU device. */
   readonly wgsl: string;
+  /** The imported meshes' grids the WGSL samples. */
+  readonly atlas: MeshAtlasData;
 }
 
 export interface MeshJob {
@@ -65,7 +68,7 @@ self.onmessage = async (e: MessageEvent<MeshJob>) => {
       let surface: Awaited<ReturnType<typeof surfaceOf>> | null = null;
       if (device) {
         try {
-          surface = await surfaceOf((await gpuField(device, part.wgsl)).field, settings);
+          surface = await surfaceOf((await gpuField(device, part.wgsl, part.atlas)).field, settings);
         } catch (err) {
           evaluator = `JavaScript (the GPU failed: ${(err as Error).message ?? String(err)})`;
           device = null;

@@ -79,11 +79,11 @@ export class Inspector {
 
     this.root.append(h('div', { class: 'node-heading' }, h('span', { class: `badge ${op.category}` }, op.label), h('code', {}, node.id)));
     add(textField({ label: 'Name', value: node.name, onChange: (v) => edit('Rename', (d) => renameNode(d, id, v), null) }), (n) => n.name);
-    if (node.kind !== 'code' && op.category !== 'instance') {
+    if (node.kind !== 'code' && !node.grid && op.category !== 'instance') {
       add(selectField({
         label: 'Kind', value: node.kind, structural: true,
         help: 'Changing the kind rebuilds the shader.',
-        options: opsInCategory(op.category).filter((o) => o.kind !== 'code').map((o) => ({ value: o.kind, label: o.label })),
+        options: opsInCategory(op.category).filter((o) => o.kind !== 'code' && !(o.category === 'primitive' && o.fromFile)).map((o) => ({ value: o.kind, label: o.label })),
         onChange: (v) => edit('Change kind', (d) => changeKind(d, id, v), null),
       }), (n) => n.kind);
     }
@@ -91,7 +91,16 @@ export class Inspector {
     const host: SectionHost = { root: this.root, store, edit, commit, add, updaters: this.updaters, numberFieldFor: (...a) => this.paramField(...a), editSource: this.host.editSource };
     if (op.category === 'instance') instanceSection(node, host);
     else if (node.kind === 'code') codeSection(node, host);
-    else {
+    else if (node.grid) {
+      // An imported mesh: what it came from and how it is held (docs/import.md); its shape is its grid.
+      const g = node.grid;
+      const cell = (g.max[0] - g.min[0]) / (g.size[0] - 1);
+      this.root.append(h('h3', { class: 'section' }, 'Imported mesh'), h('dl', { class: 'mesh-facts', 'aria-label': 'Imported mesh' },
+        h('dt', {}, 'File'), h('dd', {}, g.file ?? 'unnamed'),
+        h('dt', {}, 'Triangles'), h('dd', {}, `${g.triangles.toLocaleString('en')}, ${g.closed ? 'closed' : 'not closed'}${g.shell ? `; a shell ${g.shell.toPrecision(3)} thick (it has no inside)` : ''}`),
+        h('dt', {}, 'Grid'), h('dd', {}, `${g.size.join(' × ')} samples of ${cell.toPrecision(3)}, ${(g.size[0] * g.size[1] * g.size[2] / 2 ** 20).toFixed(1)} MB on the GPU, ${(g.data.length / 1024).toFixed(0)} KB in the file`),
+        h('dt', {}, 'Box'), h('dd', {}, `[${g.min.map((v) => Number(v.toPrecision(4))).join(', ')}] to [${g.max.map((v) => Number(v.toPrecision(4))).join(', ')}]`)));
+    } else {
       const decls = nodeParamDecls(node);
       if (decls.length > 0) this.root.append(h('h3', { class: 'section' }, 'Parameters'));
       for (const decl of decls) {

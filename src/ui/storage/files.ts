@@ -6,6 +6,7 @@
  * document as it was and says why. The document is "dirty" from its first
  * edit after opening or saving until the next save; leaving then asks first.
  */
+import { meshFormatOf } from '../../import/parse.ts';
 import { formatErrors, noticeText, parseDocument, serializeDocument, type SceneDocument } from '../../scene/index.ts';
 import type { Store } from '../pipeline/store.ts';
 import { downloadText, pickFile } from '../dom.ts';
@@ -38,6 +39,9 @@ export class SceneFiles {
   /** Called when the dirty state or file name changes. */
   onChange: (() => void) | null = null;
 
+  /** A mesh file dropped on the page (the editor imports it). */
+  onMeshFile: ((file: File) => void) | null = null;
+
   constructor(private readonly store: Store) {
     this.savedDoc = store.fullDoc;
     this.fileName = fileNameFor(store.name);
@@ -65,7 +69,9 @@ export class SceneFiles {
       const file = e.dataTransfer?.files[0];
       if (!file) return;
       e.preventDefault();
-      void this.openFile(file, null);
+      // A mesh file is imported into the scene; anything else is opened as one.
+      if (meshFormatOf(file.name) && this.onMeshFile) this.onMeshFile(file);
+      else void this.openFile(file, null);
     });
   }
 
