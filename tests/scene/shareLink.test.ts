@@ -23,7 +23,7 @@ describe('share links', () => {
   it('refuse scenes too large for a link, and damaged or invalid links, saying why', () => {
     const big = shareFragment(sceneOfSize(3000));
     expect(big.ok).toBe(false);
-    expect(!big.ok && big.error).toMatch(/too large for a link \([\d,]+ characters; links hold 32,000\): save it as a file instead/);
+    expect(!big.ok && big.error).toMatch(/too large for a link \([\d,]+ characters; links hold 32,000\): Save it as a file, or Embed it on a page, instead/);
     const good = shareFragment(createDefaultScene());
     if (!good.ok) throw new Error(good.error);
     const cut = openShareFragment(good.fragment.slice(0, good.fragment.length / 2));

@@ -4,8 +4,8 @@
  * (the examples). The fuzz test and the regression tests share them.
  */
 import { rng } from '../../scripts/random.ts';
-import { compileScene, exportShader, exportTargets } from '../../src/codegen/index.ts';
-import type { SceneDocument } from '../../src/scene/index.ts';
+import { compileScene, exportShader, exportTargets, hasMeshes } from '../../src/codegen/index.ts';
+import { visibleScene, type SceneDocument } from '../../src/scene/index.ts';
 
 /** Names that end comments, inject code, reorder text, or break identifiers and limits. */
 export const hostileNames: readonly string[] = [
@@ -180,7 +180,8 @@ export function outputsOf(doc: SceneDocument): { label: string; text: string }[]
   return [
     { label: 'live', text: compileScene(doc).wgsl },
     { label: 'inline', text: compileScene(doc, { values: 'inline' }).wgsl },
-    ...exportTargets.map((t) => ({ label: t, text: exportShader(doc, t).text })),
+    // A scene with imported meshes is refused by Shadertoy (ExportRefused, a message), never half-exported.
+    ...exportTargets.filter((t) => t !== 'shadertoy' || !hasMeshes(visibleScene(doc))).map((t) => ({ label: t, text: exportShader(doc, t).text })),
   ];
 }
 

@@ -3,6 +3,7 @@
  * the URL fragment (`#scene=...`), so a link opens the scene with no server.
  * Links past `MAX_LINK_CHARS` are refused: chat tools and browsers cut them.
  */
+import { walk } from '../tree.ts';
 import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
 import { formatErrors, parseDocument } from './validate.ts';
 import type { SceneDocument } from '../types.ts';
@@ -26,11 +27,17 @@ function fromBase64Url(text: string): Uint8Array {
 
 export type ShareResult = { readonly ok: true; readonly fragment: string } | { readonly ok: false; readonly error: string };
 
+const holdsGrid = (doc: SceneDocument): boolean => {
+  let found = false;
+  walk(doc.root, (n) => { if (n.grid) found = true; });
+  return found;
+};
+
 /** The `#scene=...` fragment for a document, or why there is none. */
 export function shareFragment(doc: SceneDocument): ShareResult {
   const fragment = SHARE_PREFIX + toBase64Url(deflateSync(strToU8(JSON.stringify(documentJson(doc))), { level: 9 }));
   if (fragment.length > MAX_LINK_CHARS) {
-    return { ok: false, error: `This scene is too large for a link (${fragment.length.toLocaleString('en')} characters; links hold ${MAX_LINK_CHARS.toLocaleString('en')}): save it as a file instead` };
+    return { ok: false, error: `This scene is too large for a link (${fragment.length.toLocaleString('en')} characters; links hold ${MAX_LINK_CHARS.toLocaleString('en')}${holdsGrid(doc) ? '; its imported meshes\' grids are most of it' : ''}): Save it as a file, or Embed it on a page, instead` };
   }
   return { ok: true, fragment };
 }

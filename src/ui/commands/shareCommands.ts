@@ -3,16 +3,25 @@
  * link that opens the scene. Both read the whole document (components and
  * parameters included), never the lens the editor shows.
  */
-import { exportShader, type ExportTarget } from '../../codegen/index.ts';
+import { exportShader, ExportRefused, type ExportedShader, type ExportTarget } from '../../codegen/index.ts';
 import { shareFragment } from '../../scene/index.ts';
 import { downloadText } from '../dom.ts';
 import type { Store } from '../pipeline/store.ts';
 
 /** Downloads the scene as shader code for `target`. */
 export function downloadShader(store: Store, target: ExportTarget): void {
-  const e = exportShader(store.fullDoc, target);
+  let e: ExportedShader;
+  try {
+    e = exportShader(store.fullDoc, target);
+  } catch (err) {
+    if (!(err instanceof ExportRefused)) throw err;
+    store.say({ kind: 'error', text: `Export: ${err.message}` });
+    return;
+  }
   downloadText(e.fileName, e.text, 'text/plain');
-  store.say({ kind: 'info', text: `Exported ${e.fileName}` });
+  // Imported meshes: their grid atlas goes beside the shader (docs/import.md).
+  if (e.atlas) downloadText(e.atlas.fileName, e.atlas.bytes, 'application/octet-stream');
+  store.say({ kind: 'info', text: `Exported ${e.fileName}${e.atlas ? ` and its grid atlas ${e.atlas.fileName} (${e.atlas.size.join(' × ')})` : ''}` });
 }
 
 /** Puts a link that opens the scene on the clipboard; returns it, or null where the scene is too large for one. */

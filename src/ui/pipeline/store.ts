@@ -288,6 +288,8 @@ export class Store {
     this._readOnly = null;
     this.emit('opened');
     this.emit('document');
+    // The selection is empty now: what showed it (the highlight, the inspector) follows.
+    this.emit('selection');
     this.emit('name');
   }
 
