@@ -16,7 +16,8 @@
  *  - own: instances (3, 30, 300) beside plain nodes, and a parameter drag beside a plain value drag (bench/own.ts).
  *  - brushes: one smooth union of 16 to 4,096 brushes (clay), beside a hand-written loop over every brush.
  *  - rest: every example with its buffer pipeline and its rest pipeline (values inlined), with build times.
- * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own runs only the parts named.
+ *  - import: `isoform import` of 100,000 and 1,000,000 triangles at 128 and 256, beside mesh2sdf and libigl (bench/import.ts).
+ * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -29,6 +30,7 @@ import { differingPixels, frameUniforms, openTimingPage, timeScene, type TimingP
 import { brushHandWritten, brushScene, scatterHandWritten, scatterScene, sceneS, sceneSHandWritten } from './scenes.ts';
 import { benchRender } from './render.ts';
 import { benchOwn } from './own.ts';
+import { benchImport } from './import.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -388,8 +390,8 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own').split(','));
+// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import').split(','));
 if (parts.has('codegen')) benchCodegen();
 if (parts.has('shaders') || parts.has('brushes') || parts.has('rest')) {
   const tp = await openTimingPage();
@@ -414,3 +416,4 @@ if (parts.has('editor')) {
 if (parts.has('mesh')) await benchMesh();
 if (parts.has('render')) benchRender();
 if (parts.has('own')) await withEditor((browser) => benchOwn(browser, editorPage));
+if (parts.has('import')) benchImport();

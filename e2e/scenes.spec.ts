@@ -18,12 +18,20 @@ test.beforeEach(async ({ page }) => {
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
 });
 
-test('every example opens from the Scenes gallery, as a new scene, and matches its reference image', async ({ page }) => {
-  test.setTimeout(180_000);
+/**
+ * Examples opened from the gallery here, each against its reference image: one of each family (CSG,
+ * every primitive, a pruned smooth union of a thousand brushes, an imported mesh, a code node). Every
+ * example's picture is checked headless too: tests/cli/render.test.ts and tests/renderer/rest.test.ts.
+ */
+const OPENED = ['hello-sdf', 'gallery', 'clay-boulder', 'imported-gear', 'gyroid-lamp'];
+
+test('examples open from the Scenes gallery, as new scenes, and match their reference images; every thumbnail loads', async ({ page }) => {
+  test.setTimeout(120_000);
   // A small canvas (320 x 200): the primitives gallery costs SwiftShader seconds per frame.
   await page.setViewportSize({ width: 820, height: 300 });
   await openEditor(page);
-  for (const ex of index.examples) {
+  expect(index.examples.filter((e: { id: string }) => OPENED.includes(e.id))).toHaveLength(OPENED.length);
+  for (const ex of index.examples.filter((e: { id: string }) => OPENED.includes(e.id))) {
     await page.getByRole('button', { name: 'Scenes' }).click();
     const gallery = page.getByRole('list', { name: 'Examples' });
     await expect(gallery.getByRole('listitem')).toHaveCount(index.examples.length);
