@@ -12,8 +12,21 @@
  */
 import { BufferAttribute, BufferGeometry, Vector3 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import { encodeGridSamples, GRID_ENCODING, MAX_GRID_AXIS, MAX_GRID_SAMPLES, MIN_GRID_AXIS, quantise, type MeshGrid } from '../scene/index.ts';
+import { GRID_ENCODING, MAX_GRID_AXIS, MAX_GRID_SAMPLES, MIN_GRID_AXIS, quantise, type MeshGrid } from '../scene/index.ts';
 import { WindingTree } from './winding.ts';
+import { deflateSync, strFromU8 } from 'fflate';
+
+/**
+ * Samples (one byte each, x fastest) as the `data` of a grid: deflated, base64 (scene/meshGrid.ts
+ * reads it; encoding lives here, so the viewer, which only reads grids, ships no deflate).
+ */
+export function encodeGridSamples(samples: Uint8Array): string {
+  const packed = deflateSync(samples, { level: 6 });
+  let out = '';
+  // btoa takes a binary string; built in pieces so no argument list grows past the engine's limit.
+  for (let i = 0; i < packed.length; i += 0x8000) out += strFromU8(packed.subarray(i, i + 0x8000), true);
+  return btoa(out);
+}
 
 /** The band, in cells: samples hold distances up to this far, so the march steps at most this inside the grid. */
 export const BAND_CELLS = 6;

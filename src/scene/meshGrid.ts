@@ -9,7 +9,7 @@
  * (q / 255 * 2 - 1) * band, rounded down when stored so that the stored
  * value never exceeds the distance.
  */
-import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
+import { inflateSync, strToU8 } from 'fflate';
 import type { GridInfo } from '../ops/index.ts';
 
 export const GRID_ENCODING = 'u8-deflate-base64';
@@ -53,18 +53,6 @@ export function quantise(d: number, band: number): number {
 /** The distance a stored byte stands for. */
 export function dequantise(q: number, band: number): number {
   return (q / 255 * 2 - 1) * band;
-}
-
-function toBase64(bytes: Uint8Array): string {
-  let out = '';
-  // btoa takes a binary string; build it in pieces so no argument list grows past the engine's limit.
-  for (let i = 0; i < bytes.length; i += 0x8000) out += strFromU8(bytes.subarray(i, i + 0x8000), true);
-  return btoa(out);
-}
-
-/** Samples (one byte each, x fastest) as the `data` of a grid. */
-export function encodeGridSamples(samples: Uint8Array): string {
-  return toBase64(deflateSync(samples, { level: 6 }));
 }
 
 const decoded = new Map<string, Uint8Array>();

@@ -10,10 +10,12 @@ import { meshField, weld } from '../../src/import/index.ts';
 import {
   addNode, createEmptyScene, documentJson, makeMeshNode, parseDocument, sceneSchema, setTransform, validateDocument, type MeshGrid, type SceneDocument,
 } from '../../src/scene/index.ts';
-import { compileJs, compileScene, exportShader, meshAtlasData, prepareScene } from '../../src/codegen/index.ts';
+import { compileJs, compileScene, exportShader, meshAtlasData, packValues, prepareScene } from '../../src/codegen/index.ts';
+import { examples } from '../../scripts/examples.ts';
+import { frameUniforms } from '../helpers/render.ts';
 import { shownScene } from '../../src/scene/index.ts';
 import { importSceneModule } from '../../src/mesh/index.ts';
-import { atlasRequest, evaluateScene, tintErrors } from '../helpers/gpu.ts';
+import { atlasRequest, evaluateScene, renderPicture, tintErrors } from '../helpers/gpu.ts';
 import Ajv2020 from 'ajv/dist/2020.js';
 
 const gridOf = (g: BufferGeometry, resolution: number, file: string): MeshGrid =>
@@ -106,5 +108,40 @@ describe('imported meshes in the targets', () => {
     expect(wgsl.atlas?.bytes.length).toBe(wgsl.atlas!.size[0] * wgsl.atlas!.size[1] * wgsl.atlas!.size[2]);
     expect(wgsl.text).toMatch(/bind the grid atlas scene\.atlas\.bin \(\d+ x \d+ x \d+ texels/);
     expect(() => exportShader(moved.doc, 'shadertoy')).toThrow(/Shadertoy takes none of one's own/);
+  });
+
+  it('round, onion and twist on an imported mesh: every export compiles, and the GPU gives the JavaScript target\'s distances', async () => {
+    let doc = sceneWith([ball, knot]);
+    const [a, b] = doc.root.children;
+    doc = { ...doc, root: { ...doc.root, children: [
+      { ...a!, modifiers: [{ kind: 'round', params: { radius: 0.05 } }, { kind: 'onion', params: { thickness: 0.04, layers: 1 } }] },
+      { ...b!, modifiers: [{ kind: 'twist', params: { amount: 60 } }] },
+    ] } };
+    const r = validateDocument(JSON.parse(JSON.stringify(documentJson(doc))));
+    if (!r.ok) throw new Error(JSON.stringify(r.errors));
+    const { compiled, values } = prepareScene(r.doc, null);
+    const js = await importSceneModule(compileJs(r.doc));
+    const points: [number, number, number][] = [];
+    for (let i = 0; i < 256; i++) points.push([Math.sin(i * 1.3) * 1.6, Math.cos(i * 0.7) * 0.8, Math.sin(i * 0.41) * 0.8]);
+    const gpu = await evaluateScene(compiled.wgsl, values, points, atlasRequest(meshAtlasData(shownScene(r.doc))));
+    let worst = 0;
+    points.forEach((p, i) => { worst = Math.max(worst, Math.abs(gpu[i]!.d - js.sceneDistance(p))); });
+    expect(worst).toBeLessThan(1e-3);
+    expect(await tintErrors(exportShader(r.doc, 'wgsl').text)).toEqual([]);
+  });
+
+  it('the Overstep view of the Imported gear example has no red: the march never passes the mesh', async () => {
+    const e = examples().find((x) => x.id === 'imported-gear')!;
+    const r = validateDocument(e.doc);
+    if (!r.ok) throw new Error('invalid');
+    const c = compileScene(r.doc);
+    const px = await renderPicture(c.wgsl, packValues(r.doc, c.layout), frameUniforms(r.doc, 96, 72, { debugView: 8 }), 96, 72, meshAtlasData(shownScene(r.doc)));
+    let red = 0, lit = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      if (px[i]! > 240 && px[i + 1]! < 40 && px[i + 2]! < 40) red++;
+      if (px[i]! + px[i + 1]! + px[i + 2]! > 30) lit++;
+    }
+    expect(lit).toBeGreaterThan(1000);
+    expect(red).toBe(0);
   });
 });
