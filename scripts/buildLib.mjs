@@ -18,7 +18,7 @@ const common = {
   bundle: true, platform: 'node', format: 'esm', target: 'node20', packages: 'external', logLevel: 'warning',
   sourcemap: false, legalComments: 'none', absWorkingDir: root, splitting: true, chunkNames: 'chunks/[name]-[hash]',
 };
-await build({ ...common, entryPoints: { 'cli/main': 'src/cli/main.ts', index: 'src/lib.ts' }, outdir: 'lib', outExtension: { '.js': '.mjs' } });
+await build({ ...common, entryPoints: { 'cli/main': 'src/cli/main.ts', 'cli/importWorker': 'src/cli/importWorker.ts', index: 'src/lib.ts' }, outdir: 'lib', outExtension: { '.js': '.mjs' } });
 mkdirSync(`${root}lib`, { recursive: true });
 // The build's own stamp: bin/isoform.mjs runs lib/ only when it is newer than every source file.
 writeFileSync(`${root}lib/built`, `${new Date().toISOString()}\n`);

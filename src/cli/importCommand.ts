@@ -11,7 +11,9 @@ import {
   addNode, createEmptyScene, documentJson, gridBytes, makeMeshNode, validateDocument, type SceneDocument,
 } from '../scene/index.ts';
 import { getOp } from '../ops/index.ts';
-import { DEFAULT_RESOLUTION, importMeshFile, MAX_FILE_BYTES, MeshFileError, meshFormatOf, MESH_EXTENSIONS } from '../import/index.ts';
+import { DEFAULT_RESOLUTION, MAX_FILE_BYTES, MeshFileError, meshField, meshFormatOf, MESH_EXTENSIONS, parseMeshFile, weld, type ImportReport } from '../import/index.ts';
+import { availableParallelism } from 'node:os';
+import { meshFieldInWorkers } from './importWorkers.ts';
 
 interface Io {
   out(text: string): void;
@@ -31,7 +33,7 @@ function framed(doc: SceneDocument, min: readonly number[], max: readonly number
 }
 
 export async function runImport(rest: readonly string[], io: Io, load: (path: string) => SceneDocument | null, usage: string): Promise<number> {
-  const valued = new Set(['--out', '--resolution', '--into']);
+  const valued = new Set(['--out', '--resolution', '--into', '--workers']);
   const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
   const unknown = rest.filter((a, i) => a.startsWith('--') && !valued.has(a) && !valued.has(rest[i - 1]!));
   if (unknown.length > 0) { io.err(`unknown option ${unknown.join(', ')}\n${usage}`); return 2; }
@@ -45,6 +47,12 @@ export async function runImport(rest: readonly string[], io: Io, load: (path: st
   const resolution = resText === undefined ? DEFAULT_RESOLUTION : Number(resText);
   if (!Number.isInteger(resolution) || resolution < 18 || resolution > 512) {
     io.err(`--resolution ${JSON.stringify(resText)}: give a whole number of samples from 18 to 512 along the longest axis`);
+    return 2;
+  }
+  const workersText = option('--workers');
+  const workers = workersText === undefined ? availableParallelism() : Number(workersText);
+  if (!Number.isInteger(workers) || workers < 1 || workers > 64) {
+    io.err(`--workers ${JSON.stringify(workersText)}: give a whole number of threads from 1 to 64`);
     return 2;
   }
   const into = option('--into');
@@ -65,9 +73,19 @@ export async function runImport(rest: readonly string[], io: Io, load: (path: st
     io.err(`${file}: cannot read the file: ${(e as Error).message}`);
     return 1;
   }
-  let report;
+  let report: ImportReport;
   try {
-    report = await importMeshFile(basename(file), bytes, { resolution });
+    const t0 = performance.now();
+    const parsed = await parseMeshFile(basename(file), bytes);
+    const mesh = weld(parsed.soup);
+    const fileTriangles = parsed.soup.length / 9;
+    if (mesh.indices.length === 0) throw new RangeError(`${basename(file)}: all its ${fileTriangles} triangles are degenerate (two corners at one point)`);
+    const parseMilliseconds = performance.now() - t0;
+    // The grid's slabs on every core (the same grid as on one, sample for sample).
+    const field = workers > 1
+      ? await meshFieldInWorkers(mesh, { resolution, workers, file: basename(file) })
+      : meshField(mesh, { resolution, file: basename(file) });
+    report = { ...field, format: parsed.format, fileTriangles, dropped: mesh.dropped, parseMilliseconds };
   } catch (e) {
     if (e instanceof MeshFileError || e instanceof RangeError) { io.err(e.message.startsWith(basename(file)) ? `${dirnameOf(file)}${e.message}` : `${file}: ${e.message}`); return 1; }
     throw e;

@@ -5,7 +5,7 @@
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
  *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
  *   isoform render / snapshot: pictures of scenes, headless (renderCommand.ts)
- *   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>]
+ *   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>] [--workers N]
  *   isoform ops [--json]
  *   isoform --help
  * Exit codes (`exitCodes`, printed by --help): 0 done, 1 the input is invalid
@@ -38,7 +38,7 @@ const usage = `usage:
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
 ${renderUsage}
-  isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>]
+  isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>] [--workers N]
   isoform ops [--json]
   isoform --help
 

@@ -112,103 +112,178 @@ export function isClosed(mesh: TriangleMesh): boolean {
 
 const abortError = () => Object.assign(new Error('the import was cancelled'), { name: 'AbortError' });
 
-/** The signed distance grid of a mesh. Throws RangeError for a resolution out of range or a mesh of no extent. */
-export function meshField(mesh: TriangleMesh, options: FieldOptions = {}): FieldReport {
-  const start = performance.now();
+/** The grid a mesh gets, before any sample: its box, size, cell and band. Throws RangeError as meshField does. */
+export function planFor(mesh: TriangleMesh, resolution = DEFAULT_RESOLUTION): ReturnType<typeof gridPlan> {
   const P = mesh.positions;
-  const triangles = mesh.indices.length / 3;
-  if (triangles < 1) throw new RangeError('the mesh has no triangles');
+  if (mesh.indices.length < 3) throw new RangeError('the mesh has no triangles');
   const bmin = [Infinity, Infinity, Infinity], bmax = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < P.length; i += 3) {
     for (let k = 0; k < 3; k++) { bmin[k] = Math.min(bmin[k]!, P[i + k]!); bmax[k] = Math.max(bmax[k]!, P[i + k]!); }
   }
-  const plan = gridPlan(bmin, bmax, options.resolution ?? DEFAULT_RESOLUTION);
+  const plan = gridPlan(bmin, bmax, resolution);
   const [nx, ny, nz] = plan.size;
   if (nx * ny * nz > MAX_GRID_SAMPLES) throw new RangeError(`the grid would be ${nx} × ${ny} × ${nz} samples; a grid holds at most ${MAX_GRID_SAMPLES}`);
-  const { cell, band } = plan;
+  return plan;
+}
 
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(P, 3));
-  geometry.setIndex(new BufferAttribute(mesh.indices, 1));
-  const bvh = new MeshBVH(geometry, { targetLeafSize: 8 });
-  // The BVH reorders the index in place: the winding tree reads it after.
-  const winding = new WindingTree(bvh, P, geometry.index!.array as Uint32Array);
-  const closed = isClosed({ positions: P, indices: geometry.index!.array as Uint32Array });
+/** Blocks of 4³ samples along each axis of a grid. */
+export const blocksOf = (size: readonly number[]): [number, number, number] =>
+  [Math.ceil(size[0]! / BLOCK), Math.ceil(size[1]! / BLOCK), Math.ceil(size[2]! / BLOCK)];
 
-  const at = new Vector3();
-  const hit = { point: new Vector3(), distance: 0, faceIndex: 0 };
-  const distance = (x: number, y: number, z: number, max: number): number => {
-    at.set(x, y, z);
-    const r = bvh.closestPointToPoint(at, hit as never, 0, max);
+/**
+ * One mesh's distance and winding queries, and the grid's passes over
+ * slabs of blocks (kb0 <= kb < kb1 along z), so that workers can share the
+ * grid between them (cli/importWorkers.ts): first `blocks` (each block far,
+ * near or crossed, and its centre's winding number), then, once every
+ * block is known (an open sheet has none inside), `samples`.
+ */
+export class FieldSlabs {
+  readonly plan: ReturnType<typeof gridPlan>;
+  readonly blocks3: [number, number, number];
+  /** Per block: 0 far, 1 near but not crossed, 2 crossed; and its centre's winding number. */
+  readonly kind: Uint8Array;
+  readonly blockWinding: Float32Array;
+  /** Per sample: the unsigned distance (clamped), and whether it is inside. */
+  readonly unsigned: Float32Array;
+  readonly inside: Uint8Array;
+  exactSamples = 0;
+  windingQueries = 0;
+  private readonly bvh: MeshBVH;
+  private readonly winding: WindingTree;
+  private readonly geometry: BufferGeometry;
+  private readonly at = new Vector3();
+  private readonly hit = { point: new Vector3(), distance: 0, faceIndex: 0 };
+
+  constructor(mesh: TriangleMesh, resolution: number) {
+    this.plan = planFor(mesh, resolution);
+    const [nx, ny, nz] = this.plan.size;
+    this.blocks3 = blocksOf(this.plan.size);
+    const [bx, by, bz] = this.blocks3;
+    this.kind = new Uint8Array(bx * by * bz);
+    this.blockWinding = new Float32Array(bx * by * bz);
+    this.unsigned = new Float32Array(nx * ny * nz).fill(this.plan.band);
+    this.inside = new Uint8Array(nx * ny * nz);
+    this.geometry = new BufferGeometry();
+    this.geometry.setAttribute('position', new BufferAttribute(mesh.positions, 3));
+    // The BVH reorders the index in place (a copy: the caller's stays as it was); the winding tree reads it after.
+    this.geometry.setIndex(new BufferAttribute(mesh.indices.slice(), 1));
+    this.bvh = new MeshBVH(this.geometry, { targetLeafSize: 8 });
+    this.winding = new WindingTree(this.bvh, mesh.positions, this.geometry.index!.array as Uint32Array);
+  }
+
+  private distance(x: number, y: number, z: number, max: number): number {
+    this.at.set(x, y, z);
+    const r = this.bvh.closestPointToPoint(this.at, this.hit as never, 0, max);
     return r ? r.distance : Infinity;
-  };
+  }
 
-  const bx = Math.ceil(nx / BLOCK), by = Math.ceil(ny / BLOCK), bz = Math.ceil(nz / BLOCK);
-  const unsigned = new Float32Array(nx * ny * nz).fill(band);
-  const inside = new Uint8Array(nx * ny * nz);
-  // Per block: 0 far, 1 near but not crossed, 2 crossed; and its centre's winding number.
-  let exactSamples = 0, windingQueries = 0;
-  const blockWinding = new Float32Array(bx * by * bz);
-  const kind = new Uint8Array(bx * by * bz);
-  const x0 = plan.min[0], y0 = plan.min[1], z0 = plan.min[2];
-  for (let kb = 0; kb < bz; kb++) {
-    if (options.signal?.aborted) throw abortError();
-    options.onProgress?.(kb / bz * 0.3);
-    for (let jb = 0; jb < by; jb++) {
-      for (let ib = 0; ib < bx; ib++) {
-        const b = ib + bx * (jb + by * kb);
-        const i1 = Math.min(nx, ib * BLOCK + BLOCK) - 1, j1 = Math.min(ny, jb * BLOCK + BLOCK) - 1, k1 = Math.min(nz, kb * BLOCK + BLOCK) - 1;
-        const cx = x0 + ((ib * BLOCK + i1) / 2) * cell, cy = y0 + ((jb * BLOCK + j1) / 2) * cell, cz = z0 + ((kb * BLOCK + k1) / 2) * cell;
-        const radius = (Math.hypot(i1 - ib * BLOCK, j1 - jb * BLOCK, k1 - kb * BLOCK) / 2) * cell;
-        const d = distance(cx, cy, cz, band + radius);
-        blockWinding[b] = winding.at(cx, cy, cz);
-        windingQueries++;
-        kind[b] = d >= band + radius ? 0 : d > radius ? 1 : 2;
+  /** Classifies the blocks of slabs kb0..kb1 and takes their centres' winding numbers. */
+  blocks(kb0: number, kb1: number, tick?: (kb: number) => void): void {
+    const [nx, ny, nz] = this.plan.size;
+    const [bx, by] = this.blocks3;
+    const { cell, band } = this.plan;
+    const [x0, y0, z0] = this.plan.min;
+    for (let kb = kb0; kb < kb1; kb++) {
+      tick?.(kb);
+      for (let jb = 0; jb < by; jb++) {
+        for (let ib = 0; ib < bx; ib++) {
+          const b = ib + bx * (jb + by * kb);
+          const i1 = Math.min(nx, ib * BLOCK + BLOCK) - 1, j1 = Math.min(ny, jb * BLOCK + BLOCK) - 1, k1 = Math.min(nz, kb * BLOCK + BLOCK) - 1;
+          const cx = x0 + ((ib * BLOCK + i1) / 2) * cell, cy = y0 + ((jb * BLOCK + j1) / 2) * cell, cz = z0 + ((kb * BLOCK + k1) / 2) * cell;
+          const radius = (Math.hypot(i1 - ib * BLOCK, j1 - jb * BLOCK, k1 - kb * BLOCK) / 2) * cell;
+          const d = this.distance(cx, cy, cz, band + radius);
+          this.blockWinding[b] = this.winding.at(cx, cy, cz);
+          this.windingQueries++;
+          this.kind[b] = d >= band + radius ? 0 : d > radius ? 1 : 2;
+        }
       }
     }
   }
-  // An open mesh that no block centre sees inside is a sheet: a shell of it, not a solid.
-  let anyInside = false;
-  for (let b = 0; b < blockWinding.length && !anyInside; b++) anyInside = blockWinding[b]! > 0.5;
-  const asShell = !closed && !anyInside;
-  const halfShell = asShell ? (options.shell ?? SHELL_CELLS * cell) / 2 : 0;
 
-  for (let kb = 0; kb < bz; kb++) {
-    if (options.signal?.aborted) throw abortError();
-    options.onProgress?.(0.3 + (kb / bz) * 0.7);
-    for (let jb = 0; jb < by; jb++) {
-      for (let ib = 0; ib < bx; ib++) {
-        const b = ib + bx * (jb + by * kb);
-        const blockInside = !asShell && blockWinding[b]! > 0.5 ? 1 : 0;
-        for (let k = kb * BLOCK; k < Math.min(nz, kb * BLOCK + BLOCK); k++) {
-          for (let j = jb * BLOCK; j < Math.min(ny, jb * BLOCK + BLOCK); j++) {
-            for (let i = ib * BLOCK; i < Math.min(nx, ib * BLOCK + BLOCK); i++) {
-              const s = i + nx * (j + ny * k);
-              if (kind[b] === 0) { inside[s] = blockInside; continue; }
-              const x = x0 + i * cell, y = y0 + j * cell, z = z0 + k * cell;
-              const d = distance(x, y, z, band + halfShell);
-              exactSamples++;
-              unsigned[s] = Math.min(d, band + halfShell);
-              if (asShell) continue;
-              if (kind[b] === 1) inside[s] = blockInside;
-              else { inside[s] = winding.at(x, y, z) > 0.5 ? 1 : 0; windingQueries++; }
+  /** The samples of slabs kb0..kb1 (every block classified first); `halfShell` > 0 for a sheet taken as a shell. */
+  samples(kb0: number, kb1: number, asShell: boolean, halfShell: number, tick?: (kb: number) => void): void {
+    const [nx, ny, nz] = this.plan.size;
+    const [bx, by] = this.blocks3;
+    const { cell, band } = this.plan;
+    const [x0, y0, z0] = this.plan.min;
+    const reach = band + halfShell;
+    for (let kb = kb0; kb < kb1; kb++) {
+      tick?.(kb);
+      for (let jb = 0; jb < by; jb++) {
+        for (let ib = 0; ib < bx; ib++) {
+          const b = ib + bx * (jb + by * kb);
+          const blockInside = !asShell && this.blockWinding[b]! > 0.5 ? 1 : 0;
+          for (let k = kb * BLOCK; k < Math.min(nz, kb * BLOCK + BLOCK); k++) {
+            for (let j = jb * BLOCK; j < Math.min(ny, jb * BLOCK + BLOCK); j++) {
+              // Along a row, the distance grows at most a cell from one sample to the next: that bound
+              // prunes the closest-point search (three-mesh-bvh skips nodes farther than it).
+              let previous = Infinity;
+              for (let i = ib * BLOCK; i < Math.min(nx, ib * BLOCK + BLOCK); i++) {
+                const s = i + nx * (j + ny * k);
+                if (this.kind[b] === 0) { this.inside[s] = blockInside; continue; }
+                const x = x0 + i * cell, y = y0 + j * cell, z = z0 + k * cell;
+                let d = this.distance(x, y, z, Math.min(reach, previous + cell * 1.0001));
+                if (d === Infinity && previous + cell < reach) d = this.distance(x, y, z, reach);
+                previous = d;
+                this.exactSamples++;
+                this.unsigned[s] = Math.min(d, reach);
+                if (asShell) continue;
+                if (this.kind[b] === 1) this.inside[s] = blockInside;
+                else { this.inside[s] = this.winding.at(x, y, z) > 0.5 ? 1 : 0; this.windingQueries++; }
+              }
             }
           }
         }
       }
     }
   }
-  const samples = new Uint8Array(nx * ny * nz);
+
+  dispose(): void {
+    this.geometry.dispose();
+  }
+}
+
+/** Whether a mesh is taken as a shell: open, and no block centre sees inside it. */
+export function isSheet(closed: boolean, blockWinding: Float32Array): boolean {
+  if (closed) return false;
+  for (let b = 0; b < blockWinding.length; b++) if (blockWinding[b]! > 0.5) return false;
+  return true;
+}
+
+/** The grid from its samples' unsigned distances and sides: quantised (rounded down), deflated, base64. */
+export function finishGrid(
+  plan: ReturnType<typeof gridPlan>, unsigned: Float32Array, inside: Uint8Array, asShell: boolean, halfShell: number,
+  triangles: number, closed: boolean, file?: string,
+): MeshGrid {
+  const samples = new Uint8Array(unsigned.length);
   for (let s = 0; s < samples.length; s++) {
     const d = asShell ? unsigned[s]! - halfShell : inside[s] ? -unsigned[s]! : unsigned[s]!;
-    samples[s] = quantise(d, band);
+    samples[s] = quantise(d, plan.band);
   }
-  geometry.dispose();
-  const grid: MeshGrid = Object.freeze({
-    size: Object.freeze(plan.size), min: Object.freeze(plan.min), max: Object.freeze(plan.max), band,
+  return Object.freeze({
+    size: Object.freeze(plan.size), min: Object.freeze(plan.min), max: Object.freeze(plan.max), band: plan.band,
     encoding: GRID_ENCODING, data: encodeGridSamples(samples), triangles, closed,
-    ...(options.file ? { file: options.file } : {}), ...(asShell ? { shell: halfShell * 2 } : {}),
+    ...(file ? { file } : {}), ...(asShell ? { shell: halfShell * 2 } : {}),
   }) as MeshGrid;
+}
+
+/** The signed distance grid of a mesh, on this thread. Throws RangeError for a resolution out of range or a mesh of no extent. */
+export function meshField(mesh: TriangleMesh, options: FieldOptions = {}): FieldReport {
+  const start = performance.now();
+  const f = new FieldSlabs(mesh, options.resolution ?? DEFAULT_RESOLUTION);
+  const closed = isClosed(mesh);
+  const bz = f.blocks3[2];
+  const tick = (share: number, offset: number) => (kb: number) => {
+    if (options.signal?.aborted) throw abortError();
+    options.onProgress?.(offset + (kb / bz) * share);
+  };
+  f.blocks(0, bz, tick(0.3, 0));
+  // An open mesh that no block centre sees inside is a sheet: a shell of it, not a solid.
+  const asShell = isSheet(closed, f.blockWinding);
+  const halfShell = asShell ? (options.shell ?? SHELL_CELLS * f.plan.cell) / 2 : 0;
+  f.samples(0, bz, asShell, halfShell, tick(0.7, 0.3));
+  f.dispose();
+  const grid = finishGrid(f.plan, f.unsigned, f.inside, asShell, halfShell, mesh.indices.length / 3, closed, options.file);
   options.onProgress?.(1);
-  return { grid, closed, shell: asShell, exactSamples, windingQueries, milliseconds: performance.now() - start };
+  return { grid, closed, shell: asShell, exactSamples: f.exactSamples, windingQueries: f.windingQueries, milliseconds: performance.now() - start };
 }

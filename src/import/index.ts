@@ -10,7 +10,7 @@ import { meshField, type FieldOptions, type FieldReport } from './field.ts';
 
 export { parseMeshFile, meshFormatOf, MeshFileError, MAX_FILE_BYTES, MESH_EXTENSIONS, type ParsedMesh } from './parse.ts';
 export { weld } from './weld.ts';
-export { meshField, gridPlan, gridCost, isClosed, BAND_CELLS, DEFAULT_RESOLUTION, MARGIN_CELLS, SHELL_CELLS, type FieldOptions, type FieldReport, type TriangleMesh } from './field.ts';
+export { meshField, gridPlan, gridCost, isClosed, planFor, blocksOf, finishGrid, isSheet, FieldSlabs, BAND_CELLS, DEFAULT_RESOLUTION, MARGIN_CELLS, SHELL_CELLS, type FieldOptions, type FieldReport, type TriangleMesh } from './field.ts';
 export { WindingTree, solidAngle } from './winding.ts';
 
 export interface ImportReport extends FieldReport {

@@ -17,8 +17,12 @@ export interface ImportDialogHost {
 
 /** The resolutions offered: samples along the grid's longest side. */
 export const IMPORT_RESOLUTIONS = [64, 96, 128, 192, 256] as const;
-/** Milliseconds a sample costs on this machine's two cores, roughly (exact distance and winding number near the surface). */
-const MS_PER_SAMPLE = 0.012;
+/**
+ * Milliseconds per grid sample on this project's two-core test machine, roughly: 9.7 s for the
+ * 124 × 128 × 68 grid of a 100,000-triangle torus knot (BENCH=import). Most of it is the samples
+ * near the surface, so a mesh with more surface in its box takes longer.
+ */
+const MS_PER_SAMPLE = 0.009;
 
 export class ImportDialog {
   readonly dialog: HTMLDialogElement;
@@ -80,7 +84,7 @@ export class ImportDialog {
       + `${r.closed ? 'closed' : 'not closed: the winding number finds the inside, and a sheet with no inside becomes a thin shell'}; box ${box}`;
     this.resolution.replaceChildren(...IMPORT_RESOLUTIONS.map((n) => {
       const { size, bytes } = gridCost(r.min, r.max, n);
-      const seconds = Math.max(0.5, bytes * MS_PER_SAMPLE / 1000 * 0.35);
+      const seconds = Math.max(0.5, (bytes * MS_PER_SAMPLE) / 1000);
       return h('option', { value: String(n) }, `${n}: ${size.join(' × ')}, ${(bytes / 2 ** 20).toFixed(1)} MB, about ${seconds.toFixed(0)} s`);
     }));
     this.resolution.value = '128';
