@@ -6,7 +6,7 @@
  * test renders each against its reference image.
  */
 import { readFileSync } from 'node:fs';
-import { meshField, weld } from '../src/import/index.ts';
+import { meshField, readBinaryStl, weld } from '../src/import/index.ts';
 import { defaultSceneJson } from '../src/scene/defaultScene.ts';
 import { galleryDocument } from '../src/cli/opsDoc.ts';
 import { CURRENT_VERSION, FORMAT, defaultRender } from '../src/scene/types.ts';
@@ -261,11 +261,8 @@ function importedGear(): Json {
 
 /** A binary STL of the repository imported as a grid (the CLI's path: weld, then the field). */
 function importedGrid(path: string, resolution: number): Json {
-  const bytes = readFileSync(path);
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const count = view.getUint32(80, true);
-  const soup = new Float32Array(count * 9);
-  for (let t = 0; t < count; t++) for (let k = 0; k < 9; k++) soup[t * 9 + k] = view.getFloat32(84 + t * 50 + 12 + k * 4, true);
+  const soup = readBinaryStl(new Uint8Array(readFileSync(path)));
+  if (!soup) throw new Error(`${path} is not a binary STL`);
   const file = path.split('/').pop()!;
   return meshField(weld(soup), { resolution, file }).grid as unknown as Json;
 }

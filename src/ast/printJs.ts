@@ -55,16 +55,18 @@ const $vec = (n, args) => { const xs = $flat(args); return xs.length === 1 ? Arr
 const $mat = (cols, rows, args) => { const xs = $flat(args); return Array.from({ length: cols }, (_, c) => xs.slice(c * rows, c * rows + rows)); };
 const $u32 = (x) => (x < 0 ? 0 : Math.min(Math.trunc(x), 4294967295)) >>> 0;
 const $i32 = (x) => (Number.isFinite(x) ? Math.trunc(x) | 0 : 0);
+// Trilinear between texel centres, clamped to the edge (a GPU's linear filter); no closures, so it inlines.
+const $lerp = (a, b, t) => a + (b - a) * t;
 const $sampleGrid = (g, uvw) => {
-  const [nx, ny, nz] = g.size, d = g.data;
+  const nx = g.size[0], ny = g.size[1], nz = g.size[2], d = g.data;
   const fx = uvw[0] * nx - 0.5, fy = uvw[1] * ny - 0.5, fz = uvw[2] * nz - 0.5;
   const x0 = Math.floor(fx), y0 = Math.floor(fy), z0 = Math.floor(fz);
   const tx = fx - x0, ty = fy - y0, tz = fz - z0;
-  const cx = (i) => Math.min(Math.max(i, 0), nx - 1), cy = (i) => Math.min(Math.max(i, 0), ny - 1), cz = (i) => Math.min(Math.max(i, 0), nz - 1);
-  const xa = cx(x0), xb = cx(x0 + 1), ya = cy(y0) * nx, yb = cy(y0 + 1) * nx, za = cz(z0) * nx * ny, zb = cz(z0 + 1) * nx * ny;
-  const l = (a, b, t) => a + (b - a) * t;
-  const v = l(l(l(d[xa + ya + za], d[xb + ya + za], tx), l(d[xa + yb + za], d[xb + yb + za], tx), ty),
-    l(l(d[xa + ya + zb], d[xb + ya + zb], tx), l(d[xa + yb + zb], d[xb + yb + zb], tx), ty), tz);
+  const xa = $clamp(x0, 0, nx - 1), xb = $clamp(x0 + 1, 0, nx - 1);
+  const ya = $clamp(y0, 0, ny - 1) * nx, yb = $clamp(y0 + 1, 0, ny - 1) * nx;
+  const za = $clamp(z0, 0, nz - 1) * nx * ny, zb = $clamp(z0 + 1, 0, nz - 1) * nx * ny;
+  const v = $lerp($lerp($lerp(d[xa + ya + za], d[xb + ya + za], tx), $lerp(d[xa + yb + za], d[xb + yb + za], tx), ty),
+    $lerp($lerp(d[xa + ya + zb], d[xb + ya + zb], tx), $lerp(d[xa + yb + zb], d[xb + yb + zb], tx), ty), tz);
   return $F(v / 255);
 };
 `;

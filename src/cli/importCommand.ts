@@ -8,10 +8,10 @@
 import { readFileSync, statSync, writeFileSync } from 'node:fs';
 import { basename } from 'node:path';
 import {
-  addNode, createEmptyScene, documentJson, gridBytes, makeMeshNode, validateDocument, type SceneDocument,
+  addNode, createEmptyScene, documentJson, gridBytes, gridCell, makeMeshNode, validateDocument, type SceneDocument,
 } from '../scene/index.ts';
 import { getOp } from '../ops/index.ts';
-import { DEFAULT_RESOLUTION, MAX_FILE_BYTES, MeshFileError, meshField, meshFormatOf, MESH_EXTENSIONS, parseMeshFile, weld, type ImportReport } from '../import/index.ts';
+import { DEFAULT_RESOLUTION, importMeshFile, MAX_FILE_BYTES, MeshFileError, meshFormatOf, MESH_EXTENSIONS, type ImportReport } from '../import/index.ts';
 import { availableParallelism } from 'node:os';
 import { meshFieldInWorkers } from './importWorkers.ts';
 
@@ -75,17 +75,8 @@ export async function runImport(rest: readonly string[], io: Io, load: (path: st
   }
   let report: ImportReport;
   try {
-    const t0 = performance.now();
-    const parsed = await parseMeshFile(basename(file), bytes);
-    const mesh = weld(parsed.soup);
-    const fileTriangles = parsed.soup.length / 9;
-    if (mesh.indices.length === 0) throw new RangeError(`${basename(file)}: all its ${fileTriangles} triangles are degenerate (two corners at one point)`);
-    const parseMilliseconds = performance.now() - t0;
     // The grid's slabs on every core (the same grid as on one, sample for sample).
-    const field = workers > 1
-      ? await meshFieldInWorkers(mesh, { resolution, workers, file: basename(file) })
-      : meshField(mesh, { resolution, file: basename(file) });
-    report = { ...field, format: parsed.format, fileTriangles, dropped: mesh.dropped, parseMilliseconds };
+    report = await importMeshFile(basename(file), bytes, { resolution }, workers > 1 ? (mesh, o) => meshFieldInWorkers(mesh, { resolution, workers, ...(o.file ? { file: o.file } : {}) }) : undefined);
   } catch (e) {
     if (e instanceof MeshFileError || e instanceof RangeError) { io.err(e.message.startsWith(basename(file)) ? `${dirnameOf(file)}${e.message}` : `${file}: ${e.message}`); return 1; }
     throw e;
@@ -105,7 +96,7 @@ export async function runImport(rest: readonly string[], io: Io, load: (path: st
     io.err(`${out}: cannot write the file: ${(e as Error).message}`);
     return 1;
   }
-  const cell = (grid.max[0] - grid.min[0]) / (grid.size[0] - 1);
+  const cell = gridCell(grid)[0];
   io.out([
     `${out}: ${report.format.toUpperCase()} ${file} as the node "${node.name}" (${node.id})${into ? ` in ${into}` : ''}`,
     `  triangles: ${report.fileTriangles.toLocaleString('en')}${report.dropped > 0 ? ` (${report.dropped.toLocaleString('en')} degenerate dropped)` : ''}; closed: ${report.closed ? 'yes' : 'no'}${report.shell ? `; no inside: imported as a shell ${grid.shell!.toPrecision(3)} thick` : ''}`,

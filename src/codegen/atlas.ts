@@ -10,7 +10,7 @@
  * so every target (the live module, with instances expanded, and the
  * exports, with them kept) finds the same layout.
  */
-import { MAX_ATLAS_DEPTH, decodeGridSamples, walk, type MeshGrid, type SceneDocument, type SceneNode } from '../scene/index.ts';
+import { MAX_ATLAS_DEPTH, decodeGridSamples, gridCell, walk, type MeshGrid, type SceneDocument, type SceneNode } from '../scene/index.ts';
 
 export interface AtlasEntry {
   readonly grid: MeshGrid;
@@ -78,8 +78,9 @@ export function meshValues(grid: MeshGrid, layout: AtlasLayout): Record<string, 
   const layer = layout.layerOf.get(grid.data);
   if (layer === undefined) throw new AtlasError('a mesh node\'s grid is not in the atlas of its document');
   const scale: number[] = [], offset: number[] = [];
+  const cell = gridCell(grid);
   for (let i = 0; i < 3; i++) {
-    const h = (grid.max[i]! - grid.min[i]!) / (grid.size[i]! - 1);
+    const h = cell[i]!;
     const n = layout.size[i]!;
     const start = i === 2 ? layer : 0;
     scale.push(1 / (h * n));

@@ -222,6 +222,8 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     const f2 = three ? null : compose2(anchor as Frame2, frame2Of(n.transform));
     const s = f3 ? f3.s : f2!.s;
     const { f32, u32 } = w;
+    // An imported mesh's box and place in the atlas, once for all its fields.
+    const derived = n.grid ? meshValues(n.grid, atlasLayout(doc)) : null;
     for (const f of plan.fields) {
       const at = (base + f.slot) * 4 + f.comp;
       let v: number | readonly number[];
@@ -239,7 +241,7 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
           if (!e) { e = extentOf(bounds.afterModifier(n, j)); extents.set(key, e); }
           v = name === 'extentMin' ? e.min : e.max;
         } else v = entry.params[name] as number | readonly number[];
-      } else if (n.grid && !(f.key in n.params)) v = meshValues(n.grid, atlasLayout(doc))[f.key]!;
+      } else if (derived && f.key in derived) v = derived[f.key]!;
       else v = n.params[f.key] as number | readonly number[];
       const k = f.scaled ? s : 1;
       if (typeof v === 'number') f32[at] = v * k;

@@ -96,6 +96,14 @@ function stl(name: string, bytes: Uint8Array): Float32Array {
   return soupOf(geometryRoot(geometry), name);
 }
 
+/** A binary STL's triangles (nine floats each), or null when the bytes are not one (a size its header's count does not give). */
+export function readBinaryStl(bytes: Uint8Array): Float32Array | null {
+  if (bytes.length < 84) return null;
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const count = view.getUint32(80, true);
+  return 84 + 50 * count === bytes.length ? binaryStl(view, count) : null;
+}
+
 function binaryStl(view: DataView, count: number): Float32Array {
   const soup = new Float32Array(count * 9);
   for (let t = 0; t < count; t++) {

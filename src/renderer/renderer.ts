@@ -6,8 +6,8 @@
  * while the current one keeps drawing; it is swapped in when ready. A build
  * that fails leaves the current program in place and reports the error.
  */
-import { MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING, type CompiledScene, type MeshAtlasData } from '../codegen/index.ts';
-import { atlasSampler, uploadAtlas, type AtlasTexture } from './meshAtlas.ts';
+import type { CompiledScene, MeshAtlasData } from '../codegen/index.ts';
+import { MeshAtlasBinding } from './meshAtlas.ts';
 import {
   FRAME_ENVIRONMENT_OFFSET, FRAME_FOOTPRINT_OFFSET, FRAME_HIGHLIGHT_OFFSET, FRAME_IRRADIANCE_OFFSET, FRAME_OVERLAY_OFFSET,
   FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES,
@@ -123,8 +123,7 @@ export class Renderer {
   private readonly environmentSampler: GPUSampler;
   private picking: Promise<unknown> = Promise.resolve();
   private readonly rest: RestPipelines;
-  private atlas: AtlasTexture;
-  private readonly atlasSampler: GPUSampler;
+  private readonly atlas: MeshAtlasBinding;
 
   /** `cache`: layouts and pipelines to share with other renderers on the device (default: this renderer's own). */
   constructor(readonly device: GPUDevice, readonly canvas: HTMLCanvasElement, readonly format: GPUTextureFormat, cache?: PipelineCache) {
@@ -145,8 +144,7 @@ export class Renderer {
     this.pickIo = device.createBuffer({ size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC, label: 'pick io' });
     this.pickRead = device.createBuffer({ size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST, label: 'pick readback' });
     this.environment = uploadEnvironment(device, null);
-    this.atlas = uploadAtlas(device, null);
-    this.atlasSampler = atlasSampler(device);
+    this.atlas = new MeshAtlasBinding(device);
     // Round the world in u; clamped at the poles in v.
     this.environmentSampler = device.createSampler({
       addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear',
@@ -246,8 +244,7 @@ export class Renderer {
         { binding: 1, resource: { buffer: values } },
         { binding: 3, resource: this.environment.texture.createView() },
         { binding: 4, resource: this.environmentSampler },
-        { binding: MESH_ATLAS_BINDING, resource: this.atlas.view },
-        { binding: MESH_ATLAS_SAMPLER_BINDING, resource: this.atlasSampler },
+        ...this.atlas.entries(),
       ],
     });
   }
@@ -258,16 +255,13 @@ export class Renderer {
    * group, never a pipeline.
    */
   setMeshAtlas(data: MeshAtlasData): void {
-    if (data.key === this.atlas.key) return;
-    const old = this.atlas;
-    this.atlas = uploadAtlas(this.device, data);
+    if (!this.atlas.set(data)) return;
     this.stats.atlasUploads++;
     if (this.current) {
       this.current.bindGroup = this.drawBindGroup(this.current.values);
       this.current.pickBindGroup = undefined;
     }
     this.rest.changed();
-    old.texture.destroy();
     this.requestRender();
   }
 
@@ -374,8 +368,7 @@ export class Renderer {
           { binding: 0, resource: { buffer: this.frameBuffer } },
           { binding: 1, resource: { buffer: program.values } },
           { binding: 2, resource: { buffer: this.pickIo } },
-          { binding: MESH_ATLAS_BINDING, resource: this.atlas.view },
-          { binding: MESH_ATLAS_SAMPLER_BINDING, resource: this.atlasSampler },
+          ...this.atlas.entries(),
         ],
       });
       this.writeFrame();

@@ -13,9 +13,8 @@ import {
 } from '../renderer/index.ts';
 import { CodePanel } from './panels/codePanel.ts';
 import { DiagnosticsPanel } from './panels/diagnosticsPanel.ts';
-import { h, pickFile } from './dom.ts';
-import { ImportDialog } from './dialogs/importDialog.ts';
-import { MESH_EXTENSIONS } from '../import/parse.ts';
+import { h } from './dom.ts';
+import { meshImporter } from './dialogs/importDialog.ts';
 import { commandHostFor, installKeyboard } from './commands/appCommands.ts';
 import { copyShareLink, downloadShader } from './commands/shareCommands.ts';
 import { CommandRegistry } from './commands/commands.ts';
@@ -383,21 +382,14 @@ export class App {
     return this.addWhereLooking((at, into) => { this.nodes.addNode(kind, at, into); });
   }
 
-  /** The import dialog (made on first use). */
-  private importDialog: ImportDialog | null = null;
-
   /** Import mesh…: the dialog on `file`, or on one chosen now. */
-  importMesh(file?: File): void {
-    if (!file) { pickFile(MESH_EXTENSIONS.join(','), (f) => this.importMesh(f)); return; }
-    this.importDialog ??= new ImportDialog({
-      addMesh: (grid, fit) => {
-        const error = this.nodes.addMesh(grid);
-        if (!error && fit) void this.idle().then(() => this.frameSelection());
-        return error;
-      },
-    });
-    void this.importDialog.open(file);
-  }
+  readonly importMesh = meshImporter({
+    addMesh: (grid, fit) => {
+      const error = this.nodes.addMesh(grid);
+      if (!error && fit) void this.idle().then(() => this.frameSelection());
+      return error;
+    },
+  });
 
   /** Adds an instance of a component of the document, as addNode adds a node. */
   addInstance(componentId: string): Promise<void> {

@@ -10,21 +10,13 @@ import { describe, expect, it } from 'vitest';
 import Module from 'manifold-3d';
 import { BufferAttribute, BufferGeometry, Vector3 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import { meshField, weld, type TriangleMesh } from '../../src/import/index.ts';
+import { meshField, readBinaryStl, weld, type TriangleMesh } from '../../src/import/index.ts';
 import { addNode, createEmptyScene, makeMeshNode } from '../../src/scene/index.ts';
 import { meshScene } from '../../src/mesh/index.ts';
 
 const wasm = await Module();
 wasm.setup();
 
-function readStl(path: string): Float32Array {
-  const bytes = readFileSync(path);
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const count = view.getUint32(80, true);
-  const soup = new Float32Array(count * 9);
-  for (let t = 0; t < count; t++) for (let k = 0; k < 9; k++) soup[t * 9 + k] = view.getFloat32(84 + t * 50 + 12 + k * 4, true);
-  return soup;
-}
 
 /** The largest distance from any vertex of `from` to the triangles of `to`. */
 function oneSided(from: Float32Array, to: TriangleMesh): number {
@@ -47,7 +39,7 @@ const volumeOf = (m: TriangleMesh): number => {
 
 describe('mesh import: the round trip', () => {
   it('the gear imported and meshed again: watertight, the volume within 1 %, within a cell of the original both ways', async () => {
-    const original = weld(readStl('public/meshes/gear.stl'));
+    const original = weld(readBinaryStl(new Uint8Array(readFileSync('public/meshes/gear.stl')))!);
     const grid = meshField(original, { resolution: 96 }).grid;
     const cell = (grid.max[0] - grid.min[0]) / (grid.size[0] - 1);
     let doc = createEmptyScene();

@@ -5,9 +5,9 @@
  * runs the work in a worker with a progress bar and Cancel. The node keeps
  * the file's coordinates; "Fit the view" frames it.
  */
-import { gridCost, MAX_FILE_BYTES } from '../../import/index.ts';
-import type { MeshGrid } from '../../scene/index.ts';
-import { h } from '../dom.ts';
+import { gridCost, MAX_FILE_BYTES, MESH_EXTENSIONS } from '../../import/index.ts';
+import { gridCell, type MeshGrid } from '../../scene/index.ts';
+import { h, pickFile } from '../dom.ts';
 import type { ImportMessage, ImportRequest } from './importWorker.ts';
 
 export interface ImportDialogHost {
@@ -150,7 +150,7 @@ export class ImportDialog {
     const error = this.host.addMesh(r.grid, this.fit.checked);
     if (error) { this.fail(error); return; }
     this.progress.value = 1;
-    const cell = (r.grid.max[0] - r.grid.min[0]) / (r.grid.size[0] - 1);
+    const cell = gridCell(r.grid)[0];
     this.status.textContent = `Imported: ${r.grid.size.join(' × ')} samples of ${cell.toPrecision(3)} in ${(r.ms / 1000).toFixed(1)} s`
       + `${r.shell ? `; it has no inside, so it is a shell ${r.grid.shell!.toPrecision(3)} thick` : ''}.`;
     this.start.disabled = false;
@@ -170,4 +170,15 @@ export class ImportDialog {
     this.worker = null;
     if (this.dialog.open) this.dialog.close();
   }
+}
+
+/** Import mesh…: opens the dialog (made on first use) on a file, or on one chosen in a file chooser first. */
+export function meshImporter(host: ImportDialogHost): (file?: File) => void {
+  let dialog: ImportDialog | null = null;
+  const open = (file?: File): void => {
+    if (!file) { pickFile(MESH_EXTENSIONS.join(','), open); return; }
+    dialog ??= new ImportDialog(host);
+    void dialog.open(file);
+  };
+  return open;
 }

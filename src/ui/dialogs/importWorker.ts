@@ -4,7 +4,7 @@
  * holds; `build` with the grid, reporting progress on the way. The dialog
  * cancels by terminating it.
  */
-import { gridCost, isClosed, meshField, parseMeshFile, weld, type TriangleMesh } from '../../import/index.ts';
+import { gridCost, isClosed, meshField, readMeshFile, type TriangleMesh } from '../../import/index.ts';
 import type { MeshGrid } from '../../scene/index.ts';
 
 export type ImportRequest =
@@ -25,10 +25,8 @@ self.onmessage = async (e: MessageEvent<ImportRequest>) => {
   const job = e.data;
   try {
     if (job.kind === 'read') {
-      const t0 = performance.now();
-      const parsed = await parseMeshFile(job.name, job.bytes);
-      const welded = weld(parsed.soup);
-      if (welded.indices.length === 0) throw new Error(`all ${parsed.soup.length / 9} of its triangles are degenerate (two corners at one point)`);
+      const read = await readMeshFile(job.name, job.bytes);
+      const welded = read.mesh;
       mesh = welded;
       file = job.name;
       const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
@@ -37,7 +35,7 @@ self.onmessage = async (e: MessageEvent<ImportRequest>) => {
       }
       // A size check before the dialog offers resolutions.
       gridCost(min, max, 32);
-      post({ kind: 'read', triangles: parsed.soup.length / 9, dropped: welded.dropped, closed: isClosed(welded), min, max, ms: performance.now() - t0 });
+      post({ kind: 'read', triangles: read.fileTriangles, dropped: read.dropped, closed: isClosed(welded), min, max, ms: read.parseMilliseconds });
       return;
     }
     if (!mesh) throw new Error('no file was read');

@@ -13,7 +13,7 @@
 import { getOp, opsInCategory, type ParamDecl, type ParamValue } from '../../ops/index.ts';
 import {
   changeKind, dragNumbers, findNode, renameNode, setColor, setExpression, setFinish, setParam, setTransform,
-  finishOf, nodeParamDecls, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
+  finishOf, gridBytes, gridCell, nodeParamDecls, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from '../../scene/index.ts';
 import { h } from '../dom.ts';
 import { colorField, numberField, selectField, textField, vec3Field, type Field } from './fields.ts';
@@ -94,11 +94,11 @@ export class Inspector {
     else if (node.grid) {
       // An imported mesh: what it came from and how it is held (docs/import.md); its shape is its grid.
       const g = node.grid;
-      const cell = (g.max[0] - g.min[0]) / (g.size[0] - 1);
+      const cell = gridCell(g)[0];
       this.root.append(h('h3', { class: 'section' }, 'Imported mesh'), h('dl', { class: 'mesh-facts', 'aria-label': 'Imported mesh' },
         h('dt', {}, 'File'), h('dd', {}, g.file ?? 'unnamed'),
         h('dt', {}, 'Triangles'), h('dd', {}, `${g.triangles.toLocaleString('en')}, ${g.closed ? 'closed' : 'not closed'}${g.shell ? `; a shell ${g.shell.toPrecision(3)} thick (it has no inside)` : ''}`),
-        h('dt', {}, 'Grid'), h('dd', {}, `${g.size.join(' × ')} samples of ${cell.toPrecision(3)}, ${(g.size[0] * g.size[1] * g.size[2] / 2 ** 20).toFixed(1)} MB on the GPU, ${(g.data.length / 1024).toFixed(0)} KB in the file`),
+        h('dt', {}, 'Grid'), h('dd', {}, `${g.size.join(' × ')} samples of ${cell.toPrecision(3)}, ${(gridBytes(g) / 2 ** 20).toFixed(1)} MB on the GPU, ${(g.data.length / 1024).toFixed(0)} KB in the file`),
         h('dt', {}, 'Box'), h('dd', {}, `[${g.min.map((v) => Number(v.toPrecision(4))).join(', ')}] to [${g.max.map((v) => Number(v.toPrecision(4))).join(', ')}]`)));
     } else {
       const decls = nodeParamDecls(node);
