@@ -316,7 +316,7 @@ function debugTour(): Json {
       }),
       n('intersection', {
         name: 'Gyroid ball', at: [1.1, 0.5, 0], children: [
-          n('gyroid', { name: 'Gyroid', color: [0.3, 0.5, 0.9], params: { period: 0.5, thickness: 0.03 } }),
+          n('gyroid', { name: 'Gyroid', color: [0.3, 0.5, 0.9], params: { cell: 0.5, thickness: 0.06 } }),
           n('sphere', { name: 'Bound', color: [0.3, 0.5, 0.9], params: { radius: 0.45 } }),
         ],
       }),
@@ -325,6 +325,43 @@ function debugTour(): Json {
       }),
     ],
   }), { position: [2.6, 2.2, 3.4], target: [0, 0.4, -0.1] }, { maxSteps: 256 });
+}
+
+/**
+ * A part ready to print: a rounded block with a bore, hollowed to a 4 mm wall
+ * (at 1 unit = 100 mm) and filled with a gyroid lattice, cut open at a corner to
+ * show it; in front, the five lattices as balls, sheets and solids in turn.
+ */
+function latticeBracket(): Json {
+  const lattices = ['gyroid', 'schwarzP', 'schwarzD', 'neovius', 'lidinoid'];
+  const palette = [[0.3, 0.5, 0.9], [0.85, 0.45, 0.2], [0.35, 0.7, 0.4], [0.75, 0.35, 0.7], [0.9, 0.75, 0.25]];
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground([0.3, 0.3, 0.32]),
+      n('subtraction', {
+        name: 'Bracket (cut open)', at: [0, 0.45, 0], children: [
+          n('infill', {
+            name: 'Infilled part', params: { wall: 0.04 }, children: [
+              n('subtraction', {
+                name: 'Part', children: [
+                  n('roundBox', { name: 'Block', color: [0.8, 0.8, 0.82], params: { halfExtents: [0.7, 0.4, 0.4], radius: 0.08 } }),
+                  n('cylinder', { name: 'Bore', rot: [90, 0, 0], color: [0.8, 0.8, 0.82], params: { radius: 0.18, halfHeight: 0.5 } }),
+                ],
+              }),
+              n('gyroid', { name: 'Lattice', color: [0.3, 0.5, 0.9], params: { cell: 0.25, thickness: 0.025 } }),
+            ],
+          }),
+          n('box', { name: 'Cut-away', at: [0.45, 0.3, 0.3], color: [0.9, 0.3, 0.2], params: { halfExtents: [0.4, 0.3, 0.3] } }),
+        ],
+      }),
+      ...lattices.map((kind, i) => n('intersection', {
+        name: `${kind} sample`, at: [-1.2 + i * 0.6, 0.2, 1.1], children: [
+          n(kind, { name: kind, color: palette[i], params: { cell: 0.3, thickness: 0.04, variant: i % 2 ? 'solid' : 'sheet' } }),
+          n('sphere', { name: 'Bound', color: palette[i], params: { radius: 0.22 } }),
+        ],
+      })),
+    ],
+  }), { position: [1.9, 1.9, 2.9], target: [0, 0.35, 0.3] }, { maxSteps: 256 });
 }
 
 /**
@@ -455,6 +492,7 @@ export function examples(): Example[] {
     make('mechanical-part', 'Mechanical part', 'A flange with chamfered joints, a bore, a keyway and six bolt holes.', mechanicalPart),
     make('materials', 'Materials', 'Roughness from polished to chalky, plastic and metal, a gold block blended into rough paint, lit by the studio.', materials),
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
+    make('lattice-bracket', 'Lattice bracket', 'A part hollowed to a wall and filled with a gyroid lattice (Infill), cut open; the five lattices as samples.', latticeBracket),
     make('imported-gear', 'Imported gear', 'A gear from an STL file (made with manifold-3d), imported as a distance grid, smooth-blended into a stand and an axle and carved.', importedGear),
     make('clay-boulder', 'Clay boulder', 'A boulder of 1,000 clay brushes (spheres and rounded boxes) in one smooth union, in the order they were laid down: pruned by region.', clayBoulder),
     make('thousand', 'A thousand shapes', '900 shapes of seven kinds over a ground and an arch of 100 linked tori: one shader function per kind, pruned by region.', thousand),

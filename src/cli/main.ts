@@ -3,7 +3,7 @@
  *   isoform validate <scene.json>
  *   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values] [--param NAME=VALUE ...]
  *   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
- *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
+ *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb|3mf> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--include-infinite] [--max-triangles N] [--max-error E] [--unit mm|cm|m|inch|foot|micron] [--report] [--workers N] [--param NAME=VALUE ...]
  *   isoform render / snapshot: pictures of scenes, headless (renderCommand.ts)
  *   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>] [--workers N]
  *   isoform ops [--json]
@@ -19,7 +19,10 @@ import { dirname, join } from 'node:path';
 import { runImport } from './importCommand.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
 import { formatErrors, parametersOf, parseDocument, sceneDiagnostics, setParameterValue, type SceneDocument } from '../scene/index.ts';
-import { defaultMeshBounds, formatOf, meshFormats, meshScene, partsOf, writeGlb, writeMesh, type Box, type MeshResult } from '../mesh/index.ts';
+import {
+  defaultMeshBounds, formatOf, MESH_RESOLUTION, meshFormats, meshScene, partsOf, threeMfUnits, wallSamples, write3mf, writeGlb, writeMesh,
+  type Box, type MeshResult, type ThreeMfUnit, type WallSample,
+} from '../mesh/index.ts';
 import { availableParallelism } from 'node:os';
 import { workerField } from './meshWorkers.ts';
 import { renderUsage, runRenderCommand } from './renderCommand.ts';
@@ -36,7 +39,7 @@ const usage = `usage:
   isoform validate <scene.json>
   isoform compile <scene.json> [--target wgsl|glsl|hlsl|js] [--inline-values] [--param NAME=VALUE ...]
   isoform export <scene.json> --to shadertoy|glsl|hlsl|unity|wgsl [--out <file>] [--param NAME=VALUE ...]
-  isoform mesh <scene.json> --out <file.stl|obj|ply|glb> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--workers N] [--param NAME=VALUE ...]
+  isoform mesh <scene.json> --out <file.stl|obj|ply|glb|3mf> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--include-infinite] [--max-triangles N] [--max-error E] [--unit mm|cm|m|inch|foot|micron] [--report] [--workers N] [--param NAME=VALUE ...]
 ${renderUsage}
   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>] [--workers N]
   isoform ops [--json]
@@ -143,10 +146,30 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
   }
 }
 
+/** `--report`: what a person checks before printing. */
+function reportLines(x: MeshResult, unit: string | null): string[] {
+  const p = x.mesh.positions;
+  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  for (let v = 0; v < p.length / 3; v++) for (let a = 0; a < 3; a++) { min[a] = Math.min(min[a]!, p[v * 3 + a]!); max[a] = Math.max(max[a]!, p[v * 3 + a]!); }
+  const u = ` ${unit ?? 'units'}`;
+  const fmt = (v: number) => Number(v.toPrecision(4)).toString();
+  // About 20,000 rays: enough to find a thin wall, a second or two on a million triangles.
+  const walls = wallSamples(x.mesh, { stride: Math.max(1, Math.floor(p.length / 3 / 20000)) });
+  const thinnest = walls.reduce<WallSample | null>((a, b) => (!a || b.thickness < a.thickness ? b : a), null);
+  const r = x.report;
+  return [
+    '  report:',
+    `    volume ${fmt(r.volume)}${u}³, area ${fmt(r.area)}${u}²`,
+    `    box [${min.map(fmt).join(', ')}] to [${max.map(fmt).join(', ')}], size ${max.map((v, a) => fmt(v - min[a]!)).join(' x ')}${u}`,
+    thinnest ? `    thinnest wall ${fmt(thinnest.thickness)}${u} at [${thinnest.at.map(fmt).join(', ')}] (${walls.length.toLocaleString('en')} rays inward along the normals)` : '    thinnest wall: none found',
+    `    watertight ${r.watertight ? 'yes' : 'NO'}, manifold ${r.manifold ? 'yes' : 'NO'}`,
+  ];
+}
+
 /** `isoform mesh`: the scene's surface as a closed, manifold mesh file. */
 async function runMesh(rest: readonly string[], io: Io): Promise<number> {
-  const valued = new Set(['--out', '--resolution', '--cell', '--bounds', '--workers', '--param']);
-  const known = new Set([...valued, '--colors', '--smooth', '--sharp', '--parts']);
+  const valued = new Set(['--out', '--resolution', '--cell', '--bounds', '--workers', '--param', '--max-triangles', '--max-error', '--unit']);
+  const known = new Set([...valued, '--colors', '--smooth', '--sharp', '--parts', '--report', '--include-infinite']);
   const option = (name: string) => { const i = rest.indexOf(name); return i >= 0 ? rest[i + 1] : undefined; };
   const unknown = rest.filter((a, i) => a.startsWith('--') && !known.has(a) && !valued.has(rest[i - 1]!));
   if (unknown.length > 0) {
@@ -174,10 +197,21 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     }
     return v;
   };
-  const resolution = number('--resolution', 8, 1024);
+  const resolution = number('--resolution', MESH_RESOLUTION.min, MESH_RESOLUTION.max);
   const cell = number('--cell', 1e-5, 1e5);
   const workers = number('--workers', 1, 64);
-  if (resolution === null || cell === null || workers === null) return 2;
+  const maxTriangles = number('--max-triangles', 4, 1e9);
+  const maxError = number('--max-error', 0, 1e6);
+  if (resolution === null || cell === null || workers === null || maxTriangles === null || maxError === null) return 2;
+  const unit = option('--unit');
+  if (unit !== undefined && format !== '3mf') {
+    io.err('--unit says what one scene unit is in a 3MF file: name the file .3mf');
+    return 2;
+  }
+  if (unit !== undefined && !(threeMfUnits as readonly string[]).includes(unit)) {
+    io.err(`--unit ${JSON.stringify(unit)}: give one of ${threeMfUnits.join(', ')}`);
+    return 2;
+  }
   let bounds: Box | undefined;
   const boundsText = option('--bounds');
   if (boundsText !== undefined) {
@@ -195,8 +229,8 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     io.err('give --sharp or --smooth, not both');
     return 2;
   }
-  if (rest.includes('--parts') && format !== 'glb') {
-    io.err('--parts writes one mesh per top-level child, which only GLB holds: name the file .glb');
+  if (rest.includes('--parts') && format !== 'glb' && format !== '3mf') {
+    io.err('--parts writes one mesh per top-level child, which GLB and 3MF hold: name the file .glb or .3mf');
     return 2;
   }
   // Parts share the whole scene's box, so they line up as they do in the scene.
@@ -208,7 +242,9 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     try {
       const label = parts.length > 1 ? `${positional[0]} (${k + 1} of ${parts.length}: ${JSON.stringify(part.name)})` : positional[0];
       results.push({ name: part.name, result: await meshScene(part.doc, {
-        bounds: box, resolution, cell, colors: rest.includes('--colors'), sharp: !rest.includes('--smooth'), field: pool.field,
+        bounds: box, resolution, cell, colors: rest.includes('--colors') || format === '3mf', sharp: !rest.includes('--smooth'), field: pool.field,
+        includeInfinite: rest.includes('--include-infinite'),
+        simplify: maxTriangles === undefined && maxError === undefined ? undefined : { maxTriangles, maxError },
         onProgress: (done) => io.progress?.(`meshing ${label}: ${Math.round(done * 100)} %`),
       }) });
     } catch (e) {
@@ -219,7 +255,9 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
     }
   }
   const result = results[0]!.result;
-  const bytes = results.length > 1 ? writeGlb(results.map((r) => ({ name: r.name, mesh: r.result.mesh }))) : writeMesh(result.mesh, format);
+  const named = results.map((r) => ({ name: r.name, mesh: r.result.mesh }));
+  const bytes = format === '3mf' ? write3mf(results.length > 1 ? named : result.mesh, (unit ?? 'mm') as ThreeMfUnit)
+    : results.length > 1 ? writeGlb(named) : writeMesh(result.mesh, format);
   try {
     writeFileSync(out, bytes);
   } catch (e) {
@@ -237,12 +275,15 @@ async function runMesh(rest: readonly string[], io: Io): Promise<number> {
       x.sharp
         ? `  sharp features: ${x.sharp.edges.toLocaleString('en')} vertices moved onto edges, ${x.sharp.corners} onto corners, ${x.sharp.flips.toLocaleString('en')} edges flipped along them`
         : '  smooth: no vertex moved onto an edge',
+      ...(x.simplified ? [`  simplified from ${x.simplified.before.toLocaleString('en')} triangles, error ${x.simplified.error.toPrecision(3)}`] : []),
       `  watertight: ${r.watertight ? 'yes' : 'NO'}, manifold: ${r.manifold ? 'yes' : 'NO'}, degenerate triangles: ${r.degenerate}, Euler characteristic ${r.euler}`,
+      ...(x.leftOut.length > 0 ? [`  left out ${x.leftOut.length} infinite ${x.leftOut.length === 1 ? 'part' : 'parts'} (${x.leftOut.map((n) => JSON.stringify(n)).join(', ')}); --include-infinite meshes ${x.leftOut.length === 1 ? 'it' : 'them'} cut by the box`] : []),
+      ...(rest.includes('--report') ? reportLines(x, unit ?? null) : []),
     ].join('\n');
   });
   if (results.length > 1) {
     const total = results.reduce((n, x) => n + x.result.report.triangles, 0);
-    lines.unshift(`${out}: ${results.length} parts, ${total.toLocaleString('en')} triangles, GLB, ${(bytes.byteLength / 1024).toFixed(0)} KB`);
+    lines.unshift(`${out}: ${results.length} parts, ${total.toLocaleString('en')} triangles, ${format.toUpperCase()}, ${(bytes.byteLength / 1024).toFixed(0)} KB`);
   }
   io.out(lines.join('\n'));
   return results.every((x) => x.result.report.watertight && x.result.report.manifold) ? 0 : 1;

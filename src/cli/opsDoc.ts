@@ -79,6 +79,20 @@ export function opsMarkdown(): string {
     'is 1-Lipschitz, *approximate* is neither everywhere. Every claim here is checked numerically by',
     '`tests/ops/claims.test.ts`, and every formula against a CPU reference on the GPU by `tests/ops/gpu.test.ts`.',
     'Parameters marked *values* change without rebuilding the shader; *shader* ones rebuild it.',
+    'Every op gives a finite field at both ends of every parameter\'s declared range, in the JavaScript target',
+    'and on the GPU (`tests/ops/extremes.test.ts`): a stairs or columns blend of size 0 is the plain boolean,',
+    'a cone of height 0 is its tip.',
+    '',
+    'The lattices (gyroid, Schwarz P, Schwarz D, Neovius, lidinoid) are level sets g(q) = 0 of trigonometric',
+    'functions, q = 2πp / cell, not distances. Each is a *bound*, so marching never oversteps (the Overstep view',
+    'stays clean): the sheet is (|g| − ½tw|∇g|) / (w(G + ½twH)), with G and H the largest gradient and Hessian',
+    'of g over a period, which is 1-Lipschitz (`src/ops/primitives/tpms.ts` derives it; claims.test.ts measures it).',
+    'Its zero set is where the first-order distance g / |∇g| is half the wall, so `thickness` is the real wall,',
+    'corrected to second order per surface: a sheet of thickness 0.4 at a cell of 4 meshes to walls within 1 %',
+    '(gyroid, P, D, Neovius) and 2 % (lidinoid) of 0.4, measured by rays through the mesh (`tests/mesh/lattice.test.ts`);',
+    'at a sixth of the cell the gyroid, P and D stay within 3.5 % and Neovius comes out 7 % thin. *Solid* is one of',
+    'the two labyrinths, grown by half the thickness. Shell hollows any shape to a wall; Infill hollows its first',
+    'child to a wall and fills it with its second (a lattice, or any shape) clipped inside.',
   ];
   for (const c of categories) {
     parts.push('', `## ${categoryLabels[c]}`, '');
@@ -153,6 +167,15 @@ export function thumbnailDocument(kind: string): Json {
     } else if (op.category === 'primitive2d') {
       subject = node(kind, { modifiers: [{ kind: 'extrude', params: { halfHeight: 0.08 } }] });
       front = true;
+    } else if (kind === 'infill') {
+      // A ball filled with a gyroid, a corner cut away to show the wall and the lattice.
+      subject = node('subtraction', { children: [
+        node('infill', { params: { wall: 0.06 }, children: [
+          node('sphere', { params: { radius: 0.7 }, material: { color: [0.85, 0.25, 0.2] } }),
+          node('gyroid', { params: { cell: 0.35, thickness: 0.04 }, material: { color: [0.2, 0.4, 0.85] } }),
+        ] }),
+        node('box', { params: { halfExtents: [0.5, 0.5, 0.5] }, transform: at([0.5, 0.5, 0.5]), material: { color: [0.9, 0.8, 0.3] } }),
+      ] });
     } else {
       // Carving and overlapping read best with a small box biting into a corner of a larger ball.
       const carve = /Subtraction|Intersection/.test(kind) || kind === 'subtraction' || kind === 'intersection';
@@ -191,6 +214,10 @@ export function thumbnailDocument(kind: string): Json {
       children: [child],
     });
     if (kind === 'repeat') subject = node('intersection', { children: [subject, node('box', { params: { halfExtents: [1, 0.3, 1] }, material: { color: [1, 1, 1] } })] });
+    // A hollow wall shows only where the shape is cut open.
+    if (kind === 'shell') {
+      subject = node('subtraction', { children: [subject, node('box', { params: { halfExtents: [0.4, 0.4, 0.4] }, transform: at([0.3, 0.3, 0.3]), material: { color: [0.9, 0.8, 0.3] } })] });
+    }
     // The complement fills all space: show it as a hole cut in a block.
     if (kind === 'invert') {
       subject = node('intersection', { children: [

@@ -4,6 +4,8 @@
  * written as STL, OBJ, PLY or GLB (writers.ts). No DOM; the field comes in
  * as a FieldBatch, from the JavaScript target (jsField.ts) or a GPU pass.
  */
+import { removeSlivers } from './clean.ts';
+import { simplifyMesh } from './simplify.ts';
 import { compileJs, contentBounds, nodeBounds } from '../codegen/index.ts';
 import type { SceneDocument, SceneNode } from '../scene/index.ts';
 import { checkMesh, type MeshReport } from './check.ts';
@@ -17,6 +19,10 @@ export { checkMesh, type MeshReport } from './check.ts';
 export { formatOf, meshFormats, writeMesh, writeGlb, writePly, type ColoredMesh, type MeshFormat, type MeshPart } from './writers.ts';
 export { batchOf, importSceneModule, vertexColors, type SceneModule } from './jsField.ts';
 export { sharpenFeatures, type SharpenResult } from './sharpen.ts';
+export { removeSlivers, type CleanResult } from './clean.ts';
+export { hausdorff, simplifyMesh, SimplifyRefused, type SimplifyOptions, type SimplifyResult } from './simplify.ts';
+export { write3mf, threeMfUnits, type ThreeMfUnit } from './threemf.ts';
+export { wallSamples, type WallSample } from './walls.ts';
 export { gpuField, gpuFieldWgsl, type GpuField } from './gpuField.ts';
 
 export interface SurfaceOptions {
@@ -35,6 +41,9 @@ export interface SharpFigures {
   readonly flips: number;
 }
 
+/** Slivers below a millionth of a cell's face (2e-10 for a 2-unit part at 128 cells) are collapsed away. */
+const sliverArea = (cellSize: number) => 1e-6 * cellSize ** 2;
+
 /** The surface of a field: extraction, then (unless smooth) sharp features. Both the CLI and the editor's worker use this. */
 export async function surfaceOf(field: FieldBatch, o: SurfaceOptions): Promise<{ mesh: Mesh; figures: ExtractFigures; sharp: SharpFigures | null; features: Uint8Array | null }> {
   const sharp = o.sharp ?? true;
@@ -42,14 +51,16 @@ export async function surfaceOf(field: FieldBatch, o: SurfaceOptions): Promise<{
   const extracted = await extractSurface(field, {
     bounds: o.bounds, resolution: o.resolution, signal: o.signal, onProgress: (d) => o.onProgress?.(d * share),
   });
-  if (!sharp) return { ...extracted, sharp: null, features: null };
+  const minArea = sliverArea(extracted.figures.cellSize);
+  if (!sharp) return { ...extracted, mesh: removeSlivers(extracted.mesh, minArea).mesh, sharp: null, features: null };
   const s = await sharpenFeatures(field, extracted.mesh, {
     cellSize: extracted.figures.cellSize, signal: o.signal, onProgress: (d) => o.onProgress?.(share + d * (1 - share)),
   });
+  const clean = removeSlivers(s.mesh, minArea, s.features);
   return {
-    mesh: s.mesh,
+    mesh: clean.mesh,
     figures: { ...extracted.figures, samplesEvaluated: extracted.figures.samplesEvaluated + s.samples },
-    sharp: { edges: s.edges, corners: s.corners, flips: s.flips }, features: s.features,
+    sharp: { edges: s.edges, corners: s.corners, flips: s.flips }, features: clean.features,
   };
 }
 
@@ -64,6 +75,8 @@ export function defaultMeshBounds(doc: SceneDocument): Box | null {
 
 export interface MeshSceneOptions {
   readonly bounds?: Box;
+  /** Mesh the infinite parts too (a ground plane, an endless repetition), cut by the box; default: leave them out. */
+  readonly includeInfinite?: boolean;
   /** Cells along the longest side (default 128), or `cell`: the cell size in scene units. */
   readonly resolution?: number;
   readonly cell?: number;
@@ -74,7 +87,12 @@ export interface MeshSceneOptions {
   readonly field?: FieldBatch;
   readonly onProgress?: (done: number) => void;
   readonly signal?: AbortSignal;
+  /** Simplify to at most this many triangles and/or this error (scene units); refused (SimplifyRefused) where the result would not be closed and manifold. */
+  readonly simplify?: { readonly maxTriangles?: number; readonly maxError?: number };
 }
+
+/** The resolution every mesh export takes, in cells along the longest side: the CLI and the dialog share it. */
+export const MESH_RESOLUTION = { min: 8, max: 1024 } as const;
 
 export interface MeshResult {
   readonly mesh: ColoredMesh;
@@ -88,11 +106,16 @@ export interface MeshResult {
   readonly ms: number;
   /** The box cuts something infinite (the mesh is closed where it does). */
   readonly clipped: boolean;
+  /** The names of the infinite parts left out (empty when they were included, or there were none). */
+  readonly leftOut: readonly string[];
+  /** When simplified: the triangles before, and the Hausdorff distance to the full mesh (scene units, measured). */
+  readonly simplified: { readonly before: number; readonly error: number } | null;
 }
 
 /** Meshes a validated document. Throws with a message when no box is given and nothing is bounded. */
-export async function meshScene(doc: SceneDocument, o: MeshSceneOptions = {}): Promise<MeshResult> {
+export async function meshScene(whole: SceneDocument, o: MeshSceneOptions = {}): Promise<MeshResult> {
   const t0 = performance.now();
+  const { doc, left } = o.includeInfinite ? { doc: whole, left: [] } : withoutInfinite(whole);
   // Nothing bounded (endless repetition): the box the camera looks at, as far out as the camera is.
   const bounds = o.bounds ?? defaultMeshBounds(doc) ?? aroundTarget(doc);
   const longest = Math.max(...[0, 1, 2].map((a) => bounds.max[a]! - bounds.min[a]!));
@@ -100,12 +123,53 @@ export async function meshScene(doc: SceneDocument, o: MeshSceneOptions = {}): P
   let module: SceneModule | null = null;
   const js = async () => (module ??= await importSceneModule(compileJs(doc)));
   const field = o.field ?? batchOf(await js());
-  const { mesh, figures, sharp, features } = await surfaceOf(field, { bounds, resolution, sharp: o.sharp, onProgress: o.onProgress, signal: o.signal });
+  const surface = await surfaceOf(field, { bounds, resolution, sharp: o.sharp, onProgress: o.onProgress, signal: o.signal });
+  const { figures, sharp } = surface;
+  let { mesh, features } = surface;
+  let simplified: MeshResult['simplified'] = null;
+  if (o.simplify && (o.simplify.maxTriangles !== undefined || o.simplify.maxError !== undefined)) {
+    const s = await simplifyMesh(mesh, { ...o.simplify, features, minArea: sliverArea(figures.cellSize) });
+    simplified = { before: s.trianglesBefore, error: s.error };
+    mesh = s.mesh;
+    features = s.features;
+  }
   const colors = o.colors ? vertexColors(await js(), mesh.positions) : undefined;
   return {
     mesh: { ...mesh, ...(colors ? { colors } : {}) }, figures, sharp, features, report: checkMesh(mesh), bounds,
-    ms: performance.now() - t0, clipped: cuts(doc, bounds),
+    ms: performance.now() - t0, clipped: cuts(doc, bounds), leftOut: left, simplified,
   };
+}
+
+/**
+ * The scene without its infinite parts: each shown child of a union (down through unions
+ * without modifiers) whose field has no bounds is hidden, a ground plane, an endless
+ * repetition, a lattice not cut to a shape. A code node's bounds are unknown, not infinite:
+ * it stays. When nothing bounded would be left, the scene is returned whole.
+ */
+export function withoutInfinite(doc: SceneDocument): { doc: SceneDocument; left: string[] } {
+  const bounds = nodeBounds(doc);
+  const left: string[] = [];
+  const unknown = (n: SceneNode): boolean => n.kind === 'code' || n.kind === 'instance' || n.children.some(unknown);
+  const plainUnion = (n: SceneNode) => n.kind === 'union' && n.modifiers.length === 0;
+  const visit = (n: SceneNode): SceneNode => {
+    if (!plainUnion(n)) return n;
+    let changed = false;
+    const children = n.children.map((c): SceneNode => {
+      if (c.hidden || bounds.get(c.id) !== null || unknown(c)) return c;
+      if (plainUnion(c)) {
+        const inner = visit(c);
+        if (inner !== c) { changed = true; return inner; }
+      }
+      left.push(c.name);
+      changed = true;
+      return { ...c, hidden: true as const };
+    });
+    return changed ? { ...n, children } : n;
+  };
+  const root = visit(doc.root);
+  const allGone = (n: SceneNode): boolean => n.hidden === true || (plainUnion(n) && n.children.every(allGone));
+  if (left.length === 0 || allGone(root)) return { doc, left: [] };
+  return { doc: { ...doc, root }, left };
 }
 
 

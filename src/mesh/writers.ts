@@ -1,5 +1,5 @@
 /**
- * Mesh files: binary STL and OBJ through three.js's exporters; PLY and GLB
+ * Mesh files: binary STL and OBJ through three.js's exporters; PLY, GLB and 3MF (threemf.ts)
  * (glTF 2.0 binary) written here, since three.js's PLYExporter needs
  * requestAnimationFrame and its GLTFExporter a FileReader, which Node lacks
  * (the tests read all four back with three.js's loaders). Each writer takes welded, indexed meshes; STL, which
@@ -9,8 +9,9 @@ import { BufferAttribute, BufferGeometry, Mesh as ThreeMesh, MeshBasicMaterial }
 import { OBJExporter } from 'three/examples/jsm/exporters/OBJExporter.js';
 import { STLExporter } from 'three/examples/jsm/exporters/STLExporter.js';
 import type { Mesh } from './extract.ts';
+import { write3mf } from './threemf.ts';
 
-export const meshFormats = ['stl', 'obj', 'ply', 'glb'] as const;
+export const meshFormats = ['stl', 'obj', 'ply', 'glb', '3mf'] as const;
 export type MeshFormat = (typeof meshFormats)[number];
 
 /** The format a file name asks for, by its extension. */
@@ -46,6 +47,8 @@ export function writeMesh(m: ColoredMesh, format: MeshFormat): Uint8Array {
       return writePly(m);
     case 'glb':
       return writeGlb(m);
+    case '3mf':
+      return write3mf(m);
   }
 }
 

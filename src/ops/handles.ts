@@ -14,6 +14,7 @@
  * they move at any parameter values, which tests/ops/handles.test.ts checks
  * against the CPU references; the editor's drag math lives in src/ui.
  */
+import { latticeKinds } from './primitives/tpms.ts';
 import type { ParamValues } from './types.ts';
 
 export type HandleVec = readonly [number, number, number];
@@ -221,7 +222,11 @@ export const opHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
   tetrahedron: [along('radius', [1, 1, 1])],
   dodecahedron: [along('radius', [0, 0.5257311121, 0.8506508084])],
   icosahedron: [along('radius', [1, 1, 1])],
-  gyroid: [along('period', X, { onSurface: false })],
+  // Lattices: the cell along x, the wall thickness as a bar up from half a cell along.
+  ...Object.fromEntries(latticeKinds.map((k) => [k, [
+    along('cell', X, { onSurface: false }),
+    along('thickness', Y, { onSurface: false, origin: (p) => [n(p, 'cell') / 2, 0, 0] }),
+  ]])),
   // 2D shapes, in their XY plane.
   circle: [along('radius', X)],
   rectangle: [along('halfWidth', X), along('halfHeight', Y)],
@@ -251,6 +256,7 @@ export const opHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
   cross: [along('armLength', X), along('armWidth', Y, { origin: (p) => [n(p, 'armLength'), 0, 0] })],
   // Combiners: the blend width as a bar up from the combiner's origin.
   ...Object.fromEntries(['smoothUnion', 'smoothIntersection', 'smoothSubtraction'].map((k) => [k, [along('k', Y, { onSurface: false })]])),
+  infill: [along('wall', Y, { onSurface: false })],
   ...Object.fromEntries(['chamfer', 'stairs', 'columns'].flatMap((f) => ['Union', 'Intersection', 'Subtraction'].map((m) => [`${f}${m}`, [along('r', Y, { onSurface: false })]]))),
 };
 
@@ -267,5 +273,7 @@ export const modifierHandles: Readonly<Record<string, readonly HandleDecl[]>> = 
   repeat: periodAxes('period'),
   limitedRepeat: [X, Y, Z].map((d, i) => along('period', d, { component: i as 0 | 1 | 2 })),
   extrude: [along('halfHeight', Z)],
+  // The wall as a bar up from the node origin (the surface is wherever the child puts it).
+  shell: [along('thickness', Y)],
   revolve: [along('offset', X)],
 };

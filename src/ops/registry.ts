@@ -40,10 +40,11 @@ import { quad } from './primitives/quad.ts';
 import { tetrahedron } from './primitives/tetrahedron.ts';
 import { dodecahedron } from './primitives/dodecahedron.ts';
 import { icosahedron } from './primitives/icosahedron.ts';
-import { gyroid } from './primitives/gyroid.ts';
+import { gyroid, lidinoid, neovius, schwarzD, schwarzP } from './primitives/tpms.ts';
 import { code } from './code.ts';
 import { mesh } from './primitives/mesh.ts';
 import { instance } from './instance.ts';
+import { infill } from './combiners/infill.ts';
 import { circle } from './shapes2d/circle.ts';
 import { rectangle } from './shapes2d/rectangle.ts';
 import { roundedRectangle } from './shapes2d/roundedRectangle.ts';
@@ -83,6 +84,7 @@ import { mirror } from './modifiers/mirror.ts';
 import { scale } from './modifiers/scale.ts';
 import { invert } from './modifiers/invert.ts';
 import { displace } from './modifiers/displace.ts';
+import { shell } from './modifiers/shell.ts';
 import { extrude } from './modifiers/extrude.ts';
 import { revolve } from './modifiers/revolve.ts';
 import type { AnyOpDecl, ModifierOp, OpCategory, OpDecl, ParamDecl, ParamValue } from './types.ts';
@@ -92,16 +94,16 @@ const declarations = {
   hexPrism, triPrism, capsule, verticalCapsule, cylinder, cappedCylinder, roundedCylinder, cappedCone,
   cappedConeSegment, solidAngle, cutSphere, cutHollowSphere, deathStar, roundCone, roundConeSegment,
   ellipsoid, vesicaSegment, rhombus, octahedron, pyramid, triangle, quad, tetrahedron, dodecahedron,
-  icosahedron, gyroid, code, mesh,
+  icosahedron, gyroid, schwarzP, schwarzD, neovius, lidinoid, code, mesh,
   circle, rectangle, roundedRectangle, equilateralTriangle, isoscelesTriangle, hexagon, regularPolygon, star,
   pie, arc, ring, vesica, roundedX, trapezoid, parallelogram, heart, cross,
   union, intersection, subtraction, xor, smoothUnion, smoothIntersection, smoothSubtraction, chamferUnion,
   chamferIntersection, chamferSubtraction, stairsUnion, stairsIntersection, stairsSubtraction, columnsUnion,
-  columnsIntersection, columnsSubtraction, morph, instance,
+  columnsIntersection, columnsSubtraction, morph, infill, instance,
 } as const;
 
 const modifierDeclarations = {
-  round, onion, elongate, twist, bend, repeat, limitedRepeat, polarRepeat, mirror, scale, invert, displace,
+  round, onion, shell, elongate, twist, bend, repeat, limitedRepeat, polarRepeat, mirror, scale, invert, displace,
   extrude, revolve,
 } as const;
 

@@ -16,7 +16,7 @@ import type { MeshGrid } from './meshGrid.ts';
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 7;
+export const CURRENT_VERSION = 8;
 
 /** Expression texts by the path of the number they give, relative to their owner (version 6). */
 export type Exprs = Readonly<Record<string, string>>;

@@ -1,6 +1,6 @@
 /** Small scene builders for tests. */
 import { defaultParams, getOp, type OpKind, type ParamValue } from '../../src/ops/index.ts';
-import { validateDocument, type SceneDocument } from '../../src/scene/index.ts';
+import { CURRENT_VERSION, validateDocument, type SceneDocument } from '../../src/scene/index.ts';
 
 export interface NodeSpec {
   kind: OpKind;
@@ -32,7 +32,7 @@ export function nodeJson(s: NodeSpec): Record<string, unknown> {
 }
 
 export function docJson(root: NodeSpec): Record<string, unknown> {
-  return { format: 'isoform-scene', version: 1, root: nodeJson(root) };
+  return { format: 'isoform-scene', version: CURRENT_VERSION, root: nodeJson(root) };
 }
 
 /** A validated document; throws with the validation errors otherwise. */

@@ -58,8 +58,8 @@ describe('the GPU field', () => {
     }
     console.log(`GPU field vs JavaScript, worst difference per example: ${worst.join(', ')}`);
     // Scenes without sin, cos or atan2 (rotations are inlined as matrices) agree to float rounding; the
-    // Mechanical part (repeat around), twisted repetition, lathe and the debug tour take the GPU's trigonometry.
-    const noTrig = ['default', 'hello-sdf', 'bunny', 'figure', 'onion', 'gallery', 'organic', 'materials', 'thousand'];
+    // Mechanical part (repeat around), twisted repetition, lathe, the debug tour and the gallery (its lattices) take the GPU's trigonometry.
+    const noTrig = ['default', 'hello-sdf', 'bunny', 'figure', 'onion', 'organic', 'materials', 'thousand'];
     const exact = worst.filter((w) => noTrig.some((id) => w.startsWith(`${id} `)));
     expect(exact.length).toBe(noTrig.length);
     for (const w of exact) expect(Number(w.split(' ')[1]), w).toBeLessThan(1e-5);

@@ -5,7 +5,7 @@
  */
 import {
   defaultParams, getModifier, getOp, modifierKinds, opKinds, type Aabb, type ParamDecl, type ParamValue, type ParamValues,
-  type PrimitiveOp,
+  type ModifierKind, type PrimitiveOp,
 } from '../../src/ops/index.ts';
 import type { NodeSpec } from '../helpers/scenes.ts';
 import { combiners } from '../reference/combiners.ts';
@@ -239,4 +239,43 @@ export function modifierClaimCases(): OpCase[] {
       innerBounds: innerBox,
     };
   });
+}
+
+/** Each declared end of a parameter: its hard limit, or its slider's end where it has none. */
+function ends(decl: ParamDecl): ParamValue[] {
+  switch (decl.type) {
+    case 'float': return [decl.min ?? decl.range?.[0], decl.max ?? decl.range?.[1]].filter((x): x is number => x !== undefined);
+    case 'int': return [decl.min, decl.max];
+    case 'vec3': return decl.min === undefined || decl.nonZero ? [] : [[decl.min, decl.min, decl.min]];
+    default: return [];
+  }
+}
+
+/**
+ * Every op at both ends of every numeric parameter, one parameter at a time
+ * (the others at their defaults): the node of the op's default case with that
+ * one value changed.
+ */
+export function extremeCases(): OpCase[] {
+  const bases = [...primitiveCases('primitive'), ...primitiveCases('primitive2d'), ...combinerCases(), ...modifierCases()]
+    .filter((c) => c.label.endsWith('#0'));
+  const cases = bases.flatMap((c) => {
+    const modifier = (modifierKinds as readonly string[]).includes(c.kind);
+    const decls = modifier ? getModifier(c.kind as ModifierKind).params : getOp(c.kind).params;
+    const base = modifier ? c.node.modifiers![0]!.params! : c.params;
+    return decls.flatMap((d) => ends(d).map((value): OpCase => {
+      const params = { ...base, [d.name]: value };
+      const renumber = (n: NodeSpec): NodeSpec => ({ ...n, id: id(), children: n.children?.map(renumber) });
+      const node = renumber(modifier
+        ? { ...c.node, modifiers: [{ ...c.node.modifiers![0]!, params }, ...c.node.modifiers!.slice(1)] }
+        : { ...c.node, params });
+      return { ...c, label: `${c.label.replace(/ #0$/, '')} ${d.name} = ${JSON.stringify(value)}`, params, node };
+    }));
+  });
+  // Every smooth kernel at both ends of its blend.
+  const kernels = kernelCases().flatMap((c) => ends(getOp(c.kind).params.find((d) => d.name === 'k')!).map((k): OpCase => {
+    const params = { ...c.params, k };
+    return { ...c, label: `${c.label} k = ${k}`, params, node: { ...c.node, id: id(), params, children: c.node.children!.map((n) => ({ ...n, id: id() })) } };
+  }));
+  return [...cases, ...kernels];
 }

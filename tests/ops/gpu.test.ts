@@ -21,7 +21,7 @@ const POINTS = 256;
  * 1e-3; everything else to 1e-4.
  */
 const trigonometric = new Set([
-  'twist', 'bend', 'polarRepeat', 'star', 'regularPolygon', 'gyroid', 'cappedTorus', 'cone', 'infiniteCone', 'solidAngle', 'pie', 'arc',
+  'twist', 'bend', 'polarRepeat', 'star', 'regularPolygon', 'gyroid', 'schwarzP', 'schwarzD', 'neovius', 'lidinoid', 'cappedTorus', 'cone', 'infiniteCone', 'solidAngle', 'pie', 'arc',
 ]);
 const tolerance = (kind: string) => (trigonometric.has(kind) ? 1e-3 : 1e-4);
 

@@ -83,4 +83,8 @@ export const combiners: Record<string, Ref> = {
   columnsIntersection: (a, b, q) => pick(a, b, -columns(-a, -b, q.r as number, q.steps as number)),
   columnsSubtraction: (a, b, q) => pick(a, b, -columns(-a, b, q.r as number, q.steps as number)),
   morph: (a, b, q) => ({ d: a + (b - a) * (q.t as number), w: q.t as number }),
+  infill: (a, b, q) => {
+    const inner = Math.min(-a - (q.wall as number), b);
+    return a > inner ? { d: a, w: 0 } : { d: inner, w: inner === b ? 1 : 0 };
+  },
 };

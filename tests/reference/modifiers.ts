@@ -31,6 +31,10 @@ export const modifiers: Record<string, Ref> = {
     for (let i = 0; i < n(q, 'layers'); i++) d = Math.abs(d) - n(q, 'thickness') / 2 ** i;
     return d;
   },
+  shell: (f, p, q) => {
+    const d = f(p), t = n(q, 'thickness');
+    return q.side === 'outward' ? Math.max(-d, d - t) : q.side === 'centred' ? Math.abs(d) - t / 2 : Math.max(d, -d - t);
+  },
   elongate: (f, p, q) => {
     // Move each half out by h: the point is pulled back towards the node origin by up to h per axis.
     const h = v(q, 'extent');

@@ -10,6 +10,38 @@ import { boxDist, clamp, cross, DEG, dot, dot2, len, scale, sign, sub, vabs, typ
 
 type Ref = (p: V3, q: ParamValues) => number;
 const n = (q: ParamValues, k: string) => q[k] as number;
+
+/**
+ * The lattices, from their level-set functions with central-difference gradients and Hessians
+ * (not the shader's analytic ones): φ = (|g| - t w |∇g| / 2) / (w (G + t w H / 2)).
+ */
+const surfaces: Record<string, { g: (x: number, y: number, z: number) => number; G: number; H: number; C: number }> = {
+  gyroid: { g: (x, y, z) => Math.sin(x) * Math.cos(y) + Math.sin(y) * Math.cos(z) + Math.sin(z) * Math.cos(x), G: Math.sqrt(3), H: 2, C: 0.34 },
+  schwarzP: { g: (x, y, z) => Math.cos(x) + Math.cos(y) + Math.cos(z), G: Math.sqrt(3), H: 1, C: 0.09 },
+  schwarzD: {
+    g: (x, y, z) => Math.sin(x) * Math.sin(y) * Math.sin(z) + Math.sin(x) * Math.cos(y) * Math.cos(z)
+      + Math.cos(x) * Math.sin(y) * Math.cos(z) + Math.cos(x) * Math.cos(y) * Math.sin(z),
+    G: Math.sqrt(3), H: 2, C: 0.46,
+  },
+  neovius: { g: (x, y, z) => 3 * (Math.cos(x) + Math.cos(y) + Math.cos(z)) + 4 * Math.cos(x) * Math.cos(y) * Math.cos(z), G: 7, H: 7, C: -0.3 },
+  lidinoid: {
+    g: (x, y, z) => 0.5 * (Math.sin(2 * x) * Math.cos(y) * Math.sin(z) + Math.sin(2 * y) * Math.cos(z) * Math.sin(x) + Math.sin(2 * z) * Math.cos(x) * Math.sin(y))
+      - 0.5 * (Math.cos(2 * x) * Math.cos(2 * y) + Math.cos(2 * y) * Math.cos(2 * z) + Math.cos(2 * z) * Math.cos(2 * x)) + 0.15,
+    G: 1.5 * Math.sqrt(3), H: 6, C: 0.8,
+  },
+};
+export const lattices: Record<string, (p: V3, q: ParamValues) => number> = Object.fromEntries(Object.entries(surfaces).map(([kind, s]) => [kind, (p: V3, q: ParamValues) => {
+  const w = (2 * Math.PI) / n(q, 'cell');
+  const [x, y, z] = scale(p, w);
+  const h = 1e-5;
+  const grad = Math.hypot(
+    (s.g(x + h, y, z) - s.g(x - h, y, z)) / (2 * h), (s.g(x, y + h, z) - s.g(x, y - h, z)) / (2 * h), (s.g(x, y, z + h) - s.g(x, y, z - h)) / (2 * h));
+  const g = s.g(x, y, z);
+  const d = Math.min(0.5 * n(q, 'thickness') * w, 1);
+  const half = 0.5 * n(q, 'thickness') * w * (1 + s.C * d * d);
+  return ((q.variant === 'solid' ? g : Math.abs(g)) - half * grad) / (w * (s.G + half * s.H));
+}]));
+
 const v = (q: ParamValues, k: string) => q[k] as unknown as V3;
 const rq = (p: V3): V2 => [Math.hypot(p[0], p[2]), p[1]];
 
@@ -231,12 +263,7 @@ export const primitives3d: Record<string, Ref> = {
       [0, 1 / g, g], [0, -1 / g, g], [g, 0, 1 / g], [-g, 0, 1 / g], [1 / g, g, 0], [-1 / g, g, 0]];
     return Math.max(...ns.map((x) => Math.abs(dot(p, x)) / len(x))) - n(q, 'radius');
   },
-  gyroid: (p, q) => {
-    const w = (2 * Math.PI) / n(q, 'period');
-    const [x, y, z] = scale(p, w);
-    const g = Math.sin(x) * Math.cos(y) + Math.sin(y) * Math.cos(z) + Math.sin(z) * Math.cos(x);
-    return Math.abs(g) / (Math.sqrt(3) * w) - n(q, 'thickness');
-  },
+  ...lattices,
 };
 
 /** Unsigned distance to a triangle: to its plane inside the prism over it, else to the nearest edge. */

@@ -4,6 +4,7 @@
  * and unpruned, give the same pixels within the reference images' tolerance;
  * distances near the surfaces agree.
  */
+import { latticeKinds } from '../../src/ops/primitives/tpms.ts';
 import { describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
 import { compileScene, packValues } from '../../src/codegen/index.ts';
@@ -59,7 +60,7 @@ function brushes(seed: number, count = 48): SceneDocument {
 /** A union of many children of a few kinds (so it is pruned), some rotated and scaled, over a plane, with a subtree and a twisted one. */
 function prunable(seed: number): SceneDocument {
   const r = rng(seed);
-  const kinds = opKinds.filter((k) => getOp(k).category === 'primitive' && k !== 'plane' && k !== 'code' && k !== 'mesh' && k !== 'gyroid' && k !== 'infiniteCylinder' && k !== 'infiniteCone');
+  const kinds = opKinds.filter((k) => getOp(k).category === 'primitive' && k !== 'plane' && k !== 'code' && k !== 'mesh' && !latticeKinds.includes(k) && k !== 'infiniteCylinder' && k !== 'infiniteCone');
   const pick = Array.from({ length: 4 }, () => kinds[Math.floor(r() * kinds.length)]!);
   const children: NodeSpec[] = [{ kind: 'plane', id: 'ground', position: [0, -0.6, 0], color: [0.4, 0.4, 0.4] }];
   for (let i = 0; i < 40; i++) {

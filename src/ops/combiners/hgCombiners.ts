@@ -39,7 +39,8 @@ fn fOpUnionChamfer(a: f32, b: f32, r: f32) -> f32 {
 const fStairs = wgslHelper('hg_sdf fOpUnionStairs: union with n steps across a blend of size r.', `
 fn fOpUnionStairs(a: f32, b: f32, r: f32, n0: f32) -> f32 {
   let n: f32 = max(n0, 1.0);
-  let s: f32 = r / n;
+  // Size 0 is the plain union (steps of 1e-6 / n are no steps at all), not 0 / 0.
+  let s: f32 = max(r, 1e-6) / n;
   let u: f32 = b - r;
   let x: f32 = u - a + s;
   let m: f32 = x - 2.0 * s * floor(x / (2.0 * s));
@@ -49,7 +50,8 @@ fn fOpUnionStairs(a: f32, b: f32, r: f32, n0: f32) -> f32 {
 const fColumns = wgslHelper('hg_sdf fOpUnionColumns: union with n round columns across a blend of size r.', `
 fn fOpUnionColumns(a: f32, b: f32, r: f32, n0: f32) -> f32 {
   let n: f32 = max(floor(n0), 1.0);
-  if (a < r && b < r) {
+  // Size 0 is the plain union (no columns of radius 0 to divide by).
+  if (a < r && b < r && r > 0.0) {
     let cr: f32 = r * 1.414213562 / ((n - 1.0) * 2.0 + 1.414213562);
     var p: vec2f = (vec2f(a, b) + vec2f(b, -a)) * 0.7071067812;
     p.x = p.x - 0.7071067812 * r + cr * 1.414213562;

@@ -4,7 +4,8 @@ import { angleParam, lengthParam } from '../params.ts';
 
 const helper = wgslHelper('Cone: tip at the origin, sin/cos of the half angle c, height h below the tip (exact).', `
 fn sdCone(p: vec3f, c: vec2f, h: f32) -> f32 {
-  let q: vec2f = h * vec2f(c.x / c.y, -1.0);
+  // Height 0 is the tip alone (a cone of height 1e-6), not 0 / 0.
+  let q: vec2f = max(h, 1e-6) * vec2f(c.x / c.y, -1.0);
   let w: vec2f = vec2f(length(p.xz), p.y);
   let a: vec2f = w - q * clamp(dot(w, q) / dot(q, q), 0.0, 1.0);
   let b: vec2f = w - q * vec2f(clamp(w.x / q.x, 0.0, 1.0), 1.0);

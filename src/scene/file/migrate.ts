@@ -32,6 +32,29 @@ const steps: MigrationSteps = {
   5: (doc) => doc,
   // Version 7 added imported meshes (a node of kind mesh holding its grid); a version-6 file has none.
   6: (doc) => doc,
+  // Version 8 made the gyroid one of five lattices that share `cell` (its `period`) and `thickness`,
+  // now the whole wall (it was half of it), with a sheet or solid `variant`. Its field is now
+  // corrected to make the wall as thick as asked, so an old gyroid's wall is about as thick as before.
+  7: (doc, note) => {
+    let count = 0;
+    const fix = (n: unknown): unknown => {
+      if (!isObject(n)) return n;
+      let out: Json = n;
+      if (n.kind === 'gyroid' && isObject(n.params)) {
+        const { period, thickness, ...rest } = n.params;
+        const wall = typeof thickness === 'number' ? 2 * thickness
+          : isObject(thickness) && typeof thickness.expr === 'string' ? { expr: `2 * (${thickness.expr})` } : thickness;
+        out = { ...n, params: { ...rest, ...(period === undefined ? {} : { cell: period }), ...(wall === undefined ? {} : { thickness: wall }) } };
+        count++;
+      }
+      return Array.isArray(n.children) ? { ...out, children: n.children.map(fix) } : out;
+    };
+    const components = Array.isArray(doc.components)
+      ? doc.components.map((c) => (isObject(c) ? { ...c, root: fix(c.root) } : c)) : doc.components;
+    const out = { ...doc, root: fix(doc.root), ...(components === undefined ? {} : { components }) };
+    if (count > 0) note(`${count} ${count === 1 ? 'gyroid was' : 'gyroids were'} brought to the lattice parameters (cell, and the whole wall's thickness)`);
+    return out;
+  },
 };
 
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);
