@@ -170,8 +170,8 @@ test('a reference mesh half inside an SDF sphere is cut by it: depth is shared w
   const inside = await colour([0.15, 0, 0.2]);
   expect(outside[1]!).toBeGreaterThan(outside[0]! + 40);
   expect(inside[0]!).toBeGreaterThan(inside[1]! + 40);
-  // Mesh ✕ takes the box away: the sky (blue over green) is back there.
-  await page.getByRole('button', { name: 'Mesh ✕' }).click();
+  // Reference mesh ✕ takes the box away: the sky (blue over green) is back there.
+  await page.getByRole('button', { name: 'Reference mesh ✕' }).click();
   await idle(page);
   const gone = await colour([0.8, 0, 0.2]);
   expect(gone[1]!).toBeLessThan(gone[2]! + 10);

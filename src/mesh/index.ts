@@ -42,7 +42,7 @@ export interface SharpFigures {
 }
 
 /** Slivers below a millionth of a cell's face (2e-10 for a 2-unit part at 128 cells) are collapsed away. */
-const sliverArea = (cellSize: number) => 1e-6 * cellSize ** 2;
+export const sliverArea = (cellSize: number): number => 1e-6 * cellSize ** 2;
 
 /** The surface of a field: extraction, then (unless smooth) sharp features. Both the CLI and the editor's worker use this. */
 export async function surfaceOf(field: FieldBatch, o: SurfaceOptions): Promise<{ mesh: Mesh; figures: ExtractFigures; sharp: SharpFigures | null; features: Uint8Array | null }> {

@@ -131,7 +131,7 @@ export function editorCommands(host: CommandHost): Command[] {
     id: `export.${target}`, label: `Export ${label}`, category: 'Export' as const, description: `Download the scene as ${what}`, aliases: ['shader', 'code', 'download'],
     run: () => host.exportShader(target),
   }));
-  exports.push({ id: 'export.mesh', label: 'Export mesh…', category: 'Export', description: 'A watertight mesh: STL, OBJ, PLY or GLB', aliases: ['stl', 'obj', 'glb', 'ply', '3d print', 'triangles'], run: () => host.exportMesh() });
+  exports.push({ id: 'export.mesh', label: 'Export mesh…', category: 'Export', description: 'A watertight mesh: STL, OBJ, PLY, GLB or 3MF', aliases: ['stl', 'obj', 'glb', 'ply', '3mf', '3d print', 'triangles', 'simplify'], run: () => host.exportMesh() });
 
   const edit: Command[] = [
     {

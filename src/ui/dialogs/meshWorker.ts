@@ -6,7 +6,7 @@
  */
 import type { MeshAtlasData } from '../../codegen/index.ts';
 import {
-  batchOf, checkMesh, gpuField, importSceneModule, surfaceOf, vertexColors, writeGlb, writeMesh,
+  batchOf, checkMesh, gpuField, importSceneModule, simplifyMesh, sliverArea, surfaceOf, vertexColors, write3mf, writeGlb, writeMesh,
   type Box, type ColoredMesh, type ExtractFigures, type MeshFormat, type SharpFigures,
 } from '../../mesh/index.ts';
 
@@ -28,6 +28,10 @@ export interface MeshJob {
   readonly format: MeshFormat;
   readonly colors: boolean;
   readonly sharp: boolean;
+  /** Simplify each part (meshoptimizer): at most this many triangles, within this error. */
+  readonly simplify?: { readonly maxTriangles?: number; readonly maxError?: number };
+  /** Evaluate with the JavaScript module even where WebGPU is there (the dialog's quick estimate). */
+  readonly cpu?: boolean;
 }
 
 export type MeshWorkerMessage =
@@ -35,6 +39,8 @@ export type MeshWorkerMessage =
   | { readonly kind: 'done'; readonly bytes: Uint8Array; readonly parts: number; readonly positions: Float32Array; readonly indices: Uint32Array;
       readonly triangles: number; readonly vertices: number; readonly watertight: boolean; readonly manifold: boolean;
       readonly samplesEvaluated: number; readonly samplesSkipped: number; readonly sharp: SharpFigures | null;
+      /** When simplified: the triangles before, and the largest distance from the full mesh. */
+      readonly simplified: { readonly before: number; readonly error: number } | null;
       /** Where the field was evaluated, in words. */
       readonly evaluator: string }
   | { readonly kind: 'failed'; readonly message: string };
@@ -48,7 +54,7 @@ self.onmessage = async (e: MessageEvent<MeshJob>) => {
     let evaluator = 'JavaScript (no WebGPU in this worker)';
     let device: GPUDevice | null = null;
     const gpu = (self as unknown as { navigator?: Navigator }).navigator?.gpu;
-    if (gpu) {
+    if (gpu && !job.cpu) {
       try {
         const adapter = await gpu.requestAdapter();
         if (!adapter) throw new Error('no adapter');
@@ -58,7 +64,7 @@ self.onmessage = async (e: MessageEvent<MeshJob>) => {
         evaluator = `JavaScript (no GPU device: ${(err as Error).message ?? String(err)})`;
       }
     }
-    const made: { part: MeshPartJob; mesh: ColoredMesh; figures: ExtractFigures; sharp: SharpFigures | null }[] = [];
+    const made: { part: MeshPartJob; mesh: ColoredMesh; figures: ExtractFigures; sharp: SharpFigures | null; simplified: { before: number; error: number } | null }[] = [];
     for (const [k, part] of job.parts.entries()) {
       const m = await importSceneModule(part.source);
       const settings = {
@@ -75,11 +81,19 @@ self.onmessage = async (e: MessageEvent<MeshJob>) => {
         }
       }
       surface ??= await surfaceOf(batchOf(m), settings);
-      const colors = job.colors ? vertexColors(m, surface.mesh.positions) : undefined;
-      made.push({ part, mesh: { ...surface.mesh, ...(colors ? { colors } : {}) }, figures: surface.figures, sharp: surface.sharp });
+      let mesh = surface.mesh;
+      let simplified: { before: number; error: number } | null = null;
+      if (job.simplify) {
+        const s = await simplifyMesh(mesh, { ...job.simplify, features: surface.features, minArea: sliverArea(surface.figures.cellSize) });
+        mesh = s.mesh;
+        simplified = { before: s.trianglesBefore, error: s.error };
+      }
+      const colors = job.colors ? vertexColors(m, mesh.positions) : undefined;
+      made.push({ part, mesh: { ...mesh, ...(colors ? { colors } : {}) }, figures: surface.figures, sharp: surface.sharp, simplified });
     }
     device?.destroy();
-    const bytes = made.length > 1 ? writeGlb(made.map((x) => ({ name: x.part.name, mesh: x.mesh }))) : writeMesh(made[0]!.mesh, job.format);
+    const named = made.map((x) => ({ name: x.part.name, mesh: x.mesh }));
+    const bytes = made.length > 1 ? (job.format === '3mf' ? write3mf(named) : writeGlb(named)) : writeMesh(made[0]!.mesh, job.format);
     // The figures over all parts; one mesh for the preview.
     const mesh = made.length > 1 ? joined(made.map((x) => x.mesh)) : made[0]!.mesh;
     const reports = made.map((x) => checkMesh(x.mesh));
@@ -91,6 +105,8 @@ self.onmessage = async (e: MessageEvent<MeshJob>) => {
       triangles: reports.reduce((n, r) => n + r.triangles, 0), vertices: reports.reduce((n, r) => n + r.vertices, 0),
       watertight: reports.every((r) => r.watertight), manifold: reports.every((r) => r.manifold),
       samplesEvaluated: sum((x) => x.figures.samplesEvaluated), samplesSkipped: sum((x) => x.figures.samplesSkipped), sharp, evaluator,
+      simplified: made.some((x) => x.simplified)
+        ? { before: sum((x) => x.simplified?.before ?? 0), error: Math.max(...made.map((x) => x.simplified?.error ?? 0)) } : null,
     }, [bytes.buffer as ArrayBuffer]);
   } catch (err) {
     post({ kind: 'failed', message: (err as Error).message ?? String(err) });
