@@ -17,7 +17,8 @@
  *  - brushes: one smooth union of 16 to 4,096 brushes (clay), beside a hand-written loop over every brush.
  *  - rest: every example with its buffer pipeline and its rest pipeline (values inlined), with build times.
  *  - import: `isoform import` of 100,000 and 1,000,000 triangles at 128 and 256, beside mesh2sdf and libigl (bench/import.ts).
- * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import runs only the parts named.
+ *  - meshfiles: every example at 64 and 128 cells in all five formats, read back: degenerate triangles and simplification (bench/meshFiles.ts).
+ * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -31,6 +32,7 @@ import { brushHandWritten, brushScene, scatterHandWritten, scatterScene, sceneS,
 import { benchRender } from './render.ts';
 import { benchOwn } from './own.ts';
 import { benchImport } from './import.ts';
+import { benchMeshFiles } from './meshFiles.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -390,8 +392,8 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import').split(','));
+// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles').split(','));
 if (parts.has('codegen')) benchCodegen();
 if (parts.has('shaders') || parts.has('brushes') || parts.has('rest')) {
   const tp = await openTimingPage();
@@ -417,3 +419,4 @@ if (parts.has('mesh')) await benchMesh();
 if (parts.has('render')) benchRender();
 if (parts.has('own')) await withEditor((browser) => benchOwn(browser, editorPage));
 if (parts.has('import')) benchImport();
+if (parts.has('meshfiles')) await benchMeshFiles();

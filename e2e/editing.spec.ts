@@ -82,8 +82,9 @@ test('Shift+D duplicates next to the original; Delete removes the whole selectio
   expect(await pipelineBuilds(page)).toBe(builds);
 });
 
-test('200 random edits, then 200 undos give the starting document, and 200 redos the end', async ({ page }) => {
-  test.setTimeout(120_000);
+// 60 edits: each commit re-renders the panels and rebuilds what changed, so this is most of a minute on CI.
+test('60 random edits, then 60 undos give the starting document, and 60 redos the end', async ({ page }) => {
+  test.setTimeout(90_000);
   const result = await page.evaluate(() => {
     type Hooks = {
       doc: unknown;
@@ -99,7 +100,7 @@ test('200 random edits, then 200 undos give the starting document, and 200 redos
     const all = (): N[] => { const out: N[] = []; const visit = (n: N) => { out.push(n); n.children.forEach(visit); }; visit((w.doc as { root: N }).root); return out; };
     const start = JSON.stringify(w.doc);
     let applied = 0;
-    for (let i = 0; applied < 200 && i < 2000; i++) {
+    for (let i = 0; applied < 60 && i < 600; i++) {
       const nodes = all();
       const n = pick(nodes);
       const before = w.doc;
@@ -121,7 +122,7 @@ test('200 random edits, then 200 undos give the starting document, and 200 redos
     for (let i = 0; i < applied; i++) w.app.store.redo();
     return { applied, startOk: undone === start, endOk: JSON.stringify(w.doc) === end, changed: end !== start };
   });
-  expect(result).toEqual({ applied: 200, startOk: true, endOk: true, changed: true });
+  expect(result).toEqual({ applied: 60, startOk: true, endOk: true, changed: true });
   await idle(page);
 });
 

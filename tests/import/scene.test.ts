@@ -39,7 +39,7 @@ describe('imported meshes in the document', () => {
   it('a scene with two imports survives a save and load, and its file passes the JSON Schema', () => {
     const doc = sceneWith([ball, knot]);
     const json = JSON.parse(JSON.stringify(documentJson(doc)));
-    expect(json.version).toBe(7);
+    expect(json.version).toBe(8);
     expect(json.root.children[0].grid.encoding).toBe('u8-deflate-base64');
     const back = validateDocument(json);
     if (!back.ok) throw new Error(JSON.stringify(back.errors));
@@ -69,7 +69,7 @@ describe('imported meshes in the document', () => {
   it('a version-6 file reads as it is', () => {
     const json = JSON.parse(JSON.stringify(documentJson(createEmptyScene())));
     const r = parseDocument(JSON.stringify({ ...json, version: 6 }));
-    expect(r.ok && r.doc.version).toBe(7);
+    expect(r.ok && r.doc.version).toBe(8);
   });
 });
 

@@ -181,11 +181,11 @@ describe('mesh export', () => {
     expect(problems('sharp box', sharp)).toEqual([]);
   }, 60_000);
 
-  it('a ground plane is clipped to the box and closed there; colours come from the scene', async () => {
+  it('a ground plane, included, is clipped to the box and closed there; colours come from the scene', async () => {
     const doc = makeDoc({ kind: 'union', id: 'root', children: [
       { kind: 'plane', id: 'g', color: [0.2, 0.2, 0.2] }, { kind: 'sphere', id: 's', params: { radius: 0.5 }, position: [0, 0.3, 0], color: [1, 0, 0] },
     ] });
-    const r = await meshScene(doc, { resolution: 32, bounds: { min: [-1, -0.5, -1], max: [1, 1, 1] }, colors: true });
+    const r = await meshScene(doc, { resolution: 32, bounds: { min: [-1, -0.5, -1], max: [1, 1, 1] }, colors: true, includeInfinite: true });
     expect(r.clipped).toBe(true);
     expect(problems('clipped ground', r)).toEqual([]);
     const top = [...Array(r.mesh.positions.length / 3).keys()].find((v) => r.mesh.positions[v * 3 + 1]! > 0.75)!;
@@ -268,7 +268,7 @@ describe('isoform mesh', () => {
     const names: string[] = [];
     gltf.scene.traverse((o) => { if ((o as ThreeMesh).isMesh) names.push(o.name); });
     expect(names).toEqual(['Ground', 'Flange']);
-    expect((await run('mesh', 'public/examples/mechanical-part.json', '--out', join(dir, 'parts.stl'), '--parts')).err).toMatch(/only GLB/);
+    expect((await run('mesh', 'public/examples/mechanical-part.json', '--out', join(dir, 'parts.stl'), '--parts')).err).toMatch(/which GLB and 3MF hold/);
   }, 60_000);
 
   it('refuses bad options with a message and exit code 2', async () => {

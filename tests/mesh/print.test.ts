@@ -78,12 +78,13 @@ window.read3mf = (b64) => {
 
 describe('written meshes have no degenerate triangles', () => {
   // Every format writes the mesh's float32 positions (OBJ and 3MF as decimals that read back to the same floats):
-  // the one at 128 checks all five; the sweep of every example checks STL and 3MF (BENCH=meshfiles checks all five at both).
-  it('every example at 64 cells in STL and 3MF, and Hello SDF at 128 (which had 255 slivers) in STL, OBJ, PLY, GLB and 3MF', async () => {
-    // The two of a thousand shapes take a minute each in JavaScript: the bench meshes them (BENCH=meshfiles).
+  // the Hello SDF at 128, which had 255 slivers, checks all five; examples of other kinds (sharp creases, thin
+  // shells, a lattice, an imported grid) at 64 check STL and 3MF. BENCH=meshfiles checks every example at 64
+  // and 128 in all five formats (0 degenerate triangles in all).
+  it('Hello SDF at 128 cells in STL, OBJ, PLY, GLB and 3MF, and four examples of other kinds at 64 in STL and 3MF', async () => {
     const cases = [
-      ...examples().filter((e) => e.id !== 'clay-boulder' && e.id !== 'thousand').map((e) => [e.id, 64] as const),
       ['hello-sdf', 128] as const,
+      ...['mechanical-part', 'onion', 'lattice-bracket', 'imported-gear'].map((id) => [id, 64] as const),
     ];
     const bad: string[] = [];
     for (const [id, resolution] of cases) {

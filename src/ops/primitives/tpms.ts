@@ -33,8 +33,8 @@ const shell = wgslHelper('A TPMS sheet (or solid) of wall thickness t from v = (
 fn tpmsWall(v: vec4f, w: f32, t: f32, G: f32, H: f32, C: f32, solid: f32) -> f32 {
   let g: f32 = select(abs(v.x), v.x, solid > 0.5);
   let d: f32 = min(0.5 * t * w, 1.0);
-  let half: f32 = 0.5 * t * w * (1.0 + C * d * d);
-  return (g - half * length(v.yzw)) / (w * (G + half * H));
+  let hw: f32 = 0.5 * t * w * (1.0 + C * d * d);
+  return (g - hw * length(v.yzw)) / (w * (G + hw * H));
 }`);
 
 interface Surface {
