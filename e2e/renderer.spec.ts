@@ -11,7 +11,7 @@ import { PNG } from 'pngjs';
 import { canvasShot, idle, luminanceSpread, onScreen, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
 
 const views = [
-  ['shaded', 0], ['albedo', 3], ['normals', 1], ['ids', 4], ['steps', 2], ['cost', 9], ['depth', 5], ['ao', 6], ['slice', 7], ['overstep', 8], ['finish', 10],
+  ['shaded', 0], ['albedo', 3], ['normals', 1], ['ids', 4], ['steps', 2], ['cost', 9], ['depth', 5], ['ao', 6], ['slice', 7], ['overstep', 8], ['finish', 10], ['thickness', 11],
 ] as const;
 const app = 'window.__isoform.app';
 const canvasSize = (page: Page) => page.evaluate(() => {
@@ -170,8 +170,8 @@ test('a reference mesh half inside an SDF sphere is cut by it: depth is shared w
   const inside = await colour([0.15, 0, 0.2]);
   expect(outside[1]!).toBeGreaterThan(outside[0]! + 40);
   expect(inside[0]!).toBeGreaterThan(inside[1]! + 40);
-  // Reference mesh ✕ takes the box away: the sky (blue over green) is back there.
-  await page.getByRole('button', { name: 'Reference mesh ✕' }).click();
+  // Ref. mesh ✕ takes the box away: the sky (blue over green) is back there.
+  await page.getByRole('button', { name: 'Ref. mesh ✕' }).click();
   await idle(page);
   const gone = await colour([0.8, 0, 0.2]);
   expect(gone[1]!).toBeLessThan(gone[2]! + 10);

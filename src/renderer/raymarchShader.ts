@@ -36,7 +36,12 @@ export const DEBUG_VIEWS = [
   { value: 7, id: 'slice', label: 'Distance slice' },
   { value: 8, id: 'overstep', label: 'Overstep' },
   { value: 10, id: 'finish', label: 'Roughness / metalness' },
+  { value: 11, id: 'thickness', label: 'Thickness (min wall)' },
 ] as const;
+
+/** The Thickness view looks this many times the min wall deep, in at most THICKNESS_STEPS steps. */
+export const THICKNESS_REACH = 8;
+export const THICKNESS_STEPS = 64;
 
 /**
  * The cost view counts primitives evaluated (the scene module's `fieldCost`), on a log scale
@@ -67,7 +72,7 @@ struct Frame {
   // Projection * view (the inverse of invViewProj), for depth: three.js's OpenGL clip range, mapped to WebGPU's 0..1.
   viewProj: mat4x4f,
   // x: 1 when an environment image lights the scene (0: the background colour's gradient),
-  // y: the environment light's intensity, z: the image's last mip level
+  // y: the environment light's intensity, z: the image's last mip level, w: the Thickness view's min wall
   environment: vec4f,
   // A pixel's size at distance t along a ray is x * t + y (perspective: x, orthographic: y).
   footprint: vec4f,
@@ -280,6 +285,29 @@ fn fs_main(in: VertexOut) -> FragOut {
   return out;
 }
 
+// The wall under a surface point: march from it along -n, inside the shape, to where the field turns
+// positive (the far side). Inside, -d never exceeds the distance to the surface, so a step of -d never
+// passes the far side; a floor of a 200th of the reach keeps it moving near the surface.
+fn wallThickness(p: vec3f, n: vec3f) -> f32 {
+  let reach = max(frame.environment.w, 1e-4) * ${THICKNESS_REACH}.0;
+  // A hit lies up to the hit threshold outside the surface: the wall starts where the field is 0.
+  let start = max(sceneDistance(p), 0.0);
+  var t = start + reach / 400.0;
+  var inside = false;
+  for (var i = 0; i < ${THICKNESS_STEPS}; i++) {
+    let d = sceneDistance(p - n * t);
+    if (d > 0.0 && inside) {
+      return t - start;
+    }
+    inside = inside || d <= 0.0;
+    t += max(abs(d), reach / 200.0);
+    if (t > reach + start) {
+      break;
+    }
+  }
+  return reach * 2.0;
+}
+
 fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
   let ro = ray.origin;
   let rd = ray.direction;
@@ -332,6 +360,18 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
     color = vec3f(exp(-0.15 * hit.t));
   } else if (debugView == 6) {
     color = vec3f(tr.ao);
+  } else if (debugView == 11) {
+    // Red under the min wall; then yellow to green to blue up to four times it; grey beyond (or no far side in reach).
+    let r = wallThickness(p, n) / max(frame.environment.w, 1e-4);
+    let lit = 0.55 + 0.45 * max(dot(n, -rd), 0.0);
+    if (r < 1.0) {
+      color = vec3f(1.0, 0.0, 0.0) * lit;
+    } else if (r < 4.0) {
+      let u = (r - 1.0) / 3.0;
+      color = mix(mix(vec3f(1.0, 0.85, 0.1), vec3f(0.2, 0.8, 0.3), clamp(u * 2.0, 0.0, 1.0)), vec3f(0.2, 0.45, 0.95), clamp(u * 2.0 - 1.0, 0.0, 1.0)) * lit;
+    } else {
+      color = vec3f(0.6) * lit;
+    }
   } else if (debugView == 10) {
     // Roughness in red, metalness in green, lit a little so shapes still read.
     color = vec3f(sample.finish.x, sample.finish.y, 0.1) * (0.55 + 0.45 * max(dot(n, -rd), 0.0));

@@ -58,6 +58,8 @@ export interface MarchSettings {
   readonly fog?: number;
   /** Multiplies the environment's light (the image set by `setEnvironment`, or the gradient sky). Default 1. */
   readonly environmentIntensity?: number;
+  /** The Thickness view's threshold: walls thinner than this show red. Default 0.05. */
+  readonly minWall?: number;
   /** World-space grid lines over any view, every `gridSpacing` units. */
   readonly grid?: boolean;
   readonly gridSpacing?: number;
@@ -410,6 +412,7 @@ export class Renderer {
     const shadows = s.shadows ?? true, ao = s.ambientOcclusion ?? true;
     this.frameData.set([shadows ? Math.max(0.5, s.shadowSoftness ?? 8) : 0, ao ? Math.max(0, s.aoStrength ?? 1) : 0, s.exposure ?? 1, s.fog ?? 0.0008], FRAME_SHADING_OFFSET);
     this.frameData[FRAME_ENVIRONMENT_OFFSET + 1] = s.environmentIntensity ?? 1;
+    this.frameData[FRAME_ENVIRONMENT_OFFSET + 3] = s.minWall ?? 0.05;
     const slice = s.slice ?? { normal: [0, 0, 1], offset: 0, spacing: 0.1 };
     this.frameData.set([s.grid ? 1 : 0, s.gridSpacing ?? 1, slice.spacing, this.frameData[FRAME_OVERLAY_OFFSET + 3] || 1], FRAME_OVERLAY_OFFSET);
     const len = Math.hypot(...slice.normal) || 1;

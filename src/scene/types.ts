@@ -145,6 +145,8 @@ export interface RenderSettings {
   readonly exposure: number;
   /** Fog density towards the sky with distance squared (0: none). Version 3. */
   readonly fog: number;
+  /** The Thickness view's threshold: walls thinner than this show red (scene units). Version 8. */
+  readonly minWall: number;
   /**
    * What lights the scene from all around and fills the background: `sky`, a
    * gradient of the background colour, or an equirectangular image shipped
@@ -184,6 +186,6 @@ export const defaultCamera: CameraState = { position: [3.2, 2.4, 4.2], target: [
 
 export const defaultRender: RenderSettings = {
   maxSteps: 128, maxDistance: 60, hitEpsilon: 0.3, lightDirection: [0.5, 0.8, 0.3], background: [0.62, 0.7, 0.8],
-  shadows: true, shadowSoftness: 8, ambientOcclusion: true, aoStrength: 1, exposure: 1, fog: 0.0008,
+  shadows: true, shadowSoftness: 8, ambientOcclusion: true, aoStrength: 1, exposure: 1, fog: 0.0008, minWall: 0.05,
   environment: 'sky', environmentIntensity: 1,
 };

@@ -32,7 +32,7 @@ export function frameUniforms(doc: SceneDocument, width: number, height: number,
   f.set([0, 1, 0.1, 0], 56);
   f.set([0, 0, 1, 0], 60);
   f.set(viewProj.elements, 64);
-  f.set([0, r.environmentIntensity, 0, 0], 80);
+  f.set([0, r.environmentIntensity, 0, r.minWall], 80);
   f.set(pixelFootprint(inv, width), 84);
   return f;
 }

@@ -84,7 +84,7 @@ export function sceneSchema(): Schema {
           lightDirection: vec3(), background: vec3(0, 1),
           shadows: { type: 'boolean' }, shadowSoftness: num(2, 64), ambientOcclusion: { type: 'boolean' }, aoStrength: num(0, 1),
           exposure: num(0.05, 20), fog: num(0, 1),
-          environment: { enum: [...ENVIRONMENTS] }, environmentIntensity: num(0, 8),
+          environment: { enum: [...ENVIRONMENTS] }, environmentIntensity: num(0, 8), minWall: num(1e-4, 1e4),
         },
       },
     },

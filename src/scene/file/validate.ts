@@ -59,7 +59,7 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
     c.fail(`${path}.${k}`, `must be true or false, got ${describe(o[k])}`);
     return null;
   };
-  const num = (k: 'shadowSoftness' | 'aoStrength' | 'exposure' | 'fog' | 'environmentIntensity', min: number, max: number): number | null =>
+  const num = (k: 'shadowSoftness' | 'aoStrength' | 'exposure' | 'fog' | 'environmentIntensity' | 'minWall', min: number, max: number): number | null =>
     (o[k] === undefined ? defaultRender[k] : c.number(o[k], `${path}.${k}`, min, max));
   const shadows = flag('shadows'), ambientOcclusion = flag('ambientOcclusion');
   const shadowSoftness = num('shadowSoftness', 2, 64), aoStrength = num('aoStrength', 0, 1);
@@ -69,8 +69,8 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
     environment = ENVIRONMENTS.includes(o.environment as never) ? o.environment as RenderSettings['environment'] : null;
     if (environment === null) c.fail(`${path}.environment`, `must be one of ${ENVIRONMENTS.map((e) => `"${e}"`).join(', ')}, got ${describe(o.environment)}`);
   }
-  const environmentIntensity = num('environmentIntensity', 0, 8);
-  if (environment === null || environmentIntensity === null) return null;
+  const environmentIntensity = num('environmentIntensity', 0, 8), minWall = num('minWall', 1e-4, 1e4);
+  if (environment === null || environmentIntensity === null || minWall === null) return null;
   if (maxSteps === null || maxDistance === null || hitEpsilon === null || !lightDirection || !background) return null;
   if (shadows === null || ambientOcclusion === null || shadowSoftness === null || aoStrength === null || exposure === null || fog === null) return null;
   if (lightDirection.every((x) => x === 0)) {
@@ -79,7 +79,7 @@ function checkRender(c: Checker, v: unknown, path: string): RenderSettings | nul
   }
   return Object.freeze({
     maxSteps: Math.round(maxSteps), maxDistance, hitEpsilon, lightDirection, background,
-    shadows, shadowSoftness, ambientOcclusion, aoStrength, exposure, fog, environment, environmentIntensity,
+    shadows, shadowSoftness, ambientOcclusion, aoStrength, exposure, fog, environment, environmentIntensity, minWall,
   });
 }
 

@@ -48,6 +48,8 @@ export class RenderPanel {
     }), (s) => s.environment);
     add(numberField({ label: 'Environment light', value: r.environmentIntensity, range: [0, 4], step: 0.05, help: 'How strongly the environment lights the scene (the background is not changed).', onInput: edit('environmentIntensity', 'environment light'), onCommit: commit }), (s) => s.environmentIntensity);
     add(colorField({ label: 'Sky', value: r.background, onInput: edit('background', 'sky'), onCommit: commit }), (s) => s.background);
+    this.panel.append(h('h3', { class: 'section' }, 'Printing'));
+    add(numberField({ label: 'Min wall', value: r.minWall, range: [0.001, 0.5], step: 0.001, help: 'The Thickness view (View menu) shows walls thinner than this in red: what a printer cannot make.', onInput: edit('minWall', 'min wall'), onCommit: commit }), (s) => s.minWall);
     this.panel.append(h('h3', { class: 'section' }, 'March'));
     add(numberField({ label: 'Max steps', value: r.maxSteps, range: [16, 512], step: 1, help: 'Steps per ray before it gives up (the Overstep view shows where rays run out).', onInput: (v) => edit('maxSteps', 'max steps')(Math.round(v)), onCommit: commit }), (s) => s.maxSteps);
     add(numberField({ label: 'Max distance', value: r.maxDistance, range: [5, 500], step: 1, help: 'How far a ray goes before it counts as sky.', onInput: edit('maxDistance', 'max distance'), onCommit: commit }), (s) => s.maxDistance);

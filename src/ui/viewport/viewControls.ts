@@ -36,7 +36,7 @@ export class ViewControls {
   constructor(private readonly store: Store, private readonly viewSelect: HTMLSelectElement, private readonly host: ViewControlsHost) {
     this.gridButton = h('button', { class: 'gizmo-button', title: 'World grid over the picture (G)', 'aria-pressed': 'false' }, 'Grid');
     this.gridButton.addEventListener('click', () => this.setGrid(!this.grid));
-    this.meshButton = h('button', { class: 'gizmo-button', title: 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing; Export → Mesh makes one from the scene' }, 'Reference mesh…');
+    this.meshButton = h('button', { class: 'gizmo-button', title: 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing; Export → Mesh makes one from the scene' }, 'Ref. mesh…');
     this.meshInput = h('input', { type: 'file', accept: '.glb,.gltf,.obj', hidden: '', 'aria-label': 'Reference mesh file' }) as HTMLInputElement;
     this.meshButton.addEventListener('click', () => {
       if (this.referenceMeshes.length > 0) this.setReferenceMeshes([]);
@@ -140,7 +140,7 @@ export class ViewControls {
   setReferenceMeshes(meshes: readonly ReferenceMesh[]): void {
     this.referenceMeshes = meshes;
     this.host.meshesChanged(this.meshes);
-    this.meshButton.textContent = meshes.length > 0 ? 'Reference mesh ✕' : 'Reference mesh…';
+    this.meshButton.textContent = meshes.length > 0 ? 'Ref. mesh ✕' : 'Ref. mesh…';
     this.meshButton.title = meshes.length > 0 ? 'Remove the reference mesh' : 'Show a reference mesh (glTF or OBJ) with the scene, for scale or tracing';
   }
 
