@@ -186,6 +186,6 @@ export const defaultCamera: CameraState = { position: [3.2, 2.4, 4.2], target: [
 
 export const defaultRender: RenderSettings = {
   maxSteps: 128, maxDistance: 60, hitEpsilon: 0.3, lightDirection: [0.5, 0.8, 0.3], background: [0.62, 0.7, 0.8],
-  shadows: true, shadowSoftness: 8, ambientOcclusion: true, aoStrength: 1, exposure: 1, fog: 0.0008, minWall: 0.05,
-  environment: 'sky', environmentIntensity: 1,
+  shadows: true, shadowSoftness: 8, ambientOcclusion: true, aoStrength: 1, exposure: 1, fog: 0.0008,
+  environment: 'sky', environmentIntensity: 1, minWall: 0.05,
 };
