@@ -70,7 +70,8 @@ export function wallSamples(m: Mesh, o: { stride?: number; maxDistance?: number;
     const hits = bvh.raycast(ray, DoubleSide, 0, far);
     hits.sort((a, b) => a.distance - b.distance);
     // Not the vertex's own fan, nor the triangles next to it (the far side of a crease it sits on).
-    const near = (f: { a: number; b: number; c: number }) => [f.a, f.b, f.c].some((w) => w === v || neighbours(v).includes(w));
+    const ring = new Set(neighbours(v)).add(v);
+    const near = (f: { a: number; b: number; c: number }) => ring.has(f.a) || ring.has(f.b) || ring.has(f.c);
     const wall = hits.find((h) => h.face && h.face.normal.dot(n) < -0.2 && !near(h.face));
     if (wall) out.push({ at: [x, y, z], thickness: wall.distance + eps });
   }

@@ -152,8 +152,14 @@ export class MeshDialog {
 
   /** The scene as it will be meshed: without its infinite parts unless they are asked for. */
   private meshed(): { doc: SceneDocument; left: readonly string[] } {
-    return this.infinite.checked ? { doc: this.host.doc, left: [] } : withoutInfinite(this.host.doc);
+    if (this.infinite.checked) return { doc: this.host.doc, left: [] };
+    // Every keystroke in the box or resolution asks again: the scene's bounds once per document.
+    if (this.finite?.from !== this.host.doc) this.finite = { from: this.host.doc, ...withoutInfinite(this.host.doc) };
+    return this.finite;
   }
+
+  /** The document without its infinite parts, for the document it was made from. */
+  private finite: { from: SceneDocument; doc: SceneDocument; left: readonly string[] } | null = null;
 
   private close(): void {
     this.stop?.();
@@ -237,7 +243,7 @@ export class MeshDialog {
     const s = this.settings();
     if (typeof s === 'string') { this.status.textContent = s; return; }
     const format = this.format.value as MeshFormat;
-    const doc = this.meshed().doc;
+    const { doc, left } = this.meshed();
     const most = this.maxTriangles.value.trim() === '' ? undefined : Number(this.maxTriangles.value);
     const within = this.maxError.value.trim() === '' ? undefined : Number(this.maxError.value);
     if ((most !== undefined && !(most >= 4)) || (within !== undefined && !(within >= 0))) {
@@ -294,7 +300,7 @@ export class MeshDialog {
       + `${seconds.toFixed(1)} s, field by ${r.evaluator}; ${r.samplesEvaluated.toLocaleString('en')} samples evaluated, ${r.samplesSkipped.toLocaleString('en')} skipped; `
       + (r.sharp ? `${r.sharp.edges.toLocaleString('en')} vertices on edges, ${r.sharp.corners} on corners; ` : '')
       + (r.simplified ? `simplified from ${r.simplified.before.toLocaleString('en')} triangles, within ${r.simplified.error.toPrecision(2)} of the full mesh; ` : '')
-      + (this.meshed().left.length > 0 ? `left out ${this.meshed().left.join(', ')} (infinite); ` : '')
+      + (left.length > 0 ? `left out ${left.join(', ')} (infinite); ` : '')
       + `watertight: ${r.watertight ? 'yes' : 'no'}, manifold: ${r.manifold ? 'yes' : 'no'}; ${(r.bytes.byteLength / 1024).toFixed(0)} KB`;
     this.made = previewOf(r.positions, r.indices);
     this.preview();
