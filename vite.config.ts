@@ -29,7 +29,7 @@ export default defineConfig({
       injectRegister: false,
       includeAssets: ['icon.svg', 'examples/*.json', 'examples/*.png'],
       workbox: {
-        globPatterns: ['**/*.{js,css,html,svg,png,json,webmanifest}'],
+        globPatterns: ['**/*.{js,css,html,svg,png,json,webmanifest,ttf}'],
         maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
       },
       manifest: {

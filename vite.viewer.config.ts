@@ -4,7 +4,8 @@
  * a plain script tag), built separately so that the plain script has no
  * `import.meta` (it finds its own URL from `document.currentScript`).
  * Prints each file's gzipped size, and copies the environment images beside
- * them (a viewer finds `environments/<name>.png` next to its script).
+ * them (a viewer finds `environments/<name>.png` next to its script), and the
+ * fonts (`fonts/`, for text).
  */
 import { cpSync, readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
@@ -23,6 +24,7 @@ function gzipReport(): Plugin {
         console.log(`isoform-viewer size: ${file} ${(bytes.length / 1024).toFixed(1)} KB, ${(gz / 1024).toFixed(1)} KB gzipped`);
       }
       cpSync('public/environments', `${outDir}/environments`, { recursive: true });
+      cpSync('public/fonts', `${outDir}/fonts`, { recursive: true });
     },
   };
 }

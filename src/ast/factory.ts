@@ -170,6 +170,11 @@ export function gridTextureDecl(name: string, group: number, binding: number, sa
   return freeze({ kind: 'gridTexture', name, group, binding, samplerBinding });
 }
 
+/** A constant table of f32 and the function `name(i)` reading it (see the `table` declaration). */
+export function tableDecl(name: string, data: readonly number[]): Decl {
+  return freeze({ kind: 'table', name, data: freeze([...data]) });
+}
+
 export function bindingDecl(
   name: string, space: 'uniform' | 'storage', group: number, binding: number, type: Type,
 ): Decl {

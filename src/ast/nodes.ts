@@ -106,6 +106,12 @@ export type Decl =
    * every other target declares it its own way (docs/import.md).
    */
   | { readonly kind: 'gridTexture'; readonly name: string; readonly group: number; readonly binding: number; readonly samplerBinding: number }
+  /**
+   * A constant table of f32 words and the function `name(i: u32) -> f32` that reads word i (a
+   * text's outlines, exported). The live module reads its words from the values buffer instead
+   * (codegen replaces the declaration with a function of that name), so `data` there is empty.
+   */
+  | { readonly kind: 'table'; readonly name: string; readonly data: readonly number[] }
   /** A module-level variable private to each invocation (a counter), starting at zero. */
   | { readonly kind: 'private'; readonly name: string; readonly type: Type };
 

@@ -34,3 +34,20 @@ export function formatFloat(value: number): string {
   const s = String(value);
   return /[.eE]/.test(s) ? s : `${s}.0`;
 }
+
+/** The shortest float literal that reads back as the same f32 (a table's words). */
+export function formatF32(value: number): string {
+  const f = Math.fround(value);
+  for (let digits = 1; digits < 9; digits++) {
+    const s = Number(f.toPrecision(digits));
+    if (Math.fround(s) === f) return formatFloat(s);
+  }
+  return formatFloat(f);
+}
+
+/** A table's words as literal lines, `perLine` to a line. */
+export function tableLines(data: readonly number[], perLine = 12): string[] {
+  const out: string[] = [];
+  for (let i = 0; i < data.length; i += perLine) out.push(data.slice(i, i + perLine).map(formatF32).join(', '));
+  return out;
+}

@@ -8,7 +8,7 @@ import { binary } from './factory.ts';
 import type { Decl, Expr, Intrinsic, Module, ScalarName, Stmt, Type } from './nodes.ts';
 import { assertNever } from './nodes.ts';
 import { printComment } from './comment.ts';
-import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, unaryPrecedence } from './precedence.ts';
+import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, tableLines, unaryPrecedence } from './precedence.ts';
 
 export interface IntrinsicSpelling {
   readonly name: string;
@@ -44,6 +44,8 @@ export interface CTarget {
    * lines; null where the target has no 3D texture to bind (the message says so).
    */
   readonly gridTexture: (name: string) => string[] | string;
+  /** What opens and closes a constant array's values: `float[12](` `)` in GLSL, `{` `}` in HLSL. */
+  readonly arrayInitialiser: (elem: string, length: number) => readonly [string, string];
   /** The function that reinterprets bits as the element type (`floatBitsToUint`, `asuint`). */
   readonly bitcast: Readonly<Record<ScalarName, string>>;
   /** Words the target reserves that generated names must not use (reserved.ts). */
@@ -219,6 +221,16 @@ function printDecl(t: CTarget, d: Decl, out: string[]): void {
       return;
     case 'binding':
       throw new Error(t.bindingError);
+    case 'table': {
+      const n = checkName(t, d.name);
+      if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
+      const lines = tableLines(d.data);
+      const f = t.scalar.f32, u = t.scalar.u32;
+      out.push(`${t.constKeyword} ${f} ${n}Table[${d.data.length}] = ${t.arrayInitialiser(f, d.data.length)[0]}`,
+        ...lines.map((l, i) => `${indentUnit}${l}${i < lines.length - 1 ? ',' : ''}`), `${t.arrayInitialiser(f, d.data.length)[1]};`);
+      out.push(`${f} ${n}(${u} i) {`, `${indentUnit}return ${n}Table[i];`, '}');
+      return;
+    }
     case 'gridTexture': {
       const lines = t.gridTexture(checkName(t, d.name));
       if (typeof lines === 'string') throw new Error(lines);

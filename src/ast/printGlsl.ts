@@ -28,6 +28,7 @@ export const glsl: CTarget = {
     mulMatVec: { name: '*', infix: '*' },
   },
   structConstructor: (name) => name,
+  arrayInitialiser: (elem, length) => [`${elem}[${length}](`, ')'],
   bitcast: { f32: 'uintBitsToFloat', i32: 'floatBitsToInt', u32: 'floatBitsToUint', bool: 'floatBitsToUint' },
   privateKeyword: '',
   constKeyword: 'const',

@@ -38,6 +38,7 @@ export const hlsl: CTarget = {
     '}',
   ],
   vectorSplat: (type, arg) => `((${type})${arg})`,
+  arrayInitialiser: () => ['{', '}'],
   bitcast: { f32: 'asfloat', i32: 'asint', u32: 'asuint', bool: 'asuint' },
   privateKeyword: 'static ',
   constKeyword: 'static const',

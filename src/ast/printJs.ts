@@ -16,6 +16,7 @@ import type { Decl, Expr, Intrinsic, Module, Stmt, Type } from './nodes.ts';
 import { assertNever } from './nodes.ts';
 import { printComment } from './comment.ts';
 import { jsReserved } from './reserved.ts';
+import { tableLines } from './precedence.ts';
 
 const f32: Type = { kind: 'scalar', name: 'f32' };
 const boolT: Type = { kind: 'scalar', name: 'bool' };
@@ -155,6 +156,7 @@ class JsPrinter {
       else if (d.kind === 'const' || d.kind === 'private') this.globals.vars.set(d.name, d.type);
       else if (d.kind === 'binding') throw new Error('JavaScript output needs the values inlined (compile with values: "inline")');
       else if (d.kind === 'gridTexture') { this.fns.set(d.name, f32); this.grids.push(`${d.name}Grid`); }
+      else if (d.kind === 'table') this.fns.set(d.name, f32);
     }
   }
 
@@ -407,6 +409,14 @@ class JsPrinter {
         return;
       case 'binding':
         throw new Error('JavaScript output needs the values inlined (compile with values: "inline")');
+      case 'table': {
+        const n = checkName(d.name);
+        if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
+        const lines = tableLines(d.data);
+        out.push(`const ${n}Table = new Float32Array([`, ...lines.map((l, i) => `  ${l}${i < lines.length - 1 ? ',' : ''}`), ']);');
+        out.push(`function ${n}(i) {`, `  return ${n}Table[i] ?? 0;`, '}');
+        return;
+      }
       case 'gridTexture': {
         const n = checkName(d.name);
         out.push(`// An imported mesh's distance grid: set ${n}Grid.size ([x, y, z] texels) and ${n}Grid.data (a Uint8Array, x fastest)`);

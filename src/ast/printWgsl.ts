@@ -7,7 +7,7 @@ import { assertNever } from './nodes.ts';
 import { printComment } from './comment.ts';
 import { reservedPatterns, wgslReserved } from './reserved.ts';
 import { binary } from './factory.ts';
-import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, unaryPrecedence } from './precedence.ts';
+import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, tableLines, unaryPrecedence } from './precedence.ts';
 
 /** How a target spells an intrinsic; `order` permutes the neutral argument order. */
 interface IntrinsicSpelling {
@@ -206,6 +206,14 @@ function printDecl(d: Decl, out: string[]): void {
     case 'private':
       out.push(`var<private> ${checkName(d.name)}: ${printWgslType(d.type)};`);
       return;
+    case 'table': {
+      const n = checkName(d.name);
+      if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
+      const lines = tableLines(d.data);
+      out.push(`const ${n}Table = array<f32, ${d.data.length}>(`, ...lines.map((l, i) => `${indentUnit}${l}${i < lines.length - 1 ? ',' : ''}`), ');');
+      out.push(`fn ${n}(i: u32) -> f32 {`, `${indentUnit}return ${n}Table[i];`, '}');
+      return;
+    }
     case 'gridTexture': {
       const n = checkName(d.name);
       out.push(`@group(${d.group}) @binding(${d.binding}) var ${n}Texture: texture_3d<f32>;`);

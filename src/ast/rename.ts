@@ -67,7 +67,7 @@ function decl(d: Decl, f: Rename): Decl {
       return { ...d, name: f(d.name), params: d.params.map((p) => ({ ...p, name: f(p.name) })), body: d.body.map((s) => stmt(s, f)) };
     case 'const':
       return { ...d, name: f(d.name), value: expr(d.value, f) };
-    case 'struct': case 'binding': case 'private': case 'gridTexture':
+    case 'struct': case 'binding': case 'private': case 'gridTexture': case 'table':
       return { ...d, name: f(d.name) };
     case 'comment':
       return d;

@@ -18,7 +18,8 @@ import { compileJs, compileScene, exportShader, ExportRefused, exportTargets, lo
 import { dirname, join } from 'node:path';
 import { runImport } from './importCommand.ts';
 import { allDeclarations, categoryLabels } from '../ops/index.ts';
-import { formatErrors, parametersOf, parseDocument, sceneDiagnostics, setParameterValue, type SceneDocument } from '../scene/index.ts';
+import { loadFontsSync } from './fonts.ts';
+import { documentFonts, formatErrors, parametersOf, parseDocument, sceneDiagnostics, setParameterValue, type SceneDocument } from '../scene/index.ts';
 import {
   defaultMeshBounds, formatOf, MESH_RESOLUTION, meshFormats, meshScene, partsOf, threeMfUnits, wallSamples, write3mf, writeGlb, writeMesh,
   type Box, type MeshResult, type ThreeMfUnit, type WallSample,
@@ -120,6 +121,7 @@ function load(path: string | undefined, io: Io): SceneDocument | null {
     return null;
   }
   for (const n of r.notices) io.err(`${path}: notice: ${n}`);
+  loadFontsSync(documentFonts(r.doc));
   return r.doc;
 }
 

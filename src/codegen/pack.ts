@@ -221,9 +221,11 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     const f3 = three ? compose3(anchor as Frame3, frame3Of(n.transform)) : null;
     const f2 = three ? null : compose2(anchor as Frame2, frame2Of(n.transform));
     const s = f3 ? f3.s : f2!.s;
+    // An imported mesh's box and place in the atlas, once for all its fields; a text's block of words.
+    const op = getOp(n.kind);
+    const block = op.category !== 'combiner' && op.category !== 'instance' && op.dataBlock ? op.dataBlock(n.params) : null;
+    const derived = n.grid ? meshValues(n.grid, atlasLayout(doc)) : block ? { dataAt: blockWord(block) } : null;
     const { f32, u32 } = w;
-    // An imported mesh's box and place in the atlas, once for all its fields.
-    const derived = n.grid ? meshValues(n.grid, atlasLayout(doc)) : null;
     for (const f of plan.fields) {
       const at = (base + f.slot) * 4 + f.comp;
       let v: number | readonly number[];
@@ -289,6 +291,19 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
       const reach = (getOp(n.kind) as CombinerOp).reach?.(n.params) ?? 0;
       packGrid(base + plan.grid, gridMembers, groups.length, { ordered: plan.ordered, reach: reach ?? 0, keepAll: plan.exhaustive }, `${n.id}|${plan.fn}|${base}`);
     }
+  };
+
+  /** Where a data block's words start, written once per distinct block (duplicates of a text share it). */
+  const blockAt = new Map<Float32Array, number>();
+  const blockWord = (block: Float32Array): number => {
+    let word = blockAt.get(block);
+    if (word === undefined) {
+      const slot = w.alloc(Math.max(1, Math.ceil(block.length / 4)));
+      w.f32.set(block, slot * 4);
+      word = slot * 4;
+      blockAt.set(block, word);
+    }
+    return word;
   };
 
   const gridMember = (c: SceneNode, group: number, word: number, order: number, anchor: Frame3): GridMember => {

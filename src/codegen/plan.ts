@@ -200,7 +200,7 @@ export class Shapes {
     const mixed = this.mixed(n);
     const children = op.category === 'combiner'
       ? `[${mixed ? '~' : ''}${this.childGroups(n).map((g) => (g.positional ? `@${g.sig}` : isSingle(g) && !mixed ? g.sig : `${g.sig}*`)).join(',')}]` : '';
-    s = `${n.kind}${optionsKey(nodeParamDecls(n), n.params)}${codeKey(n)}${mods ? `<${mods}>` : ''}${children}`;
+    s = `${n.kind}${optionsKey(shaderParamDecls(n), n.params)}${codeKey(n)}${mods ? `<${mods}>` : ''}${children}`;
     this.sigs.set(n.id, s);
     return s;
   }
@@ -285,6 +285,16 @@ export class Shapes {
     const root = this.doc.root;
     return `v${this.doc.version}|${this.typeOf(root).included ? '' : 'excluded:'}${this.sig(root)}`;
   }
+}
+
+/**
+ * The parameters a node's shader code reads or is built from: none for an op
+ * that lays its parameters out on the CPU (`dataBlock`: a text), whose
+ * words are its derived `dataAt`'s block.
+ */
+export function shaderParamDecls(n: Pick<SceneNode, 'kind' | 'params'>): readonly ParamDecl[] {
+  const op = getOp(n.kind as SceneNode['kind']);
+  return op.category !== 'combiner' && op.category !== 'instance' && op.dataBlock ? [] : nodeParamDecls(n);
 }
 
 function optionsKey(decls: readonly ParamDecl[], params: ParamValues): string {
@@ -373,9 +383,10 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
       if (!foldScale) items.push({ key: FRAME_SCALE, size: 1, scaled: false });
     }
     const scaleParams = foldScale || !framed;
-    const decls = nodeParamDecls(n0);
+    const decls = shaderParamDecls(n0);
     for (const p of [...decls, ...(combiner ? [] : (op as PrimitiveOp).derivedParams ?? [])]) {
       if (p.structural) continue;
+      if (p.type === 'enum' || p.type === 'string') throw new Error(`${op.kind}.${p.name}: a ${p.type} parameter is laid out on the CPU (dataBlock), never read by a shader`);
       items.push({ key: p.name, size: p.type === 'vec3' ? 3 : 1, scaled: scaleParams && p.unit === 'length' });
     }
     modifiers.forEach((m, j) => {

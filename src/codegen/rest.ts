@@ -17,10 +17,12 @@ export const REST_MAX_LINES = 4000;
  * where it would not pay: a program with a pruned union keeps its buffer
  * module (the inlined one has no grid, so it evaluates every child
  * everywhere: on the thousand shapes, many times slower), and a module past
- * REST_MAX_LINES costs more to build than a few frames save.
+ * REST_MAX_LINES costs more to build than a few frames save. A text keeps
+ * its buffer module too: its words inlined are a constant array read at
+ * run-time indices, which a GPU compiler may copy into every invocation.
  */
 export function restModule(doc: SceneDocument, compiled: CompiledScene): string | null {
-  if (compiled.layout.plan.plans.some((p) => p.grid !== null)) return null;
+  if (compiled.layout.plan.plans.some((p) => p.grid !== null || (p.op.category !== 'combiner' && p.op.category !== 'instance' && p.op.dataBlock))) return null;
   const wgsl = printWgsl(lowerScene(doc, { values: 'inline' }).ast);
   return wgsl.split('\n').length > REST_MAX_LINES ? null : wgsl;
 }

@@ -86,6 +86,7 @@ import { invert } from './modifiers/invert.ts';
 import { displace } from './modifiers/displace.ts';
 import { shell } from './modifiers/shell.ts';
 import { extrude } from './modifiers/extrude.ts';
+import { text } from './shapes2d/text.ts';
 import { revolve } from './modifiers/revolve.ts';
 import type { AnyOpDecl, ModifierOp, OpCategory, OpDecl, ParamDecl, ParamValue } from './types.ts';
 
@@ -96,7 +97,7 @@ const declarations = {
   ellipsoid, vesicaSegment, rhombus, octahedron, pyramid, triangle, quad, tetrahedron, dodecahedron,
   icosahedron, gyroid, schwarzP, schwarzD, neovius, lidinoid, code, mesh,
   circle, rectangle, roundedRectangle, equilateralTriangle, isoscelesTriangle, hexagon, regularPolygon, star,
-  pie, arc, ring, vesica, roundedX, trapezoid, parallelogram, heart, cross,
+  pie, arc, ring, vesica, roundedX, trapezoid, parallelogram, heart, cross, text,
   union, intersection, subtraction, xor, smoothUnion, smoothIntersection, smoothSubtraction, chamferUnion,
   chamferIntersection, chamferSubtraction, stairsUnion, stairsIntersection, stairsSubtraction, columnsUnion,
   columnsIntersection, columnsSubtraction, morph, infill, instance,

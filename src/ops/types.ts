@@ -47,7 +47,8 @@ export interface Vec3Param extends ParamBase {
 
 export interface EnumParam extends ParamBase {
   readonly type: 'enum';
-  readonly structural: true;
+  /** True for every op but one whose parameters are laid out on the CPU (`dataBlock`: a text's font and alignment). */
+  readonly structural: boolean;
   readonly default: string;
   readonly options: readonly { readonly value: string; readonly label: string }[];
 }
@@ -67,7 +68,22 @@ export interface IntParam extends ParamBase {
   readonly max: number;
 }
 
-export type ParamDecl = FloatParam | Vec3Param | EnumParam | BoolParam | IntParam;
+/**
+ * A string (format version 9): a text's characters. Never read by a shader
+ * and never printed into code: an op with one lays it out on the CPU
+ * (`PrimitiveOp.dataBlock`).
+ */
+export interface StringParam extends ParamBase {
+  readonly type: 'string';
+  readonly structural: false;
+  readonly default: string;
+  /** Most characters (code points). */
+  readonly maxLength: number;
+  /** Line breaks allowed (the inspector gives a text area). */
+  readonly multiline: boolean;
+}
+
+export type ParamDecl = FloatParam | Vec3Param | EnumParam | BoolParam | IntParam | StringParam;
 
 /** The type of a field: a 3D or a 2D signed distance field. */
 export type FieldType = 'sdf3' | 'sdf2';
@@ -208,6 +224,16 @@ export interface PrimitiveOp extends OpBase {
   readonly derivedParams?: readonly ParamDecl[];
   /** Nodes of this kind come from a file (Import mesh…), not from the Add menu. */
   readonly fromFile?: true;
+  /**
+   * Its parameters are read on the CPU only and turned into words its field
+   * reads (a text's string, font and layout: the glyph outlines and their
+   * grid, text/block.ts). No parameter of it is in the node's signature or
+   * its record: codegen packs this block into the values buffer (an export,
+   * into the module's data table) and passes the word where it starts
+   * as the derived parameter `dataAt`, so every change of them is a values
+   * edit while the block fits the buffer.
+   */
+  readonly dataBlock?: (params: ParamValues) => Float32Array;
 }
 
 /**

@@ -48,6 +48,14 @@ export function checkParamValue(decl: ParamDecl, value: unknown): string | null 
     case 'int':
       if (!isFiniteNumber(value) || !Number.isInteger(value)) return `must be a whole number, got ${describe(value)}`;
       return rangeProblem(value, decl.min, decl.max);
+    case 'string': {
+      if (typeof value !== 'string') return `must be a string, got ${describe(value)}`;
+      const length = [...value].length;
+      if (length > decl.maxLength) return `has ${length} characters; the most is ${decl.maxLength}`;
+      const bad = [...value].findIndex((c) => /[\u0000-\u001f\u007f]/.test(c) && !(decl.multiline && (c === '\n' || c === '\r' || c === '\t')));
+      if (bad >= 0) return `holds the control character U+${value.codePointAt([...value].slice(0, bad).join('').length)!.toString(16).toUpperCase().padStart(4, '0')} at character ${bad + 1}${decl.multiline ? ' (line breaks and tabs are allowed)' : ''}`;
+      return null;
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 /** Tree helpers for immutable scene nodes. */
 import { expandedScene } from './components/components.ts';
 import { componentsOf, type SceneDocument, type SceneNode } from './types.ts';
+import { isFontName, type FontName } from '../text/fonts.ts';
 
 export function findNode(root: SceneNode, id: string): SceneNode | null {
   if (root.id === id) return root;
@@ -131,4 +132,13 @@ export function soloScene(doc: SceneDocument, ids: readonly string[]): SceneDocu
     return { ...n, kind: 'union', params: {}, children };
   };
   return { ...doc, root: keep(doc.root) ?? { ...doc.root, kind: 'union', params: {}, children: [] } };
+}
+
+/** The fonts a document's text nodes name (its tree's and its components'), each once. */
+export function documentFonts(doc: { readonly root: SceneNode; readonly components?: readonly { readonly root: SceneNode }[] }): FontName[] {
+  const out = new Set<FontName>();
+  const visit = (n: SceneNode) => { if (n.kind === 'text' && isFontName(n.params.font)) out.add(n.params.font); };
+  walk(doc.root, visit);
+  for (const c of doc.components ?? []) walk(c.root, visit);
+  return [...out];
 }

@@ -30,10 +30,12 @@ import {
   DEBUG_VIEWS, PresentationError, Renderer, ShaderCompileError, WebGpuUnavailableError,
 } from '../renderer/index.ts';
 import {
-  documentJson, findNode, formatErrors, nodeParamDecls, setColor, setParam, setTransform, validateDocument, walk,
+  documentFonts, documentJson, findNode, formatErrors, nodeParamDecls, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
 } from '../scene/index.ts';
 import { environmentMap, onLost, scriptBase, sharedGpu, sharedNow } from './page.ts';
+import { loadFonts } from '../text/fonts.ts';
+import { fontFetcher } from '../text/fetchFont.ts';
 import { clampElevation, formatOrbit, inverseViewProjection, orbitFrom, orbitPosition, parseOrbit, type Orbit } from './orbit.ts';
 
 export type ViewerErrorType = 'fetch' | 'parse' | 'invalid' | 'webgpu' | 'compile' | 'device-lost' | 'value';
@@ -317,6 +319,11 @@ export class IsoformViewer extends HTMLElement {
       });
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;
+      // A text's font, from fonts/ beside this script (or fonts-src), before its first frame.
+      await loadFonts(documentFonts(doc), fontFetcher(this.getAttribute('fonts-src') ?? scriptBase)).catch((e: unknown) => {
+        throw new ViewerError('fetch', `could not load the text's font: ${(e as Error).message}`);
+      });
+      if (token !== this.loadToken || !this.isConnected) return;
       const { compiled, values, atlas } = prepareScene(doc, this.compiled);
       if (!this.renderer) {
         this.renderer = new Renderer(gpu.device, this.canvas, gpu.format, cache);

@@ -74,7 +74,7 @@ function homogeneityProblems(c: OpCase, seed: number): string[] {
   const s = 0.3 + 2 * r();
   const scaled = Object.fromEntries(op.params.map((d) => {
     const v = c.params[d.name]!;
-    if (d.structural || d.unit !== 'length') return [d.name, v];
+    if (d.structural || !('unit' in d) || d.unit !== 'length') return [d.name, v];
     return [d.name, Array.isArray(v) ? (v as number[]).map((x) => x * s) : (v as number) * s];
   }));
   const folded = (p: readonly number[]) => (c.dim === 3

@@ -2,6 +2,7 @@
 import type { ParamValues } from '../../src/ops/index.ts';
 import { arcDist, angleFromUp, pieSd, polygonSd, segmentDist, starVertices } from './geometry2d.ts';
 import { boxDist, clamp, DEG, len, type V2 } from './vec.ts';
+import { textRef } from './text.ts';
 
 type Ref = (p: V2, q: ParamValues) => number;
 const n = (q: ParamValues, k: string) => q[k] as number;
@@ -77,4 +78,5 @@ export const shapes2d: Record<string, Ref> = {
     const a = n(q, 'armLength'), w = Math.min(n(q, 'armWidth'), a);
     return polygonSd(p, [[w, w], [w, a], [-w, a], [-w, w], [-a, w], [-a, -w], [-w, -w], [-w, -a], [w, -a], [w, -w], [a, -w], [a, w]]);
   },
+  text: textRef,
 };

@@ -55,6 +55,8 @@ const steps: MigrationSteps = {
     if (count > 0) note(`${count} ${count === 1 ? 'gyroid was' : 'gyroids were'} brought to the lattice parameters (cell, and the whole wall's thickness)`);
     return out;
   },
+  // Version 9 added text (a 2D primitive with the first string parameter, `text`); a version-8 file has none.
+  8: (doc) => doc,
 };
 
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);

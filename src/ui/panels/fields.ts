@@ -296,6 +296,36 @@ export function selectField(o: {
   };
 }
 
+/**
+ * A string parameter (a text's characters): every keystroke is an input (the
+ * viewport follows as the person types), leaving the field commits. With
+ * `multiline`, Enter starts a new line; without, it commits.
+ */
+export function textAreaField(o: {
+  label: string; value: string; help?: string; multiline: boolean; maxLength: number;
+  onInput: (v: string) => string | null; onCommit: () => void;
+}): Field<string> {
+  const id = nextDomId('str');
+  const area = h('textarea', { id, rows: String(o.multiline ? 3 : 1), spellcheck: 'false', class: 'string-field' });
+  area.value = o.value;
+  const count = h('div', { class: 'field-note' });
+  const showCount = () => { count.textContent = `${[...area.value].length} / ${o.maxLength}`; };
+  showCount();
+  const shell = fieldShell(o.label, id, o.help, false, area, count);
+  area.addEventListener('input', () => { showCount(); shell.showError(o.onInput(area.value)); });
+  area.addEventListener('change', () => o.onCommit());
+  area.addEventListener('keydown', (e) => {
+    e.stopPropagation();
+    if (e.key === 'Enter' && !o.multiline) { e.preventDefault(); area.blur(); }
+  });
+  return {
+    element: shell.el,
+    update(v) {
+      if (document.activeElement !== area) { area.value = v; showCount(); }
+    },
+  };
+}
+
 export function textField(o: { label: string; value: string; onChange: (v: string) => string | null }): Field<string> {
   const id = nextDomId('txt');
   const input = h('input', { id, type: 'text', value: o.value, spellcheck: 'false' });

@@ -16,7 +16,7 @@ import {
   finishOf, gridBytes, gridCell, nodeParamDecls, type EditResult, type SceneDocument, type SceneNode, type Transform, type Vec3,
 } from '../../scene/index.ts';
 import { h } from '../dom.ts';
-import { colorField, numberField, selectField, textField, vec3Field, type Field } from './fields.ts';
+import { colorField, numberField, selectField, textAreaField, textField, vec3Field, type Field } from './fields.ts';
 import { buildModifiers } from './inspectorModifiers.ts';
 import { codeSection, instanceSection, type SectionHost } from './inspectorSections.ts';
 import type { Store } from '../pipeline/store.ts';
@@ -186,7 +186,11 @@ export class Inspector {
           ...(key && expression ? { exprs: [0, 1, 2].map((i) => own?.[`${local}[${i}]`] ?? null), onExpression: (i: number, text: string) => expression(`${key}[${i}]`)(text) } : {}),
         }) as unknown as Field<never>;
       case 'enum':
-        return selectField({ label: decl.label, value: value as string, options: decl.options, help: decl.help, onChange: set }) as Field<never>;
+        return selectField({ label: decl.label, value: value as string, options: decl.options, structural: decl.structural, help: decl.help, onChange: set }) as Field<never>;
+      case 'string':
+        return textAreaField({
+          label: decl.label, value: value as string, help: decl.help, multiline: decl.multiline, maxLength: decl.maxLength, onInput: set, onCommit: commit,
+        }) as unknown as Field<never>;
       case 'bool':
         return selectField({
           label: decl.label, value: String(value), help: decl.help,

@@ -9,7 +9,9 @@
  */
 import { marchStepOf, meshAtlasData, packValues, pickIdsOf, prepareScene, restModule, type CompiledScene } from '../../codegen/index.ts';
 import { loadEnvironment, ShaderCompileError, type EnvironmentMap, type Renderer } from '../../renderer/index.ts';
-import { countNodes, findNode, shownScene, soloScene, valueDiagnostics, type Environment, type SceneDocument } from '../../scene/index.ts';
+import { FONTS, fontOf, loadFont, type FontName } from '../../text/fonts.ts';
+import { fontFetcher } from '../../text/fetchFont.ts';
+import { countNodes, documentFonts, findNode, shownScene, soloScene, valueDiagnostics, type Environment, type SceneDocument } from '../../scene/index.ts';
 import type { DiagnosticsPanel } from '../panels/diagnosticsPanel.ts';
 import type { Store } from './store.ts';
 import type { SlicePlane } from '../viewport/viewHandles.ts';
@@ -33,9 +35,24 @@ export class ScenePipeline {
   /** Whether a node's frame is 2D. */
   readonly flatOf = (id: string): boolean => this.flatNodes.has(id);
 
+  /** Fonts asked for (each once); a text draws as nothing until its font is here, then the scene is packed again. */
+  private readonly fontsAsked = new Set<FontName>();
+
+  private askFonts(doc: SceneDocument): void {
+    for (const name of documentFonts(doc)) {
+      if (fontOf(name) || this.fontsAsked.has(name)) continue;
+      this.fontsAsked.add(name);
+      loadFont(name, fontFetcher(new URL(import.meta.env.BASE_URL, location.href).href)).then(() => this.sync(), (e: unknown) => {
+        this.fontsAsked.delete(name);
+        this.store.say({ kind: 'error', text: `The font "${FONTS[name].label}" could not be loaded (${(e as Error).message}); its text shows once it can be.` });
+      });
+    }
+  }
+
   /** Compiles if the structure changed, then sends values; runs after every document change. */
   sync(): void {
     const full = this.store.doc;
+    this.askFonts(full);
     const doc = this.store.solo.length > 0 ? soloScene(full, this.store.solo) : full;
     this.rendered = doc;
     const { compiled, values, typing, atlas } = prepareScene(doc, this.compiled);
