@@ -9,6 +9,7 @@ import {
   allDeclarations, categoryLabels, DEFAULT_CODE_PARAMS, DEFAULT_CODE_SOURCE, defaultParams, getModifier, getOp, isOpKind, type AnyOpDecl, type ParamDecl,
 } from '../ops/index.ts';
 import { CURRENT_VERSION, FORMAT } from '../scene/index.ts';
+import { loadFontsSync } from './fonts.ts';
 
 const categories = Object.keys(categoryLabels) as (keyof typeof categoryLabels)[];
 
@@ -243,6 +244,8 @@ export function thumbnailDocument(kind: string): Json {
  */
 export function galleryDocument(): Json {
   serial = 0;
+  // The text's box (and so its place in the gallery) comes from its font.
+  loadFontsSync();
   // An imported mesh comes from a file: the gallery shows the catalogue's own shapes.
   const kinds = allDeclarations().filter((o) => (o.category === 'primitive' && !o.fromFile) || o.category === 'primitive2d');
   const cols = 9, spacing = 1.25;

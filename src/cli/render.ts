@@ -98,6 +98,8 @@ async function serve(script: string, html: string): Promise<Server> {
       res.writeHead(200, { 'content-type': 'text/javascript' }).end(script);
     } else if (/^\/environments\/[a-z0-9-]+\.png$/.test(url) && existsSync(`${root}public${url}`)) {
       res.writeHead(200, { 'content-type': 'image/png' }).end(readFileSync(`${root}public${url}`));
+    } else if (/^\/fonts\/[A-Za-z0-9-]+\.ttf$/.test(url) && existsSync(`${root}public${url}`)) {
+      res.writeHead(200, { 'content-type': 'font/ttf' }).end(readFileSync(`${root}public${url}`));
     } else {
       res.writeHead(404).end();
     }

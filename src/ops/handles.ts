@@ -254,6 +254,8 @@ export const opHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
   parallelogram: [along('halfWidth', X), along('halfHeight', Y)],
   heart: [along('size', NY, { per: 0.5 })],
   cross: [along('armLength', X), along('armWidth', Y, { origin: (p) => [n(p, 'armLength'), 0, 0] })],
+  // One em above the last line's baseline: dragging it up and down sizes the text (it is not on the outline).
+  text: [along('size', Y, { onSurface: false })],
   // Combiners: the blend width as a bar up from the combiner's origin.
   ...Object.fromEntries(['smoothUnion', 'smoothIntersection', 'smoothSubtraction'].map((k) => [k, [along('k', Y, { onSurface: false })]])),
   infill: [along('wall', Y, { onSurface: false })],

@@ -13,7 +13,7 @@ import {
 import { compileJs, compileScene, exportShader, meshAtlasData, packValues, prepareScene } from '../../src/codegen/index.ts';
 import { examples } from '../../scripts/examples.ts';
 import { frameUniforms } from '../helpers/render.ts';
-import { shownScene } from '../../src/scene/index.ts';
+import { CURRENT_VERSION, shownScene } from '../../src/scene/index.ts';
 import { importSceneModule } from '../../src/mesh/index.ts';
 import { atlasRequest, evaluateScene, renderPicture, tintErrors } from '../helpers/gpu.ts';
 import Ajv2020 from 'ajv/dist/2020.js';
@@ -39,7 +39,7 @@ describe('imported meshes in the document', () => {
   it('a scene with two imports survives a save and load, and its file passes the JSON Schema', () => {
     const doc = sceneWith([ball, knot]);
     const json = JSON.parse(JSON.stringify(documentJson(doc)));
-    expect(json.version).toBe(8);
+    expect(json.version).toBe(CURRENT_VERSION);
     expect(json.root.children[0].grid.encoding).toBe('u8-deflate-base64');
     const back = validateDocument(json);
     if (!back.ok) throw new Error(JSON.stringify(back.errors));
@@ -69,7 +69,7 @@ describe('imported meshes in the document', () => {
   it('a version-6 file reads as it is', () => {
     const json = JSON.parse(JSON.stringify(documentJson(createEmptyScene())));
     const r = parseDocument(JSON.stringify({ ...json, version: 6 }));
-    expect(r.ok && r.doc.version).toBe(8);
+    expect(r.ok && r.doc.version).toBe(CURRENT_VERSION);
   });
 });
 

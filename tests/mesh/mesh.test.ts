@@ -50,6 +50,15 @@ const problems = (label: string, r: MeshResult): string[] => {
   return out;
 };
 
+/** Whether the field is negative anywhere on a 24³ grid over the random scenes' box. */
+async function hasInside(doc: SceneDocument): Promise<boolean> {
+  const m = await importSceneModule(compileJs(doc));
+  for (let i = 0; i < 24; i++) for (let j = 0; j < 24; j++) for (let k = 0; k < 24; k++) {
+    if (m.sceneDistance([-3 + i / 23 * 6, -3 + j / 23 * 6, -3 + k / 23 * 6]) < 0) return true;
+  }
+  return false;
+}
+
 const one = (spec: NodeSpec): SceneDocument => makeDoc({ kind: 'union', id: 'root', children: [spec] });
 
 describe('mesh export', () => {
@@ -61,9 +70,16 @@ describe('mesh export', () => {
       if (!r.ok) throw new Error(`${e.id} is invalid`);
       found.push(...problems(e.id, await meshScene(r.doc, { resolution: 40 })));
     }
-    for (const [i, doc] of randomScenes(3, 17).entries()) {
-      found.push(...problems(`random ${i}`, await meshScene(doc, { resolution: 32, bounds: { min: [-3, -3, -3], max: [3, 3, 3] } })));
+    // Random trees can leave nothing (a subtraction of everything): those have no surface to mesh, so three with one are meshed.
+    let meshed = 0;
+    for (const [i, doc] of randomScenes(8, 17).entries()) {
+      if (meshed === 3) break;
+      const r = await meshScene(doc, { resolution: 32, bounds: { min: [-3, -3, -3], max: [3, 3, 3] } });
+      if (r.mesh.indices.length === 0 && !(await hasInside(doc))) continue;
+      meshed++;
+      found.push(...problems(`random ${i}`, r));
     }
+    expect(meshed).toBe(3);
     expect(found).toEqual([]);
   }, 240_000);
 

@@ -2,7 +2,7 @@
  * Frames at rest draw with the values inlined (codegen's restModule): on
  * every example that gets one, the rest module and the buffer module give
  * the same picture in the editor's raymarcher, shadows and occlusion on;
- * a program with a pruned union keeps its buffer module.
+ * a program with a pruned union or a text keeps its buffer module.
  */
 import { describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
@@ -27,7 +27,8 @@ describe('rest pipelines', () => {
       const rest = restModule(doc, live);
       if (rest === null) {
         kept++;
-        expect(live.layout.plan.plans.some((p) => p.grid !== null), `${e.id} keeps its buffer module only for its pruned union`).toBe(true);
+        const text = (p: (typeof live.layout.plan.plans)[number]) => p.op.category !== 'combiner' && p.op.category !== 'instance' && p.op.dataBlock !== undefined;
+        expect(live.layout.plan.plans.some((p) => p.grid !== null || text(p)), `${e.id} keeps its buffer module only for its pruned union or its text`).toBe(true);
         continue;
       }
       drawn++;

@@ -25,7 +25,7 @@ import { FONTS, FONT_NAMES, type FontName } from '../../text/fonts.ts';
 import { layoutText, MAX_TEXT_LENGTH, type TextAlign, type TextSpec } from '../../text/layout.ts';
 import { textBlock, TEXT_HEADER_WORDS, SEGMENT_WORDS } from '../../text/block.ts';
 import { wgslHelper } from '../helper.ts';
-import { lengthParam, numberParam } from '../params.ts';
+import { numberParam, sizeParam } from '../params.ts';
 import type { Aabb, ParamDecl, ParamValues, PrimitiveOp } from '../types.ts';
 
 /** The function every target gives for reading word i of the text data (ast `table` declaration). */
@@ -88,9 +88,9 @@ fn textSegment(p: vec2f, a: vec2f, b: vec2f, c: vec2f) -> vec2f {
   let ca: vec2f = c - a;
   let h: f32 = clamp(dot(p - a, ca) / max(dot(ca, ca), 1e-30), 0.0, 1.0);
   let e: vec2f = p - a - ca * h;
-  let line: f32 = dot(e, e);
-  let curve: f32 = textBezier(p, a, b, c);
-  return vec2f(select(curve, line, b.x == a.x && b.y == a.y), w);
+  let straight: f32 = dot(e, e);
+  let curved: f32 = textBezier(p, a, b, c);
+  return vec2f(select(curved, straight, b.x == a.x && b.y == a.y), w);
 }`,
   [bezier],
 );
@@ -176,7 +176,7 @@ export const text: PrimitiveOp = {
     { name: 'text', label: 'Text', type: 'string', structural: false, default: 'Text', maxLength: MAX_TEXT_LENGTH, multiline: true,
       help: `The characters, at most ${MAX_TEXT_LENGTH.toLocaleString('en-GB')}; line breaks start new lines.` },
     fontParam,
-    lengthParam('size', 'Size', 0.5, 'The em height in scene units (a capital is about 0.7 of it).', [0.05, 2]),
+    sizeParam('size', 'Size', 0.5, 'The em height in scene units (a capital is about 0.7 of it).', [0.05, 2]),
     alignParam,
     numberParam('spacing', 'Spacing', 0, 'Letter spacing added after each character, as a fraction of the em.', -0.5, 2, [-0.2, 0.5]),
   ],
