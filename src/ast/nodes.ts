@@ -107,9 +107,10 @@ export type Decl =
    */
   | { readonly kind: 'gridTexture'; readonly name: string; readonly group: number; readonly binding: number; readonly samplerBinding: number }
   /**
-   * A constant table of f32 words and the function `name(i: u32) -> f32` that reads word i (a
-   * text's outlines, exported). The live module reads its words from the values buffer instead
-   * (codegen replaces the declaration with a function of that name), so `data` there is empty.
+   * A constant table of f32 words and the function `name(i: u32) -> vec4f` that reads quad i,
+   * words 4i..4i+3 (a text's outlines, exported). The live module reads its quads from the values
+   * buffer instead (codegen replaces the declaration with a function of that name), so `data`
+   * there is empty.
    */
   | { readonly kind: 'table'; readonly name: string; readonly data: readonly number[] }
   /** A module-level variable private to each invocation (a counter), starting at zero. */

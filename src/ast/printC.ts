@@ -225,10 +225,10 @@ function printDecl(t: CTarget, d: Decl, out: string[]): void {
       const n = checkName(t, d.name);
       if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
       const lines = tableLines(d.data);
-      const f = t.scalar.f32, u = t.scalar.u32;
+      const f = t.scalar.f32, u = t.scalar.u32, v4 = printCType(t, { kind: 'vec', size: 4, elem: 'f32' });
       out.push(`${t.constKeyword} ${f} ${n}Table[${d.data.length}] = ${t.arrayInitialiser(f, d.data.length)[0]}`,
         ...lines.map((l, i) => `${indentUnit}${l}${i < lines.length - 1 ? ',' : ''}`), `${t.arrayInitialiser(f, d.data.length)[1]};`);
-      out.push(`${f} ${n}(${u} i) {`, `${indentUnit}return ${n}Table[i];`, '}');
+      out.push(`${v4} ${n}(${u} i) {`, `${indentUnit}return ${v4}(${n}Table[4u * i], ${n}Table[4u * i + 1u], ${n}Table[4u * i + 2u], ${n}Table[4u * i + 3u]);`, '}');
       return;
     }
     case 'gridTexture': {

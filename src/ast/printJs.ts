@@ -156,7 +156,7 @@ class JsPrinter {
       else if (d.kind === 'const' || d.kind === 'private') this.globals.vars.set(d.name, d.type);
       else if (d.kind === 'binding') throw new Error('JavaScript output needs the values inlined (compile with values: "inline")');
       else if (d.kind === 'gridTexture') { this.fns.set(d.name, f32); this.grids.push(`${d.name}Grid`); }
-      else if (d.kind === 'table') this.fns.set(d.name, f32);
+      else if (d.kind === 'table') this.fns.set(d.name, { kind: 'vec', size: 4, elem: 'f32' });
     }
   }
 
@@ -414,7 +414,7 @@ class JsPrinter {
         if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
         const lines = tableLines(d.data);
         out.push(`const ${n}Table = new Float32Array([`, ...lines.map((l, i) => `  ${l}${i < lines.length - 1 ? ',' : ''}`), ']);');
-        out.push(`function ${n}(i) {`, `  return ${n}Table[i] ?? 0;`, '}');
+        out.push(`function ${n}(i) {`, `  const k = 4 * i;`, `  return [${n}Table[k] ?? 0, ${n}Table[k + 1] ?? 0, ${n}Table[k + 2] ?? 0, ${n}Table[k + 3] ?? 0];`, '}');
         return;
       }
       case 'gridTexture': {

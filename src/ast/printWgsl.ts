@@ -211,7 +211,7 @@ function printDecl(d: Decl, out: string[]): void {
       if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
       const lines = tableLines(d.data);
       out.push(`const ${n}Table = array<f32, ${d.data.length}>(`, ...lines.map((l, i) => `${indentUnit}${l}${i < lines.length - 1 ? ',' : ''}`), ');');
-      out.push(`fn ${n}(i: u32) -> f32 {`, `${indentUnit}return ${n}Table[i];`, '}');
+      out.push(`fn ${n}(i: u32) -> vec4f {`, `${indentUnit}return vec4f(${n}Table[4u * i], ${n}Table[4u * i + 1u], ${n}Table[4u * i + 2u], ${n}Table[4u * i + 3u]);`, '}');
       return;
     }
     case 'gridTexture': {

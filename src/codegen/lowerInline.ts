@@ -98,7 +98,8 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
   const tableWord = (block: Float32Array): number => {
     let at = tableAt.get(block);
     if (at === undefined) {
-      at = textWords.length;
+      while (textWords.length % 4 !== 0) textWords.push(0);
+      at = textWords.length / 4;
       for (const x of block) textWords.push(x);
       tableAt.set(block, at);
     }

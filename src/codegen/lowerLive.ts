@@ -330,7 +330,7 @@ export function lowerLive(
   const cost = privateDecl(COST, t.f32);
   // A text's words are in the values buffer: the table's reading function reads them there.
   const helpers = reqs.ordered().flatMap((r) => r.build())
-    .map((d) => (d.kind === 'table' ? fnDecl(d.name, [param('i', u32)], t.f32, [ret(index(index(values, div(ident('i'), u(4))), binary('%', ident('i'), u(4))))], 'One f32 of the values buffer, by word index (a text\'s words).') : d));
+    .map((d) => (d.kind === 'table' ? fnDecl(d.name, [param('i', u32)], t.vec4f, [ret(index(values, ident('i')))], 'One vec4 of the values buffer (a text\'s words, four at a time).') : d));
   return { ast: module([...header, binding, cost, ...helpers, ...wordFn, ...fns, ...entry]), functionOf, nodeEntries };
 }
 

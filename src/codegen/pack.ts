@@ -293,14 +293,14 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     }
   };
 
-  /** Where a data block's words start, written once per distinct block (duplicates of a text share it). */
+  /** The slot (quad) where a data block starts, written once per distinct block (duplicates of a text share it). */
   const blockAt = new Map<Float32Array, number>();
   const blockWord = (block: Float32Array): number => {
     let word = blockAt.get(block);
     if (word === undefined) {
       const slot = w.alloc(Math.max(1, Math.ceil(block.length / 4)));
       w.f32.set(block, slot * 4);
-      word = slot * 4;
+      word = slot;
       blockAt.set(block, word);
     }
     return word;

@@ -1,28 +1,40 @@
 /**
  * A text's data block: what its field reads from the values buffer (or, in
- * an export, from a constant table), as f32 words whose indices are
- * relative to the block's start.
+ * an export, from a constant table), as f32 words in quads of four; every
+ * index is relative to the block's first quad.
  *
- *   0..7   header: grid corner x, y; cell size; cells along x, y; glyphs; 0; 0
- *   8..    per cell (x fastest): first list entry, entry count
- *   then   lists: per entry, the word of a glyph record
- *   then   glyph records: first segment word, segment count
- *   then   segments: ax ay bx by cx cy (layout.ts)
+ *   quad 0       grid corner x, y; cell size; cells along x
+ *   quad 1       cells along y; segments; 0; 0
+ *   quads 2..    per cell (x fastest): the word of its first list entry, its entry count,
+ *                the winding number at its reference point, that point's y
+ *   then         per column of cells, the x of its right edge (one word each)
+ *   then         lists: per entry, the quad where a segment starts
+ *   then         segments, two quads each: ax ay bx by; cx cy 0 0 (layout.ts: monotonic in x and y)
  *
  * The grid covers the text's box and a margin of one em. A cell lists the
- * glyphs that can hold the nearest outline point of some point in it: a
- * glyph whose box is farther from the cell than U, the distance from the
- * cell's centre to the nearest sampled outline point plus half the cell's
- * diagonal, never does, because every point of the cell is within U of that
- * outline point. A point inside a glyph lies in its box, so its glyph is
- * listed too, and the winding count of a glyph not listed is 0 there.
+ * segments that can be the nearest to some point in it (a segment whose box
+ * is farther from the cell than U, the distance from the cell's centre to
+ * the nearest sampled outline point plus half the cell's diagonal, never is:
+ * every point of the cell is within U of that outline point), which include
+ * every segment that touches the cell.
+ *
+ * The sign: the nonzero winding number of all the glyphs' outlines, W(p), is
+ * the count of a ray from p towards +x. Each cell stores W at a reference
+ * point on its right edge (x_R, y_ref), so the field needs only the cell's
+ * segments: W(p) = W(x_R, y_ref) + (crossings of the right edge between
+ * y_ref and p.y) + (crossings of the ray from p up to x_R). y_ref is chosen
+ * away from every crossing and vertex height there, so the count stored
+ * (computed here in f64) is the one the shader's f32 would make.
  */
 import type { TextLayout } from './layout.ts';
 
-export const TEXT_HEADER_WORDS = 8;
-export const SEGMENT_WORDS = 6;
+export const TEXT_HEADER_QUADS = 2;
+/** A segment is two quads: a.x a.y b.x b.y, c.x c.y 0 0. */
+export const SEGMENT_QUADS = 2;
 /** Most cells a text's grid has; bigger texts get bigger cells. */
-export const MAX_TEXT_CELLS = 4096;
+export const MAX_TEXT_CELLS = 8192;
+/** Cells are a quarter of the em, or bigger where the text would need more than MAX_TEXT_CELLS. */
+const CELL_EMS = 0.25;
 
 export interface TextGrid {
   readonly lo: readonly [number, number];
@@ -38,8 +50,37 @@ export function textGridOf(layout: TextLayout, size: number): TextGrid {
   if (!b || layout.glyphs.length === 0) return { lo: [0, 0], cell: 1, dims: [1, 1] };
   const m = size;
   const w = b[2] - b[0] + 2 * m, h = b[3] - b[1] + 2 * m;
-  const cell = Math.max(0.5 * size, Math.sqrt((w * h) / MAX_TEXT_CELLS));
-  return { lo: [b[0] - m, b[1] - m], cell, dims: [Math.max(1, Math.ceil(w / cell)), Math.max(1, Math.ceil(h / cell))] };
+  const cell = Math.fround(Math.max(CELL_EMS * size, Math.sqrt((w * h) / MAX_TEXT_CELLS)));
+  const lo: [number, number] = [Math.fround(b[0] - m), Math.fround(b[1] - m)];
+  return { lo, cell, dims: [Math.max(1, Math.ceil(w / cell)), Math.max(1, Math.ceil(h / cell))] };
+}
+
+/** Where a y-monotone segment s (six numbers at i) crosses height y, as its x; NaN where it does not (half-open in y). */
+function crossAtY(s: ArrayLike<number>, i: number, y: number): number {
+  const ay = s[i + 1]!, cy = s[i + 5]!;
+  if (!((ay <= y && y < cy) || (cy <= y && y < ay))) return NaN;
+  const t = rootOf(ay, s[i + 3]!, cy, y);
+  const u = 1 - t;
+  return u * u * s[i]! + 2 * u * t * s[i + 2]! + t * t * s[i + 4]!;
+}
+
+/** Where an x-monotone segment crosses x = x0, as its y; NaN where it does not (half-open in x). */
+function crossAtX(s: ArrayLike<number>, i: number, x: number): number {
+  const ax = s[i]!, cx = s[i + 4]!;
+  if (!((ax <= x && x < cx) || (cx <= x && x < ax))) return NaN;
+  const t = rootOf(ax, s[i + 2]!, cx, x);
+  const u = 1 - t;
+  return u * u * s[i + 1]! + 2 * u * t * s[i + 3]! + t * t * s[i + 5]!;
+}
+
+/** The parameter in [0, 1] where the monotonic quadratic a-b-c (one coordinate) takes the value v. */
+function rootOf(a: number, b: number, c: number, v: number): number {
+  const qa = a - 2 * b + c, qb = 2 * (b - a), qc = a - v;
+  if (Math.abs(qa) < 1e-12) return qb === 0 ? 0 : Math.min(1, Math.max(0, -qc / qb));
+  const root = Math.sqrt(Math.max(qb * qb - 4 * qa * qc, 0));
+  const qq = -0.5 * (qb + (qb >= 0 ? root : -root));
+  const t1 = qq / qa, t2 = qq !== 0 ? qc / qq : -1;
+  return Math.min(1, Math.max(0, t1 >= -1e-9 && t1 <= 1 + 1e-9 ? t1 : t2));
 }
 
 /** The data block of a layout at em size `size` (cached per layout). */
@@ -50,39 +91,43 @@ export function textBlock(layout: TextLayout, size: number): Float32Array {
   const [nx, ny] = grid.dims;
   const cells = nx * ny;
   const { cell: hc, lo } = grid;
-  const glyphs = layout.glyphs;
-  const cellOf = (x: number, y: number): [number, number] => [
-    Math.min(nx - 1, Math.max(0, Math.floor((x - lo[0]) / hc))), Math.min(ny - 1, Math.max(0, Math.floor((y - lo[1]) / hc))),
-  ];
+  // Every segment in f32, as the shader sees it.
+  const segs = new Float32Array(layout.segmentCount * 6);
+  let at = 0;
+  for (const g of layout.glyphs) { segs.set(g.segments, at); at += g.segments.length; }
+  const count = layout.segmentCount;
+  const col = (x: number) => Math.min(nx - 1, Math.max(0, Math.floor((x - lo[0]) / hc)));
+  const row = (y: number) => Math.min(ny - 1, Math.max(0, Math.floor((y - lo[1]) / hc)));
 
-  // Outline samples (segment ends and middles) and glyph boxes, bucketed by cell.
+  // Outline samples (segment ends and middles) by cell; segments by the cells their boxes cover, and by row.
   const samples: number[][] = Array.from({ length: cells }, () => []);
-  const boxCells: number[][] = Array.from({ length: cells }, () => []);
-  glyphs.forEach((g, gi) => {
-    const s = g.segments;
-    for (let i = 0; i < s.length; i += 6) {
-      const ax = s[i]!, ay = s[i + 1]!, bx = s[i + 2]!, by = s[i + 3]!, cx = s[i + 4]!, cy = s[i + 5]!;
-      const mx = 0.25 * ax + 0.5 * bx + 0.25 * cx, my = 0.25 * ay + 0.5 * by + 0.25 * cy;
-      for (const [x, y] of [[ax, ay], [mx, my]] as const) {
-        const [i0, j0] = cellOf(x, y);
-        samples[i0 + nx * j0]!.push(x, y);
-      }
+  const byCell: number[][] = Array.from({ length: cells }, () => []);
+  const byRow: number[][] = Array.from({ length: ny }, () => []);
+  for (let s = 0; s < count; s++) {
+    const i = 6 * s;
+    const ax = segs[i]!, ay = segs[i + 1]!, bx = segs[i + 2]!, by = segs[i + 3]!, cx = segs[i + 4]!, cy = segs[i + 5]!;
+    for (const [x, y] of [[ax, ay], [0.25 * ax + 0.5 * bx + 0.25 * cx, 0.25 * ay + 0.5 * by + 0.25 * cy]] as const) samples[col(x) + nx * row(y)]!.push(x, y);
+    const x0 = col(Math.min(ax, cx)), x1 = col(Math.max(ax, cx)), y0 = row(Math.min(ay, cy)), y1 = row(Math.max(ay, cy));
+    for (let j = y0; j <= y1; j++) {
+      byRow[j]!.push(s);
+      for (let k = x0; k <= x1; k++) byCell[k + nx * j]!.push(s);
     }
-    const [x0, y0] = cellOf(g.box[0], g.box[1]);
-    const [x1, y1] = cellOf(g.box[2], g.box[3]);
-    for (let j = y0; j <= y1; j++) for (let i = x0; i <= x1; i++) boxCells[i + nx * j]!.push(gi);
-  });
+  }
 
   const halfDiagonal = hc * Math.SQRT1_2;
   const lists: number[][] = [];
-  const stamp = new Int32Array(glyphs.length).fill(-1);
+  const reference: { wind: number; y: number }[] = [];
+  const edges = Array.from({ length: nx }, (_, i) => Math.fround(lo[0] + (i + 1) * hc));
+  const stamp = new Int32Array(count).fill(-1);
   for (let j = 0; j < ny; j++) {
+    const y0 = lo[1] + j * hc;
     for (let i = 0; i < nx; i++) {
       const ci = i + nx * j;
       const list: number[] = [];
       lists.push(list);
-      if (glyphs.length === 0) continue;
-      const cx = lo[0] + (i + 0.5) * hc, cy = lo[1] + (j + 0.5) * hc;
+      const x0 = lo[0] + i * hc, xr = edges[i]!;
+      if (count === 0) { reference.push({ wind: 0, y: y0 + hc / 2 }); continue; }
+      const cx = x0 + 0.5 * hc, cy = y0 + 0.5 * hc;
       // The nearest sample to the centre, ring by ring: cells in ring r + 1 are at least (r + 0.5) cells away.
       let best = Infinity;
       for (let r = 0; ; r++) {
@@ -90,55 +135,77 @@ export function textBlock(layout: TextLayout, size: number): Float32Array {
           if (jj < 0 || jj >= ny) continue;
           for (let ii = i - r; ii <= i + r; ii++) {
             if (ii < 0 || ii >= nx || (Math.abs(ii - i) !== r && Math.abs(jj - j) !== r)) continue;
-            const s = samples[ii + nx * jj]!;
-            for (let k = 0; k < s.length; k += 2) {
-              const d = Math.hypot(s[k]! - cx, s[k + 1]! - cy);
-              if (d < best) best = d;
-            }
+            const sm = samples[ii + nx * jj]!;
+            for (let k = 0; k < sm.length; k += 2) best = Math.min(best, Math.hypot(sm[k]! - cx, sm[k + 1]! - cy));
           }
         }
         if (best <= (r + 0.5) * hc || r > nx + ny) break;
       }
       const reach = best + halfDiagonal;
-      const span = Math.ceil(reach / hc);
-      const x0 = lo[0] + i * hc, y0 = lo[1] + j * hc;
+      const span = Math.ceil(reach / hc) + 1;
       for (let jj = Math.max(0, j - span); jj <= Math.min(ny - 1, j + span); jj++) {
         for (let ii = Math.max(0, i - span); ii <= Math.min(nx - 1, i + span); ii++) {
-          for (const gi of boxCells[ii + nx * jj]!) {
-            if (stamp[gi] === ci) continue;
-            stamp[gi] = ci;
-            const b = glyphs[gi]!.box;
-            const dx = Math.max(b[0] - (x0 + hc), x0 - b[2], 0), dy = Math.max(b[1] - (y0 + hc), y0 - b[3], 0);
-            if (Math.hypot(dx, dy) <= reach) list.push(gi);
+          for (const s of byCell[ii + nx * jj]!) {
+            if (stamp[s] === ci) continue;
+            stamp[s] = ci;
+            const k = 6 * s;
+            const sx0 = Math.min(segs[k]!, segs[k + 4]!), sx1 = Math.max(segs[k]!, segs[k + 4]!);
+            const sy0 = Math.min(segs[k + 1]!, segs[k + 5]!), sy1 = Math.max(segs[k + 1]!, segs[k + 5]!);
+            const dx = Math.max(sx0 - (x0 + hc), x0 - sx1, 0), dy = Math.max(sy0 - (y0 + hc), y0 - sy1, 0);
+            if (Math.hypot(dx, dy) <= reach) list.push(s);
           }
         }
       }
       list.sort((a, b) => a - b);
+      // The reference height: as far as can be from every vertex height in the row and every crossing of the right edge.
+      const avoid: number[] = [y0, y0 + hc];
+      for (const s of byRow[j]!) {
+        const k = 6 * s;
+        avoid.push(segs[k + 1]!, segs[k + 5]!);
+        const yc = crossAtX(segs, k, xr);
+        if (!Number.isNaN(yc)) avoid.push(yc);
+      }
+      avoid.sort((a, b) => a - b);
+      let yRef = cy, gap = -1;
+      for (let k = 0; k + 1 < avoid.length; k++) {
+        const a = Math.max(avoid[k]!, y0), b = Math.min(avoid[k + 1]!, y0 + hc);
+        if (b - a > gap) { gap = b - a; yRef = (a + b) / 2; }
+      }
+      yRef = Math.fround(yRef);
+      // The winding there: every segment of the row the ray towards +x crosses.
+      let wind = 0;
+      for (const s of byRow[j]!) {
+        const k = 6 * s;
+        const xc = crossAtY(segs, k, yRef);
+        if (!Number.isNaN(xc) && xc > xr) wind += segs[k + 5]! > segs[k + 1]! ? 1 : -1;
+      }
+      reference.push({ wind, y: yRef });
     }
   }
 
   const listWords = lists.reduce((n, l) => n + l.length, 0);
-  const tableAt = TEXT_HEADER_WORDS;
-  const listAt = tableAt + 2 * cells;
-  const recordAt = listAt + listWords;
-  const segmentAt = recordAt + 2 * glyphs.length;
-  const total = segmentAt + SEGMENT_WORDS * layout.segmentCount;
-  const out = new Float32Array(total);
-  out.set([lo[0], lo[1], hc, nx, ny, glyphs.length, 0, 0]);
-  let entry = listAt;
-  lists.forEach((l, ci) => {
-    out[tableAt + 2 * ci] = entry;
-    out[tableAt + 2 * ci + 1] = l.length;
-    for (const gi of l) out[entry++] = recordAt + 2 * gi;
-  });
-  let seg = segmentAt;
-  glyphs.forEach((g, gi) => {
-    out[recordAt + 2 * gi] = seg;
-    out[recordAt + 2 * gi + 1] = g.segments.length / SEGMENT_WORDS;
-    out.set(g.segments, seg);
-    seg += g.segments.length;
-  });
+  const cellQuad = TEXT_HEADER_QUADS;
+  const edgeWord = 4 * (cellQuad + cells);
+  const listWord = edgeWord + nx;
+  const segmentQuad = Math.ceil((listWord + listWords) / 4);
+  const total = 4 * (segmentQuad + SEGMENT_QUADS * count);
   if (total >= 2 ** 24) throw new Error(`the text needs ${total} words; its field can address 2^24`);
+  const out = new Float32Array(total);
+  out.set([lo[0], lo[1], hc, nx, ny, count, 0, 0]);
+  out.set(edges, edgeWord);
+  let entry = listWord;
+  lists.forEach((l, ci) => {
+    const q = 4 * (cellQuad + ci);
+    out[q] = entry;
+    out[q + 1] = l.length;
+    out[q + 2] = reference[ci]!.wind;
+    out[q + 3] = reference[ci]!.y;
+    for (const s of l) out[entry++] = segmentQuad + SEGMENT_QUADS * s;
+  });
+  for (let s = 0; s < count; s++) {
+    const q = 4 * (segmentQuad + SEGMENT_QUADS * s);
+    out.set(segs.subarray(6 * s, 6 * s + 6), q);
+  }
   blocks.set(layout, out);
   return out;
 }

@@ -11,8 +11,9 @@
  * - Outlines keep the font's lines and quadratic Béziers. A cubic (a CFF
  *   font's) becomes quadratics within 1e-4 em; a quadratic whose control
  *   point lies within 1e-5 em of its chord is that chord. Every quadratic is
- *   split where it turns in y, so each segment is monotonic in y (the field's
- *   winding count needs one crossing per segment at most).
+ *   split where it turns in y and in x, so each segment is monotonic in both
+ *   (the field counts crossings of a level line, at most one per segment,
+ *   and a segment lies in the box of its two ends).
  * - A segment is six numbers (a, b, c): a line has b = a, which as a
  *   quadratic is the same straight path.
  */
@@ -86,22 +87,45 @@ function kernOf(font: Font): Kern {
   return k;
 }
 
-/** Appends a quadratic a-b-c (font units already in scene units) as y-monotone pieces. */
+/** Appends a quadratic a-b-c (in scene units) as pieces monotonic in x and in y; one within `flat` of its chord as that line. */
 function pushQuad(out: number[], ax: number, ay: number, bx: number, by: number, cx: number, cy: number, flat: number): void {
   const ex = ax - 2 * bx + cx, ey = ay - 2 * by + cy;
   if (Math.hypot(ex, ey) / 4 <= flat) {
     if (ax !== cx || ay !== cy) out.push(ax, ay, ax, ay, cx, cy);
     return;
   }
-  const t = ey !== 0 ? (ay - by) / ey : -1;
-  if (t > 1e-9 && t < 1 - 1e-9) {
-    const abx = ax + (bx - ax) * t, aby = ay + (by - ay) * t;
-    const bcx = bx + (cx - bx) * t, bcy = by + (cy - by) * t;
-    const mx = abx + (bcx - abx) * t, my = aby + (bcy - aby) * t;
-    out.push(ax, ay, abx, my, mx, my, mx, my, bcx, my, cx, cy);
+  splitAt(out, [ax, ay, bx, by, cx, cy], 1);
+}
+
+/**
+ * Splits a quadratic where it turns along `axis` (1: y, then 0: x), so that
+ * each piece is monotonic in both: the control point of each half takes the
+ * turning point's coordinate along that axis, exactly.
+ */
+function splitAt(out: number[], q: readonly number[], axis: 0 | 1 | -1): void {
+  if (axis === -1) {
+    out.push(...q);
     return;
   }
-  out.push(ax, ay, bx, by, cx, cy);
+  const [ax, ay, bx, by, cx, cy] = q as [number, number, number, number, number, number];
+  const a = axis === 1 ? ay : ax, b = axis === 1 ? by : bx, c = axis === 1 ? cy : cx;
+  const e = a - 2 * b + c;
+  const t = e !== 0 ? (a - b) / e : -1;
+  const next = (axis - 1) as 0 | -1;
+  if (!(t > 1e-9 && t < 1 - 1e-9)) {
+    splitAt(out, q, next);
+    return;
+  }
+  const abx = ax + (bx - ax) * t, aby = ay + (by - ay) * t;
+  const bcx = bx + (cx - bx) * t, bcy = by + (cy - by) * t;
+  const mx = abx + (bcx - abx) * t, my = aby + (bcy - aby) * t;
+  if (axis === 1) {
+    splitAt(out, [ax, ay, abx, my, mx, my], next);
+    splitAt(out, [mx, my, bcx, my, cx, cy], next);
+  } else {
+    splitAt(out, [ax, ay, mx, aby, mx, my], next);
+    splitAt(out, [mx, my, mx, bcy, cx, cy], next);
+  }
 }
 
 /** Appends a cubic as quadratics within `tol` (halving it until each half is close to one quadratic). */

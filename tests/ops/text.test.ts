@@ -59,13 +59,15 @@ describe('text layout', () => {
     expect(layoutText(spec('a\u0378b')).missing).toEqual(['\u0378']);
   });
 
-  it('splits every quadratic where it turns in y, so each segment is monotonic in y', () => {
+  it('splits every quadratic where it turns in x or y, so each segment is monotonic in both', () => {
     for (const font of ['sans', 'serif', 'mono'] as const) {
       const l = layoutText(spec('Ag@&Bo8%', { font }));
       for (const g of l.glyphs) {
         for (let i = 0; i < g.segments.length; i += 6) {
-          const [ay, by, cy] = [g.segments[i + 1]!, g.segments[i + 3]!, g.segments[i + 5]!];
-          expect(Math.min(ay, cy) - 1e-12 <= by && by <= Math.max(ay, cy) + 1e-12, `${font} ${g.char}`).toBe(true);
+          for (const axis of [0, 1]) {
+            const [a, b, c] = [g.segments[i + axis]!, g.segments[i + 2 + axis]!, g.segments[i + 4 + axis]!];
+            expect(Math.min(a, c) - 1e-12 <= b && b <= Math.max(a, c) + 1e-12, `${font} ${g.char} axis ${axis}`).toBe(true);
+          }
         }
       }
     }
@@ -166,11 +168,11 @@ describe('text in exports', () => {
   it('every target carries the words as a constant table that its compiler accepts, and the JavaScript one draws the same field', async () => {
     const doc = textDoc({ text: 'Hi!', size: 0.5 }, [{ kind: 'extrude', params: { halfHeight: 0.05 } }]);
     const wgsl = exportShader(doc, 'wgsl').text;
-    expect(wgsl).toMatch(/const textWordTable = array<f32, \d+>\(/);
+    expect(wgsl).toMatch(/const textQuadTable = array<f32, \d+>\(/);
     expect(wgsl).not.toMatch(/Hi!/);
     expect(await tintErrors(wgsl)).toEqual([]);
     const glsl = exportShader(doc, 'glsl').text;
-    expect(glsl).toMatch(/const float textWordTable\[\d+\] = float\[\d+\]\(/);
+    expect(glsl).toMatch(/const float textQuadTable\[\d+\] = float\[\d+\]\(/);
     expect(glslErrors(`#version 300 es\nprecision highp float;\n${glsl}\nout vec4 o;\nvoid main() { o = vec4(sceneDistance(vec3(0.0))); }\n`)).toEqual([]);
     const hlsl = exportShader(doc, 'hlsl').text;
     expect(hlslErrors(`${hlsl}\nfloat4 main(float4 pos : SV_Position) : SV_Target { Sample s = sceneSample(pos.xyz); return float4(s.d, s.color); }`)).toEqual([]);

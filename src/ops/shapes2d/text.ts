@@ -2,7 +2,7 @@
  * The `text` 2D primitive: the exact signed distance to glyph outlines
  * (docs/text.md). The string, font, size, alignment and spacing are laid out
  * on the CPU (text/layout.ts) into a block of words (text/block.ts) that the
- * field reads through `textWord(i)`: from the values buffer in the live
+ * field reads through `textQuad(i)`: from the values buffer in the live
  * module, from a constant table in exports. So typing, resizing or
  * realigning text is a values edit.
  *
@@ -18,19 +18,19 @@
  * far), and 1-Lipschitz.
  */
 import {
-  add, assign, binary, call, construct, float, fnDecl, for_, ident, index, int, intrinsic, let_, member, mul, param, requirement, ret, sub,
+  add, assign, binary, call, construct, float, fnDecl, for_, ident, if_, index, int, intrinsic, let_, member, mul, param, requirement, ret, sub,
   tableDecl, unary, var_, type Expr, type Requirement, type Stmt,
 } from '../../ast/index.ts';
 import { FONTS, FONT_NAMES, type FontName } from '../../text/fonts.ts';
 import { layoutText, MAX_TEXT_LENGTH, type TextAlign, type TextSpec } from '../../text/layout.ts';
-import { textBlock, TEXT_HEADER_WORDS, SEGMENT_WORDS } from '../../text/block.ts';
+import { textBlock, TEXT_HEADER_QUADS } from '../../text/block.ts';
 import { wgslHelper } from '../helper.ts';
 import { numberParam, sizeParam } from '../params.ts';
 import type { Aabb, ParamDecl, ParamValues, PrimitiveOp } from '../types.ts';
 
-/** The function every target gives for reading word i of the text data (ast `table` declaration). */
-export const TEXT_WORD = 'textWord';
-export const textWordRequirement: Requirement = requirement(TEXT_WORD, [], () => [tableDecl(TEXT_WORD, [])]);
+/** The function every target gives for reading quad i (words 4i..4i+3) of the text data (ast `table` declaration). */
+export const TEXT_QUAD = 'textQuad';
+export const textQuadRequirement: Requirement = requirement(TEXT_QUAD, [], () => [tableDecl(TEXT_QUAD, [])]);
 
 const bezier = wgslHelper(
   'The squared distance from p to the quadratic Bézier a-b-c (the closed form: the roots of a cubic; after Inigo Quilez, sdBezier).',
@@ -66,76 +66,111 @@ fn textBezier(p: vec2f, a: vec2f, b: vec2f, c: vec2f) -> f32 {
 }`,
 );
 
-const segment = wgslHelper(
-  'One outline segment a-b-c (a quadratic Bézier; a line where b = a) seen from p: the squared distance to it, '
-  + 'and what it adds to the winding number of the ray from p towards +x (the segment is monotonic in y, counted half-open).',
+const rootOf = wgslHelper(
+  'Where the monotonic quadratic with coordinates a, b, c (one axis) takes the value v: its parameter in [0, 1], from the stable quadratic formula.',
   `
-fn textSegment(p: vec2f, a: vec2f, b: vec2f, c: vec2f) -> vec2f {
-  let up: bool = a.y <= p.y && p.y < c.y;
-  let down: bool = c.y <= p.y && p.y < a.y;
-  let qa: f32 = a.y - 2.0 * b.y + c.y;
-  let qb: f32 = 2.0 * (b.y - a.y);
-  let qc: f32 = a.y - p.y;
+fn textRoot(a: f32, b: f32, c: f32, v: f32) -> f32 {
+  let qa: f32 = a - 2.0 * b + c;
+  let qb: f32 = 2.0 * (b - a);
+  let qc: f32 = a - v;
   let root: f32 = sqrt(max(qb * qb - 4.0 * qa * qc, 0.0));
   let qq: f32 = -0.5 * (qb + select(-root, root, qb >= 0.0));
   let t1: f32 = select(qq / qa, -1.0, abs(qa) < 1e-12);
-  let t2: f32 = select(qc / qq, -1.0, abs(qq) < 1e-20);
-  let t: f32 = clamp(select(t2, t1, t1 >= -1e-4 && t1 <= 1.0001), 0.0, 1.0);
-  let s: f32 = 1.0 - t;
-  let cx: f32 = s * s * a.x + 2.0 * s * t * b.x + t * t * c.x;
-  let crosses: bool = (up || down) && cx > p.x;
-  let w: f32 = select(0.0, select(-1.0, 1.0, up), crosses);
+  let t2: f32 = select(qc / qq, -qc / qb, abs(qq) < 1e-20);
+  return clamp(select(t2, t1, t1 >= -1e-4 && t1 <= 1.0001), 0.0, 1.0);
+}`,
+);
+
+const crossings = wgslHelper(
+  'What the outline segment a-b-c (monotonic in x and y; a line where b = a) adds to the winding number between the '
+  + 'cell\'s reference point (xr, yr) on its right edge and p: its crossing of the edge between yr and p.y (sign of its x '
+  + 'direction, going up), and of the ray from p to the edge (its y direction). Half-open in each axis, so a '
+  + 'path through a vertex counts it once.',
+  `
+fn textCrossings(p: vec2f, a: vec2f, b: vec2f, c: vec2f, xr: f32, yr: f32) -> f32 {
+  let spansY: bool = (a.y <= p.y && p.y < c.y) || (c.y <= p.y && p.y < a.y);
+  let ty: f32 = textRoot(a.y, b.y, c.y, p.y);
+  let sy: f32 = 1.0 - ty;
+  let xs: f32 = sy * sy * a.x + 2.0 * sy * ty * b.x + ty * ty * c.x;
+  let ray: f32 = select(0.0, select(-1.0, 1.0, c.y > a.y), spansY && p.x < xs && xs <= xr);
+  let spansX: bool = (a.x <= xr && xr < c.x) || (c.x <= xr && xr < a.x);
+  let tx: f32 = textRoot(a.x, b.x, c.x, xr);
+  let sx: f32 = 1.0 - tx;
+  let ys: f32 = sx * sx * a.y + 2.0 * sx * tx * b.y + tx * tx * c.y;
+  let dir: f32 = select(-1.0, 1.0, c.x > a.x);
+  let upward: bool = yr < ys && ys <= p.y;
+  let downward: bool = p.y < ys && ys <= yr;
+  let edge: f32 = select(0.0, select(-dir, dir, upward), spansX && (upward || downward));
+  return edge + ray;
+}`,
+  [rootOf],
+);
+
+const lineDistance = wgslHelper(
+  'The squared distance from p to the line segment a-c.',
+  `
+fn textLine(p: vec2f, a: vec2f, c: vec2f) -> f32 {
   let ca: vec2f = c - a;
   let h: f32 = clamp(dot(p - a, ca) / max(dot(ca, ca), 1e-30), 0.0, 1.0);
   let e: vec2f = p - a - ca * h;
-  let straight: f32 = dot(e, e);
-  let curved: f32 = textBezier(p, a, b, c);
-  return vec2f(select(curved, straight, b.x == a.x && b.y == a.y), w);
+  return dot(e, e);
 }`,
-  [bezier],
 );
 
-const w = (i: Expr): Expr => call(TEXT_WORD, i);
+const Q = (i: Expr): Expr => call(TEXT_QUAD, i);
 const u = (n: number): Expr => int(n, true);
 const u32t = { kind: 'scalar', name: 'u32' } as const;
 const f32t = { kind: 'scalar', name: 'f32' } as const;
 const v2f = { kind: 'vec', size: 2, elem: 'f32' } as const;
 const v2u = { kind: 'vec', size: 2, elem: 'u32' } as const;
+const v4f = { kind: 'vec', size: 4, elem: 'f32' } as const;
 const toU = (e: Expr): Expr => construct(u32t, e);
 const at = (off: Expr | number): Expr => add(ident('at'), typeof off === 'number' ? u(off) : off);
-const vec2At = (k: Expr, off: number): Expr => construct(v2f, w(add(k, u(off))), w(add(k, u(off + 1))));
+const m = (e: Expr, c: string): Expr => member(e, c);
 
-/** sdText(p, at): the field of the text whose block starts at word `at` (see the top of this file and text/block.ts). */
-const sdText: Requirement = requirement('sdText', [textWordRequirement, segment], () => {
+const f = (x: number): Expr => float(x);
+const id = ident;
+
+/**
+ * sdText(p, at): the field of the text whose block starts at quad `at` (see
+ * the top of this file and text/block.ts): the least distance to the cell's
+ * segments, negative where the winding number (the cell's reference count
+ * and the crossings between there and p) is not zero.
+ */
+const sdText: Requirement = requirement('sdText', [textQuadRequirement, crossings, lineDistance, bezier], () => {
   const body: Stmt[] = [
-    let_('lo', v2f, construct(v2f, w(at(0)), w(at(1)))),
-    let_('cell', f32t, w(at(2))),
-    let_('dims', v2u, construct(v2u, toU(w(at(3))), toU(w(at(4))))),
-    let_('hi', v2f, add(ident('lo'), mul(ident('cell'), construct(v2f, ident('dims'))))),
-    let_('q', v2f, intrinsic('clamp', ident('p'), ident('lo'), ident('hi'))),
-    let_('e', f32t, intrinsic('length', sub(ident('p'), ident('q')))),
-    let_('c', v2u, intrinsic('min', construct(v2u, intrinsic('floor', binary('/', sub(ident('q'), ident('lo')), ident('cell')))), sub(ident('dims'), construct(v2u, u(1))))),
-    let_('entry', u32t, at(add(u(TEXT_HEADER_WORDS), mul(u(2), add(member(ident('c'), 'x'), mul(member(ident('dims'), 'x'), member(ident('c'), 'y'))))))),
-    let_('first', u32t, toU(w(ident('entry')))),
-    let_('count', u32t, toU(w(add(ident('entry'), u(1))))),
-    var_('best', f32t, float(1e10)),
-    for_('i', u32t, u(0), ident('count'), [
-      let_('g', u32t, at(toU(w(at(add(ident('first'), ident('i'))))))),
-      let_('s0', u32t, at(toU(w(ident('g'))))),
-      let_('n', u32t, toU(w(add(ident('g'), u(1))))),
-      var_('d2', f32t, float(1e20)),
-      var_('wind', f32t, float(0)),
-      for_('j', u32t, u(0), ident('n'), [
-        let_('k', u32t, add(ident('s0'), mul(u(SEGMENT_WORDS), ident('j')))),
-        let_('r', v2f, call('textSegment', ident('q'), vec2At(ident('k'), 0), vec2At(ident('k'), 2), vec2At(ident('k'), 4))),
-        assign(ident('d2'), intrinsic('min', ident('d2'), member(ident('r'), 'x'))),
-        assign(ident('wind'), add(ident('wind'), member(ident('r'), 'y'))),
-      ]),
-      let_('d', f32t, intrinsic('sqrt', ident('d2'))),
-      assign(ident('best'), intrinsic('min', ident('best'), intrinsic('select', binary('!=', ident('wind'), float(0)), unaryNeg(ident('d')), ident('d')))),
+    let_('h0', v4f, Q(at(0))),
+    let_('lo', v2f, m(id('h0'), 'xy')),
+    let_('cell', f32t, m(id('h0'), 'z')),
+    let_('dims', v2u, construct(v2u, toU(m(id('h0'), 'w')), toU(m(Q(at(1)), 'x')))),
+    let_('hi', v2f, add(id('lo'), mul(id('cell'), construct(v2f, id('dims'))))),
+    let_('q', v2f, intrinsic('clamp', id('p'), id('lo'), id('hi'))),
+    let_('e', f32t, intrinsic('length', sub(id('p'), id('q')))),
+    let_('c', v2u, intrinsic('min', construct(v2u, intrinsic('floor', binary('/', sub(id('q'), id('lo')), id('cell')))), sub(id('dims'), construct(v2u, u(1))))),
+    let_('ci', u32t, add(m(id('c'), 'x'), mul(m(id('dims'), 'x'), m(id('c'), 'y')))),
+    let_('info', v4f, Q(at(add(u(TEXT_HEADER_QUADS), id('ci'))))),
+    let_('edgeWord', u32t, add(mul(u(4), add(u(TEXT_HEADER_QUADS), mul(m(id('dims'), 'x'), m(id('dims'), 'y')))), m(id('c'), 'x'))),
+    let_('xr', f32t, index(Q(at(binary('/', id('edgeWord'), u(4)))), binary('%', id('edgeWord'), u(4)))),
+    let_('first', u32t, toU(m(id('info'), 'x'))),
+    let_('count', u32t, toU(m(id('info'), 'y'))),
+    var_('wind', f32t, m(id('info'), 'z')),
+    var_('d2', f32t, f(1e20)),
+    for_('i', u32t, u(0), id('count'), [
+      let_('le', u32t, add(id('first'), id('i'))),
+      let_('k', u32t, at(toU(index(Q(at(binary('/', id('le'), u(4)))), binary('%', id('le'), u(4)))))),
+      let_('ab', v4f, Q(id('k'))),
+      let_('a', v2f, m(id('ab'), 'xy')),
+      let_('b', v2f, m(id('ab'), 'zw')),
+      let_('cc', v2f, m(Q(add(id('k'), u(1))), 'xy')),
+      if_(binary('&&', binary('==', m(id('b'), 'x'), m(id('a'), 'x')), binary('==', m(id('b'), 'y'), m(id('a'), 'y'))),
+        [assign(id('d2'), intrinsic('min', id('d2'), call('textLine', id('q'), id('a'), id('cc'))))],
+        [assign(id('d2'), intrinsic('min', id('d2'), call('textBezier', id('q'), id('a'), id('b'), id('cc'))))]),
+      assign(id('wind'), add(id('wind'), call('textCrossings', id('q'), id('a'), id('b'), id('cc'), id('xr'), m(id('info'), 'w')))),
     ]),
+    let_('d', f32t, intrinsic('sqrt', id('d2'))),
+    let_('best', f32t, intrinsic('select', binary('!=', id('wind'), f(0)), unaryNeg(id('d')), intrinsic('min', id('d'), f(1e10)))),
     // Inside a glyph e is 0; outside the grid best > 0 (the grid holds the text), and e = 0 gives best itself.
-    ret(intrinsic('select', binary('<', ident('best'), float(0)), ident('best'), intrinsic('sqrt', add(mul(ident('e'), ident('e')), mul(ident('best'), ident('best')))))),
+    ret(intrinsic('select', binary('<', id('best'), f(0)), id('best'), intrinsic('sqrt', add(mul(id('e'), id('e')), mul(id('best'), id('best')))))),
   ];
   return [fnDecl('sdText', [param('p', v2f), param('at', u32t)], f32t, body,
     'A text\'s signed distance at p (its block of words starts at `at`): exact within its grid, a lower bound beyond it.')];
