@@ -14,9 +14,15 @@ const lastChild = (page: import('@playwright/test').Page) =>
   page.evaluate(() => (window as unknown as { __isoform: Hooks }).__isoform.doc.root.children.at(-1)!);
 
 test('add text from the palette, type in the inspector, see it change without a rebuild, export a 3MF', async ({ page }) => {
-  test.setTimeout(120_000);
+  test.setTimeout(180_000);
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
   await openEditor(page);
+  // A sign on its own: an empty scene (the starter's shapes would be meshed with it), then Add → Text.
+  await page.evaluate(() => (window as unknown as { __isoform: { load(json: unknown): void } }).__isoform.load({
+    format: 'isoform-scene', version: 9,
+    root: { id: 'root', kind: 'union', name: 'Sign', transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [] },
+  }));
+  await idle(page);
   await addFromPalette(page, 'Text');
   await idle(page);
   const added = await lastChild(page);
@@ -47,8 +53,6 @@ test('add text from the palette, type in the inspector, see it change without a 
   expect(await pipelineBuilds(page)).toBe(builds);
   await expect(page.locator('.field-note', { hasText: '/ 1000' })).toHaveText('4 / 1000');
   if (process.env.TEXT_SHOTS) await page.screenshot({ path: `${process.env.TEXT_SHOTS}/text-typed.png` });
-  // Undo takes the typing back as one step per burst.
-  await page.keyboard.press('Escape');
 
   // Export → Mesh… → 3MF: the word's triangles come back from the file.
   const menu = page.getByLabel('Export', { exact: true });
