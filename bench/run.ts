@@ -18,7 +18,8 @@
  *  - rest: every example with its buffer pipeline and its rest pipeline (values inlined), with build times.
  *  - import: `isoform import` of 100,000 and 1,000,000 triangles at 128 and 256, beside mesh2sdf and libigl (bench/import.ts).
  *  - meshfiles: every example at 64 and 128 cells in all five formats, read back: degenerate triangles and simplification (bench/meshFiles.ts).
- * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles runs only the parts named.
+ *  - text: 10 and 200 characters at the same screen size beside a rectangle, and the layout per keystroke (bench/text.ts).
+ * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -33,6 +34,7 @@ import { benchRender } from './render.ts';
 import { benchOwn } from './own.ts';
 import { benchImport } from './import.ts';
 import { benchMeshFiles } from './meshFiles.ts';
+import { benchText } from './text.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -392,10 +394,10 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles').split(','));
+// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text').split(','));
 if (parts.has('codegen')) benchCodegen();
-if (parts.has('shaders') || parts.has('brushes') || parts.has('rest')) {
+if (parts.has('shaders') || parts.has('brushes') || parts.has('rest') || parts.has('text')) {
   const tp = await openTimingPage();
   try {
     if (parts.has('shaders')) {
@@ -404,6 +406,7 @@ if (parts.has('shaders') || parts.has('brushes') || parts.has('rest')) {
     }
     if (parts.has('brushes')) await benchBrushes(tp);
     if (parts.has('rest')) await benchRest(tp);
+    if (parts.has('text')) await benchText(tp);
   } finally {
     await tp.close();
   }

@@ -54,11 +54,18 @@ export interface CompiledScene extends SceneModule {
  * in powers of two from MIN_CAPACITY, so that adding nodes rarely outgrows it
  * (outgrowing it builds a new program).
  */
-export function capacityFor(slots: number): number {
+export function capacityFor(slots: number, reserve = 0): number {
   let c = MIN_CAPACITY;
-  while (c < slots * 1.5) c *= 2;
+  while (c < slots * 1.5 + reserve) c *= 2;
   return c;
 }
+
+/**
+ * Room a program with a text keeps for its words (in slots, four words
+ * each): 4 MB, what about a thousand characters take, so that typing stays
+ * a values edit however the text grows (text/block.ts).
+ */
+export const TEXT_RESERVE = 1 << 18;
 
 /** What both lowerings start from: the shown document, its shapes, the plan, and where each node's record goes. */
 export function planScene(input: SceneDocument, options: CompileOptions = {}, known?: Shapes): {
@@ -69,7 +76,8 @@ export function planScene(input: SceneDocument, options: CompileOptions = {}, kn
   const doc = shapes.doc;
   const plan = planProgram(shapes, { prune: options.prune });
   const packed = packDocument(doc, { plan, slotCount: Number.MAX_SAFE_INTEGER }, true, shapes);
-  const layout: ValueLayout = { plan, slotCount: capacityFor(packed.values.length / 4) };
+  const texts = plan.plans.some((p) => p.op.category !== 'combiner' && p.op.category !== 'instance' && p.op.dataBlock !== undefined);
+  const layout: ValueLayout = { plan, slotCount: capacityFor(packed.values.length / 4, texts ? TEXT_RESERVE : 0) };
   return { doc, shapes, plan, layout, places: packed.nodes, pickIds: pickIdsOf(doc), diagnostics: [...shapes.typing.diagnostics] };
 }
 

@@ -11,7 +11,7 @@
  *   then         lists: per entry, the quad where a segment starts
  *   then         segments, two quads each: ax ay bx by; cx cy 0 0 (layout.ts: monotonic in x and y)
  *
- * The grid covers the text's box and a margin of one em. A cell lists the
+ * The grid covers the text's box and a margin of half an em. A cell lists the
  * segments that can be the nearest to some point in it (a segment whose box
  * is farther from the cell than U, the distance from the cell's centre to
  * the nearest sampled outline point plus half the cell's diagonal, never is:
@@ -22,8 +22,9 @@
  * the count of a ray from p towards +x. Each cell stores W at a reference
  * point on its right edge (x_R, y_ref), so the field needs only the cell's
  * segments: W(p) = W(x_R, y_ref) + (crossings of the right edge between
- * y_ref and p.y) + (crossings of the ray from p up to x_R). y_ref is chosen
- * away from every crossing and vertex height there, so the count stored
+ * y_ref and p.y) + (crossings of the ray from p up to x_R). y_ref, one per
+ * row of cells, is chosen away from every vertex height of the row's
+ * segments and every crossing of a right edge in it, so the count stored
  * (computed here in f64) is the one the shader's f32 would make.
  */
 import type { TextLayout } from './layout.ts';
@@ -32,9 +33,11 @@ export const TEXT_HEADER_QUADS = 2;
 /** A segment is two quads: a.x a.y b.x b.y, c.x c.y 0 0. */
 export const SEGMENT_QUADS = 2;
 /** Most cells a text's grid has; bigger texts get bigger cells. */
-export const MAX_TEXT_CELLS = 8192;
-/** Cells are a quarter of the em, or bigger where the text would need more than MAX_TEXT_CELLS. */
-const CELL_EMS = 0.25;
+export const MAX_TEXT_CELLS = 16384;
+/** Cells are a tenth of the em, or bigger where the text would need more than MAX_TEXT_CELLS. */
+const CELL_EMS = 0.1;
+/** How far beyond the glyphs' box the grid reaches (where the field is exact), in ems. */
+export const MARGIN_EMS = 0.5;
 
 export interface TextGrid {
   readonly lo: readonly [number, number];
@@ -48,7 +51,7 @@ const blocks = new WeakMap<TextLayout, Float32Array>();
 export function textGridOf(layout: TextLayout, size: number): TextGrid {
   const b = layout.box;
   if (!b || layout.glyphs.length === 0) return { lo: [0, 0], cell: 1, dims: [1, 1] };
-  const m = size;
+  const m = MARGIN_EMS * size;
   const w = b[2] - b[0] + 2 * m, h = b[3] - b[1] + 2 * m;
   const cell = Math.fround(Math.max(CELL_EMS * size, Math.sqrt((w * h) / MAX_TEXT_CELLS)));
   const lo: [number, number] = [Math.fround(b[0] - m), Math.fround(b[1] - m)];
@@ -99,14 +102,19 @@ export function textBlock(layout: TextLayout, size: number): Float32Array {
   const col = (x: number) => Math.min(nx - 1, Math.max(0, Math.floor((x - lo[0]) / hc)));
   const row = (y: number) => Math.min(ny - 1, Math.max(0, Math.floor((y - lo[1]) / hc)));
 
-  // Outline samples (segment ends and middles) by cell; segments by the cells their boxes cover, and by row.
+  // Outline samples (at most half a cell apart along each segment) by cell; segments by the cells their boxes cover, and by row.
   const samples: number[][] = Array.from({ length: cells }, () => []);
   const byCell: number[][] = Array.from({ length: cells }, () => []);
   const byRow: number[][] = Array.from({ length: ny }, () => []);
   for (let s = 0; s < count; s++) {
     const i = 6 * s;
     const ax = segs[i]!, ay = segs[i + 1]!, bx = segs[i + 2]!, by = segs[i + 3]!, cx = segs[i + 4]!, cy = segs[i + 5]!;
-    for (const [x, y] of [[ax, ay], [0.25 * ax + 0.5 * bx + 0.25 * cx, 0.25 * ay + 0.5 * by + 0.25 * cy]] as const) samples[col(x) + nx * row(y)]!.push(x, y);
+    const steps = Math.max(1, Math.ceil((Math.hypot(bx - ax, by - ay) + Math.hypot(cx - bx, cy - by)) / (0.5 * hc)));
+    for (let k = 0; k < steps; k++) {
+      const t = k / steps, u = 1 - t;
+      const x = u * u * ax + 2 * u * t * bx + t * t * cx, y = u * u * ay + 2 * u * t * by + t * t * cy;
+      samples[col(x) + nx * row(y)]!.push(x, y);
+    }
     const x0 = col(Math.min(ax, cx)), x1 = col(Math.max(ax, cx)), y0 = row(Math.min(ay, cy)), y1 = row(Math.max(ay, cy));
     for (let j = y0; j <= y1; j++) {
       byRow[j]!.push(s);
@@ -115,34 +123,94 @@ export function textBlock(layout: TextLayout, size: number): Float32Array {
   }
 
   const halfDiagonal = hc * Math.SQRT1_2;
+  // How far each cell's centre is from the nearest sample, at most: exact from the samples in and around a
+  // cell that has some, then a chamfer pass (steps of a cell and a diagonal) to the rest, which can only
+  // make it longer than the true distance, as an upper bound may be.
+  const nearest = new Float64Array(cells).fill(Infinity);
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      const cx = lo[0] + (i + 0.5) * hc, cy = lo[1] + (j + 0.5) * hc;
+      let best2 = Infinity;
+      for (let jj = Math.max(0, j - 1); jj <= Math.min(ny - 1, j + 1); jj++) {
+        for (let ii = Math.max(0, i - 1); ii <= Math.min(nx - 1, i + 1); ii++) {
+          const sm = samples[ii + nx * jj]!;
+          for (let k = 0; k < sm.length; k += 2) {
+            const dx = sm[k]! - cx, dy = sm[k + 1]! - cy;
+            const d2 = dx * dx + dy * dy;
+            if (d2 < best2) best2 = d2;
+          }
+        }
+      }
+      nearest[i + nx * j] = Math.sqrt(best2);
+    }
+  }
+  const diagonal = hc * Math.SQRT2;
+  const relax = (ci: number, ii: number, jj: number, step: number) => {
+    if (ii < 0 || jj < 0 || ii >= nx || jj >= ny) return;
+    const v = nearest[ii + nx * jj]! + step;
+    if (v < nearest[ci]!) nearest[ci] = v;
+  };
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      const ci = i + nx * j;
+      relax(ci, i - 1, j, hc); relax(ci, i - 1, j - 1, diagonal); relax(ci, i, j - 1, hc); relax(ci, i + 1, j - 1, diagonal);
+    }
+  }
+  for (let j = ny - 1; j >= 0; j--) {
+    for (let i = nx - 1; i >= 0; i--) {
+      const ci = i + nx * j;
+      relax(ci, i + 1, j, hc); relax(ci, i + 1, j + 1, diagonal); relax(ci, i, j + 1, hc); relax(ci, i - 1, j + 1, diagonal);
+    }
+  }
   const lists: number[][] = [];
-  const reference: { wind: number; y: number }[] = [];
   const edges = Array.from({ length: nx }, (_, i) => Math.fround(lo[0] + (i + 1) * hc));
   const stamp = new Int32Array(count).fill(-1);
+  const winds = new Float32Array(cells);
+  const refs = new Float32Array(cells);
   for (let j = 0; j < ny; j++) {
     const y0 = lo[1] + j * hc;
+    const rowSegs = byRow[j]!;
+    // One reference height for the row, as far as can be from every vertex height of its segments and every
+    // crossing of a cell's right edge; then the winding at each right edge there, by one sweep from the right.
+    const avoid: number[] = [y0, y0 + hc];
+    for (const s of rowSegs) {
+      const k = 6 * s;
+      avoid.push(segs[k + 1]!, segs[k + 5]!);
+      const e0 = col(Math.min(segs[k]!, segs[k + 4]!)), e1 = col(Math.max(segs[k]!, segs[k + 4]!));
+      for (let e = Math.max(0, e0 - 1); e <= e1; e++) {
+        const yc = crossAtX(segs, k, edges[e]!);
+        if (!Number.isNaN(yc)) avoid.push(yc);
+      }
+    }
+    avoid.sort((a, b) => a - b);
+    let yRef = y0 + hc / 2, gap = -1;
+    for (let k = 0; k + 1 < avoid.length; k++) {
+      const a = Math.max(avoid[k]!, y0), b = Math.min(avoid[k + 1]!, y0 + hc);
+      if (b - a > gap) { gap = b - a; yRef = (a + b) / 2; }
+    }
+    yRef = Math.fround(yRef);
+    const crossings: { x: number; dir: number }[] = [];
+    for (const s of rowSegs) {
+      const k = 6 * s;
+      const xc = crossAtY(segs, k, yRef);
+      if (!Number.isNaN(xc)) crossings.push({ x: xc, dir: segs[k + 5]! > segs[k + 1]! ? 1 : -1 });
+    }
+    crossings.sort((a, b) => b.x - a.x);
+    let wind = 0, next = 0;
+    for (let i = nx - 1; i >= 0; i--) {
+      while (next < crossings.length && crossings[next]!.x > edges[i]!) wind += crossings[next++]!.dir;
+      winds[i + nx * j] = wind;
+      refs[i + nx * j] = yRef;
+    }
+
     for (let i = 0; i < nx; i++) {
       const ci = i + nx * j;
       const list: number[] = [];
       lists.push(list);
-      const x0 = lo[0] + i * hc, xr = edges[i]!;
-      if (count === 0) { reference.push({ wind: 0, y: y0 + hc / 2 }); continue; }
-      const cx = x0 + 0.5 * hc, cy = y0 + 0.5 * hc;
-      // The nearest sample to the centre, ring by ring: cells in ring r + 1 are at least (r + 0.5) cells away.
-      let best = Infinity;
-      for (let r = 0; ; r++) {
-        for (let jj = j - r; jj <= j + r; jj++) {
-          if (jj < 0 || jj >= ny) continue;
-          for (let ii = i - r; ii <= i + r; ii++) {
-            if (ii < 0 || ii >= nx || (Math.abs(ii - i) !== r && Math.abs(jj - j) !== r)) continue;
-            const sm = samples[ii + nx * jj]!;
-            for (let k = 0; k < sm.length; k += 2) best = Math.min(best, Math.hypot(sm[k]! - cx, sm[k + 1]! - cy));
-          }
-        }
-        if (best <= (r + 0.5) * hc || r > nx + ny) break;
-      }
-      const reach = best + halfDiagonal;
-      const span = Math.ceil(reach / hc) + 1;
+      if (count === 0) continue;
+      const x0 = lo[0] + i * hc;
+      const reach = nearest[ci]! + halfDiagonal;
+      const span = Math.ceil(reach / hc);
       for (let jj = Math.max(0, j - span); jj <= Math.min(ny - 1, j + span); jj++) {
         for (let ii = Math.max(0, i - span); ii <= Math.min(nx - 1, i + span); ii++) {
           for (const s of byCell[ii + nx * jj]!) {
@@ -152,34 +220,11 @@ export function textBlock(layout: TextLayout, size: number): Float32Array {
             const sx0 = Math.min(segs[k]!, segs[k + 4]!), sx1 = Math.max(segs[k]!, segs[k + 4]!);
             const sy0 = Math.min(segs[k + 1]!, segs[k + 5]!), sy1 = Math.max(segs[k + 1]!, segs[k + 5]!);
             const dx = Math.max(sx0 - (x0 + hc), x0 - sx1, 0), dy = Math.max(sy0 - (y0 + hc), y0 - sy1, 0);
-            if (Math.hypot(dx, dy) <= reach) list.push(s);
+            if (dx * dx + dy * dy <= reach * reach) list.push(s);
           }
         }
       }
       list.sort((a, b) => a - b);
-      // The reference height: as far as can be from every vertex height in the row and every crossing of the right edge.
-      const avoid: number[] = [y0, y0 + hc];
-      for (const s of byRow[j]!) {
-        const k = 6 * s;
-        avoid.push(segs[k + 1]!, segs[k + 5]!);
-        const yc = crossAtX(segs, k, xr);
-        if (!Number.isNaN(yc)) avoid.push(yc);
-      }
-      avoid.sort((a, b) => a - b);
-      let yRef = cy, gap = -1;
-      for (let k = 0; k + 1 < avoid.length; k++) {
-        const a = Math.max(avoid[k]!, y0), b = Math.min(avoid[k + 1]!, y0 + hc);
-        if (b - a > gap) { gap = b - a; yRef = (a + b) / 2; }
-      }
-      yRef = Math.fround(yRef);
-      // The winding there: every segment of the row the ray towards +x crosses.
-      let wind = 0;
-      for (const s of byRow[j]!) {
-        const k = 6 * s;
-        const xc = crossAtY(segs, k, yRef);
-        if (!Number.isNaN(xc) && xc > xr) wind += segs[k + 5]! > segs[k + 1]! ? 1 : -1;
-      }
-      reference.push({ wind, y: yRef });
     }
   }
 
@@ -198,8 +243,8 @@ export function textBlock(layout: TextLayout, size: number): Float32Array {
     const q = 4 * (cellQuad + ci);
     out[q] = entry;
     out[q + 1] = l.length;
-    out[q + 2] = reference[ci]!.wind;
-    out[q + 3] = reference[ci]!.y;
+    out[q + 2] = winds[ci]!;
+    out[q + 3] = refs[ci]!;
     for (const s of l) out[entry++] = segmentQuad + SEGMENT_QUADS * s;
   });
   for (let s = 0; s < count; s++) {

@@ -129,7 +129,7 @@ describe('the text field', () => {
 });
 
 describe('text edits', () => {
-  it('typing, resizing, realigning, spacing and another font build nothing; words beyond the buffer build a program with room', () => {
+  it('typing, resizing, realigning, spacing and another font build nothing, up to the longest text', () => {
     let doc = textDoc({ text: 'H' }, [{ kind: 'extrude', params: { halfHeight: 0.1 } }]);
     const first = compileScene(doc);
     let program = first;
@@ -139,12 +139,11 @@ describe('text edits', () => {
       expect(prepared.compiled, `${name} = ${JSON.stringify(value)}`).toBe(first);
       program = prepared.compiled;
     }
-    doc = ok(setParam(doc, 'words', 'text', 'A much longer text than the buffer was made for.\n'.repeat(8)));
-    const grown = prepareScene(doc, program);
-    expect(grown.compiled).not.toBe(first);
-    expect(grown.compiled.layout.plan.shape).toBe(first.layout.plan.shape);
-    expect(grown.compiled.layout.slotCount).toBeGreaterThan(first.layout.slotCount);
-    expect(grown.values.length).toBeGreaterThan(textBlock(layoutText(textSpecOf(doc.root.params)), 0.7).length);
+    // The program keeps room for about a thousand characters' words: the longest text a node may hold is a values edit too.
+    doc = ok(setParam(doc, 'words', 'text', 'A much longer text than the buffer was made for.\n'.repeat(25).slice(0, 1000)));
+    const longest = prepareScene(doc, program);
+    expect(longest.compiled).toBe(first);
+    expect(longest.values.length).toBeGreaterThan(textBlock(layoutText(textSpecOf(doc.root.params)), 0.7).length);
   });
 
   it('a text survives a save and a load, line breaks and any script included; bad strings are refused with the reason', () => {

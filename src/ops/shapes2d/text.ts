@@ -216,7 +216,7 @@ export const text: PrimitiveOp = {
     numberParam('spacing', 'Spacing', 0, 'Letter spacing added after each character, as a fraction of the em.', -0.5, 2, [-0.2, 0.5]),
   ],
   exactness: 'bound',
-  exactnessNote: 'Exact within one em of the text\'s box (the distance to the outlines, tested against a dense reference); beyond that '
+  exactnessNote: 'Exact within half an em of the text\'s box (the distance to the outlines, tested against a dense reference); beyond that '
     + '√(e² + d²), with e the distance to that region and d the field at its nearest point: below the distance, 1-Lipschitz, and '
     + 'equal to it at the region\'s edge. Cubic outlines (none in the bundled fonts) are followed within 1e-4 em.',
   // Inside the region the field is the distance (at least the distance to the box); beyond it √(e² + d²) ≥ (e + d)/√2.
