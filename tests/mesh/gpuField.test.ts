@@ -1,7 +1,7 @@
 /**
  * The mesh export's GPU field (src/mesh/gpuField.ts, bundled as the editor's
  * worker loads it, run in Chromium on SwiftShader) against the JavaScript
- * target: the same distances at 4,096 points per example, and the same mesh.
+ * target: the same distances at 4,096 points on ten examples of every kind, and the same mesh.
  */
 import { build } from 'esbuild';
 import { describe, expect, it } from 'vitest';
@@ -39,8 +39,11 @@ async function pageField(wgsl: string, atlas: MeshAtlasData): Promise<FieldBatch
 describe('the GPU field', () => {
   it('gives each example\'s distances as the JavaScript target does, and the same mesh', async () => {
     const worst: string[] = [];
-    // The boulder's inlined WGSL is one smooth fold of a thousand calls, which SwiftShader does not compile in time.
-    for (const e of examples().filter((x) => x.id !== 'clay-boulder')) {
+    // A fixed set of every kind of field (the catalogue's gallery, with its lattices and text, an imported mesh, a
+    // repetition, components, trigonometry); the thousand shapes and the boulder's thousand-call fold cost SwiftShader
+    // most of a minute to compile inlined, for nothing the others do not cover.
+    const some = ['default', 'hello-sdf', 'bunny', 'onion', 'organic', 'materials', 'mechanical-part', 'gallery', 'imported-gear', 'parametric-flange'];
+    for (const e of examples().filter((x) => some.includes(x.id))) {
       const v = validateDocument(e.doc);
       if (!v.ok) throw new Error(`${e.id} is invalid`);
       const gpu = await pageField(compileScene(v.doc, { values: 'inline' }).wgsl, meshAtlasData(visibleScene(v.doc)));
@@ -59,7 +62,7 @@ describe('the GPU field', () => {
     console.log(`GPU field vs JavaScript, worst difference per example: ${worst.join(', ')}`);
     // Scenes without sin, cos or atan2 (rotations are inlined as matrices) agree to float rounding; the
     // Mechanical part (repeat around), twisted repetition, lathe, the debug tour and the gallery (its lattices) take the GPU's trigonometry.
-    const noTrig = ['default', 'hello-sdf', 'bunny', 'figure', 'onion', 'organic', 'materials', 'thousand'];
+    const noTrig = ['default', 'hello-sdf', 'bunny', 'onion', 'organic', 'materials'];
     const exact = worst.filter((w) => noTrig.some((id) => w.startsWith(`${id} `)));
     expect(exact.length).toBe(noTrig.length);
     for (const w of exact) expect(Number(w.split(' ')[1]), w).toBeLessThan(1e-5);

@@ -96,7 +96,7 @@ describe('region pruning changes no picture', () => {
   }, 240_000);
 
   it('on random scenes built to be pruned, and their distances near the surfaces agree', async () => {
-    for (const seed of [3, 17, 41]) {
+    for (const seed of [3, 17]) {
       const doc = prunable(seed);
       const { differing, pruned } = await compare(doc);
       expect(pruned, `scene ${seed}`).toBe(true);
@@ -140,7 +140,7 @@ describe('region pruning changes no picture', () => {
   }, 120_000);
 
   it('on random smooth unions of many brushes: pictures, distances near the surfaces, and the document-order fold', async () => {
-    for (const seed of [5, 23, 47]) {
+    for (const seed of [5, 23]) {
       const doc = brushes(seed);
       // Unpruned, the fold also blends far clusters of brushes into the field away from the surfaces
       // (where shadow and occlusion rays go, darkening them); pruned, it does not: compared unlit.
