@@ -99,7 +99,7 @@ test('an STL dropped on the viewport is imported; a sphere subtracted from it sh
   const download = page.waitForEvent('download');
   await page.keyboard.press('Control+s');
   const saved = JSON.parse(readFileSync(await (await download).path(), 'utf8'));
-  expect(saved.version).toBe(8);
+  expect(saved.version).toBe(9);
   const grid = saved.root.children[0].grid;
   expect(grid.encoding).toBe('u8-deflate-base64');
   expect(grid.triangles).toBe(584);

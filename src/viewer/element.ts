@@ -319,8 +319,9 @@ export class IsoformViewer extends HTMLElement {
       });
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;
-      // A text's font, from fonts/ beside this script (or fonts-src), before its first frame.
-      await loadFonts(documentFonts(doc), fontFetcher(this.getAttribute('fonts-src') ?? scriptBase)).catch((e: unknown) => {
+      // A text's font, from fonts/ beside this script (or the folder fonts-src names), before its first frame.
+      const fonts = new URL(this.getAttribute('fonts-src') ?? 'fonts/', this.getAttribute('fonts-src') ? document.baseURI : scriptBase).href;
+      await loadFonts(documentFonts(doc), fontFetcher(fonts.endsWith('/') ? fonts : `${fonts}/`)).catch((e: unknown) => {
         throw new ViewerError('fetch', `could not load the text's font: ${(e as Error).message}`);
       });
       if (token !== this.loadToken || !this.isConnected) return;

@@ -42,7 +42,7 @@ export class ScenePipeline {
     for (const name of documentFonts(doc)) {
       if (fontOf(name) || this.fontsAsked.has(name)) continue;
       this.fontsAsked.add(name);
-      loadFont(name, fontFetcher(new URL(import.meta.env.BASE_URL, location.href).href)).then(() => this.sync(), (e: unknown) => {
+      loadFont(name, fontFetcher(new URL(`${import.meta.env.BASE_URL}fonts/`, location.href).href)).then(() => this.sync(), (e: unknown) => {
         this.fontsAsked.delete(name);
         this.store.say({ kind: 'error', text: `The font "${FONTS[name].label}" could not be loaded (${(e as Error).message}); its text shows once it can be.` });
       });
