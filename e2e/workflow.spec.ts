@@ -95,9 +95,10 @@ test('the holed cube: a box, a cylinder, Subtract from… in the node menu, a cl
   // A point of the box's side, away from the cylinder and the gizmo.
   const side = await onScreen(page, [-0.35, 0.15, 0.5]);
   await page.mouse.click(side.x, side.y);
+  // The pick is read back from the GPU: the banner goes once it has answered.
+  await expect(page.locator('.mode-banner')).toBeHidden();
   await idle(page);
   expect(shape((await doc(page)).root)).toBe('union[subtraction[box,cylinder]]');
-  await expect(page.locator('.mode-banner')).toBeHidden();
   await expect(page.getByRole('button', { name: 'Undo', exact: true })).toHaveAttribute('title', /^Undo: Subtract Cylinder from Box/);
   // The hole shows: the top face's middle is now open.
   expect(pixelDifference(before, await canvasShot(page))).toBeGreaterThan(0.003);
