@@ -234,6 +234,8 @@ export interface PrimitiveOp extends OpBase {
    * edit while the block fits the buffer.
    */
   readonly dataBlock?: (params: ParamValues) => Float32Array;
+  /** Something a person should know about these values that does not stop the field (a character the font lacks): a warning. */
+  readonly notice?: (params: ParamValues) => string | null;
 }
 
 /**

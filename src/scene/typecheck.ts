@@ -8,7 +8,7 @@
  * output does not fit its slot is left out, and each is a diagnostic on that
  * node, so the shader for the rest of the scene still builds.
  */
-import { getModifier, getOp, type FieldType } from '../ops/index.ts';
+import { getModifier, getOp, isOpKind, type FieldType } from '../ops/index.ts';
 import type { SceneDocument, SceneNode } from './types.ts';
 import { walk } from './tree.ts';
 
@@ -120,6 +120,9 @@ export function typecheckScene(doc: Pick<SceneDocument, 'root' | 'components'>):
 export function valueDiagnostics(doc: SceneDocument): Diagnostic[] {
   const out: Diagnostic[] = [];
   walk(doc.root, (n) => {
+    const op = isOpKind(n.kind) ? getOp(n.kind) : null;
+    const notice = op && op.category !== 'combiner' && op.category !== 'instance' ? op.notice?.(n.params) : null;
+    if (notice) out.push({ nodeId: n.id, severity: 'warning', message: `${n.name}: ${notice}` });
     for (const m of n.modifiers) {
       const mod = getModifier(m.kind);
       const problem = mod.check?.(m.params);

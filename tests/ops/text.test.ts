@@ -11,7 +11,7 @@ import { compileJs, compileScene, exportShader, packValues, prepareScene } from 
 import { importSceneModule, meshScene } from '../../src/mesh/index.ts';
 import type { ParamValue } from '../../src/ops/index.ts';
 import { textSpecOf } from '../../src/ops/shapes2d/text.ts';
-import { documentJson, parseDocument, setParam, validateDocument, type SceneDocument } from '../../src/scene/index.ts';
+import { documentJson, parseDocument, setParam, validateDocument, valueDiagnostics, type SceneDocument } from '../../src/scene/index.ts';
 import { textBlock, textGridOf } from '../../src/text/block.ts';
 import { fontOf } from '../../src/text/fonts.ts';
 import { layoutText } from '../../src/text/layout.ts';
@@ -57,6 +57,10 @@ describe('text layout', () => {
     const spaced = layoutText(spec('HH', { align: 'left', spacing: 0.5 })), tight = layoutText(spec('HH', { align: 'left' }));
     expect(spaced.glyphs[1]!.box[0] - tight.glyphs[1]!.box[0]).toBeCloseTo(0.5, 9);
     expect(layoutText(spec('a\u0378b')).missing).toEqual(['\u0378']);
+    // The editor and isoform validate say so, as a warning on the node.
+    const lacking = textDoc({ text: 'a\u0378b' });
+    expect(valueDiagnostics(lacking)).toEqual([{ nodeId: 'words', severity: 'warning', message: expect.stringMatching(/has no glyph for one character \(U\+0378\); it shows as the font's missing-glyph box/) }]);
+    expect(valueDiagnostics(textDoc({ text: 'ab' }))).toEqual([]);
   });
 
   it('splits every quadratic where it turns in x or y, so each segment is monotonic in both', () => {

@@ -228,6 +228,13 @@ export const text: PrimitiveOp = {
     const spec = textSpecOf(params);
     return textBlock(layoutText(spec), spec.size);
   },
+  notice: (params) => {
+    const spec = textSpecOf(params);
+    const missing = layoutText(spec).missing;
+    if (missing.length === 0) return null;
+    const list = missing.slice(0, 8).map((c) => `U+${c.codePointAt(0)!.toString(16).toUpperCase().padStart(4, '0')}`).join(', ');
+    return `${FONTS[spec.font].label} has no glyph for ${missing.length === 1 ? 'one character' : `${missing.length} characters`} (${list}${missing.length > 8 ? ', …' : ''}); ${missing.length === 1 ? 'it shows' : 'they show'} as the font's missing-glyph box`;
+  },
   emit: (ctx) => {
     ctx.require(sdText);
     return call('sdText', ctx.p, construct(u32t, ctx.param('dataAt')));
