@@ -19,10 +19,10 @@ import {
   type Decl, type Expr, type Module, type Stmt, type Type,
 } from '../ast/index.ts';
 import {
-  extentOf, getModifier, getOp, sampleStruct, sampleType, wgslHelper, type EmitContext, type FieldType, type ParamDecl, type PrimitiveOp,
+  dataBlockOf, extentOf, getModifier, getOp, sampleStruct, sampleType, wgslHelper, type EmitContext, type FieldType, type ParamDecl, type PrimitiveOp,
 } from '../ops/index.ts';
 import {
-  componentsOf, DEFAULT_METALNESS, DEFAULT_ROUGHNESS, dependencyOrder, finishOf, nodeParamDecls, parametersIn, parametersOf, walk,
+  componentsOf, DEFAULT_METALNESS, DEFAULT_ROUGHNESS, dependencyOrder, finishOf, parametersIn, parametersOf, walk,
   type Component, type SceneDocument, type SceneNode,
 } from '../scene/index.ts';
 import { atlasLayout, meshValues } from './atlas.ts';
@@ -164,9 +164,10 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
       require: (r) => reqs.add(r),
     };
     const lets = op.category === 'instance' ? [] : paramLets(shaderParamDecls(n), n.params, n.exprs, '', true);
-    if (op.category !== 'combiner' && op.category !== 'instance' && op.dataBlock) {
+    const dataBlock = dataBlockOf(op);
+    if (dataBlock) {
       // A text: its words go into the module's table, once per distinct block; its field reads from where they start.
-      lets.push(let_(local('dataAt'), t.f32, tidy(tableWord(op.dataBlock(n.params)))));
+      lets.push(let_(local('dataAt'), t.f32, tidy(tableWord(dataBlock(n.params)))));
     }
     if (n.grid) {
       // An imported mesh: its grid's box and place in the atlas, as constants (codegen/atlas.ts).

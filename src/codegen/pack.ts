@@ -4,7 +4,7 @@
  * group's static slots and extras, and the pruning grids of pruned unions.
  * Runs on every value edit; never changes the code.
  */
-import { extentOf, getModifier, getOp, type Aabb, type CombinerOp, type PrimitiveOp } from '../ops/index.ts';
+import { dataBlockOf, extentOf, getModifier, getOp, type Aabb, type CombinerOp, type PrimitiveOp } from '../ops/index.ts';
 import { finishOf, shownScene, walk, type SceneDocument, type SceneNode } from '../scene/index.ts';
 import {
   applyFrame2, applyFrame3, boxToAnchor, compose2, compose3, frame2Of, frame3Of, identity2, identity3, quatConjugate, unapplyFrame3,
@@ -222,8 +222,7 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     const f2 = three ? null : compose2(anchor as Frame2, frame2Of(n.transform));
     const s = f3 ? f3.s : f2!.s;
     // An imported mesh's box and place in the atlas, once for all its fields; a text's block of words.
-    const op = getOp(n.kind);
-    const block = op.category !== 'combiner' && op.category !== 'instance' && op.dataBlock ? op.dataBlock(n.params) : null;
+    const block = dataBlockOf(getOp(n.kind))?.(n.params) ?? null;
     const derived = n.grid ? meshValues(n.grid, atlasLayout(doc)) : block ? { dataAt: blockWord(block) } : null;
     const { f32, u32 } = w;
     for (const f of plan.fields) {

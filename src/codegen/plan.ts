@@ -35,7 +35,7 @@
  * sample path reads it), then its static members' records.
  */
 import {
-  codeInputsOf, compileCode, getModifier, getOp, type CodeProgram, type CombinerOp, type ModifierKind, type OpDecl, type ParamDecl, type ParamValues, type PrimitiveOp,
+  codeInputsOf, compileCode, dataBlockOf, getModifier, getOp, type CodeProgram, type CombinerOp, type ModifierKind, type OpDecl, type ParamDecl, type ParamValues, type PrimitiveOp,
 } from '../ops/index.ts';
 import { nodeParamDecls, typecheckScene, type NodeTyping, type SceneDocument, type SceneNode, type SceneTyping } from '../scene/index.ts';
 
@@ -293,8 +293,7 @@ export class Shapes {
  * words are its derived `dataAt`'s block.
  */
 export function shaderParamDecls(n: Pick<SceneNode, 'kind' | 'params'>): readonly ParamDecl[] {
-  const op = getOp(n.kind as SceneNode['kind']);
-  return op.category !== 'combiner' && op.category !== 'instance' && op.dataBlock ? [] : nodeParamDecls(n);
+  return dataBlockOf(getOp(n.kind)) ? [] : nodeParamDecls(n);
 }
 
 function optionsKey(decls: readonly ParamDecl[], params: ParamValues): string {

@@ -88,7 +88,7 @@ import { shell } from './modifiers/shell.ts';
 import { extrude } from './modifiers/extrude.ts';
 import { text } from './shapes2d/text.ts';
 import { revolve } from './modifiers/revolve.ts';
-import type { AnyOpDecl, ModifierOp, OpCategory, OpDecl, ParamDecl, ParamValue } from './types.ts';
+import type { AnyOpDecl, ModifierOp, OpCategory, OpDecl, ParamDecl, ParamValue, PrimitiveOp } from './types.ts';
 
 const declarations = {
   sphere, box, roundBox, boxFrame, torus, cappedTorus, link, infiniteCylinder, cone, infiniteCone, plane,
@@ -162,6 +162,14 @@ export function opsInCategory(category: OpCategory): OpDecl[] {
 /** Every declaration, node ops first, then modifiers (for docs and the CLI). */
 export function allDeclarations(): AnyOpDecl[] {
   return [...opKinds.map((k) => ops[k] as AnyOpDecl), ...modifierKinds.map((k) => modifiers[k] as AnyOpDecl)];
+}
+
+/**
+ * The CPU layout of an op whose parameters become a block of words its field
+ * reads (a text: `PrimitiveOp.dataBlock`), or undefined for every other op.
+ */
+export function dataBlockOf(op: OpDecl): PrimitiveOp['dataBlock'] {
+  return op.category === 'primitive' || op.category === 'primitive2d' ? op.dataBlock : undefined;
 }
 
 /** Default values for every parameter of an op or modifier. */

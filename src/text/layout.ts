@@ -21,7 +21,6 @@ import type { Font, Glyph } from 'opentype.js';
 import { fontOf, type FontName } from './fonts.ts';
 
 export type TextAlign = 'left' | 'centre' | 'right';
-export const TEXT_ALIGNS: readonly TextAlign[] = ['left', 'centre', 'right'];
 
 export interface TextSpec {
   readonly text: string;

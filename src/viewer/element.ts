@@ -33,7 +33,7 @@ import {
   documentFonts, documentJson, findNode, formatErrors, nodeParamDecls, setColor, setParam, setTransform, validateDocument, walk,
   type EditResult, type SceneDocument, type Vec3,
 } from '../scene/index.ts';
-import { environmentMap, onLost, scriptBase, sharedGpu, sharedNow } from './page.ts';
+import { environmentMap, fontsFolder, onLost, scriptBase, sharedGpu, sharedNow } from './page.ts';
 import { loadFonts } from '../text/fonts.ts';
 import { fontFetcher } from '../text/fetchFont.ts';
 import { clampElevation, formatOrbit, inverseViewProjection, orbitFrom, orbitPosition, parseOrbit, type Orbit } from './orbit.ts';
@@ -319,9 +319,8 @@ export class IsoformViewer extends HTMLElement {
       });
       if (token !== this.loadToken || !this.isConnected) return;
       const doc = checked.doc;
-      // A text's font, from fonts/ beside this script (or the folder fonts-src names), before its first frame.
-      const fonts = new URL(this.getAttribute('fonts-src') ?? 'fonts/', this.getAttribute('fonts-src') ? document.baseURI : scriptBase).href;
-      await loadFonts(documentFonts(doc), fontFetcher(fonts.endsWith('/') ? fonts : `${fonts}/`)).catch((e: unknown) => {
+      // A text's font, before its first frame.
+      await loadFonts(documentFonts(doc), fontFetcher(fontsFolder(this.getAttribute('fonts-src')))).catch((e: unknown) => {
         throw new ViewerError('fetch', `could not load the text's font: ${(e as Error).message}`);
       });
       if (token !== this.loadToken || !this.isConnected) return;

@@ -33,6 +33,12 @@ export function sharedGpu(): Promise<Shared> {
 export const scriptBase: string = (typeof document !== 'undefined' && (document.currentScript as HTMLScriptElement | null)?.src)
   || import.meta.url || (typeof document !== 'undefined' ? document.baseURI : '');
 
+/** Where text's fonts are: the folder `fontsSrc` names (relative to the page), or `fonts/` beside this script. */
+export function fontsFolder(fontsSrc: string | null): string {
+  const url = new URL(fontsSrc ?? 'fonts/', fontsSrc ? document.baseURI : scriptBase).href;
+  return url.endsWith('/') ? url : `${url}/`;
+}
+
 /** Environment images by URL, each fetched once for the page. */
 const environments = new Map<string, Promise<EnvironmentMap>>();
 

@@ -6,20 +6,20 @@
  * module, from a constant table in exports. So typing, resizing or
  * realigning text is a values edit.
  *
- * Per point: the grid cell's glyphs, and per glyph the smallest distance to
- * its segments (lines and quadratic Béziers: closed forms) with the nonzero
- * winding number of a ray towards +x (each segment is monotonic in y and
- * counted half-open, so a ray through a vertex counts once); the glyph's
- * signed distance is negative where the winding is not zero, and the text's
- * is the least over its glyphs. Outside the grid (the text's box and one em
- * more) the field is √(e² + d²), with e the distance to the grid and d the
+ * Per point: the least distance to the segments its grid cell lists (lines
+ * and quadratic Béziers, monotonic in x and y: closed forms), negative where
+ * the nonzero winding number of the outlines is not zero. The winding is the
+ * count the cell stores at a reference point on its right edge plus the
+ * crossings between there and the point, each counted half-open, so a path
+ * through a vertex counts once. Outside the grid (the text's box and half an
+ * em more) the field is √(e² + d²), with e the distance to the grid and d the
  * field at the nearest point of it: a lower bound of the distance (the text
  * lies inside the grid, so the nearest point of the outline is at least that
  * far), and 1-Lipschitz.
  */
 import {
   add, assign, binary, call, construct, float, fnDecl, for_, ident, if_, index, int, intrinsic, let_, member, mul, param, requirement, ret, sub,
-  tableDecl, unary, var_, type Expr, type Requirement, type Stmt,
+  tableDecl, types, unary, var_, type Expr, type Requirement, type Stmt,
 } from '../../ast/index.ts';
 import { FONTS, FONT_NAMES, type FontName } from '../../text/fonts.ts';
 import { layoutText, MAX_TEXT_LENGTH, type TextAlign, type TextSpec } from '../../text/layout.ts';
@@ -119,11 +119,8 @@ fn textLine(p: vec2f, a: vec2f, c: vec2f) -> f32 {
 
 const Q = (i: Expr): Expr => call(TEXT_QUAD, i);
 const u = (n: number): Expr => int(n, true);
-const u32t = { kind: 'scalar', name: 'u32' } as const;
-const f32t = { kind: 'scalar', name: 'f32' } as const;
-const v2f = { kind: 'vec', size: 2, elem: 'f32' } as const;
+const { u32: u32t, f32: f32t, vec2f: v2f, vec4f: v4f } = types;
 const v2u = { kind: 'vec', size: 2, elem: 'u32' } as const;
-const v4f = { kind: 'vec', size: 4, elem: 'f32' } as const;
 const toU = (e: Expr): Expr => construct(u32t, e);
 const at = (off: Expr | number): Expr => add(ident('at'), typeof off === 'number' ? u(off) : off);
 const m = (e: Expr, c: string): Expr => member(e, c);

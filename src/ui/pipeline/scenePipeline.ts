@@ -9,7 +9,7 @@
  */
 import { marchStepOf, meshAtlasData, packValues, pickIdsOf, prepareScene, restModule, type CompiledScene } from '../../codegen/index.ts';
 import { loadEnvironment, ShaderCompileError, type EnvironmentMap, type Renderer } from '../../renderer/index.ts';
-import { FONTS, fontOf, loadFont, type FontName } from '../../text/fonts.ts';
+import { FONT_NAMES, FONTS, fontOf, loadFont, type FontName } from '../../text/fonts.ts';
 import { fontFetcher } from '../../text/fetchFont.ts';
 import { countNodes, documentFonts, findNode, shownScene, soloScene, valueDiagnostics, type Environment, type SceneDocument } from '../../scene/index.ts';
 import type { DiagnosticsPanel } from '../panels/diagnosticsPanel.ts';
@@ -39,6 +39,8 @@ export class ScenePipeline {
   private readonly fontsAsked = new Set<FontName>();
 
   private askFonts(doc: SceneDocument): void {
+    // Every edit comes here: once each font has been asked for, there is nothing to walk the tree for.
+    if (this.fontsAsked.size === FONT_NAMES.length) return;
     for (const name of documentFonts(doc)) {
       if (fontOf(name) || this.fontsAsked.has(name)) continue;
       this.fontsAsked.add(name);
