@@ -19,7 +19,7 @@ test('add text from the palette, type in the inspector, see it change without a 
   await openEditor(page);
   // A sign on its own: an empty scene (the starter's shapes would be meshed with it), then Add → Text.
   await page.evaluate(() => (window as unknown as { __isoform: { load(json: unknown): void } }).__isoform.load({
-    format: 'isoform-scene', version: 9,
+    format: 'isoform-scene', version: 10,
     root: { id: 'root', kind: 'union', name: 'Sign', transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [] },
   }));
   await idle(page);

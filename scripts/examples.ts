@@ -364,6 +364,80 @@ function latticeBracket(): Json {
   }), { position: [1.9, 1.9, 2.9], target: [0, 0.35, 0.3] }, { maxSteps: 256 });
 }
 
+/** Control points whose smooth path (a quadratic B-spline) winds a helix: `perTurn` a turn, pushed out so the curve keeps the radius. */
+function helixPoints(radius: number, pitch: number, turns: number, perTurn: number, y0: number): Vec[] {
+  const out: Vec[] = [];
+  const push = radius / Math.cos(Math.PI / perTurn);
+  for (let i = 0; i <= turns * perTurn; i++) {
+    const a = (2 * Math.PI * i) / perTurn;
+    const r = i === 0 || i === turns * perTurn ? radius : push;
+    out.push([Number((r * Math.cos(a)).toFixed(4)), Number((y0 + (pitch * i) / perTurn).toFixed(4)), Number((r * Math.sin(a)).toFixed(4))]);
+  }
+  return out;
+}
+
+/** A spring (a circle swept along a helix), a twisted ribbon on a wave, and a pipe with a bend: sweeps along paths. */
+function springs(): Json {
+  const steel = [0.72, 0.74, 0.78];
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('circle', {
+        name: 'Spring', at: [-0.55, 0, 0], color: steel, finish: [0.3, 1], params: { radius: 0.045 },
+        mods: [['sweep', { points: helixPoints(0.3, 0.2, 5, 8, 0.05), mode: 'smooth', closed: false, twist: 0, up: [0, 1, 0] }]],
+      }),
+      n('rectangle', {
+        name: 'Ribbon', at: [0.55, 0, 0.1], color: [0.85, 0.45, 0.2], params: { halfWidth: 0.09, halfHeight: 0.015 },
+        mods: [['sweep', { points: [[0, 0.05, 0], [0, 0.35, 0.25], [0, 0.65, -0.25], [0, 0.95, 0.25], [0, 1.15, 0]], mode: 'smooth', closed: false, twist: 360, up: [0, 0, 1] }]],
+      }),
+      n('ring', {
+        name: 'Pipe', at: [0, 0, 0.75], color: [0.3, 0.55, 0.8], params: { radius: 0.06, thickness: 0.015 },
+        mods: [['sweep', { points: [[-0.9, 0.08, 0], [-0.2, 0.08, 0], [0.1, 0.08, 0], [0.1, 0.5, 0]], mode: 'cubic', closed: false, twist: 0, up: [0, 1, 0] }]],
+      }),
+    ],
+  }), { position: [1.3, 1.5, 2.6], target: [0, 0.55, 0.2] });
+}
+
+/** Two points near each corner of a w × h rectangle: a smooth closed path through them is a frame with rounded corners. */
+function framePoints(w: number, h: number, corner: number): Vec[] {
+  const c: [number, number][] = [[w, h], [-w, h], [-w, -h], [w, -h]];
+  const out: Vec[] = [];
+  c.forEach(([x, y], i) => {
+    const [nx, ny] = c[(i + 1) % 4]!, [px, py] = c[(i + 3) % 4]!;
+    const toward = (tx: number, ty: number): Vec => {
+      const l = Math.hypot(tx - x, ty - y);
+      return [Number((x + ((tx - x) / l) * corner).toFixed(4)), Number((y + ((ty - y) / l) * corner).toFixed(4)), 0];
+    };
+    out.push(toward(px, py), toward(nx, ny));
+  });
+  return out;
+}
+
+/** A sign: raised text on a board in a moulded frame (a closed sweep), on two posts. */
+function sign(): Json {
+  const wood = [0.55, 0.38, 0.24];
+  return scene(n('union', {
+    name: 'Scene', children: [
+      ground(),
+      n('union', {
+        name: 'Sign', at: [0, 0.75, 0], children: [
+          n('roundBox', { name: 'Board', color: [0.93, 0.9, 0.82], params: { halfExtents: [0.92, 0.38, 0.03], radius: 0.01 } }),
+          n('text', {
+            name: 'Lettering', at: [0, -0.11, 0.03], color: [0.12, 0.2, 0.38], params: { text: 'ISOFORM', font: 'serif', size: 0.34, align: 'centre', spacing: 0.02 },
+            mods: [['extrude', { halfHeight: 0.025 }]],
+          }),
+          n('roundedRectangle', {
+            name: 'Frame', color: wood, params: { halfWidth: 0.04, halfHeight: 0.06, radius: 0.025 },
+            mods: [['sweep', { points: framePoints(0.95, 0.41, 0.08), mode: 'smooth', closed: true, twist: 0, up: [0, 0, 1] }]],
+          }),
+        ],
+      }),
+      n('cylinder', { name: 'Post', at: [-0.7, 0.2, -0.06], color: wood, params: { radius: 0.035, halfHeight: 0.2 } }),
+      n('cylinder', { name: 'Post', at: [0.7, 0.2, -0.06], color: wood, params: { radius: 0.035, halfHeight: 0.2 } }),
+    ],
+  }), { position: [0.9, 1.1, 2.4], target: [0, 0.7, 0] });
+}
+
 /**
  * A thousand primitives: 900 shapes of seven kinds scattered over a ground,
  * and an arch of 100 linked tori over them, two by two in smooth unions. Each kind is
@@ -494,6 +568,8 @@ export function examples(): Example[] {
     make('debug-tour', 'Debug tour', 'Twist, bend, noise, a gyroid and thin frames: try each debug view on it.', debugTour),
     make('lattice-bracket', 'Lattice bracket', 'A part hollowed to a wall and filled with a gyroid lattice (Infill), cut open; the five lattices as samples.', latticeBracket),
     make('imported-gear', 'Imported gear', 'A gear from an STL file (made with manifold-3d), imported as a distance grid, smooth-blended into a stand and an axle and carved.', importedGear),
+    make('springs', 'Springs and pipes', 'Sweeps: a circle along a helix (a spring), a twisted ribbon on a wave, a pipe along a cubic path.', springs),
+    make('sign', 'Sign', 'Raised text on a board in a moulded frame, the frame a profile swept around a closed path.', sign),
     make('clay-boulder', 'Clay boulder', 'A boulder of 1,000 clay brushes (spheres and rounded boxes) in one smooth union, in the order they were laid down: pruned by region.', clayBoulder),
     make('thousand', 'A thousand shapes', '900 shapes of seven kinds over a ground and an arch of 100 linked tori: one shader function per kind, pruned by region.', thousand),
     own('parametric-flange', 'Parametric flange', 'A flange whose holes, bolt circle, thickness and bore are parameters; its bolts are instances of one component.', parametricFlange),

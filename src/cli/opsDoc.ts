@@ -22,6 +22,7 @@ function range(p: ParamDecl): string {
     case 'int': return `${p.min} … ${p.max}`;
     case 'enum': return p.options.map((o) => `\`${o.value}\``).join(', ');
     case 'bool': return 'on / off';
+    case 'points': return `${p.minPoints} to ${p.maxPoints} points [x, y, z]`;
     case 'string': return `text, at most ${p.maxLength.toLocaleString('en-GB')} characters${p.multiline ? ', line breaks allowed' : ''}`;
   }
 }

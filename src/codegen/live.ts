@@ -4,12 +4,11 @@
  * export lowering, so the viewer element ships none of it.
  */
 import { printWgsl, shortHash, type Module } from '../ast/index.ts';
-import { dataBlockOf } from '../ops/index.ts';
 import { shownScene, walk, type Diagnostic, type SceneDocument, type SceneTyping } from '../scene/index.ts';
 import { meshAtlasData, type MeshAtlasData } from './atlas.ts';
 import { lowerLive } from './lowerLive.ts';
 import { LayoutMismatchError, packDocument, packValues, pickIdsOf, type NodePlace, type ValueLayout } from './pack.ts';
-import { MIN_CAPACITY, planProgram, Shapes, type ProgramPlan } from './plan.ts';
+import { MIN_CAPACITY, planProgram, readsData, Shapes, type ProgramPlan } from './plan.ts';
 
 export interface CompileOptions {
   /** `buffer` (default): values from the storage buffer; `inline`: named constants. */
@@ -77,7 +76,7 @@ export function planScene(input: SceneDocument, options: CompileOptions = {}, kn
   const doc = shapes.doc;
   const plan = planProgram(shapes, { prune: options.prune });
   const packed = packDocument(doc, { plan, slotCount: Number.MAX_SAFE_INTEGER }, true, shapes);
-  const texts = plan.plans.some((p) => dataBlockOf(p.op) !== undefined);
+  const texts = plan.plans.some(readsData);
   const layout: ValueLayout = { plan, slotCount: capacityFor(packed.values.length / 4, texts ? TEXT_RESERVE : 0) };
   return { doc, shapes, plan, layout, places: packed.nodes, pickIds: pickIdsOf(doc), diagnostics: [...shapes.typing.diagnostics] };
 }

@@ -31,7 +31,7 @@ import { expressionTextAst, tidy } from './expressions.ts';
 import { NodeValues, type ValueScope } from './inlineValues.ts';
 import { FAR, paramLocal } from './lowerLive.ts';
 import type { Bounds } from './pack.ts';
-import { codeProgramOf, shaderParamDecls, type Shapes } from './plan.ts';
+import { codeProgramOf, DATA_AT, shaderParamDecls, type Shapes } from './plan.ts';
 import { NodeNames } from './names.ts';
 
 const DEG = Math.PI / 180;
@@ -285,7 +285,9 @@ export function lowerInline(doc: SceneDocument, shapes: Shapes, drawn: DrawnFact
     for (const [j, m] of ty.modifiers.entries()) {
       const entry = n.modifiers[m.index]!;
       const mod = getModifier(entry.kind);
-      const mlets = paramLets(mod.params, entry.params, entry.exprs, `m${m.index}.`, false);
+      // A modifier that lays its parameters out (a sweep): only where its words start in the module's table.
+      const mlets = mod.dataBlock ? [let_(DATA_AT, t.f32, tidy(tableWord(mod.dataBlock(entry.params))))]
+        : paramLets(mod.params, entry.params, entry.exprs, `m${m.index}.`, false);
       if (mod.readsExtent) {
         // The box its result lies in, from the document's values (as the live module packs it); none inside a
         // component, whose instances' values may make it larger, nor where an expression can move it.

@@ -12,7 +12,7 @@ import {
 } from './frames.ts';
 import { atlasLayout, meshValues } from './atlas.ts';
 import { buildGrid, type GridCache, type GridMember, type GridOptions } from './grid.ts';
-import { FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
+import { DATA_AT, FRAME_POSITION, FRAME_ROTATION, FRAME_SCALE, Shapes, type NodePlan, type ProgramPlan } from './plan.ts';
 
 export interface ValueLayout {
   readonly plan: ProgramPlan;
@@ -224,6 +224,13 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     // An imported mesh's box and place in the atlas, once for all its fields; a text's block of words.
     const block = dataBlockOf(getOp(n.kind))?.(n.params) ?? null;
     const derived = n.grid ? meshValues(n.grid, atlasLayout(doc)) : block ? { dataAt: blockWord(block) } : null;
+    // A modifier's block (a sweep's path), by its place in the node's stack; written before the record, as allocating may move the arrays.
+    const modifierWords = new Map<number, number>();
+    ty.modifiers.forEach((m, j) => {
+      const entry = n.modifiers[m.index]!;
+      const layout = getModifier(entry.kind).dataBlock;
+      if (layout) modifierWords.set(j, blockWord(layout(entry.params)));
+    });
     const { f32, u32 } = w;
     for (const f of plan.fields) {
       const at = (base + f.slot) * 4 + f.comp;
@@ -236,7 +243,8 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
         const j = Number(f.key.slice(1, dot));
         const entry = n.modifiers[ty.modifiers[j]!.index]!;
         const name = f.key.slice(dot + 1);
-        if (name === 'extentMin' || name === 'extentMax') {
+        if (name === DATA_AT) v = modifierWords.get(j)!;
+        else if (name === 'extentMin' || name === 'extentMax') {
           const key = `${n.id}:${j}`;
           let e = extents.get(key);
           if (!e) { e = extentOf(bounds.afterModifier(n, j)); extents.set(key, e); }

@@ -57,6 +57,14 @@ export const MIXED_MAX_SIGNATURES = 32;
 export const MIN_CAPACITY = 4096;
 
 /** Keys of a node's frame fields: no parameter can have these names. */
+/** The derived value naming the quad where an op's or a modifier's data block starts (`dataBlock`). */
+export const DATA_AT = 'dataAt';
+
+/** Whether a planned node, or one of its modifiers, reads a data block (a text, a curve, a sweep). */
+export function readsData(p: NodePlan): boolean {
+  return dataBlockOf(p.op) !== undefined || p.modifiers.some((m) => getModifier(m.kind).dataBlock !== undefined);
+}
+
 export const FRAME_POSITION = '@position';
 export const FRAME_ROTATION = '@rotation';
 export const FRAME_SCALE = '@scale';
@@ -385,14 +393,16 @@ export function planProgram(shapes: Shapes, options: { readonly prune?: boolean 
     const decls = shaderParamDecls(n0);
     for (const p of [...decls, ...(combiner ? [] : (op as PrimitiveOp).derivedParams ?? [])]) {
       if (p.structural) continue;
-      if (p.type === 'enum' || p.type === 'string') throw new Error(`${op.kind}.${p.name}: a ${p.type} parameter is laid out on the CPU (dataBlock), never read by a shader`);
+      if (p.type === 'enum' || p.type === 'string' || p.type === 'points' || p.type === 'bool') {
+        throw new Error(`${op.kind}.${p.name}: a ${p.type} parameter is laid out on the CPU (dataBlock), never read by a shader`);
+      }
       items.push({ key: p.name, size: p.type === 'vec3' ? 3 : 1, scaled: scaleParams && p.unit === 'length' });
     }
     modifiers.forEach((m, j) => {
       const mod = getModifier(m.kind);
-      for (const p of mod.params) {
-        if (!p.structural) items.push({ key: `m${j}.${p.name}`, size: p.type === 'vec3' ? 3 : 1, scaled: false });
-      }
+      // A modifier that lays its parameters out (a sweep's path) reads only where its words start.
+      if (mod.dataBlock) items.push({ key: `m${j}.${DATA_AT}`, size: 1, scaled: false });
+      else for (const p of mod.params) if (!p.structural) items.push({ key: `m${j}.${p.name}`, size: p.type === 'vec3' ? 3 : 1, scaled: false });
       if (mod.readsExtent) for (const key of EXTENT_KEYS) items.push({ key: `m${j}.${key}`, size: 3, scaled: false });
     });
     const packed = packFields(items, slot);

@@ -5,7 +5,7 @@
  * element both use it; it needs the inline lowering, not the export printers.
  */
 import { printWgsl } from '../ast/index.ts';
-import { dataBlockOf } from '../ops/index.ts';
+import { readsData } from './plan.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { lowerScene } from './compile.ts';
 import type { CompiledScene } from './live.ts';
@@ -23,7 +23,7 @@ export const REST_MAX_LINES = 4000;
  * run-time indices, which a GPU compiler may copy into every invocation.
  */
 export function restModule(doc: SceneDocument, compiled: CompiledScene): string | null {
-  if (compiled.layout.plan.plans.some((p) => p.grid !== null || dataBlockOf(p.op) !== undefined)) return null;
+  if (compiled.layout.plan.plans.some((p) => p.grid !== null || readsData(p))) return null;
   const wgsl = printWgsl(lowerScene(doc, { values: 'inline' }).ast);
   return wgsl.split('\n').length > REST_MAX_LINES ? null : wgsl;
 }

@@ -8,7 +8,10 @@
  *   is the dragged point's distance along the line over `per`.
  * - `angle`: turns on a circle about `origin` in the plane of `from` and
  *   `toward`; the angle from `from` (radians) is `value * per` in degrees.
- * - `point`: a vec3 parameter that is itself a point (a capsule's ends).
+ * - `point`: a vec3 parameter that is itself a point (a capsule's ends), or
+ *   one point (`item`) of a list of points.
+ * - `points`: one `point` handle per point of a list (a curve's path),
+ *   expanded for the values by `expandHandles`.
  *
  * Handles marked `onSurface` (the default for node ops) sit on the surface
  * they move at any parameter values, which tests/ops/handles.test.ts checks
@@ -51,9 +54,29 @@ export interface AngleHandle extends HandleBase {
 
 export interface PointHandle extends HandleBase {
   readonly type: 'point';
+  /** Which point of a list of points it moves (absent: the parameter is one vec3). */
+  readonly item?: number;
+}
+
+/** One point handle per point of a list parameter. */
+export interface PointsHandle extends HandleBase {
+  readonly type: 'points';
 }
 
 export type HandleDecl = LinearHandle | AngleHandle | PointHandle;
+
+/** A handle as an op declares it: `points` stands for as many point handles as its list has points. */
+export type DeclaredHandle = HandleDecl | PointsHandle;
+
+/** The handles a node or modifier shows for its values: each `points` handle as one point handle per point. */
+export function expandHandles(decls: readonly DeclaredHandle[], p: ParamValues): HandleDecl[] {
+  return decls.flatMap((d): HandleDecl[] => {
+    if (d.type !== 'points') return [d];
+    const list = p[d.param];
+    const n = Array.isArray(list) ? list.length : 0;
+    return Array.from({ length: n }, (_, item) => ({ type: 'point', param: d.param, item, onSurface: d.onSurface ?? false, ...(d.visible ? { visible: d.visible } : {}) }));
+  });
+}
 
 const DEG = Math.PI / 180;
 const at = <T>(v: At<T> | undefined, p: ParamValues, fallback: T): T =>
@@ -73,7 +96,7 @@ const cross = (a: HandleVec, b: HandleVec): HandleVec => [a[1] * b[2] - a[2] * b
 /** The handle's current value: a float, or the vec3 of a point handle. */
 export function handleCurrent(h: HandleDecl, p: ParamValues): number | HandleVec {
   const v = p[h.param];
-  if (h.type === 'point') return v as unknown as HandleVec;
+  if (h.type === 'point') return (h.item === undefined ? v : (v as readonly (readonly number[])[])[h.item]) as unknown as HandleVec;
   if (h.type === 'linear' && h.component !== undefined) return (v as readonly number[])[h.component]!;
   return v as number;
 }
@@ -136,12 +159,14 @@ const perpendicular = (a: HandleVec, b: HandleVec): HandleVec => {
 const segmentRadius = (param: string, a = 'a', b = 'b'): LinearHandle =>
   along(param, (p) => perpendicular(v(p, a), v(p, b)), { origin: (p) => scale(add(v(p, a), v(p, b)), 0.5) });
 const S2 = Math.SQRT1_2;
+/** Point i of a list of points (the origin where there is none). */
+const listPoint = (p: ParamValues, i: number, k = 'points'): HandleVec => ((p[k] as readonly HandleVec[] | undefined)?.[i] ?? ZERO);
 
 /**
  * Handles by node op kind. Every primitive with a size parameter has at least
  * one (tests/ops/handles.test.ts checks it).
  */
-export const opHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
+export const opHandles: Readonly<Record<string, readonly DeclaredHandle[]>> = {
   // Up, right and back from the default view: clear of the gizmo's arrows, and across the view rather than at it.
   sphere: [along('radius', [1, 1, -1])],
   box: extents('halfExtents'),
@@ -256,6 +281,9 @@ export const opHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
   cross: [along('armLength', X), along('armWidth', Y, { origin: (p) => [n(p, 'armLength'), 0, 0] })],
   // One em above the last line's baseline: dragging it up and down sizes the text (it is not on the outline).
   text: [along('size', Y, { onSurface: false })],
+  // Each control point (on the path, not the tube's surface) and the radius at the first point, across the path.
+  curve: [{ type: 'points', param: 'points', onSurface: false },
+    along('radius', (p) => perpendicular(listPoint(p, 0), listPoint(p, 1)), { origin: (p) => listPoint(p, 0) })],
   // Combiners: the blend width as a bar up from the combiner's origin.
   ...Object.fromEntries(['smoothUnion', 'smoothIntersection', 'smoothSubtraction'].map((k) => [k, [along('k', Y, { onSurface: false })]])),
   infill: [along('wall', Y, { onSurface: false })],
@@ -267,7 +295,7 @@ const periodAxes = (param: string): LinearHandle[] =>
   [X, Y, Z].map((d, i) => along(param, d, { component: i as 0 | 1 | 2, visible: positive(param, i) }));
 
 /** Handles by modifier kind; they sit in the frame of the node the modifier belongs to. */
-export const modifierHandles: Readonly<Record<string, readonly HandleDecl[]>> = {
+export const modifierHandles: Readonly<Record<string, readonly DeclaredHandle[]>> = {
   elongate: [X, Y, Z].map((d, i) => along('extent', d, { component: i as 0 | 1 | 2 })),
   // A full turn of the dial is `amount` degrees: the twist one unit up, the bend one unit along.
   twist: [{ type: 'angle', param: 'amount', origin: [0, 1, 0], from: X, toward: [0, 0, -1], radius: 0.5 }],
@@ -278,4 +306,5 @@ export const modifierHandles: Readonly<Record<string, readonly HandleDecl[]>> = 
   // The wall as a bar up from the node origin (the surface is wherever the child puts it).
   shell: [along('thickness', Y)],
   revolve: [along('offset', X)],
+  sweep: [{ type: 'points', param: 'points' }],
 };

@@ -1,5 +1,5 @@
 /** Builders for the parameter declarations ops share. */
-import type { BoolParam, FloatParam, IntParam, Vec3Param } from './types.ts';
+import type { BoolParam, FloatParam, IntParam, PointsParam, Vec3Param } from './types.ts';
 
 /** A non-negative length in scene units. */
 export function lengthParam(
@@ -57,4 +57,9 @@ export function intParam(name: string, label: string, def: number, min: number, 
 
 export function boolParam(name: string, label: string, def: boolean, help: string): BoolParam {
   return { name, label, help, type: 'bool', structural: true, default: def };
+}
+
+/** A list of control points (a curve's or a sweep's path), laid out on the CPU. */
+export function pointsParam(name: string, label: string, def: readonly (readonly [number, number, number])[], help: string, maxPoints: number): PointsParam {
+  return { name, label, help, type: 'points', structural: false, default: def, minPoints: 2, maxPoints, unit: 'length' };
 }

@@ -87,6 +87,8 @@ import { displace } from './modifiers/displace.ts';
 import { shell } from './modifiers/shell.ts';
 import { extrude } from './modifiers/extrude.ts';
 import { text } from './shapes2d/text.ts';
+import { curve } from './primitives/curve.ts';
+import { sweep } from './modifiers/sweep.ts';
 import { revolve } from './modifiers/revolve.ts';
 import type { AnyOpDecl, ModifierOp, OpCategory, OpDecl, ParamDecl, ParamValue, PrimitiveOp } from './types.ts';
 
@@ -95,7 +97,7 @@ const declarations = {
   hexPrism, triPrism, capsule, verticalCapsule, cylinder, cappedCylinder, roundedCylinder, cappedCone,
   cappedConeSegment, solidAngle, cutSphere, cutHollowSphere, deathStar, roundCone, roundConeSegment,
   ellipsoid, vesicaSegment, rhombus, octahedron, pyramid, triangle, quad, tetrahedron, dodecahedron,
-  icosahedron, gyroid, schwarzP, schwarzD, neovius, lidinoid, code, mesh,
+  icosahedron, gyroid, schwarzP, schwarzD, neovius, lidinoid, curve, code, mesh,
   circle, rectangle, roundedRectangle, equilateralTriangle, isoscelesTriangle, hexagon, regularPolygon, star,
   pie, arc, ring, vesica, roundedX, trapezoid, parallelogram, heart, cross, text,
   union, intersection, subtraction, xor, smoothUnion, smoothIntersection, smoothSubtraction, chamferUnion,
@@ -105,7 +107,7 @@ const declarations = {
 
 const modifierDeclarations = {
   round, onion, shell, elongate, twist, bend, repeat, limitedRepeat, polarRepeat, mirror, scale, invert, displace,
-  extrude, revolve,
+  extrude, revolve, sweep,
 } as const;
 
 export type OpKind = keyof typeof declarations;
@@ -168,8 +170,8 @@ export function allDeclarations(): AnyOpDecl[] {
  * The CPU layout of an op whose parameters become a block of words its field
  * reads (a text: `PrimitiveOp.dataBlock`), or undefined for every other op.
  */
-export function dataBlockOf(op: OpDecl): PrimitiveOp['dataBlock'] {
-  return op.category === 'primitive' || op.category === 'primitive2d' ? op.dataBlock : undefined;
+export function dataBlockOf(op: OpDecl | ModifierOp): PrimitiveOp['dataBlock'] {
+  return op.category === 'primitive' || op.category === 'primitive2d' || op.category === 'modifier' ? op.dataBlock : undefined;
 }
 
 /** Default values for every parameter of an op or modifier. */

@@ -7,7 +7,7 @@ import type { Expr, Requirement } from '../ast/index.ts';
 import type { CodeProgram } from './code.ts';
 
 /** Parameter values as stored in a document. */
-export type ParamValue = number | readonly number[] | string | boolean;
+export type ParamValue = number | readonly number[] | readonly (readonly number[])[] | string | boolean;
 export type ParamValues = Readonly<Record<string, ParamValue>>;
 
 interface ParamBase {
@@ -55,7 +55,8 @@ export interface EnumParam extends ParamBase {
 
 export interface BoolParam extends ParamBase {
   readonly type: 'bool';
-  readonly structural: true;
+  /** True for every op but one whose parameters are laid out on the CPU (`dataBlock`: whether a curve is closed). */
+  readonly structural: boolean;
   readonly default: boolean;
 }
 
@@ -83,7 +84,22 @@ export interface StringParam extends ParamBase {
   readonly multiline: boolean;
 }
 
-export type ParamDecl = FloatParam | Vec3Param | EnumParam | BoolParam | IntParam | StringParam;
+/**
+ * A list of points (format version 10): a curve's or a sweep's control
+ * points, each [x, y, z] in the node's frame. Like a string, it is laid out
+ * on the CPU (`dataBlock`), so adding, moving or deleting a point is a values
+ * edit.
+ */
+export interface PointsParam extends ParamBase {
+  readonly type: 'points';
+  readonly structural: false;
+  readonly default: readonly (readonly [number, number, number])[];
+  readonly minPoints: number;
+  readonly maxPoints: number;
+  readonly unit: 'length';
+}
+
+export type ParamDecl = FloatParam | Vec3Param | EnumParam | BoolParam | IntParam | StringParam | PointsParam;
 
 /** The type of a field: a 3D or a 2D signed distance field. */
 export type FieldType = 'sdf3' | 'sdf2';
@@ -320,6 +336,13 @@ export interface ModifierOp {
   readonly readsExtent?: true;
   /** Problems with runtime values that make the result meaningless (a zero period). */
   readonly check?: (params: ParamValues) => string | null;
+  /**
+   * As for a primitive (`PrimitiveOp.dataBlock`): its parameters are laid
+   * out on the CPU into words (a sweep's path), none of them is a local of
+   * its body, which reads the block through the data table from the local
+   * `dataAt` (f32, the quad where it starts).
+   */
+  readonly dataBlock?: (params: ParamValues) => Float32Array;
 }
 
 export type OpDecl = PrimitiveOp | CombinerOp | InstanceOp;

@@ -48,6 +48,22 @@ export function checkParamValue(decl: ParamDecl, value: unknown): string | null 
     case 'int':
       if (!isFiniteNumber(value) || !Number.isInteger(value)) return `must be a whole number, got ${describe(value)}`;
       return rangeProblem(value, decl.min, decl.max);
+    case 'points': {
+      if (!Array.isArray(value)) return `must be a list of points [x, y, z], got ${describe(value)}`;
+      if (value.length < decl.minPoints) return `has ${value.length} ${value.length === 1 ? 'point' : 'points'}; the fewest is ${decl.minPoints}`;
+      if (value.length > decl.maxPoints) return `has ${value.length} points; the most is ${decl.maxPoints}`;
+      for (let i = 0; i < value.length; i++) {
+        const q = value[i] as unknown;
+        if (!Array.isArray(q) || q.length !== 3) return `point ${i + 1} must be an array of 3 numbers, got ${describe(q)}`;
+        for (let k = 0; k < 3; k++) {
+          const c = q[k] as unknown;
+          if (!isFiniteNumber(c)) return `point ${i + 1}, component ${k} must be a finite number, got ${describe(c)}`;
+          const r = rangeProblem(c, undefined, undefined);
+          if (r) return `point ${i + 1}, component ${k}: ${r}`;
+        }
+      }
+      return null;
+    }
     case 'string': {
       if (typeof value !== 'string') return `must be a string, got ${describe(value)}`;
       const length = [...value].length;

@@ -1,5 +1,5 @@
 /**
- * The scene document, format "isoform-scene" version 9 (docs/scene-format.md).
+ * The scene document, format "isoform-scene" version 10 (docs/scene-format.md).
  * Documents are immutable values: edits build new ones and share what did not change.
  *
  * Numbers are always the values shown. A field written as an expression in
@@ -16,7 +16,7 @@ import type { MeshGrid } from './meshGrid.ts';
 export type Vec3 = readonly [number, number, number];
 
 export const FORMAT = 'isoform-scene';
-export const CURRENT_VERSION = 9;
+export const CURRENT_VERSION = 10;
 
 /** Expression texts by the path of the number they give, relative to their owner (version 6). */
 export type Exprs = Readonly<Record<string, string>>;

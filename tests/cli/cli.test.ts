@@ -26,7 +26,7 @@ describe('isoform validate', () => {
   it('accepts a valid scene', () => {
     const r = run('validate', file('ok.json', defaultSceneJson));
     expect(r.code).toBe(0);
-    expect(r.out).toMatch(/valid isoform-scene v9/);
+    expect(r.out).toMatch(/valid isoform-scene v10/);
   });
 
   it('lists errors with JSON paths and exits 1', () => {

@@ -37,7 +37,7 @@ describe('isoform import', () => {
     expect(r.stdout).toMatch(/triangles: 6,144; closed: yes/);
     expect(r.stdout).toMatch(/grid: \d+ x 48 x \d+ samples of/);
     expect(r.stdout).toMatch(/time: [\d.]+ s/);
-    expect(cli('validate', out).stdout).toMatch(/valid isoform-scene v9/);
+    expect(cli('validate', out).stdout).toMatch(/valid isoform-scene v10/);
     const parsed = parseDocument(readFileSync(out, 'utf8'));
     if (!parsed.ok) throw new Error('invalid');
     const grid = parsed.doc.root.children[0]!.grid!;

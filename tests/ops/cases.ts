@@ -39,6 +39,10 @@ export function randomValue(decl: ParamDecl, r: () => number): ParamValue {
       return decl.options[Math.floor(r() * decl.options.length)]!.value;
     case 'bool':
       return r() < 0.5;
+    case 'points': {
+      const n = 2 + Math.floor(r() * 4);
+      return Array.from({ length: n }, () => [0, 1, 2].map(() => within(-0.7, 0.7)));
+    }
     case 'string': {
       const words = ['Ag', 'HELLO', 'Isoform', 'a b', 'B8', 'o\ne'];
       return words[Math.floor(r() * words.length)]!;

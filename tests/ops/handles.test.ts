@@ -5,8 +5,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  defaultParams, getModifier, getOp, handleCurrent, handlePoint, handleValue, isModifierKind, isOpKind, modifierHandles, opHandles,
-  opKinds, type HandleDecl, type ParamDecl, type ParamValues,
+  defaultParams, expandHandles, getModifier, getOp, handleCurrent, handlePoint, handleValue, isModifierKind, isOpKind, modifierHandles, opHandles,
+  opKinds, type DeclaredHandle, type HandleDecl, type ParamDecl, type ParamValues,
 } from '../../src/ops/index.ts';
 import { primitives3d } from '../reference/primitives3d.ts';
 import { shapes2d } from '../reference/shapes2d.ts';
@@ -33,12 +33,12 @@ function declFor(decls: readonly ParamDecl[], h: HandleDecl): ParamDecl | undefi
 
 describe('parameter handles', () => {
   it('are declared only for known ops and write parameters of the right type', () => {
-    const check = (kind: string, decls: readonly ParamDecl[], handles: readonly HandleDecl[]) => {
-      for (const h of handles) {
+    const check = (kind: string, decls: readonly ParamDecl[], handles: readonly DeclaredHandle[]) => {
+      for (const h of expandHandles(handles, defaultParams({ params: decls }))) {
         const decl = declFor(decls, h);
         expect(decl, `${kind}: no parameter "${h.param}"`).toBeDefined();
         const wantVec = h.type === 'point' || (h.type === 'linear' && h.component !== undefined);
-        expect(decl!.type, `${kind}.${h.param}`).toBe(wantVec ? 'vec3' : 'float');
+        expect(decl!.type, `${kind}.${h.param}`).toBe(h.type === 'point' && h.item !== undefined ? 'points' : wantVec ? 'vec3' : 'float');
       }
     };
     for (const [kind, hs] of Object.entries(opHandles)) {
@@ -69,7 +69,7 @@ describe('parameter handles', () => {
       const f = ref3 ?? ((p: V3, q: ParamValues) => ref2!([p[0], p[1]] as V2, q));
       expect(ref3 ?? ref2, kind).toBeDefined();
       parameterSets(op.params).forEach((params, set) => {
-        for (const h of hs) {
+        for (const h of expandHandles(hs, params)) {
           if (h.onSurface === false) continue;
           const at = handlePoint(h, params) as V3;
           const d = f(at, params);
@@ -81,13 +81,13 @@ describe('parameter handles', () => {
   });
 
   it('read back the value that placed them', () => {
-    const all: [string, readonly ParamDecl[], readonly HandleDecl[]][] = [
-      ...Object.entries(opHandles).map(([k, hs]) => [k, getOp(k).params, hs] as [string, readonly ParamDecl[], readonly HandleDecl[]]),
-      ...Object.entries(modifierHandles).map(([k, hs]) => [k, getModifier(k).params, hs] as [string, readonly ParamDecl[], readonly HandleDecl[]]),
+    const all: [string, readonly ParamDecl[], readonly DeclaredHandle[]][] = [
+      ...Object.entries(opHandles).map(([k, hs]) => [k, getOp(k).params, hs] as [string, readonly ParamDecl[], readonly DeclaredHandle[]]),
+      ...Object.entries(modifierHandles).map(([k, hs]) => [k, getModifier(k).params, hs] as [string, readonly ParamDecl[], readonly DeclaredHandle[]]),
     ];
     for (const [kind, decls, hs] of all) {
       for (const params of parameterSets(decls)) {
-        for (const h of hs) {
+        for (const h of expandHandles(hs, params)) {
           const back = handleValue(h, params, handlePoint(h, params));
           const want = handleCurrent(h, params);
           if (typeof want === 'number') expect(back as number, `${kind}.${h.param}`).toBeCloseTo(want, 9);
@@ -98,7 +98,7 @@ describe('parameter handles', () => {
   });
 
   it('move linearly: dragging a sphere handle 0.2 further out adds 0.2 to the radius', () => {
-    const h = opHandles.sphere![0]!;
+    const h = opHandles.sphere![0]! as HandleDecl;
     const params = { radius: 0.5 };
     const k = 1 / Math.sqrt(3);
     handlePoint(h, params).forEach((x, i) => expect(x).toBeCloseTo(i === 2 ? -0.5 * k : 0.5 * k, 12));

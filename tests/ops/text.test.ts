@@ -171,11 +171,11 @@ describe('text in exports', () => {
   it('every target carries the words as a constant table that its compiler accepts, and the JavaScript one draws the same field', async () => {
     const doc = textDoc({ text: 'Hi!', size: 0.5 }, [{ kind: 'extrude', params: { halfHeight: 0.05 } }]);
     const wgsl = exportShader(doc, 'wgsl').text;
-    expect(wgsl).toMatch(/const textQuadTable = array<f32, \d+>\(/);
+    expect(wgsl).toMatch(/const dataQuadTable = array<f32, \d+>\(/);
     expect(wgsl).not.toMatch(/Hi!/);
     expect(await tintErrors(wgsl)).toEqual([]);
     const glsl = exportShader(doc, 'glsl').text;
-    expect(glsl).toMatch(/const float textQuadTable\[\d+\] = float\[\d+\]\(/);
+    expect(glsl).toMatch(/const float dataQuadTable\[\d+\] = float\[\d+\]\(/);
     expect(glslErrors(`#version 300 es\nprecision highp float;\n${glsl}\nout vec4 o;\nvoid main() { o = vec4(sceneDistance(vec3(0.0))); }\n`)).toEqual([]);
     const hlsl = exportShader(doc, 'hlsl').text;
     expect(hlslErrors(`${hlsl}\nfloat4 main(float4 pos : SV_Position) : SV_Target { Sample s = sceneSample(pos.xyz); return float4(s.d, s.color); }`)).toEqual([]);

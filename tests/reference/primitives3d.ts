@@ -5,6 +5,7 @@
  * (degrees, scene units).
  */
 import type { ParamValues } from '../../src/ops/index.ts';
+import { curveRef } from './curve.ts';
 import { arcDist, angleFromUp, pieSd, polygonSd, segmentDist } from './geometry2d.ts';
 import { boxDist, clamp, cross, DEG, dot, dot2, len, scale, sign, sub, vabs, type V2, type V3 } from './vec.ts';
 
@@ -114,6 +115,7 @@ export const primitives3d: Record<string, Ref> = {
     const a = vabs(p);
     return Math.max(a[2] - z, Math.max(a[0] * 0.8660254038 + p[1] * 0.5, -p[1]) - h * 0.5);
   },
+  curve: curveRef,
   capsule: (p, q) => segment3(p, v(q, 'a'), v(q, 'b')) - n(q, 'radius'),
   verticalCapsule: (p, q) => segment3(p, [0, -n(q, 'halfHeight'), 0], [0, n(q, 'halfHeight'), 0]) - n(q, 'radius'),
   cylinder: (p, q) => boxDist(rq(p), [n(q, 'radius'), n(q, 'halfHeight')]),

@@ -20,7 +20,7 @@ describe('migrate', () => {
   });
 
   it('brings versions 1 to 8 to 9 (2 added the optional hidden flag, 3 optional render settings, 4 finishes, environments and a hit threshold in pixels, 5 limits on names and numbers, 6 parameters, components and code nodes, 7 imported meshes, 8 lattices, 9 text), and the loader refuses versions it does not know', () => {
-    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 9, root: { id: 'n1' } });
+    expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 10, root: { id: 'n1' } });
     for (const old of [1, 2, 3, 4, 5, 6, 7, 8]) {
       const r = validateDocument({ ...defaultSceneJson, version: old, render: { maxSteps: 100 }, camera: { position: [1, 2, 3], target: [0, 0, 0], fov: 40 } });
       expect(r.ok && r.doc.version).toBe(9);

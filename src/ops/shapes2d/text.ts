@@ -2,7 +2,7 @@
  * The `text` 2D primitive: the exact signed distance to glyph outlines
  * (docs/text.md). The string, font, size, alignment and spacing are laid out
  * on the CPU (text/layout.ts) into a block of words (text/block.ts) that the
- * field reads through `textQuad(i)`: from the values buffer in the live
+ * field reads through `dataQuad(i)`: from the values buffer in the live
  * module, from a constant table in exports. So typing, resizing or
  * realigning text is a values edit.
  *
@@ -19,18 +19,16 @@
  */
 import {
   add, assign, binary, call, construct, float, fnDecl, for_, ident, if_, index, int, intrinsic, let_, member, mul, param, requirement, ret, sub,
-  tableDecl, types, unary, var_, type Expr, type Requirement, type Stmt,
+  types, unary, var_, type Expr, type Requirement, type Stmt,
 } from '../../ast/index.ts';
 import { FONTS, FONT_NAMES, type FontName } from '../../text/fonts.ts';
 import { layoutText, MAX_TEXT_LENGTH, type TextAlign, type TextSpec } from '../../text/layout.ts';
 import { textBlock, TEXT_HEADER_QUADS } from '../../text/block.ts';
+import { DATA_QUAD, dataQuadRequirement } from '../dataTable.ts';
 import { wgslHelper } from '../helper.ts';
 import { numberParam, sizeParam } from '../params.ts';
 import type { Aabb, ParamDecl, ParamValues, PrimitiveOp } from '../types.ts';
 
-/** The function every target gives for reading quad i (words 4i..4i+3) of the text data (ast `table` declaration). */
-export const TEXT_QUAD = 'textQuad';
-export const textQuadRequirement: Requirement = requirement(TEXT_QUAD, [], () => [tableDecl(TEXT_QUAD, [])]);
 
 const bezier = wgslHelper(
   'The squared distance from p to the quadratic Bézier a-b-c (the closed form: the roots of a cubic; after Inigo Quilez, sdBezier).',
@@ -117,7 +115,7 @@ fn textLine(p: vec2f, a: vec2f, c: vec2f) -> f32 {
 }`,
 );
 
-const Q = (i: Expr): Expr => call(TEXT_QUAD, i);
+const Q = (i: Expr): Expr => call(DATA_QUAD, i);
 const u = (n: number): Expr => int(n, true);
 const { u32: u32t, f32: f32t, vec2f: v2f, vec4f: v4f } = types;
 const v2u = { kind: 'vec', size: 2, elem: 'u32' } as const;
@@ -134,7 +132,7 @@ const id = ident;
  * segments, negative where the winding number (the cell's reference count
  * and the crossings between there and p) is not zero.
  */
-const sdText: Requirement = requirement('sdText', [textQuadRequirement, crossings, lineDistance, bezier], () => {
+const sdText: Requirement = requirement('sdText', [dataQuadRequirement, crossings, lineDistance, bezier], () => {
   const body: Stmt[] = [
     let_('h0', v4f, Q(at(0))),
     let_('lo', v2f, m(id('h0'), 'xy')),

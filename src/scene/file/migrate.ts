@@ -57,6 +57,8 @@ const steps: MigrationSteps = {
   },
   // Version 9 added text (a 2D primitive with the first string parameter, `text`); a version-8 file has none.
   8: (doc) => doc,
+  // Version 10 added lists of points (the curve primitive and the sweep modifier); a version-9 file has none.
+  9: (doc) => doc,
 };
 
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);

@@ -31,6 +31,8 @@ function paramSchema(p: ParamDecl): Schema {
     case 'int': return { type: 'integer', minimum: numberRange(p.min, p.max)[0], maximum: numberRange(p.min, p.max)[1], ...described };
     case 'enum': return { enum: p.options.map((o) => o.value), ...described };
     case 'bool': return { type: 'boolean', ...described };
+    // Points are plain numbers (no expressions): a list of [x, y, z].
+    case 'points': return { type: 'array', items: vec3(), minItems: p.minPoints, maxItems: p.maxPoints, ...described };
     // At most maxLength characters (code points; JSON Schema's maxLength counts them too), no control characters but line breaks and tabs.
     case 'string': return { type: 'string', maxLength: p.maxLength, pattern: p.multiline ? '^[^\\u0000-\\u0008\\u000b-\\u001f\\u007f]*$' : '^[^\\u0000-\\u001f\\u007f]*$', ...described };
   }

@@ -45,7 +45,7 @@ export interface NumberField extends Field<number> {
   update(value: number, expr?: string | null): void;
 }
 
-function fieldShell(label: string, id: string, help: string | undefined, structural: boolean, ...controls: HTMLElement[]) {
+export function fieldShell(label: string, id: string, help: string | undefined, structural: boolean, ...controls: HTMLElement[]) {
   const error = h('div', { class: 'field-error', role: 'status' });
   const labelEl = h('label', { for: id, title: help }, label);
   const el = h('div', { class: `field${structural ? ' structural' : ' runtime'}` }, labelEl, h('div', { class: 'field-controls' }, ...controls), error);

@@ -18,6 +18,7 @@ import {
 import { h } from '../dom.ts';
 import { colorField, numberField, selectField, textAreaField, textField, vec3Field, type Field } from './fields.ts';
 import { buildModifiers } from './inspectorModifiers.ts';
+import { pointsField } from './pointsField.ts';
 import { codeSection, instanceSection, type SectionHost } from './inspectorSections.ts';
 import type { Store } from '../pipeline/store.ts';
 
@@ -190,6 +191,11 @@ export class Inspector {
       case 'string':
         return textAreaField({
           label: decl.label, value: value as string, help: decl.help, multiline: decl.multiline, maxLength: decl.maxLength, onInput: set, onCommit: commit,
+        }) as unknown as Field<never>;
+      case 'points':
+        return pointsField({
+          label: decl.label, value: value as readonly (readonly [number, number, number])[], help: decl.help, minPoints: decl.minPoints, maxPoints: decl.maxPoints,
+          onInput: set, onCommit: commit,
         }) as unknown as Field<never>;
       case 'bool':
         return selectField({

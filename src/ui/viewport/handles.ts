@@ -12,10 +12,10 @@ import {
   Vector3, type Camera,
 } from 'three';
 import {
-  findParam, getModifier, getOp, handleCircle, handleCurrent, handleLine, handlePoint, handleValue, modifierHandles, opHandles,
+  expandHandles, findParam, getModifier, getOp, handleCircle, handleCurrent, handleLine, handlePoint, handleValue, modifierHandles, opHandles,
   type HandleDecl, type HandleVec, type ParamDecl, type ParamValues,
 } from '../../ops/index.ts';
-import { dragNumbers, findNode, type SceneNode } from '../../scene/index.ts';
+import { dragNumbers, findNode, setModifierParam, setParam, type SceneNode } from '../../scene/index.ts';
 import { nearestOnScreen, pointerRay, toScreen } from './overlay.ts';
 import { h, roundDragged } from '../dom.ts';
 import { worldMatrix, type FlatOf } from './gizmo.ts';
@@ -159,7 +159,8 @@ export class ParamHandles {
       if (decl.visible && !decl.visible(params)) return;
       const paramDecl = findParam({ params: decls }, decl.param);
       if (!paramDecl) return;
-      const component = decl.type === 'linear' && decl.component !== undefined ? ` ${'XYZ'[decl.component]}` : '';
+      const component = decl.type === 'linear' && decl.component !== undefined ? ` ${'XYZ'[decl.component]}`
+        : decl.type === 'point' && decl.item !== undefined ? ` ${decl.item + 1}` : '';
       out.push({
         decl, modifier, paramDecl, label: `${owner}${paramDecl.label}${component}`,
         world: new Vector3(...handlePoint(decl, params)).applyMatrix4(m),
@@ -167,10 +168,10 @@ export class ParamHandles {
       });
     };
     const op = getOp(node.kind);
-    for (const d of opHandles[node.kind] ?? []) add(d, node.params, op.params, null, '');
+    for (const d of expandHandles(opHandles[node.kind] ?? [], node.params)) add(d, node.params, op.params, null, '');
     node.modifiers.forEach((entry, i) => {
       const mod = getModifier(entry.kind);
-      for (const d of modifierHandles[entry.kind] ?? []) add(d, entry.params, mod.params, i, `${mod.label}: `);
+      for (const d of expandHandles(modifierHandles[entry.kind] ?? [], entry.params)) add(d, entry.params, mod.params, i, `${mod.label}: `);
     });
     return out;
   }
@@ -372,13 +373,18 @@ export class ParamHandles {
     } else (value as readonly number[]).forEach((v, i) => { if (Array.isArray(current) && current[i] !== v) values[`${base}[${i}]`] = v; });
     const key = m === null ? decl.param : `m${m}.${decl.param}`;
     const label = `Drag ${node.name} ${d.handle.label}`;
-    const refused = this.store.apply(label, (doc) => dragNumbers(doc, d.nodeId, values), `handle:${d.nodeId}:${key}`);
+    // One point of a list (a path): the list with it moved; points take no expressions.
+    const item = decl.type === 'point' ? decl.item : undefined;
+    const listed = item === undefined ? null : (current as readonly HandleVec[]).map((q, i) => (i === item ? value as HandleVec : q));
+    const refused = this.store.apply(label, (doc) => (listed === null ? dragNumbers(doc, d.nodeId, values)
+      : m === null ? setParam(doc, d.nodeId, decl.param, listed) : setModifierParam(doc, d.nodeId, m, decl.param, listed)), `handle:${d.nodeId}:${key}`);
     if (refused !== null) this.onRefused?.(refused);
     // Follow the value: the handle moves with it (the document event rebuilt nothing while dragging).
     const updated = findNode(this.store.doc.root, d.nodeId);
     if (updated) {
       const fresh = this.handlesOf(updated);
-      const same = fresh.find((f) => f.decl === decl && f.modifier === m);
+      const same = fresh.find((f) => f.modifier === m && (f.decl === decl
+        || (f.decl.type === 'point' && decl.type === 'point' && f.decl.param === decl.param && f.decl.item !== undefined && f.decl.item === decl.item)));
       if (same) this.live[d.index] = same;
       this.place();
     }
