@@ -19,7 +19,8 @@
  *  - import: `isoform import` of 100,000 and 1,000,000 triangles at 128 and 256, beside mesh2sdf and libigl (bench/import.ts).
  *  - meshfiles: every example at 64 and 128 cells in all five formats, read back: degenerate triangles and simplification (bench/meshFiles.ts).
  *  - text: 10 and 200 characters at the same screen size beside a rectangle, and the layout per keystroke (bench/text.ts).
- * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text runs only the parts named.
+ *  - curves: a curve of 8, 64 and 255 segments beside the same tube as a union of capsules, a sweep, the layout per drag (bench/curves.ts).
+ * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -35,6 +36,7 @@ import { benchOwn } from './own.ts';
 import { benchImport } from './import.ts';
 import { benchMeshFiles } from './meshFiles.ts';
 import { benchText } from './text.ts';
+import { benchCurves } from './curves.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -395,9 +397,9 @@ async function benchMesh(): Promise<void> {
 }
 
 // BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text').split(','));
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves').split(','));
 if (parts.has('codegen')) benchCodegen();
-if (parts.has('shaders') || parts.has('brushes') || parts.has('rest') || parts.has('text')) {
+if (parts.has('shaders') || parts.has('brushes') || parts.has('rest') || parts.has('text') || parts.has('curves')) {
   const tp = await openTimingPage();
   try {
     if (parts.has('shaders')) {
@@ -407,6 +409,7 @@ if (parts.has('shaders') || parts.has('brushes') || parts.has('rest') || parts.h
     if (parts.has('brushes')) await benchBrushes(tp);
     if (parts.has('rest')) await benchRest(tp);
     if (parts.has('text')) await benchText(tp);
+    if (parts.has('curves')) await benchCurves(tp);
   } finally {
     await tp.close();
   }

@@ -19,7 +19,7 @@ const TEN = 'Isoform ok';
 
 function scene(child: Record<string, unknown>): SceneDocument {
   const r = validateDocument({
-    format: 'isoform-scene', version: 9,
+    format: 'isoform-scene', version: 10,
     root: { id: 'root', kind: 'union', name: 'root', transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [
       { id: 'n', name: 'n', transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [0.8, 0.6, 0.4] }, modifiers: [{ kind: 'extrude', params: { halfHeight: 0.1 } }], children: [], ...child },
     ] },

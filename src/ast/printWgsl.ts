@@ -9,6 +9,9 @@ import { reservedPatterns, wgslReserved } from './reserved.ts';
 import { binary } from './factory.ts';
 import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, tableLines, unaryPrecedence } from './precedence.ts';
 
+/** Most quads in one constant array of a data table (see `table` below). */
+const TABLE_CHUNK = 16384;
+
 /** How a target spells an intrinsic; `order` permutes the neutral argument order. */
 interface IntrinsicSpelling {
   readonly name: string;
@@ -209,9 +212,25 @@ function printDecl(d: Decl, out: string[]): void {
     case 'table': {
       const n = checkName(d.name);
       if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
-      const lines = tableLines(d.data);
-      out.push(`const ${n}Table = array<f32, ${d.data.length}>(`, ...lines.map((l, i) => `${indentUnit}${l}${i < lines.length - 1 ? ',' : ''}`), ');');
-      out.push(`fn ${n}(i: u32) -> vec4f {`, `${indentUnit}return vec4f(${n}Table[4u * i], ${n}Table[4u * i + 1u], ${n}Table[4u * i + 2u], ${n}Table[4u * i + 3u]);`, '}');
+      // Quads, in arrays of at most TABLE_CHUNK: a SPIR-V constant may have at most 65,535 operands (Dawn's Vulkan backend and
+      // SwiftShader refuse more), so a long text's table is several arrays, read by range.
+      const quads = Math.ceil(d.data.length / 4);
+      const chunks = Math.ceil(quads / TABLE_CHUNK);
+      for (let c = 0; c < chunks; c++) {
+        const count = Math.min(TABLE_CHUNK, quads - c * TABLE_CHUNK);
+        const rows: string[] = [];
+        for (let q = 0; q < count; q += 3) {
+          rows.push(Array.from({ length: Math.min(3, count - q) }, (_, k) => {
+            const at = 4 * (c * TABLE_CHUNK + q + k);
+            return `vec4f(${tableLines([0, 1, 2, 3].map((j) => d.data[at + j] ?? 0), 4)[0]})`;
+          }).join(', '));
+        }
+        out.push(`const ${n}Table${chunks > 1 ? c : ''} = array<vec4f, ${count}>(`, ...rows.map((l, i) => `${indentUnit}${l}${i < rows.length - 1 ? ',' : ''}`), ');');
+      }
+      const body = chunks === 1 ? [`${indentUnit}return ${n}Table[i];`]
+        : [...Array.from({ length: chunks - 1 }, (_, c) => `${indentUnit}if (i < ${(c + 1) * TABLE_CHUNK}u) { return ${n}Table${c}[i - ${c * TABLE_CHUNK}u]; }`),
+          `${indentUnit}return ${n}Table${chunks - 1}[i - ${(chunks - 1) * TABLE_CHUNK}u];`];
+      out.push(`fn ${n}(i: u32) -> vec4f {`, ...body, '}');
       return;
     }
     case 'gridTexture': {

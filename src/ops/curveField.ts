@@ -109,10 +109,11 @@ export const pathDistance: Requirement = requirement('pathDistance', [dataQuadRe
 
 const frameAt = wgslHelper(
   'Where p is in the frame of the path segment whose quads start at k, at its parameter t: (across, up, beyond the end, twist stretch '
-  + 'per unit of radius). Across and up are in the plane at right angles to the path, turned by the twist; beyond is how far past '
-  + 'an open end p lies (-1e20 elsewhere); the stretch is the twist rate over 1 - curvature × radius.',
+  + 'per unit of radius). Across and up are in the plane at right angles to the path, turned by the twist; up is the kept direction '
+  + 'there (keep.w = 1) unless the path runs along it, else the carried one; beyond is how far past an open end p lies (-1e20 '
+  + 'elsewhere); the stretch is the twist rate over 1 - curvature × radius.',
   `
-fn pathFrameAt(p: vec3f, k: u32, t: f32, header: vec4f, first: bool, last: bool) -> vec4f {
+fn pathFrameAt(p: vec3f, k: u32, t: f32, header: vec4f, keep: vec4f, first: bool, last: bool) -> vec4f {
   let q0: vec4f = ${DATA_QUAD}(k);
   let q1: vec4f = ${DATA_QUAD}(k + 1u);
   let q2: vec4f = ${DATA_QUAD}(k + 2u);
@@ -126,7 +127,10 @@ fn pathFrameAt(p: vec3f, k: u32, t: f32, header: vec4f, first: bool, last: bool)
   let dir: vec3f = select(chord, d1, dot(d1, d1) > 1e-20);
   let tangent: vec3f = dir / max(length(dir), 1e-20);
   let carried: vec3f = q4.xyz + (q5.xyz - q4.xyz) * t;
-  let square: vec3f = carried - tangent * dot(carried, tangent);
+  let kept: vec3f = keep.xyz - tangent * dot(keep.xyz, tangent);
+  let keeps: bool = keep.w > 0.5 && dot(kept, kept) > 1e-6;
+  let toward: vec3f = select(carried, keep.xyz, keeps);
+  let square: vec3f = toward - tangent * dot(toward, tangent);
   let up: vec3f = square / max(length(square), 1e-20);
   let across: vec3f = cross(tangent, up);
   let d: vec3f = p - curvePointAt(a, b, c, t);
@@ -191,7 +195,7 @@ export const pathFrame: Requirement = requirement('pathFrame', [dataQuadRequirem
         ]),
       ]),
     ]),
-    ret(call('pathFrameAt', id('p'), add(add(id('at'), u(PATH_HEADER_QUADS)), mul(u(PATH_SEGMENT_QUADS), id('bestI'))), id('bestT'), id('header'),
+    ret(call('pathFrameAt', id('p'), add(add(id('at'), u(PATH_HEADER_QUADS)), mul(u(PATH_SEGMENT_QUADS), id('bestI'))), id('bestT'), id('header'), Q(add(id('at'), u(1))),
       binary('==', id('bestI'), u(0)), binary('==', add(id('bestI'), u(1)), id('count')))),
   ], 'Where p is in the frame of the nearest point of a path (its block of words starts at `at`): across, up, beyond an open end, twist stretch.'),
 ]);

@@ -218,21 +218,22 @@ export function framePath(segments: readonly PathSegment[], up: V3, closed: bool
 }
 
 /** Quads (four words) a path's block starts with, and per segment. */
-export const PATH_HEADER_QUADS = 1;
+export const PATH_HEADER_QUADS = 2;
 export const PATH_SEGMENT_QUADS = 6;
 
 /**
  * The block of words a path's field reads:
- *  - header: (segment count, a word the op chooses, twist rate in radians per unit length, 1 if open else 0);
+ *  - header: (segment count, a word the op chooses, twist rate in radians per unit length, 1 if open else 0),
+ *    (the up direction, 1 where the profile keeps to it rather than to the carried frame);
  *  - per segment: (a, 1 for a quadratic else 0), (b, err), (c, 0), (the centre of a ball holding it, its radius with err),
  *    (normal at a, arc length at a), (normal at c, its length).
  */
-export function pathBlock(path: FramedPath, word: number, twist: number, closed: boolean): Float32Array {
+export function pathBlock(path: FramedPath, word: number, twist: number, closed: boolean, keepUp: V3 | null = null): Float32Array {
   const { segments } = path;
   const out = new Float32Array(4 * (PATH_HEADER_QUADS + PATH_SEGMENT_QUADS * segments.length));
-  // Closed: the twist also takes back the frame's miss after a round, so the profile meets itself.
-  const rate = path.length > 0 ? (twist - (closed ? path.holonomy : 0)) / path.length : 0;
-  out.set([segments.length, word, rate, closed ? 0 : 1], 0);
+  // Closed and carried: the twist also takes back the frame's miss after a round, so the profile meets itself.
+  const rate = path.length > 0 ? (twist - (closed && !keepUp ? path.holonomy : 0)) / path.length : 0;
+  out.set([segments.length, word, rate, closed ? 0 : 1, ...(keepUp ? unit(keepUp, [0, 1, 0]) : [0, 0, 0]), keepUp ? 1 : 0], 0);
   segments.forEach((s, i) => {
     const o = 4 * (PATH_HEADER_QUADS + PATH_SEGMENT_QUADS * i);
     const centre = scale(add(add(s.a, s.b), s.c), 1 / 3);

@@ -10,3 +10,5 @@ export {
   type CodeInput, type CodeProgram, type CodeResult,
 } from './code.ts';
 export { MESH_ATLAS, MESH_ATLAS_BINDING, MESH_ATLAS_SAMPLER_BINDING, MESH_DERIVED, meshAtlasRequirement } from './primitives/mesh.ts';
+export { insertionAt, pathSegments, pointsOf, MAX_PATH_POINTS, type PathMode, type V3 } from './curvePath.ts';
+export { pathModeOf } from './pathParams.ts';

@@ -178,6 +178,7 @@ const innerBox3: Aabb = { min: [inner3[0] - inner3Size[0], inner3[1] - inner3Siz
 const inner2: V2 = [0.1, 0.05];
 const inner2Size: V2 = [0.3, 0.2];
 const field3: Field = (p) => boxDist([p[0]! - inner3[0], p[1]! - inner3[1], p[2]! - inner3[2]], inner3Size);
+const inner2Box: Aabb = { min: [inner2[0] - inner2Size[0], inner2[1] - inner2Size[1], 0], max: [inner2[0] + inner2Size[0], inner2[1] + inner2Size[1], 0] };
 const field2: Field = (p) => boxDist([p[0]! - inner2[0], p[1]! - inner2[1]], inner2Size);
 const polarAt: V3 = [0.6, 0, 0];
 const polarField: Field = (p) => Math.hypot(p[0]! - polarAt[0], p[1]!, p[2]!) - 0.2;
@@ -213,7 +214,7 @@ export function modifierCases(): OpCase[] {
         out.push({
           label: `${kind} (2D) #${i}`, kind, params, dim: 3,
           node: { kind: 'union', id: id(), modifiers: toThree ? [{ kind, params }] : [{ kind, params }, extrude], children: [child] },
-          reference: (p) => (toThree ? ref(field2, [...p], params)
+          reference: (p) => (toThree ? ref(field2, [...p], withExtent(kind, params, inner2Box))
             : modifiers.extrude!((q) => ref(field2, q, params), [...p], extrude.params)),
           region: around(toThree ? mod.bounds(params, { min: [-0.3, -0.3, 0], max: [0.5, 0.3, 0] }) : null, 3),
         });
@@ -234,7 +235,8 @@ export function modifierClaimCases(): OpCase[] {
     const ref = modifiers[kind]!;
     const params = defaultParams(mod);
     const twoD = mod.signature.output === 'sdf3' && !mod.signature.input.includes('sdf3');
-    const at: V3 = kind === 'mirror' ? [0.4, 0.3, 0.3] : kind === 'polarRepeat' ? [0.6, 0, 0] : twoD ? [0.1, 0.05, 0] : [0, 0, 0];
+    // A sweep's profile is centred on its path (the condition of its bound), revolve's off its axis.
+    const at: V3 = kind === 'mirror' ? [0.4, 0.3, 0.3] : kind === 'polarRepeat' ? [0.6, 0, 0] : twoD && kind !== 'sweep' ? [0.1, 0.05, 0] : [0, 0, 0];
     const r = 0.25;
     const inner: Field = twoD ? (p) => Math.hypot(p[0]! - at[0], p[1]! - at[1]) - r : (p) => Math.hypot(p[0]! - at[0], p[1]! - at[1], p[2]! - at[2]) - r;
     const innerBox: Aabb = { min: [at[0] - r, at[1] - r, twoD ? 0 : at[2] - r], max: [at[0] + r, at[1] + r, twoD ? 0 : at[2] + r] };

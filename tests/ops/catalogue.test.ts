@@ -8,10 +8,10 @@ import { checkParamValue, validateDocument } from '../../src/scene/index.ts';
 const all = allDeclarations();
 
 describe('the op catalogue', () => {
-  it('holds all 33 of Quilez\'s 3D primitives plus the platonic solids, five lattices (gyroid, Schwarz P and D, Neovius, lidinoid), code and imported meshes, 18 2D shapes (text among them), 18 combiners (infill among them), instances, 15 modifiers (shell among them)', () => {
+  it('holds all 33 of Quilez\'s 3D primitives plus the platonic solids, five lattices (gyroid, Schwarz P and D, Neovius, lidinoid), curves, code and imported meshes, 18 2D shapes (text among them), 18 combiners (infill among them), instances, 16 modifiers (shell and sweep among them)', () => {
     const count = (c: string) => all.filter((o) => o.category === c).length;
     expect({ primitive: count('primitive'), primitive2d: count('primitive2d'), combiner: count('combiner'), instance: count('instance'), modifier: count('modifier') })
-      .toEqual({ primitive: 43, primitive2d: 18, combiner: 18, instance: 1, modifier: 15 });
+      .toEqual({ primitive: 44, primitive2d: 18, combiner: 18, instance: 1, modifier: 16 });
   });
 
   it('declares every op completely: label, description, citation, help on each parameter, valid defaults', () => {

@@ -75,6 +75,7 @@ function homogeneityProblems(c: OpCase, seed: number): string[] {
   const scaled = Object.fromEntries(op.params.map((d) => {
     const v = c.params[d.name]!;
     if (d.structural || !('unit' in d) || d.unit !== 'length') return [d.name, v];
+    if (d.type === 'points') return [d.name, (v as number[][]).map((q) => q.map((x) => x * s))];
     return [d.name, Array.isArray(v) ? (v as number[]).map((x) => x * s) : (v as number) * s];
   }));
   const folded = (p: readonly number[]) => (c.dim === 3

@@ -171,7 +171,7 @@ describe('text in exports', () => {
   it('every target carries the words as a constant table that its compiler accepts, and the JavaScript one draws the same field', async () => {
     const doc = textDoc({ text: 'Hi!', size: 0.5 }, [{ kind: 'extrude', params: { halfHeight: 0.05 } }]);
     const wgsl = exportShader(doc, 'wgsl').text;
-    expect(wgsl).toMatch(/const dataQuadTable = array<f32, \d+>\(/);
+    expect(wgsl).toMatch(/const dataQuadTable = array<vec4f, \d+>\(/);
     expect(wgsl).not.toMatch(/Hi!/);
     expect(await tintErrors(wgsl)).toEqual([]);
     const glsl = exportShader(doc, 'glsl').text;

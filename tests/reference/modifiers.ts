@@ -2,6 +2,7 @@
 import { extentOf, getModifier, isModifierKind, type Aabb, type ParamValues } from '../../src/ops/index.ts';
 import { DEG, type Vn } from './vec.ts';
 import { fbm } from './noise.ts';
+import { sweepRef } from './sweep.ts';
 
 export type Field = (p: Vn) => number;
 type Ref = (inner: Field, p: Vn, q: ParamValues) => number;
@@ -105,6 +106,7 @@ export const modifiers: Record<string, Ref> = {
     return Math.min(Math.max(w[0]!, w[1]!), 0) + Math.hypot(Math.max(w[0]!, 0), Math.max(w[1]!, 0));
   },
   revolve: (f, p, q) => f([Math.hypot(p[0]!, p[2]!) - n(q, 'offset'), p[1]!]),
+  sweep: sweepRef,
 };
 
 /** A modifier's parameters with the extent it reads (as the shader gets it), for an input of these bounds. */

@@ -19,11 +19,11 @@ describe('migrate', () => {
     expect(migrate(doc, 3, history)).toBe(doc);
   });
 
-  it('brings versions 1 to 8 to 9 (2 added the optional hidden flag, 3 optional render settings, 4 finishes, environments and a hit threshold in pixels, 5 limits on names and numbers, 6 parameters, components and code nodes, 7 imported meshes, 8 lattices, 9 text), and the loader refuses versions it does not know', () => {
+  it('brings versions 1 to 9 to 10 (2 added the optional hidden flag, 3 optional render settings, 4 finishes, environments and a hit threshold in pixels, 5 limits on names and numbers, 6 parameters, components and code nodes, 7 imported meshes, 8 lattices, 9 text, 10 lists of points), and the loader refuses versions it does not know', () => {
     expect(migrate({ version: 1, root: { id: 'n1' } }, 1)).toEqual({ version: 10, root: { id: 'n1' } });
-    for (const old of [1, 2, 3, 4, 5, 6, 7, 8]) {
+    for (const old of [1, 2, 3, 4, 5, 6, 7, 8, 9]) {
       const r = validateDocument({ ...defaultSceneJson, version: old, render: { maxSteps: 100 }, camera: { position: [1, 2, 3], target: [0, 0, 0], fov: 40 } });
-      expect(r.ok && r.doc.version).toBe(9);
+      expect(r.ok && r.doc.version).toBe(10);
       expect(r.ok && r.notices).toEqual([]);
       expect(r.ok && r.doc.render).toMatchObject({ maxSteps: 100, shadows: true, ambientOcclusion: true, exposure: 1 });
       expect(r.ok && r.doc.camera.projection).toBe('perspective');
@@ -34,7 +34,7 @@ describe('migrate', () => {
     expect(v3.ok && v3.doc.render.environment).toBe('sky');
     const tiny = validateDocument({ ...defaultSceneJson, version: 3, render: { hitEpsilon: 1e-7 } });
     expect(tiny.ok && tiny.doc.render.hitEpsilon).toBe(0.01);
-    for (const [version, message] of [[10, /version 10, made by a newer Isoform; this one reads versions up to 9/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
+    for (const [version, message] of [[11, /version 11, made by a newer Isoform; this one reads versions up to 10/], [0, /positive integer, got 0/], [1.5, /positive integer/]] as const) {
       const r = validateDocument({ ...defaultSceneJson, version });
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.errors).toEqual([{ path: 'version', message: expect.stringMatching(message) }]);

@@ -30,7 +30,7 @@ describe('the scene schema', () => {
   const base = JSON.parse(serializeDocument(createDefaultScene()));
   const broken: [string, (d: typeof base) => void][] = [
     ['a wrong format', (d) => { d.format = 'other'; }],
-    ['a newer version', (d) => { d.version = 10; }],
+    ['a newer version', (d) => { d.version = 11; }],
     ['an unknown kind', (d) => { d.root.children[0].kind = 'blob'; }],
     ['a negative radius', (d) => { d.root.children[1].children[0].params.radius = -1; }],
     ['a string for a number', (d) => { d.root.children[2].params.majorRadius = 'big'; }],

@@ -1,9 +1,10 @@
 /**
  * The `sweep` modifier: a 2D profile carried along a path (docs/curves.md),
  * for springs, pipes and mouldings. At each point the profile is evaluated
- * in the plane at right angles to the path at the nearest point of it, in a
- * rotation-minimising frame (so the profile does not spin about the path
- * unless asked), turned by the twist; an open path's ends are capped flat.
+ * in the plane at right angles to the path at the nearest point of it, its Y
+ * axis toward the Up direction (or, Carried, in a rotation-minimising frame,
+ * which does not spin about the path unless asked), turned by the twist; an
+ * open path's ends are capped flat.
  * The path's points, its mode, the twist and the up direction are laid out
  * on the CPU (`dataBlock`, curvePath.ts), so all of them are values edits.
  */
@@ -28,18 +29,23 @@ export const sweep = modifier({
     { name: 'twist', label: 'Twist', type: 'float', structural: false, default: 0, range: [-720, 720], step: 1, unit: 'degrees',
       help: 'How far the profile turns about the path from its start to its end (a closed path: a whole number of turns meets itself).' },
     { name: 'up', label: 'Up', type: 'vec3', structural: false, default: [0, 1, 0], nonZero: true, unit: 'none',
-      help: 'The direction the profile\'s Y axis points at the path\'s start (carried along it without turning).' },
+      help: 'The direction the profile\'s Y axis points: everywhere (Keep up), or at the path\'s start (Carried).' },
+    { name: 'frame', label: 'Frame', type: 'enum', structural: false, default: 'up',
+      options: [{ value: 'up', label: 'Keep up' }, { value: 'carried', label: 'Carried (rotation-minimising)' }],
+      help: 'Keep up: the profile\'s Y axis leans toward Up all along (springs, frames, mouldings: parts of the path side by side '
+        + 'meet alike). Carried: it turns as little as it can along the path, for paths that run along Up somewhere.' },
   ],
   exactness: 'bound',
-  exactnessNote: 'where the profile is smaller than the path\'s radius of curvature: the profile\'s distance in the plane across the path, capped at open '
-    + 'ends, and divided by the twist\'s largest stretch between the point and the surface; near the inside of a tight bend, or where '
-    + 'two parts of the path are nearly as near, it is approximate',
+  exactnessNote: 'for a profile centred on the path (about its own origin) and smaller than the path\'s radius of curvature: the profile\'s '
+    + 'distance in the plane across the path at its nearest point, capped at open ends, and divided by the twist\'s largest stretch '
+    + 'between the point and the surface. An off-centre profile can be over by up to twice its offset where two parts of the path are '
+    + 'equally near: there it is approximate',
   citation: 'Rotation-minimising frames by double reflection: Wang, Jüttler, Zheng and Liu, "Computation of Rotation Minimizing Frames", ACM TOG 2008',
   signature: { input: ['sdf2'], output: 'sdf3' },
   // The header's free word: the path's own box's largest x, so that the shader can tell the profile's reach from the result's box.
   dataBlock: (p) => {
     const path = pathOf(p, upOf(p.up));
-    return pathBlock(path, pathBox(path.segments, 0)?.max[0] ?? 0, Number(p.twist ?? 0) * DEG, p.closed === true);
+    return pathBlock(path, pathBox(path.segments, 0)?.max[0] ?? 0, Number(p.twist ?? 0) * DEG, p.closed === true, p.frame === 'carried' ? null : upOf(p.up));
   },
   emit: (ctx) => {
     ctx.require(pathFrame);

@@ -17,6 +17,7 @@ import {
 } from '../../ops/index.ts';
 import { dragNumbers, findNode, setModifierParam, setParam, type SceneNode } from '../../scene/index.ts';
 import { nearestOnScreen, pointerRay, toScreen } from './overlay.ts';
+import { deletePathPoint } from './pathPoints.ts';
 import { h, roundDragged } from '../dom.ts';
 import { worldMatrix, type FlatOf } from './gizmo.ts';
 import type { Store } from '../pipeline/store.ts';
@@ -147,7 +148,9 @@ export class ParamHandles {
     const id = this.store.selection;
     const node = id ? findNode(doc.root, id) : null;
     this.live = node && node.id !== doc.root.id ? this.handlesOf(node) : [];
+    // The handles may be others now (a point deleted): what was hovered is gone.
     this.hovered = -1;
+    this.label.hidden = true;
     this.build();
   }
 
@@ -240,6 +243,12 @@ export class ParamHandles {
     e.preventDefault();
     const handle = this.live[i]!;
     const nodeId = this.store.selection!;
+    // Alt+click on a point of a path deletes it.
+    if (e.altKey && handle.decl.type === 'point' && handle.decl.item !== undefined) {
+      const refused = deletePathPoint(this.store, nodeId, handle.modifier, handle.decl.param, handle.decl.item);
+      if (refused !== null) this.onRefused?.(refused);
+      return;
+    }
     const node = findNode(this.store.doc.root, nodeId)!;
     const start = handle.modifier === null ? node.params : node.modifiers[handle.modifier]!.params;
     const m = worldMatrix(this.store.doc.root, nodeId, this.flatOf)!;

@@ -8,6 +8,7 @@ import { nodeBounds, type CompiledScene } from '../../codegen/index.ts';
 import type { Renderer } from '../../renderer/index.ts';
 import { worldMatrix, type FlatOf, type Gizmo } from './gizmo.ts';
 import { pointerRay } from './overlay.ts';
+import { addPathPoint } from './pathPoints.ts';
 import type { Store } from '../pipeline/store.ts';
 import type { ViewportCamera } from './viewport.ts';
 
@@ -39,7 +40,7 @@ export class ViewportPicker {
    * whose surface the pixel's ray hits, or nothing for the sky. `additive`
    * (Shift) adds it to the selection or takes it out. Returns the node id.
    */
-  async pickAt(clientX: number, clientY: number, additive: boolean): Promise<string | null> {
+  async pickAt(clientX: number, clientY: number, additive: boolean, alt = false): Promise<string | null> {
     const r = this.ctx.renderer();
     if (!r) return null;
     const t0 = performance.now();
@@ -52,11 +53,24 @@ export class ViewportPicker {
     const hit = await r.pick((px / canvas.width) * 2 - 1, 1 - (py / canvas.height) * 2);
     const compiled = this.ctx.compiled();
     // A build landed in between: the ids belong to another layout, so pick again on the new one.
-    if (hit && compiled && hit.key !== compiled.structureKey) return this.pickAt(clientX, clientY, additive);
+    if (hit && compiled && hit.key !== compiled.structureKey) return this.pickAt(clientX, clientY, additive, alt);
     this.lastPickMs = performance.now() - t0;
     this.picks++;
     if (!hit || !compiled) return null;
     const id = hit.id > 0 ? this.ctx.pickIds()[hit.id - 1] ?? null : null;
+    // Alt+click on a path (a curve, a sweep): a point where the path passes nearest, and the node selected to show it.
+    if (alt && id && hit.t >= 0) {
+      const m = worldMatrix(this.ctx.store.doc.root, id, this.ctx.flatOf);
+      const cam = this.ctx.camera.camera;
+      cam.updateMatrixWorld();
+      const world = pointerRay(clientX, clientY, cam, canvas).at(hit.t, new Vector3());
+      const added = m ? addPathPoint(this.ctx.store, id, world, m) : false;
+      if (typeof added === 'string') this.ctx.store.say({ kind: 'error', text: added });
+      if (added !== false) {
+        this.ctx.store.select(id);
+        return id;
+      }
+    }
     if (additive) {
       if (id) this.ctx.store.toggleSelected(id);
     } else {
@@ -76,7 +90,7 @@ export class ViewportPicker {
       if (!down || e.button !== 0) return;
       const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
       down = null;
-      if (moved <= 4) void this.pickAt(e.clientX, e.clientY, e.shiftKey);
+      if (moved <= 4) void this.pickAt(e.clientX, e.clientY, e.shiftKey, e.altKey);
     });
   }
 

@@ -1,4 +1,4 @@
-// Scene: HLSL scene include (sceneDistance, sceneSample), exported from Isoform (isoform-scene v9).
+// Scene: HLSL scene include (sceneDistance, sceneSample), exported from Isoform (isoform-scene v10).
 
 #ifndef ISOFORM_SCENE_HLSL_INCLUDED
 #define ISOFORM_SCENE_HLSL_INCLUDED

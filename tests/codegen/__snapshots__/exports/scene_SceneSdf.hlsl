@@ -1,4 +1,4 @@
-// Scene: Unity Shader Graph Custom Function, exported from Isoform (isoform-scene v9).
+// Scene: Unity Shader Graph Custom Function, exported from Isoform (isoform-scene v10).
 
 #ifndef ISOFORM_SCENE_SCENESDF_INCLUDED
 #define ISOFORM_SCENE_SCENESDF_INCLUDED
