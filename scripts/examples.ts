@@ -371,7 +371,8 @@ function helixPoints(radius: number, pitch: number, turns: number, perTurn: numb
   for (let i = 0; i <= turns * perTurn; i++) {
     const a = (2 * Math.PI * i) / perTurn;
     const r = i === 0 || i === turns * perTurn ? radius : push;
-    out.push([Number((r * Math.cos(a)).toFixed(4)), Number((y0 + (pitch * i) / perTurn).toFixed(4)), Number((r * Math.sin(a)).toFixed(4))]);
+    // `|| 0`: no -0, which a JSON file cannot keep apart from 0.
+    out.push([Number((r * Math.cos(a)).toFixed(4)) || 0, Number((y0 + (pitch * i) / perTurn).toFixed(4)), Number((r * Math.sin(a)).toFixed(4)) || 0]);
   }
   return out;
 }

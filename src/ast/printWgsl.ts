@@ -9,8 +9,8 @@ import { reservedPatterns, wgslReserved } from './reserved.ts';
 import { binary } from './factory.ts';
 import { binaryPrecedence, formatFloat, needsParensAlways, postfixPrecedence, tableLines, unaryPrecedence } from './precedence.ts';
 
-/** Most quads in one constant array of a data table (see `table` below). */
-const TABLE_CHUNK = 16384;
+/** Most quads in one constant array of a data table (see `table` below): 64 KiB. */
+const TABLE_CHUNK = 4096;
 
 /** How a target spells an intrinsic; `order` permutes the neutral argument order. */
 interface IntrinsicSpelling {
@@ -212,8 +212,8 @@ function printDecl(d: Decl, out: string[]): void {
     case 'table': {
       const n = checkName(d.name);
       if (d.data.length === 0) throw new Error(`the table ${n} has no words (the live module reads them from the values buffer)`);
-      // Quads, in arrays of at most TABLE_CHUNK: a SPIR-V constant may have at most 65,535 operands (Dawn's Vulkan backend and
-      // SwiftShader refuse more), so a long text's table is several arrays, read by range.
+      // Quads, in arrays of at most TABLE_CHUNK: an array read at a run-time index may be at most 64 KiB where WGSL becomes
+      // SPIR-V (Dawn's Vulkan backend on SwiftShader refuses more), so a long text's table is several arrays, read by range.
       const quads = Math.ceil(d.data.length / 4);
       const chunks = Math.ceil(quads / TABLE_CHUNK);
       for (let c = 0; c < chunks; c++) {

@@ -124,7 +124,7 @@ describe('isoform compile', () => {
       kind: string; category: string; exactness: string; signature: unknown; params: { name: string; type: string }[];
     }[];
     const count = (c: string) => list.filter((o) => o.category === c).length;
-    expect([count('primitive'), count('primitive2d'), count('combiner'), count('instance'), count('modifier')]).toEqual([43, 18, 18, 1, 15]);
+    expect([count('primitive'), count('primitive2d'), count('combiner'), count('instance'), count('modifier')]).toEqual([44, 18, 18, 1, 16]);
     const smooth = list.find((o) => o.kind === 'smoothUnion')!;
     expect(smooth.signature).toEqual({ children: 'field-list', minChildren: 1, maxChildren: null, output: 'same' });
     expect(smooth.params.map((p) => `${p.name}:${p.type}`)).toEqual(['k:float', 'kernel:enum']);

@@ -4,7 +4,8 @@
  * side), and an infilled part is watertight and 2-manifold.
  */
 import { describe, expect, it } from 'vitest';
-import { meshScene, type Mesh } from '../../src/mesh/index.ts';
+import { compileJs } from '../../src/codegen/index.ts';
+import { importSceneModule, meshScene, type Mesh } from '../../src/mesh/index.ts';
 import { wallSamples } from '../../src/mesh/walls.ts';
 import { latticeKinds } from '../../src/ops/primitives/tpms.ts';
 import type { OpKind } from '../../src/ops/index.ts';
@@ -60,5 +61,31 @@ describe('infill', () => {
     expect(filled.report.volume).toBeGreaterThan(0.2 * solid.report.volume);
     expect(filled.report.volume).toBeLessThan(0.6 * solid.report.volume);
     expect(filled.report.area).toBeGreaterThan(3 * solid.report.area);
+  }, 60_000);
+
+  it('graded, the lattice is thicker near the wall and as it was deep inside: more volume, the core unchanged, watertight', async () => {
+    const part = (grade: number) => makeDoc({
+      kind: 'infill', id: 'root', params: { wall: 0.04, grade, gradeDepth: 0.15 },
+      children: [
+        { kind: 'box', id: 'block', params: { halfExtents: [0.5, 0.5, 0.5] } },
+        { kind: 'gyroid', id: 'lattice', params: { cell: 0.25, thickness: 0.02 } },
+      ],
+    });
+    const plain = await meshScene(part(0), { resolution: 96 });
+    const graded = await meshScene(part(0.05), { resolution: 96 });
+    expect(graded.report).toMatchObject({ watertight: true, manifold: true, degenerate: 0 });
+    expect(graded.report.volume).toBeGreaterThan(1.3 * plain.report.volume);
+    // Deeper than the grade reaches (0.04 + 0.15 in from the faces), the field has the same sign as the plain one's.
+    const [a, b] = [await importSceneModule(compileJs(part(0))), await importSceneModule(compileJs(part(0.05)))];
+    let same = 0, thicker = 0, n = 0;
+    for (let i = 0; i < 2000; i++) {
+      const p = [0, 1, 2].map((k) => Math.sin(i * (k + 1.7)) * 0.5) as [number, number, number];
+      const depth = 0.5 - Math.max(...p.map(Math.abs));
+      if (depth > 0.2) { n++; if (Math.sign(a.sceneDistance(p)) === Math.sign(b.sceneDistance(p))) same++; }
+      if (depth > 0.045 && depth < 0.08 && b.sceneDistance(p) < 0 && a.sceneDistance(p) > 0) thicker++;
+    }
+    expect(n).toBeGreaterThan(50);
+    expect(same).toBe(n);
+    expect(thicker).toBeGreaterThan(0);
   }, 60_000);
 });

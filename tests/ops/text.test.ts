@@ -187,6 +187,19 @@ describe('text in exports', () => {
   }, 60_000);
 });
 
+describe('long texts in exports', () => {
+  // Eight serif capitals take some 80 KiB: two arrays. (SwiftShader's compiler gives up on much longer ones: a GPU takes them.)
+  it('an 8-character text\'s exported WGSL (its table in arrays of 64 KiB) builds on the GPU and draws the live field', async () => {
+    const doc = textDoc({ text: 'ISOFORM!', size: 0.3, font: 'serif' }, [{ kind: 'extrude', params: { halfHeight: 0.05 } }]);
+    const inline = compileScene(doc, { values: 'inline' }).wgsl;
+    expect(inline.match(/const dataQuadTable\d+ = array<vec4f, \d+>/g)?.length).toBeGreaterThan(1);
+    const live = compileScene(doc);
+    const points: [number, number, number][] = [[0, 0.1, 0], [0.5, 0.3, 0.02], [-1, 0.5, 0.2], [3, 1, 1]];
+    const [a, b] = [await evaluateScene(inline, new Float32Array(4), points), await evaluateScene(live.wgsl, packValues(doc, live.layout), points)];
+    points.forEach((_, i) => expect(a[i]!.d).toBeCloseTo(b[i]!.d, 5));
+  }, 120_000);
+});
+
 describe('text meshes', () => {
   it('"HELLO" extruded meshes to 5 closed pieces, the O with its hole (Euler characteristic 2 per piece, 0 for the O)', async () => {
     const doc = textDoc({ text: 'HELLO', size: 1 }, [{ kind: 'extrude', params: { halfHeight: 0.15 } }]);

@@ -84,7 +84,11 @@ export const combiners: Record<string, Ref> = {
   columnsSubtraction: (a, b, q) => pick(a, b, -columns(-a, b, q.r as number, q.steps as number)),
   morph: (a, b, q) => ({ d: a + (b - a) * (q.t as number), w: q.t as number }),
   infill: (a, b, q) => {
-    const inner = Math.min(-a - (q.wall as number), b);
+    // Graded: the lattice thicker by up to grade at the wall's inner face, fading over gradeDepth, divided by its slope.
+    const w = q.wall as number, g = (q.grade as number | undefined) ?? 0, gd = Math.max((q.gradeDepth as number | undefined) ?? 0.2, 1e-6);
+    const e = g * Math.min(Math.max(1 - (-a - w) / gd, 0), 1);
+    b = (b - e / 2) / (1 + g / gd / 2);
+    const inner = Math.min(-a - w, b);
     return a > inner ? { d: a, w: 0 } : { d: inner, w: inner === b ? 1 : 0 };
   },
 };

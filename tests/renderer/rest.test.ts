@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { examples } from '../../scripts/examples.ts';
 import { compileScene, meshAtlasData, packValues, restModule } from '../../src/codegen/index.ts';
 import { shownScene, validateDocument } from '../../src/scene/index.ts';
-import { dataBlockOf } from '../../src/ops/index.ts';
+import { readsData } from '../../src/codegen/plan.ts';
 import { renderPicture } from '../helpers/gpu.ts';
 import { differingPixels, frameUniforms } from '../helpers/render.ts';
 
@@ -28,7 +28,7 @@ describe('rest pipelines', () => {
       const rest = restModule(doc, live);
       if (rest === null) {
         kept++;
-        expect(live.layout.plan.plans.some((p) => p.grid !== null || dataBlockOf(p.op) !== undefined), `${e.id} keeps its buffer module only for its pruned union or its text`).toBe(true);
+        expect(live.layout.plan.plans.some((p) => p.grid !== null || readsData(p)), `${e.id} keeps its buffer module only for its pruned union, its text or its paths`).toBe(true);
         continue;
       }
       drawn++;
