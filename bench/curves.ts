@@ -7,10 +7,9 @@
  * occlusion off); and the path's layout on the CPU (Node), which every
  * point drag pays.
  */
-import { compileScene, packValues } from '../src/codegen/index.ts';
 import { pathBlock, pathSegments, framePath, type V3 } from '../src/ops/curvePath.ts';
 import { CURRENT_VERSION, validateDocument, type SceneDocument } from '../src/scene/index.ts';
-import { frameUniforms, timeScene, type TimingPage } from './shaderTiming.ts';
+import { documentFrameMs, type TimingPage } from './shaderTiming.ts';
 
 const ms = (x: number) => `${x.toFixed(x < 1 ? 3 : 1)} ms`;
 const T = { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 };
@@ -35,15 +34,7 @@ function scene(children: Record<string, unknown>[]): SceneDocument {
   return r.doc;
 }
 
-async function frame(tp: TimingPage, doc: SceneDocument): Promise<number> {
-  const c = compileScene(doc);
-  const values = packValues(doc, c.layout);
-  const padded = new Float32Array(Number(/values: array<vec4f, (\d+)>/.exec(c.wgsl)![1]) * 4);
-  padded.set(values);
-  const r = await timeScene(tp, { sceneWgsl: c.wgsl, buffers: { 1: padded }, frame: frameUniforms(doc, 160, 120), width: 160, height: 120, frames: 6 });
-  if (r.error) throw new Error(r.error);
-  return r.frameMs;
-}
+const frame = documentFrameMs;
 
 export async function benchCurves(tp: TimingPage): Promise<void> {
   console.log('\ncurves (Chromium offscreen, 160x120, best of 2 medians of 5 frames): a straight path up a helix, as one curve and as a union of capsules');

@@ -6,7 +6,9 @@
 import { createServer, type Server } from 'node:http';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { assertChromium, chromiumArgs, chromiumPath } from '../e2e/chromium.ts';
-import { renderOnPage, type TimingRequest, type TimingResult } from '../tests/helpers/render.ts';
+import { compileScene, packValues } from '../src/codegen/index.ts';
+import type { SceneDocument } from '../src/scene/index.ts';
+import { frameUniforms, renderOnPage, type TimingRequest, type TimingResult } from '../tests/helpers/render.ts';
 
 export { differingPixels, frameUniforms, type TimingRequest, type TimingResult } from '../tests/helpers/render.ts';
 
@@ -38,4 +40,15 @@ export async function openTimingPage(): Promise<TimingPage> {
 /** Builds the raymarch pipeline for a scene module and times its frames. */
 export function timeScene(tp: TimingPage, req: TimingRequest): Promise<TimingResult> {
   return renderOnPage(tp.page, req);
+}
+
+/** A document's live module and values, timed at 160 x 120 (six frames, their median): what the text and curve parts compare. */
+export async function documentFrameMs(tp: TimingPage, doc: SceneDocument): Promise<number> {
+  const c = compileScene(doc);
+  const values = packValues(doc, c.layout);
+  const padded = new Float32Array(Number(/values: array<vec4f, (\d+)>/.exec(c.wgsl)![1]) * 4);
+  padded.set(values);
+  const r = await timeScene(tp, { sceneWgsl: c.wgsl, buffers: { 1: padded }, frame: frameUniforms(doc, 160, 120), width: 160, height: 120, frames: 6 });
+  if (r.error) throw new Error(r.error);
+  return r.frameMs;
 }

@@ -6,13 +6,12 @@
  * 120 (shadows and occlusion off); and the layout and block time on the CPU
  * (Node) for 10, 200 and 1,000 characters, which every keystroke pays.
  */
-import { compileScene, packValues } from '../src/codegen/index.ts';
 import { loadFontsSync } from '../src/cli/fonts.ts';
 import { textSpecOf } from '../src/ops/shapes2d/text.ts';
 import { validateDocument, type SceneDocument } from '../src/scene/index.ts';
 import { textBlock } from '../src/text/block.ts';
 import { layoutText } from '../src/text/layout.ts';
-import { frameUniforms, timeScene, type TimingPage } from './shaderTiming.ts';
+import { documentFrameMs, type TimingPage } from './shaderTiming.ts';
 
 const ms = (x: number) => `${x.toFixed(x < 1 ? 3 : 1)} ms`;
 const TEN = 'Isoform ok';
@@ -30,15 +29,7 @@ function scene(child: Record<string, unknown>): SceneDocument {
   return r.doc;
 }
 
-async function frame(tp: TimingPage, doc: SceneDocument): Promise<number> {
-  const c = compileScene(doc);
-  const values = packValues(doc, c.layout);
-  const padded = new Float32Array(Number(/values: array<vec4f, (\d+)>/.exec(c.wgsl)![1]) * 4);
-  padded.set(values);
-  const r = await timeScene(tp, { sceneWgsl: c.wgsl, buffers: { 1: padded }, frame: frameUniforms(doc, 160, 120), width: 160, height: 120, frames: 6 });
-  if (r.error) throw new Error(r.error);
-  return r.frameMs;
-}
+const frame = documentFrameMs;
 
 export async function benchText(tp: TimingPage): Promise<void> {
   loadFontsSync();

@@ -11,6 +11,7 @@ import {
   type Expr, type Requirement,
 } from '../ast/index.ts';
 import { DATA_QUAD, dataQuadRequirement } from './dataTable.ts';
+import { bezierRoots } from './bezier.ts';
 import { wgslHelper } from './helper.ts';
 import { PATH_HEADER_QUADS, PATH_SEGMENT_QUADS } from './curvePath.ts';
 
@@ -20,28 +21,7 @@ const nearestT = wgslHelper(
   `
 fn curveNearestT(p: vec3f, a: vec3f, b: vec3f, c: vec3f, kind: f32) -> f32 {
   let ca: vec3f = c - a;
-  let lineT: f32 = clamp(dot(p - a, ca) / max(dot(ca, ca), 1e-30), 0.0, 1.0);
-  let ab: vec3f = b - a;
-  let bb: vec3f = a - 2.0 * b + c;
-  let cc: vec3f = ab * 2.0;
-  let dd: vec3f = a - p;
-  let kk: f32 = 1.0 / max(dot(bb, bb), 1e-30);
-  let kx: f32 = kk * dot(ab, bb);
-  let ky: f32 = kk * (2.0 * dot(ab, ab) + dot(dd, bb)) / 3.0;
-  let kz: f32 = kk * dot(dd, ab);
-  let pp: f32 = ky - kx * kx;
-  let q: f32 = kx * (2.0 * kx * kx - 3.0 * ky) + kz;
-  let hh: f32 = q * q + 4.0 * pp * pp * pp;
-  let sq: f32 = sqrt(abs(hh));
-  let xs: vec2f = (vec2f(sq, -sq) - q) * 0.5;
-  let uv: vec2f = sign(xs) * pow(max(abs(xs), vec2f(1e-30)), vec2f(0.3333333333));
-  let t0: f32 = clamp(uv.x + uv.y - kx, 0.0, 1.0);
-  let z: f32 = sqrt(max(-pp, 0.0));
-  let v: f32 = acos(clamp(q / min(pp * z * 2.0, -1e-30), -1.0, 1.0)) / 3.0;
-  let m: f32 = cos(v);
-  let n: f32 = sin(v) * 1.732050808;
-  let t1: f32 = clamp((m + m) * z - kx, 0.0, 1.0);
-  let t2: f32 = clamp((-n - m) * z - kx, 0.0, 1.0);
+  let lineT: f32 = clamp(dot(p - a, ca) / max(dot(ca, ca), 1e-30), 0.0, 1.0);${bezierRoots('vec3f')}
   let e0: vec3f = dd + (cc + bb * t0) * t0;
   let e1: vec3f = dd + (cc + bb * t1) * t1;
   let e2: vec3f = dd + (cc + bb * t2) * t2;
@@ -70,15 +50,16 @@ fn curvePointAt(a: vec3f, b: vec3f, c: vec3f, t: f32) -> vec3f {
 }`,
 );
 
-const segmentDistance = wgslHelper(
-  'The distance from p to the path segment whose quads start at k, less the most it lies from what it stands for (a piece of a cubic): a bound.',
+const segmentNearest = wgslHelper(
+  'The distance from p to the path segment whose quads start at k, less the most it lies from what it stands for (a piece of a '
+  + 'cubic: so a bound), and its parameter there.',
   `
-fn curveSegmentDistance(p: vec3f, k: u32) -> f32 {
+fn curveSegmentNearest(p: vec3f, k: u32) -> vec2f {
   let q0: vec4f = ${DATA_QUAD}(k);
   let q1: vec4f = ${DATA_QUAD}(k + 1u);
   let q2: vec4f = ${DATA_QUAD}(k + 2u);
   let t: f32 = curveNearestT(p, q0.xyz, q1.xyz, q2.xyz, q0.w);
-  return length(p - curvePointAt(q0.xyz, q1.xyz, q2.xyz, t)) - q1.w;
+  return vec2f(length(p - curvePointAt(q0.xyz, q1.xyz, q2.xyz, t)) - q1.w, t);
 }`,
   [dataQuadRequirement, nearestT, pointAt],
 );
@@ -94,14 +75,14 @@ const ballCloser = (best: string): Expr => {
 };
 
 /** pathDistance(p, at): the least distance from p to the path whose block starts at quad `at` (a bound where it follows a cubic). */
-export const pathDistance: Requirement = requirement('pathDistance', [dataQuadRequirement, segmentDistance], () => [
+export const pathDistance: Requirement = requirement('pathDistance', [dataQuadRequirement, segmentNearest], () => [
   fnDecl('pathDistance', [param('p', vec3f), param('at', u32)], f32, [
     let_('count', u32, construct(u32, member(Q(id('at')), 'x'))),
     var_('best', f32, float(1e20)),
     for_('i', u32, u(0), id('count'), [
       let_('k', u32, segmentAt()),
       let_('ball', vec4f, Q(add(id('k'), u(3)))),
-      if_(ballCloser('best'), [assign(id('best'), intrinsic('min', id('best'), call('curveSegmentDistance', id('p'), id('k'))))]),
+      if_(ballCloser('best'), [assign(id('best'), intrinsic('min', id('best'), member(call('curveSegmentNearest', id('p'), id('k')), 'x')))]),
     ]),
     ret(id('best')),
   ], 'The distance from p to a path (its block of words starts at `at`): the least over its segments, each skipped where its ball is farther than the best so far.'),
@@ -156,19 +137,6 @@ fn pathFrameAt(p: vec3f, k: u32, t: f32, header: vec4f, keep: vec4f, first: bool
   return vec4f(cs * x0 + sn * y0, -sn * x0 + cs * y0, beyond, stretch);
 }`,
   [dataQuadRequirement, pointAt],
-);
-
-const segmentNearest = wgslHelper(
-  'The distance from p to the path segment whose quads start at k, and its parameter there.',
-  `
-fn curveSegmentNearest(p: vec3f, k: u32) -> vec2f {
-  let q0: vec4f = ${DATA_QUAD}(k);
-  let q1: vec4f = ${DATA_QUAD}(k + 1u);
-  let q2: vec4f = ${DATA_QUAD}(k + 2u);
-  let t: f32 = curveNearestT(p, q0.xyz, q1.xyz, q2.xyz, q0.w);
-  return vec2f(length(p - curvePointAt(q0.xyz, q1.xyz, q2.xyz, t)), t);
-}`,
-  [dataQuadRequirement, nearestT, pointAt],
 );
 
 /**

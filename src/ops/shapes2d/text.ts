@@ -25,37 +25,16 @@ import { FONTS, FONT_NAMES, type FontName } from '../../text/fonts.ts';
 import { layoutText, MAX_TEXT_LENGTH, type TextAlign, type TextSpec } from '../../text/layout.ts';
 import { textBlock, TEXT_HEADER_QUADS } from '../../text/block.ts';
 import { DATA_QUAD, dataQuadRequirement } from '../dataTable.ts';
+import { bezierRoots } from '../bezier.ts';
 import { wgslHelper } from '../helper.ts';
 import { numberParam, sizeParam } from '../params.ts';
 import type { Aabb, ParamDecl, ParamValues, PrimitiveOp } from '../types.ts';
 
-
 const bezier = wgslHelper(
   'The squared distance from p to the quadratic Bézier a-b-c (the closed form: the roots of a cubic; after Inigo Quilez, sdBezier).',
   `
-fn textBezier(p: vec2f, a: vec2f, b: vec2f, c: vec2f) -> f32 {
-  let ab: vec2f = b - a;
-  let bb: vec2f = a - 2.0 * b + c;
-  let cc: vec2f = ab * 2.0;
-  let dd: vec2f = a - p;
-  let kk: f32 = 1.0 / max(dot(bb, bb), 1e-30);
-  let kx: f32 = kk * dot(ab, bb);
-  let ky: f32 = kk * (2.0 * dot(ab, ab) + dot(dd, bb)) / 3.0;
-  let kz: f32 = kk * dot(dd, ab);
-  let pp: f32 = ky - kx * kx;
-  let q: f32 = kx * (2.0 * kx * kx - 3.0 * ky) + kz;
-  let hh: f32 = q * q + 4.0 * pp * pp * pp;
-  let sq: f32 = sqrt(abs(hh));
-  let xs: vec2f = (vec2f(sq, -sq) - q) * 0.5;
-  let uv: vec2f = sign(xs) * pow(max(abs(xs), vec2f(1e-30)), vec2f(0.3333333333));
-  let t0: f32 = clamp(uv.x + uv.y - kx, 0.0, 1.0);
+fn textBezier(p: vec2f, a: vec2f, b: vec2f, c: vec2f) -> f32 {${bezierRoots('vec2f')}
   let e0: vec2f = dd + (cc + bb * t0) * t0;
-  let z: f32 = sqrt(max(-pp, 0.0));
-  let v: f32 = acos(clamp(q / min(pp * z * 2.0, -1e-30), -1.0, 1.0)) / 3.0;
-  let m: f32 = cos(v);
-  let n: f32 = sin(v) * 1.732050808;
-  let t1: f32 = clamp((m + m) * z - kx, 0.0, 1.0);
-  let t2: f32 = clamp((-n - m) * z - kx, 0.0, 1.0);
   let e1: vec2f = dd + (cc + bb * t1) * t1;
   let e2: vec2f = dd + (cc + bb * t2) * t2;
   let three: f32 = min(dot(e1, e1), dot(e2, e2));
