@@ -6,6 +6,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { addFromPalette, canvasShot, clickVisible, idle, onScreen, openEditor, pixelDifference, pipelineBuilds, selectInOutliner } from './helpers.ts';
+import { CURRENT_VERSION } from '../src/scene/types.ts';
 
 type Node = { id: string; name: string; kind: string; children: Node[]; grid?: { size: number[] } };
 const doc = (page: Page) => page.evaluate(() => (window as unknown as { __isoform: { doc: { root: Node } } }).__isoform.doc);
@@ -99,7 +100,7 @@ test('an STL dropped on the viewport is imported; a sphere subtracted from it sh
   const download = page.waitForEvent('download');
   await page.keyboard.press('Control+s');
   const saved = JSON.parse(readFileSync(await (await download).path(), 'utf8'));
-  expect(saved.version).toBe(9);
+  expect(saved.version).toBe(CURRENT_VERSION);
   const grid = saved.root.children[0].grid;
   expect(grid.encoding).toBe('u8-deflate-base64');
   expect(grid.triangles).toBe(584);
