@@ -5,7 +5,7 @@
  * pipeline is built.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { addFromPalette, canvasShot, clickVisible, idle, onScreen, openEditor, pipelineBuilds, pixelDifference, type Vec3 } from './helpers.ts';
+import { addFromPalette, canvasShot, clickVisible, idle, loadEmptyScene, onScreen, openEditor, pipelineBuilds, pixelDifference, type Vec3 } from './helpers.ts';
 
 interface Shown { param: string; label: string; x: number; y: number }
 type Child = { name: string; kind: string; transform: { position: Vec3 }; params: { points: Vec3[] } };
@@ -17,11 +17,7 @@ test('add a curve, drag a point, Alt+click to add and delete points, add one fro
   test.setTimeout(150_000);
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
   await openEditor(page);
-  await page.evaluate(() => (window as unknown as { __isoform: { load(json: unknown): void } }).__isoform.load({
-    format: 'isoform-scene', version: 10,
-    root: { id: 'root', kind: 'union', name: 'Curves', transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [] },
-  }));
-  await idle(page);
+  await loadEmptyScene(page, 'Curves');
   await addFromPalette(page, 'Curve');
   const added = await curve(page);
   expect(added.kind).toBe('curve');

@@ -2,6 +2,7 @@
 import { expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
+import { CURRENT_VERSION } from '../src/scene/types.ts';
 
 export async function openEditor(page: Page): Promise<void> {
   await page.goto('/');
@@ -14,6 +15,15 @@ export async function openEditor(page: Page): Promise<void> {
     const r = (window as unknown as { __isoform: { app: { renderer: { restDelayMs: number } | null } } }).__isoform.app.renderer;
     if (r) r.restDelayMs = 1e9;
   });
+}
+
+/** Opens an empty scene (a union named `name` with no children) through the test hook, as a fresh start for one feature. */
+export async function loadEmptyScene(page: Page, name: string): Promise<void> {
+  await page.evaluate(([name, version]) => (window as unknown as { __isoform: { load(json: unknown): void } }).__isoform.load({
+    format: 'isoform-scene', version,
+    root: { id: 'root', kind: 'union', name, transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [] },
+  }), [name, CURRENT_VERSION] as const);
+  await idle(page);
 }
 
 /** Waits until builds have settled and the last frame is on screen. */

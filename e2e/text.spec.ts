@@ -7,7 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { threeMfSoup } from '../tests/helpers/meshFiles.ts';
-import { addFromPalette, canvasShot, clickVisible, idle, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
+import { addFromPalette, canvasShot, clickVisible, idle, loadEmptyScene, openEditor, pipelineBuilds, pixelDifference } from './helpers.ts';
 
 type Hooks = { doc: { root: { children: { name: string; kind: string; params: Record<string, unknown>; modifiers: { kind: string }[] }[] } } };
 const lastChild = (page: import('@playwright/test').Page) =>
@@ -18,11 +18,7 @@ test('add text from the palette, type in the inspector, see it change without a 
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
   await openEditor(page);
   // A sign on its own: an empty scene (the starter's shapes would be meshed with it), then Add → Text.
-  await page.evaluate(() => (window as unknown as { __isoform: { load(json: unknown): void } }).__isoform.load({
-    format: 'isoform-scene', version: 10,
-    root: { id: 'root', kind: 'union', name: 'Sign', transform: { position: [0, 0, 0], rotation: [0, 0, 0], scale: 1 }, material: { color: [1, 1, 1] }, params: {}, modifiers: [], children: [] },
-  }));
-  await idle(page);
+  await loadEmptyScene(page, 'Sign');
   await addFromPalette(page, 'Text');
   await idle(page);
   const added = await lastChild(page);
