@@ -199,7 +199,7 @@ export class Inspector {
         }) as unknown as Field<never>;
       case 'bool':
         return selectField({
-          label: decl.label, value: String(value), help: decl.help,
+          label: decl.label, value: String(value), help: decl.help, structural: decl.structural,
           options: [{ value: 'true', label: 'On' }, { value: 'false', label: 'Off' }],
           onChange: (v) => set(v === 'true'),
         }) as unknown as Field<never>;
