@@ -194,6 +194,8 @@ test('the view is kept: reload, share link and save give it back; undo does not 
 });
 
 test('History lists the steps by name and jumps; Shift+D moves the copy until a click, Esc puts it back', async ({ page }) => {
+  // About 45 s on a quiet machine, most of it pipeline builds (jumping to Start and back rebuilds): room for a loaded one.
+  test.setTimeout(120_000);
   await page.setViewportSize({ width: 1100, height: 500 });
   await selectInOutliner(page, 'Ring');
   await page.keyboard.press('Shift+D');
