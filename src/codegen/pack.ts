@@ -228,7 +228,7 @@ export function packDocument(input: SceneDocument, layout: ValueLayout, places: 
     const modifierWords = new Map<number, number>();
     ty.modifiers.forEach((m, j) => {
       const entry = n.modifiers[m.index]!;
-      const layout = getModifier(entry.kind).dataBlock;
+      const layout = dataBlockOf(getModifier(entry.kind));
       if (layout) modifierWords.set(j, blockWord(layout(entry.params)));
     });
     const { f32, u32 } = w;

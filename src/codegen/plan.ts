@@ -56,15 +56,15 @@ export const MIXED_MAX_SIGNATURES = 32;
 /** The smallest values capacity, in vec4 slots (64 KiB). */
 export const MIN_CAPACITY = 4096;
 
-/** Keys of a node's frame fields: no parameter can have these names. */
 /** The derived value naming the quad where an op's or a modifier's data block starts (`dataBlock`). */
 export const DATA_AT = 'dataAt';
 
 /** Whether a planned node, or one of its modifiers, reads a data block (a text, a curve, a sweep). */
 export function readsData(p: NodePlan): boolean {
-  return dataBlockOf(p.op) !== undefined || p.modifiers.some((m) => getModifier(m.kind).dataBlock !== undefined);
+  return dataBlockOf(p.op) !== undefined || p.modifiers.some((m) => dataBlockOf(getModifier(m.kind)) !== undefined);
 }
 
+/** Keys of a node's frame fields: no parameter can have these names. */
 export const FRAME_POSITION = '@position';
 export const FRAME_ROTATION = '@rotation';
 export const FRAME_SCALE = '@scale';

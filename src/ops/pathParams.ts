@@ -1,5 +1,5 @@
 /** The parameters a curve and a sweep share: their path (curvePath.ts). */
-import { framePath, MAX_PATH_POINTS, PATH_MODES, pathSegments, pointsOf, type FramedPath, type PathMode, type V3 } from './curvePath.ts';
+import { framePath, MAX_PATH_POINTS, PATH_MODES, pathSegments, pointsOf, type FramedPath, type PathMode, type PathSegment, type V3 } from './curvePath.ts';
 import { pointsParam } from './params.ts';
 import type { ParamDecl, ParamValues } from './types.ts';
 
@@ -24,8 +24,10 @@ export const pathClosedParam: ParamDecl = {
 
 export const pathModeOf = (p: ParamValues): PathMode => (PATH_MODES.includes(p.mode as PathMode) ? p.mode as PathMode : 'smooth');
 
+/** A node's or a modifier's path segments from its parameters (what its box needs). */
+export const segmentsOf = (p: ParamValues): PathSegment[] => pathSegments(pointsOf(p.points), pathModeOf(p), p.closed === true);
+
 /** A node's or a modifier's path from its parameters, framed from `up` (the normal nearest it at the start). */
 export function pathOf(p: ParamValues, up: V3 = [0, 1, 0]): FramedPath {
-  const closed = p.closed === true;
-  return framePath(pathSegments(pointsOf(p.points), pathModeOf(p), closed), up, closed);
+  return framePath(segmentsOf(p), up, p.closed === true);
 }

@@ -167,8 +167,9 @@ export function allDeclarations(): AnyOpDecl[] {
 }
 
 /**
- * The CPU layout of an op whose parameters become a block of words its field
- * reads (a text: `PrimitiveOp.dataBlock`), or undefined for every other op.
+ * The CPU layout of an op or modifier whose parameters become a block of
+ * words its field reads (a text, a curve, a sweep: `dataBlock`), or undefined
+ * for every other one.
  */
 export function dataBlockOf(op: OpDecl | ModifierOp): PrimitiveOp['dataBlock'] {
   return op.category === 'primitive' || op.category === 'primitive2d' || op.category === 'modifier' ? op.dataBlock : undefined;

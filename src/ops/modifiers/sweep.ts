@@ -11,7 +11,7 @@
 import { pathBlock, pathBox, type V3 } from '../curvePath.ts';
 import { pathFrame } from '../curveField.ts';
 import { DATA_QUAD, dataQuadRequirement } from '../dataTable.ts';
-import { pathClosedParam, pathModeParam, pathOf, pathPointsParam } from '../pathParams.ts';
+import { pathClosedParam, pathModeParam, pathOf, pathPointsParam, segmentsOf } from '../pathParams.ts';
 import { modifier } from './define.ts';
 
 const DEG = Math.PI / 180;
@@ -72,7 +72,7 @@ export const sweep = modifier({
   bounds: (p, b) => {
     if (!b) return null;
     const reach = Math.hypot(Math.max(Math.abs(b.min[0]), Math.abs(b.max[0])), Math.max(Math.abs(b.min[1]), Math.abs(b.max[1])));
-    const box = pathBox(pathOf(p).segments, reach);
+    const box = pathBox(segmentsOf(p), reach);
     return box ? { min: [...box.min], max: [...box.max] } : null;
   },
 });

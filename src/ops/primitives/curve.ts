@@ -11,7 +11,7 @@ import { DATA_QUAD, dataQuadRequirement } from '../dataTable.ts';
 import { pathBlock, pathBox } from '../curvePath.ts';
 import { pathDistance } from '../curveField.ts';
 import { lengthParam } from '../params.ts';
-import { pathClosedParam, pathModeOf, pathModeParam, pathOf, pathPointsParam } from '../pathParams.ts';
+import { pathClosedParam, pathModeOf, pathModeParam, pathOf, pathPointsParam, segmentsOf } from '../pathParams.ts';
 import type { PrimitiveOp } from '../types.ts';
 
 export const curve: PrimitiveOp = {
@@ -42,7 +42,7 @@ export const curve: PrimitiveOp = {
     return sub(call('pathDistance', ctx.p, at), member(call(DATA_QUAD, at), 'y'));
   },
   bounds: (p) => {
-    const box = pathBox(pathOf(p).segments, Number(p.radius ?? 0));
+    const box = pathBox(segmentsOf(p), Number(p.radius ?? 0));
     return box ? { min: [...box.min], max: [...box.max] } : { min: [0, 0, 0], max: [0, 0, 0] };
   },
 };

@@ -15,10 +15,9 @@ type P3 = readonly [number, number, number];
 export function nextPoint(points: readonly P3[]): P3 {
   const last = points[points.length - 1] ?? [0, 0, 0];
   const before = points[points.length - 2];
-  const step = before ? last.map((v, i) => v - before[i]!) : [0.25, 0, 0];
-  const length = Math.hypot(...step);
-  const s = length > 1e-9 ? 1 : 0;
-  return last.map((v, i) => Number((v + (s ? step[i]! : [0.25, 0, 0][i]!)).toFixed(4))) as unknown as P3;
+  const side = before ? last.map((v, i) => v - before[i]!) : [0, 0, 0];
+  const step = Math.hypot(...side) > 1e-9 ? side : [0.25, 0, 0];
+  return last.map((v, i) => Number((v + step[i]!).toFixed(4))) as unknown as P3;
 }
 
 export function pointsField(o: {

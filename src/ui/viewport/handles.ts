@@ -376,15 +376,15 @@ export class ParamHandles {
     const base = `${m === null ? '' : `modifiers[${m}].`}params.${decl.param}`;
     const values: Record<string, number> = {};
     const current = params[decl.param];
-    if (typeof value === 'number') {
-      if (decl.type === 'linear' && decl.component !== undefined) values[`${base}[${decl.component}]`] = value;
-      else values[base] = value;
-    } else (value as readonly number[]).forEach((v, i) => { if (Array.isArray(current) && current[i] !== v) values[`${base}[${i}]`] = v; });
-    const key = m === null ? decl.param : `m${m}.${decl.param}`;
-    const label = `Drag ${node.name} ${d.handle.label}`;
     // One point of a list (a path): the list with it moved; points take no expressions.
     const item = decl.type === 'point' ? decl.item : undefined;
     const listed = item === undefined ? null : (current as readonly HandleVec[]).map((q, i) => (i === item ? value as HandleVec : q));
+    if (typeof value === 'number') {
+      if (decl.type === 'linear' && decl.component !== undefined) values[`${base}[${decl.component}]`] = value;
+      else values[base] = value;
+    } else if (listed === null) (value as readonly number[]).forEach((v, i) => { if (Array.isArray(current) && current[i] !== v) values[`${base}[${i}]`] = v; });
+    const key = m === null ? decl.param : `m${m}.${decl.param}`;
+    const label = `Drag ${node.name} ${d.handle.label}`;
     const refused = this.store.apply(label, (doc) => (listed === null ? dragNumbers(doc, d.nodeId, values)
       : m === null ? setParam(doc, d.nodeId, decl.param, listed) : setModifierParam(doc, d.nodeId, m, decl.param, listed)), `handle:${d.nodeId}:${key}`);
     if (refused !== null) this.onRefused?.(refused);

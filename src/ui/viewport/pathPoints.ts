@@ -16,8 +16,8 @@ export function pathOwner(n: SceneNode): { modifier: number | null; params: Scen
   return i >= 0 ? { modifier: i, params: n.modifiers[i]!.params } : null;
 }
 
-const writePoints = (doc: SceneDocument, id: string, modifier: number | null, points: readonly V3[]) =>
-  (modifier === null ? setParam(doc, id, 'points', points) : setModifierParam(doc, id, modifier, 'points', points));
+const writePoints = (doc: SceneDocument, id: string, modifier: number | null, points: readonly V3[], param = 'points') =>
+  (modifier === null ? setParam(doc, id, param, points) : setModifierParam(doc, id, modifier, param, points));
 
 /** Adds a point to the node's path nearest `world` (a surface point); false where the node has no path or is full. */
 export function addPathPoint(store: Store, id: string, world: Vector3, nodeMatrix: Matrix4): string | boolean {
@@ -43,7 +43,7 @@ export function deletePathPoint(store: Store, id: string, modifier: number | nul
   const points = pointsOf(params?.[param]);
   if (item >= points.length) return null;
   const next = points.filter((_, i) => i !== item);
-  const refused = store.apply(`Delete point ${item + 1} of ${node.name}`, (doc) => (modifier === null ? setParam(doc, id, param, next) : setModifierParam(doc, id, modifier, param, next)));
+  const refused = store.apply(`Delete point ${item + 1} of ${node.name}`, (doc) => writePoints(doc, id, modifier, next, param));
   if (refused === null) store.commit();
   return refused;
 }
