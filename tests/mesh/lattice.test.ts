@@ -10,6 +10,7 @@ import { wallSamples } from '../../src/mesh/walls.ts';
 import { latticeKinds } from '../../src/ops/primitives/tpms.ts';
 import type { OpKind } from '../../src/ops/index.ts';
 import { makeDoc } from '../helpers/scenes.ts';
+import { rng } from '../../scripts/random.ts';
 
 /** Wall thickness at every 7th vertex well inside the cut box. */
 const wallThickness = (m: Mesh, inside: number) =>
@@ -71,12 +72,21 @@ describe('infill', () => {
         { kind: 'gyroid', id: 'lattice', params: { cell: 0.25, thickness: 0.02 } },
       ],
     });
-    const plain = await meshScene(part(0), { resolution: 96 });
     const graded = await meshScene(part(0.05), { resolution: 96 });
     expect(graded.report).toMatchObject({ watertight: true, manifold: true, degenerate: 0 });
-    expect(graded.report.volume).toBeGreaterThan(1.3 * plain.report.volume);
-    // Deeper than the grade reaches (0.04 + 0.15 in from the faces), the field has the same sign as the plain one's.
     const [a, b] = [await importSceneModule(compileJs(part(0))), await importSceneModule(compileJs(part(0.05)))];
+    // The volumes, from the fields at 20,000 points of the box: the graded part holds at least 1.3 times the plain one's
+    // (a second mesh at 96 cells gave the same ratio in twice the time), and the mesh encloses what its field does.
+    const r = rng(11);
+    let inPlain = 0, inGraded = 0;
+    for (let i = 0; i < 20_000; i++) {
+      const p = [r() - 0.5, r() - 0.5, r() - 0.5] as [number, number, number];
+      if (a.sceneDistance(p) < 0) inPlain++;
+      if (b.sceneDistance(p) < 0) inGraded++;
+    }
+    expect(inGraded).toBeGreaterThan(1.3 * inPlain);
+    expect(graded.report.volume).toBeCloseTo(inGraded / 20_000, 1);
+    // Deeper than the grade reaches (0.04 + 0.15 in from the faces), the field has the same sign as the plain one's.
     let same = 0, thicker = 0, n = 0;
     for (let i = 0; i < 2000; i++) {
       const p = [0, 1, 2].map((k) => Math.sin(i * (k + 1.7)) * 0.5) as [number, number, number];

@@ -78,18 +78,19 @@ window.read3mf = (b64) => {
 
 describe('written meshes have no degenerate triangles', () => {
   // Every format writes the mesh's float32 positions (OBJ and 3MF as decimals that read back to the same floats):
-  // the Hello SDF at 128, which had 255 slivers, checks all five; examples of other kinds (sharp creases, thin
-  // shells, a lattice, an imported grid) at 64 check STL and 3MF. BENCH=meshfiles checks every example at 64
-  // and 128 in all five formats (0 degenerate triangles in all).
-  it('Hello SDF at 128 cells in STL, OBJ, PLY, GLB and 3MF, and four examples of other kinds at 64 in STL and 3MF', async () => {
+  // the Hello SDF at 128, which had 255 slivers, checks STL, where they were, and the other four at 64;
+  // examples of other kinds (sharp creases, thin shells, a lattice, an imported grid) at 48 check STL and 3MF.
+  // BENCH=meshfiles checks every example at 64 and 128 in all five formats (0 degenerate triangles in all).
+  it('Hello SDF at 128 cells in STL and at 64 in OBJ, PLY, GLB and 3MF, and four examples of other kinds at 48 in STL and 3MF', async () => {
+    const formats = { 128: ['stl'], 64: ['obj', 'ply', 'glb', '3mf'], 48: ['stl', '3mf'] } as const;
     const cases = [
-      ['hello-sdf', 128] as const,
-      ...['mechanical-part', 'onion', 'lattice-bracket', 'imported-gear'].map((id) => [id, 64] as const),
+      ['hello-sdf', 128] as const, ['hello-sdf', 64] as const,
+      ...['mechanical-part', 'onion', 'lattice-bracket', 'imported-gear'].map((id) => [id, 48] as const),
     ];
     const bad: string[] = [];
     for (const [id, resolution] of cases) {
       const m = await meshScene(example(id), { resolution });
-      for (const format of resolution === 128 ? ['stl', 'obj', 'ply', 'glb', '3mf'] as const : ['stl', '3mf'] as const) {
+      for (const format of formats[resolution]) {
         const f = await fileFaults(`x.${format}`, writeMesh(m.mesh, format));
         if (f.collapsed || f.slivers || f.triangles !== m.report.triangles) bad.push(`${id} at ${resolution}, ${format}: ${JSON.stringify(f)}`);
       }

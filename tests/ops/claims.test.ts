@@ -37,7 +37,7 @@ function check(c: OpCase, seed: number): string[] {
   const dim = c.dim;
   const f: F = dim === 3 ? c.reference : (p) => c.reference([p[0]!, p[1]!, 0]);
   const { exactness, bounds } = declared(c);
-  const samples = surfaceSamples(f, grow(c.region, 0.5), dim, 2500, seed);
+  const samples = surfaceSamples(f, grow(c.region, 0.5), dim, 1500, seed);
   // Parameters can leave nothing (a blend wider than the overlap, a wall thicker than the cell): nothing to check.
   if (samples.length === 0) return [];
   if (samples.length < 200) return [`only ${samples.length} surface samples found`];

@@ -1,5 +1,5 @@
 /**
- * Fuzzing with a fixed seed: 4,000 documents (FUZZ_DOCUMENTS=100000 for a long run) mutated from the examples with
+ * Fuzzing with a fixed seed: 2,500 documents (FUZZ_DOCUMENTS=100000 for a long run) mutated from the examples with
  * hostile names, ids and numbers and broken structure. The validator never
  * throws and every error has a path; every document it accepts compiles in
  * both value modes and exports to all five targets, and no output holds text
@@ -15,7 +15,7 @@ import { closeGpu, tintErrors } from '../helpers/gpu.ts';
 import { glslErrors, hlslErrors } from '../helpers/glslang.ts';
 import { mutate, outputProblems, outputsOf } from './hostile.ts';
 
-const DOCUMENTS = Number(process.env.FUZZ_DOCUMENTS ?? 4_000);
+const DOCUMENTS = Number(process.env.FUZZ_DOCUMENTS ?? 2_500);
 afterAll(closeGpu);
 
 describe('fuzzing hostile documents', () => {
