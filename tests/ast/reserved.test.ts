@@ -13,6 +13,18 @@ afterAll(closeGpu);
 
 const candidates = [...new Set([...wgslReserved, ...glslReserved, ...hlslReserved, 'gl_x', '__x', 'x__y'])].sort();
 
+/**
+ * The words a compiler refuses, found by group testing: a block of words that compiles holds none (each is
+ * declared in its own scope, so one cannot hide another); a block that fails is halved until single words
+ * remain. Words outside a table compile, so their blocks mostly pass at once.
+ */
+function refusedBy(words: readonly string[], fails: (words: readonly string[]) => boolean): string[] {
+  if (words.length === 0 || !fails(words)) return [];
+  if (words.length === 1) return [...words];
+  const half = Math.ceil(words.length / 2);
+  return [...refusedBy(words.slice(0, half), fails), ...refusedBy(words.slice(half), fails)];
+}
+
 describe('reserved words', () => {
   it('every candidate Tint refuses as a WGSL identifier is in the WGSL table', async () => {
     const p = await page();
@@ -30,11 +42,13 @@ describe('reserved words', () => {
   }, 120_000);
 
   it('every candidate glslang refuses as a GLSL ES 3.00 or HLSL identifier is in that table', () => {
-    const glsl = candidates.filter((w) => glslErrors(`#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { float ${w} = 1.0; o = vec4(${w}); }\n`).length > 0);
-    expect(glsl.length).toBeGreaterThan(100);
-    expect(glsl.filter((w) => !glslReserved.has(w) && !reservedPatterns.glsl.test(w))).toEqual([]);
-    const hlsl = candidates.filter((w) => hlslErrors(`float4 main() : SV_Target { float ${w} = 1.0; return float4(${w}, 0.0, 0.0, 1.0); }\n`).length > 0);
-    expect(hlsl.length).toBeGreaterThan(50);
-    expect(hlsl.filter((w) => !hlslReserved.has(w) && !reservedPatterns.hlsl.test(w))).toEqual([]);
+    const glsl = (ws: readonly string[]) => glslErrors(`#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() {\n${ws.map((w) => `  { float ${w} = 1.0; o = vec4(${w}); }\n`).join('')}}\n`).length > 0;
+    const hlsl = (ws: readonly string[]) => hlslErrors(`float4 main() : SV_Target {\n  float4 o = 0.0;\n${ws.map((w) => `  { float ${w} = 1.0; o += float4(${w}, 0.0, 0.0, 1.0); }\n`).join('')}  return o;\n}\n`).length > 0;
+    // The words outside a table must all compile; words of the table are avoided whether the compiler refuses them or not.
+    expect(refusedBy(candidates.filter((w) => !glslReserved.has(w) && !reservedPatterns.glsl.test(w)), glsl)).toEqual([]);
+    expect(refusedBy(candidates.filter((w) => !hlslReserved.has(w) && !reservedPatterns.hlsl.test(w)), hlsl)).toEqual([]);
+    // And the check can fail: the compilers do refuse words of their tables, one at a time.
+    expect(['float', 'while', 'sampler2D', 'vec3', 'out', 'gl_x'].filter((w) => glsl([w]))).toHaveLength(6);
+    expect(['float4', 'return', 'cbuffer', 'for', 'if', 'struct'].filter((w) => hlsl([w]))).toHaveLength(6);
   }, 120_000);
 });

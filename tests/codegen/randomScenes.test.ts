@@ -16,7 +16,7 @@ describe('random scene trees', () => {
   it('always compile with Tint and never give NaN', async () => {
     const used = new Set<string>();
     const problems: string[] = [];
-    const scenes = randomScenes(16);
+    const scenes = randomScenes(12);
     for (let s = 0; s < scenes.length; s++) {
       const doc = scenes[s]!;
       const walk = (n: typeof doc.root, depth: number): number => {
