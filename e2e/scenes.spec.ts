@@ -20,10 +20,11 @@ test.beforeEach(async ({ page }) => {
 
 /**
  * Examples opened from the gallery here, each against its reference image: one of each family (CSG,
- * every primitive, a pruned smooth union of a thousand brushes, an imported mesh, a code node). Every
- * example's picture is checked headless too: tests/cli/render.test.ts and tests/renderer/rest.test.ts.
+ * a pruned smooth union of a thousand brushes, an imported mesh, a code node; every primitive is
+ * catalogue.spec.ts's). Every example's picture is checked headless too: tests/cli/render.test.ts and
+ * tests/renderer/rest.test.ts.
  */
-const OPENED = ['hello-sdf', 'gallery', 'clay-boulder', 'imported-gear', 'gyroid-lamp'];
+const OPENED = ['hello-sdf', 'clay-boulder', 'imported-gear', 'gyroid-lamp'];
 
 test('examples open from the Scenes gallery, as new scenes, and match their reference images; every thumbnail loads', async ({ page }) => {
   test.setTimeout(120_000);

@@ -55,7 +55,7 @@ test('add text from the palette, type in the inspector, see it change without a 
   await menu.selectOption('mesh');
   const dialog = page.getByRole('dialog', { name: 'Export mesh' });
   await expect(dialog).toBeVisible();
-  await dialog.getByLabel('Resolution').fill('64');
+  await dialog.getByLabel('Resolution').fill('40');
   await dialog.getByLabel('Format').selectOption('3mf');
   await clickVisible(page, dialog.getByRole('button', { name: 'Make the mesh' }));
   const status = dialog.locator('.mesh-status');

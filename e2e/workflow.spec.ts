@@ -194,9 +194,10 @@ test('the view is kept: reload, share link and save give it back; undo does not 
 });
 
 test('History lists the steps by name and jumps; Shift+D moves the copy until a click, Esc puts it back', async ({ page }) => {
-  // About 45 s on a quiet machine, most of it pipeline builds (jumping to Start and back rebuilds): room for a loaded one.
+  // Most of it is pipeline builds (jumping to Start and back rebuilds): room for a loaded machine.
   test.setTimeout(120_000);
-  await page.setViewportSize({ width: 1100, height: 500 });
+  // Wide enough for the toolbar's History button; low, as the picture's size is most of the time here.
+  await page.setViewportSize({ width: 1010, height: 380 });
   await selectInOutliner(page, 'Ring');
   await page.keyboard.press('Shift+D');
   await expect(page.locator('.mode-banner')).toContainText('Moving Ring copy');
