@@ -32,13 +32,19 @@ function modifierJson(m: ModifierEntry): Json {
 
 /** One node and its subtree in the file's form. */
 export function nodeJson(n: SceneNode): Json {
+  const { id, kind, name, transform, material, params, modifiers, ...rest } = nodeFieldsJson(n);
+  // The file's key order: the optional fields after the children.
+  return { id, kind, name, transform, material, params, modifiers, children: n.children.map(nodeJson), ...rest };
+}
+
+/** One node's own fields in the file's form, without `children` (the live document mirrors nodes one by one). */
+export function nodeFieldsJson(n: SceneNode): Json {
   const out: Json = {
     id: n.id, kind: n.kind, name: n.name,
     transform: withExprs(n.transform, n.exprs, 'transform'),
     material: withExprs(n.material, n.exprs, 'material'),
     params: withExprs(n.params, n.exprs, 'params'),
     modifiers: n.modifiers.map(modifierJson),
-    children: n.children.map(nodeJson),
   };
   if (n.hidden) out.hidden = true;
   if (n.component !== undefined) out.component = n.component;
