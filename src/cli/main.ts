@@ -6,6 +6,7 @@
  *   isoform mesh <scene.json> --out <file.stl|obj|ply|glb|3mf> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--include-infinite] [--max-triangles N] [--max-error E] [--unit mm|cm|m|inch|foot|micron] [--report] [--workers N] [--param NAME=VALUE ...]
  *   isoform render / snapshot: pictures of scenes, headless (renderCommand.ts)
  *   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>] [--workers N]
+ *   isoform serve / invite / revoke: the sync server and room links (syncCommands.ts)
  *   isoform ops [--json]
  *   isoform --help
  * Exit codes (`exitCodes`, printed by --help): 0 done, 1 the input is invalid
@@ -27,6 +28,7 @@ import {
 import { availableParallelism } from 'node:os';
 import { workerField } from './meshWorkers.ts';
 import { renderUsage, runRenderCommand } from './renderCommand.ts';
+import { runInvite, runRevoke, runServe, syncUsage } from './syncCommands.ts';
 
 /** What each exit status means, for every command (shown by --help and the README). */
 export const exitCodes: readonly (readonly [number, string])[] = [
@@ -43,6 +45,7 @@ const usage = `usage:
   isoform mesh <scene.json> --out <file.stl|obj|ply|glb|3mf> [--resolution N | --cell S] [--bounds x0,y0,z0,x1,y1,z1] [--sharp | --smooth] [--colors] [--parts] [--include-infinite] [--max-triangles N] [--max-error E] [--unit mm|cm|m|inch|foot|micron] [--report] [--workers N] [--param NAME=VALUE ...]
 ${renderUsage}
   isoform import <mesh.stl|obj|ply|glb|gltf> --out <scene.json> [--resolution N] [--into <scene.json>] [--workers N]
+${syncUsage}
   isoform ops [--json]
   isoform --help
 
@@ -141,6 +144,9 @@ export function runCli(args: readonly string[], io: Io): number | Promise<number
     }
     if (args[0] === 'mesh') return runMesh(args.slice(1), io).catch(internal);
     if (args[0] === 'import') return runImport(args.slice(1), io, (path) => load(path, io), usage).catch(internal);
+    if (args[0] === 'serve') return runServe(args.slice(1), io).catch(internal);
+    if (args[0] === 'invite') return runInvite(args.slice(1), io).catch(internal);
+    if (args[0] === 'revoke') return runRevoke(args.slice(1), io).catch(internal);
     if (args[0] === 'render' || args[0] === 'snapshot') return runRenderCommand(args[0], args.slice(1), io, (path) => loadScene(path, args.slice(1), io)).catch(internal);
     return runCommand(args, io);
   } catch (e) {
