@@ -21,7 +21,8 @@ test('npm pack, installed in an empty folder: isoform validate, compile and expo
   const app = join(dir, 'app');
   execFileSync('mkdir', ['-p', app]);
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));
-  execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', '--omit=peer', join(dir, packed[0].filename)], { cwd: app, stdio: 'inherit' });
+  // Without install scripts: the sync server's native SQLite binding (only `isoform serve` loads it) would compile for minutes.
+  execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', '--omit=peer', '--ignore-scripts', join(dir, packed[0].filename)], { cwd: app, stdio: 'inherit' });
   // Nothing of the dev tool chain came with it.
   expect(spawnSync('node', ['-e', "import('tsx')"], { cwd: app }).status).not.toBe(0);
 

@@ -29,8 +29,14 @@ export async function runServe(rest: readonly string[], io: Io): Promise<number>
   }
   const dataDir = resolve(option(rest, '--data') ?? './isoform-data');
   const host = option(rest, '--host');
-  // Loaded here: the server's native SQLite binding is needed by this command alone.
-  const { startSyncServer } = await import('../sync/server.ts');
+  // Loaded here: the server and its native SQLite binding are optional packages, needed by this command alone.
+  let startSyncServer: typeof import('../sync/server.ts').startSyncServer;
+  try {
+    ({ startSyncServer } = await import('../sync/server.ts'));
+  } catch (e) {
+    io.err(`isoform serve needs the optional packages @hocuspocus/server, @hocuspocus/extension-sqlite and better-sqlite3 (npm install them): ${(e as Error).message}`);
+    return 2;
+  }
   let server;
   try {
     server = await startSyncServer({ port, dataDir, host, log: (line) => io.out(line) });
