@@ -75,6 +75,7 @@ export class App {
     return this.pipeline.compiled;
   }
   readonly files: SceneFiles;
+  readonly toolbar: Toolbar;
   embedDialog: EmbedDialog | null = null;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
@@ -96,7 +97,7 @@ export class App {
     new Inspector(el.inspector, this.store, { editSource: (id) => this.code.editSource(id) });
     this.files = new SceneFiles(this.store);
     this.files.onMeshFile = (file) => this.importMesh(file);
-    const toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.view.setDebugView(v), say });
+    const toolbar = this.toolbar = new Toolbar(el.toolbar, this.store, this.commands, { setDebugView: (v) => this.view.setDebugView(v), say });
     this.history = new HistoryPanel(el.viewport, this.store);
     this.history.onToggle = (open) => toolbar.setHistoryOpen(open);
     this.addPalette = new AddPalette(this.commands, {

@@ -8,6 +8,8 @@ import { h, downloadText } from './dom.ts';
 import { DocumentLibrary } from './storage/library.ts';
 import { fetchExample, ScenesDialog } from './dialogs/scenes.ts';
 import { startOffline } from './storage/offline.ts';
+import { joinRoom, statusText, type RoomSession } from './storage/room.ts';
+import { parseRoomLink, ROOM_PREFIX } from '../sync/links.ts';
 import { installSplitters } from './splitters.ts';
 import './styles.css';
 
@@ -102,6 +104,7 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
   if (!library) {
     app.store.say({ kind: 'info', text: 'This browser keeps no storage here, so work is not autosaved.' });
     await openSharedLink(null);
+    await openRoomLink();
     return null;
   }
   const r = await library.restore();
@@ -131,6 +134,8 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
     document.querySelector('.viewport')?.prepend(bar);
   };
   app.store.subscribe((e) => {
+    // A room's document lives in its own store (the room's Yjs document in IndexedDB), not in Scenes.
+    if (app.store.source === 'room') return;
     if (e === 'opened') {
       if (app.store.source !== 'library') void library.begin(app.store.fullDoc, app.store.name, app.store.origin);
       // The new entry's thumbnail, once the new scene is on screen (scripts, loading scene after scene, skip it).
@@ -140,8 +145,40 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
     }
   });
   await openSharedLink(library);
+  await openRoomLink();
   return library;
 }
+let room: RoomSession | null = null;
+
+/**
+ * A `#room=...` link joins that room: the scene is the room's, edited with
+ * everyone in it. Opening another document leaves the room.
+ */
+async function openRoomLink(): Promise<void> {
+  if (!location.hash.startsWith(ROOM_PREFIX)) return;
+  const link = parseRoomLink(location.href);
+  if ('error' in link) {
+    app.store.say({ kind: 'error', text: `This room link cannot be used: ${link.error}` });
+    return;
+  }
+  app.toolbar.showRoom('Connecting…', 'connecting');
+  try {
+    room = await joinRoom(app.store, link, (s) => app.toolbar.showRoom(statusText(s), s.state));
+    app.store.say({ kind: 'info', text: `Joined the shared scene${room.status.readOnly ? ' (view only)' : ''}: edits here reach everyone in it` });
+  } catch (e) {
+    app.toolbar.showRoom('Refused', 'refused');
+    app.store.say({ kind: 'error', text: `${(e as Error).message}. The open document is unchanged.` });
+  }
+}
+
+app.store.subscribe((e) => {
+  if (e === 'opened' && room && app.store.source !== 'room') {
+    room.leave();
+    room = null;
+    app.toolbar.showRoom(null);
+  }
+});
+
 /** A `#scene=...` link opens its scene as a new entry; the work it replaces stays in the library, and a bad link changes nothing. */
 async function openSharedLink(library: DocumentLibrary | null): Promise<void> {
   if (!location.hash.startsWith(SHARE_PREFIX)) return;
@@ -180,6 +217,8 @@ const hooks = {
   /** Writes any pending autosave now and resolves when it is stored. */
   flushAutosave: async () => { await (await autosaving)?.flush(); },
   get library() { return autosaving; },
+  /** The room this editor is in (a `#room=` link), or null. */
+  get room() { return room; },
   get scenes() { return scenes; },
   select: (id: string | null) => app.store.select(id),
   /** Pure document edits, for tests that drive the store directly (`app.store.apply(label, (d) => edits.setParam(d, …))`). */

@@ -18,12 +18,15 @@ export class Toolbar {
   private readonly buttons: { el: HTMLButtonElement; id: string }[] = [];
   private readonly saveButton: HTMLButtonElement;
   private readonly brand: HTMLElement;
+  /** The room's connection (connected, offline with n unsynced changes, reconnecting); hidden outside a room. */
+  private readonly roomStatus: HTMLElement;
   /** The debug-view picker; the app places it over the viewport. */
   readonly viewControl: HTMLElement;
   readonly viewSelect: HTMLSelectElement;
 
   constructor(root: HTMLElement, private readonly store: Store, private readonly registry: CommandRegistry, actions: ToolbarActions) {
     this.brand = h('span', { class: 'brand' }, 'Isoform');
+    this.roomStatus = h('span', { class: 'room-status', role: 'status', 'aria-label': 'Room', hidden: '' });
     const button = (id: string, text: string, cls = 'button', extra: Record<string, string> = {}) => {
       const el = h('button', { class: cls, ...extra }, text);
       el.addEventListener('click', (e) => {
@@ -51,7 +54,7 @@ export class Toolbar {
 
     this.saveButton = button('file.save', 'Save');
     root.replaceChildren(
-      this.brand,
+      this.brand, this.roomStatus,
       button('add.palette', 'Add…', 'button primary', { 'aria-haspopup': 'dialog' }),
       button('edit.delete', 'Delete'), button('edit.undo', 'Undo'), button('edit.redo', 'Redo'),
       button('edit.history', 'History', 'button wide-only', { 'aria-pressed': 'false' }),
@@ -70,6 +73,13 @@ export class Toolbar {
   /** Marks the History button while its panel is open. */
   setHistoryOpen(open: boolean): void {
     this.buttons.find((b) => b.id === 'edit.history')?.el.setAttribute('aria-pressed', String(open));
+  }
+
+  /** Shows the room's connection state (`state` colours it), or hides it (null: not in a room). */
+  showRoom(text: string | null, state = ''): void {
+    this.roomStatus.hidden = text === null;
+    this.roomStatus.textContent = text ?? '';
+    this.roomStatus.dataset.state = state;
   }
 
   /** Shows the document's name, with a dot while there are changes not saved to a file. */

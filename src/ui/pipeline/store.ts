@@ -20,7 +20,22 @@ export type StoreEvent = 'document' | 'opened' | 'selection' | 'message' | 'name
 export const INFO_MESSAGE_MS = 8000;
 
 /** Where an opened document came from; the document library keeps one entry per opened document. */
-export type OpenSource = 'library' | 'file' | 'link' | 'example' | 'new' | 'script';
+export type OpenSource = 'library' | 'file' | 'link' | 'example' | 'new' | 'script' | 'room';
+
+/**
+ * The history of a shared scene (a room): this person's steps, kept by the
+ * sync binding (Yjs's UndoManager), so that undo takes back only their own
+ * edits. Its undo and redo come back as `receive`d documents.
+ */
+export interface SharedHistory {
+  push(doc: SceneDocument, label: string, key: string | null): void;
+  seal(): void;
+  undo(): void;
+  redo(): void;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+  readonly steps: { readonly labels: readonly string[]; readonly done: number };
+}
 
 export interface StoreMessage {
   readonly kind: 'error' | 'info';
@@ -38,6 +53,7 @@ export class Store {
   private _source: OpenSource;
   private _solo: readonly string[] = [];
   private _readOnly: string | null = null;
+  private shared: SharedHistory | null = null;
 
   constructor(doc: SceneDocument, name = 'Untitled scene') {
     this._doc = doc;
@@ -148,25 +164,28 @@ export class Store {
   }
 
   get canUndo(): boolean {
-    return this.history.undo.length > 0;
+    return this.shared ? this.shared.canUndo : this.history.undo.length > 0;
   }
 
   get canRedo(): boolean {
-    return this.history.redo.length > 0;
+    return this.shared ? this.shared.canRedo : this.history.redo.length > 0;
   }
 
   /** What Undo would undo ("Move Ball"), or null. */
   get undoLabel(): string | null {
+    if (this.shared) { const s = this.shared.steps; return s.labels[s.done - 1] ?? null; }
     return this.history.undo.at(-1)?.label ?? null;
   }
 
   /** What Redo would redo, or null. */
   get redoLabel(): string | null {
+    if (this.shared) { const s = this.shared.steps; return s.labels[s.done] ?? null; }
     return this.history.redo.at(-1)?.label ?? null;
   }
 
   /** Every step, oldest first, and how many of them are done (the rest can be redone). */
   get steps(): { readonly labels: readonly string[]; readonly done: number } {
+    if (this.shared) return this.shared.steps;
     const h = this.history;
     return { labels: [...h.undo.map((e) => e.label), ...[...h.redo].reverse().map((e) => e.label)], done: h.undo.length };
   }
@@ -174,6 +193,13 @@ export class Store {
   /** Undoes or redoes until `done` steps are done (the history panel's jump). */
   goTo(done: number): void {
     if (this.refused()) return;
+    if (this.shared) {
+      const shared = this.shared;
+      let guard = shared.steps.labels.length;
+      while (shared.steps.done > done && shared.canUndo && guard-- > 0) shared.undo();
+      while (shared.steps.done < done && shared.canRedo && guard-- > 0) shared.redo();
+      return;
+    }
     let guard = this.history.undo.length + this.history.redo.length;
     while (this.history.undo.length > done && guard-- > 0) this.step(undo(this.history, this._doc));
     while (this.history.undo.length < done && this.history.redo.length > 0 && guard-- > 0) this.step(redo(this.history, this._doc));
@@ -230,7 +256,8 @@ export class Store {
       this.say({ kind: 'error', text: `${label}: ${written.error}` });
       return written.error;
     }
-    this.history = record(this.history, this._doc, label, key);
+    if (this.shared) this.shared.push(written.doc, label, key);
+    else this.history = record(this.history, this._doc, label, key);
     this._doc = written.doc;
     this.dropMissingSelection();
     if (this._message?.kind === 'error') this.say(null);
@@ -240,11 +267,13 @@ export class Store {
 
   /** Ends the current coalesced step (on pointer up, blur, change). */
   commit(): void {
-    this.history = seal(this.history);
+    if (this.shared) this.shared.seal();
+    else this.history = seal(this.history);
   }
 
   undo(): void {
     if (this.refused()) return;
+    if (this.shared) { this.shared.undo(); return; }
     const r = undo(this.history, this._doc);
     if (!r) return;
     this.step(r);
@@ -253,6 +282,7 @@ export class Store {
 
   redo(): void {
     if (this.refused()) return;
+    if (this.shared) { this.shared.redo(); return; }
     const r = redo(this.history, this._doc);
     if (!r) return;
     this.step(r);
@@ -275,9 +305,39 @@ export class Store {
     return this._origin;
   }
 
+  /**
+   * Takes a document that changed elsewhere (another person in the room, or
+   * this person's shared undo): no step is recorded, the view stays, and a
+   * selected node that is gone leaves the selection. Returns the names of
+   * the selected nodes that went.
+   */
+  receive(doc: SceneDocument): string[] {
+    const before = this._selected.map((id) => findNode(this.doc.root, id)).filter((n) => n !== null);
+    this._doc = Object.freeze({ ...doc, camera: this._doc.camera });
+    if (this._focus !== null && !findComponent(this._doc, this._focus)) { this._focus = null; this.emit('focus'); }
+    const had = this._selected.length;
+    this.dropMissingSelection();
+    this.emit('document');
+    if (this._selected.length !== had) this.emit('selection');
+    return before.filter((n) => !findNode(this.doc.root, n.id)).map((n) => n.name);
+  }
+
+  /** Shares the history with a room (null: the document's own history again, from empty). */
+  share(history: SharedHistory | null): void {
+    this.shared = history;
+    this.history = emptyHistory;
+    this.emit('document');
+  }
+
+  /** True while the open document is a room's. */
+  get isShared(): boolean {
+    return this.shared !== null;
+  }
+
   /** Opens another document: history and selection start afresh. */
   load(doc: SceneDocument, name: string, source: OpenSource, origin: string | null = null): void {
     this._origin = origin;
+    this.shared = null;
     this.history = emptyHistory;
     this._selected = [];
     this._solo = [];
