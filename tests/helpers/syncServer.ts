@@ -50,8 +50,8 @@ export async function startServer(dataDir = mkdtempSync(join(tmpdir(), 'isoform-
 }
 
 /** `isoform invite` as a real process: the edit and view links. */
-export function invite(scene: string, port: number): { edit: RoomLink; view: RoomLink; out: string } {
-  const r = spawnSync(process.execPath, ['bin/isoform.mjs', 'invite', scene, '--server', `ws://127.0.0.1:${port}`], { encoding: 'utf8' });
+export function invite(scene: string, port: number, editor?: string): { edit: RoomLink; view: RoomLink; out: string } {
+  const r = spawnSync(process.execPath, ['bin/isoform.mjs', 'invite', scene, '--server', `ws://127.0.0.1:${port}`, ...(editor ? ['--editor', editor] : [])], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`invite failed (${r.status}): ${r.stderr}`);
   const links = Object.fromEntries(r.stdout.trim().split('\n').map((l) => [l.slice(0, l.indexOf(':')), parseRoomLink(l.slice(l.indexOf(':') + 2))]));
   return { edit: links.edit as RoomLink, view: links.view as RoomLink, out: r.stdout };
