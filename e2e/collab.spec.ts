@@ -18,7 +18,7 @@ interface Hooks {
   app: { store: { fullDoc: unknown } };
   load(json: unknown): void;
 }
-const hooks = <T>(page: Page, f: (h: Hooks) => T, arg?: unknown) =>
+const hooks = <T>(page: Page, f: (h: Hooks, a: unknown) => T, arg?: unknown) =>
   page.evaluate(([src, a]) => new Function('h', 'a', `return (${src})(h, a)`)((window as unknown as { __isoform: Hooks }).__isoform, a), [f.toString(), arg] as const) as Promise<T>;
 /** The shared document without the view (each person has their own camera). */
 const content = (page: Page) => hooks(page, (h) => JSON.stringify({ ...(h.app.store.fullDoc as object), camera: null }));

@@ -234,8 +234,8 @@ export async function startSyncServer(options: SyncServerOptions): Promise<SyncS
         try { body = JSON.parse(await readBody(request, 4096)); } catch { reply(response, 400, { error: 'give JSON: {"room", "token", "revoke"}' }); throw null; }
         const by = typeof body.token === 'string' ? rooms.link(body.token) : undefined;
         const target = typeof body.revoke === 'string' ? rooms.link(body.revoke) : undefined;
-        // A link may revoke itself; an edit link may revoke any link of its room.
-        if (!target || target.room !== body.room || !by || by.room !== target.room || by.revoked || (by.role !== 'edit' && by.token !== target.token)) {
+        // A link may revoke itself; an edit link (revoked or not: revoking only takes away) may revoke any link of its room.
+        if (!target || target.room !== body.room || !by || by.room !== target.room || (by.role !== 'edit' && by.token !== target.token)) {
           reply(response, 403, { error: 'that link cannot be revoked with this token' });
           throw null;
         }

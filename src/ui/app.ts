@@ -25,6 +25,7 @@ import { NodeActions } from './commands/nodeActions.ts';
 import { AddPalette, CommandPalette } from './commands/palettes.ts';
 import type { Gizmo } from './viewport/gizmo.ts';
 import type { EmbedDialog } from './dialogs/embed.ts';
+import type { InviteDialog } from './dialogs/invite.ts';
 import { SceneFiles } from './storage/files.ts';
 import type { ParamHandles } from './viewport/handles.ts';
 import { Inspector } from './panels/inspector.ts';
@@ -77,6 +78,8 @@ export class App {
   readonly files: SceneFiles;
   readonly toolbar: Toolbar;
   embedDialog: EmbedDialog | null = null;
+  inviteDialog: InviteDialog | null = null;
+  onJoinRoom: ((link: string) => void) | null = null;
 
   constructor(private readonly el: AppElements, doc: SceneDocument) {
     this.store = new Store(doc);

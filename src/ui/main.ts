@@ -154,7 +154,7 @@ let room: RoomSession | null = null;
  * A `#room=...` link joins that room: the scene is the room's, edited with
  * everyone in it. Opening another document leaves the room.
  */
-async function openRoomLink(): Promise<void> {
+async function openRoomLink(name?: string): Promise<void> {
   if (!location.hash.startsWith(ROOM_PREFIX)) return;
   const link = parseRoomLink(location.href);
   if ('error' in link) {
@@ -163,13 +163,20 @@ async function openRoomLink(): Promise<void> {
   }
   app.toolbar.showRoom('Connecting…', 'connecting');
   try {
-    room = await joinRoom(app.store, link, (s) => app.toolbar.showRoom(statusText(s), s.state));
+    room = await joinRoom(app.store, link, (s) => app.toolbar.showRoom(statusText(s), s.state), name);
     app.store.say({ kind: 'info', text: `Joined the shared scene${room.status.readOnly ? ' (view only)' : ''}: edits here reach everyone in it` });
   } catch (e) {
     app.toolbar.showRoom('Refused', 'refused');
     app.store.say({ kind: 'error', text: `${(e as Error).message}. The open document is unchanged.` });
   }
 }
+
+app.onJoinRoom = (link) => {
+  room?.leave();
+  room = null;
+  location.hash = new URL(link).hash;
+  void openRoomLink(app.store.name);
+};
 
 app.store.subscribe((e) => {
   if (e === 'opened' && room && app.store.source !== 'room') {

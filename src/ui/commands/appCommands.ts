@@ -13,6 +13,7 @@ import type { NodeActions } from './nodeActions.ts';
 import type { AddPalette, CommandPalette } from './palettes.ts';
 import type { ShortcutsOverlay } from './shortcuts.ts';
 import { EmbedDialog } from '../dialogs/embed.ts';
+import { InviteDialog } from '../dialogs/invite.ts';
 import { MeshDialog } from '../dialogs/meshDialog.ts';
 import type { CodePanel } from '../panels/codePanel.ts';
 import type { HistoryPanel } from '../panels/historyPanel.ts';
@@ -46,6 +47,9 @@ export interface EditorParts {
   readonly renderPanel: RenderPanel;
   readonly commands: CommandRegistry;
   embedDialog: EmbedDialog | null;
+  inviteDialog: InviteDialog | null;
+  /** Joins a room from its link (main.ts sets it). */
+  readonly onJoinRoom: ((link: string) => void) | null;
   meshDialog: MeshDialog | null;
   readonly showScenes: (() => void) | null;
   readonly sayWhy: (why: string) => void;
@@ -71,6 +75,11 @@ export function commandHostFor(app: EditorParts): CommandHost {
     save: (as) => void (as ? app.files.saveAs() : app.files.save()),
     shareLink: () => void app.shareLink(),
     embed: () => (app.embedDialog ??= new EmbedDialog(store)).open(),
+    invite: () => {
+      const dialog = app.inviteDialog ??= new InviteDialog(store);
+      dialog.onJoin = (link) => app.onJoinRoom?.(link);
+      dialog.open();
+    },
     exportShader: (target) => app.exportShader(target),
     exportMesh: () => {
       app.meshDialog ??= new MeshDialog({

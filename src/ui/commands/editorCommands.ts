@@ -20,6 +20,8 @@ export interface CommandHost {
   save(as: boolean): void;
   shareLink(): void;
   embed(): void;
+  /** Share → Invite: a room on a sync server, with edit and view links. */
+  invite(): void;
   exportShader(target: ExportTarget): void;
   exportMesh(): void;
   deleteSelection(): void;
@@ -118,6 +120,7 @@ export function editorCommands(host: CommandHost): Command[] {
     one({ id: 'file.save', label: 'Save', category: 'File', keys: ['Ctrl+S'], scope: 'anywhere', description: 'Save to the file (the first time: choose where)', run: () => host.save(false) }),
     one({ id: 'file.saveAs', label: 'Save as…', category: 'File', keys: ['Ctrl+Shift+S'], scope: 'anywhere', description: 'Save to a new file', run: () => host.save(true) }),
     one({ id: 'file.share', label: 'Share link', category: 'File', description: 'Copy a link that opens this scene and its view (no server involved)', aliases: ['url', 'copy link'], run: () => host.shareLink() }),
+    one({ id: 'file.invite', label: 'Invite…', category: 'File', description: 'Edit this scene live with others: a room on a sync server, with a link that can edit and one that can view', aliases: ['share', 'collaborate', 'room', 'together', 'multiplayer'], run: () => host.invite() }),
     one({ id: 'file.embed', label: 'Embed…', category: 'File', description: 'HTML that plays this scene on any page (<isoform-viewer>)', aliases: ['html', 'viewer', 'iframe'], run: () => host.embed() }),
   ];
 

@@ -60,7 +60,7 @@ export class Toolbar {
       button('edit.history', 'History', 'button wide-only', { 'aria-pressed': 'false' }),
       h('span', { class: 'spacer' }),
       button('file.scenes', 'Scenes'), button('file.open', 'Open'), this.saveButton,
-      button('file.share', 'Share link'), button('file.embed', 'Embed'),
+      button('file.share', 'Share link'), button('file.invite', 'Invite', 'button wide-only'), button('file.embed', 'Embed'),
       exportTo,
       button('help.commands', '⋯', 'button narrow-only', { 'aria-label': 'More commands' }),
       button('help.shortcuts', '?', 'button help-button', { 'aria-label': 'Help: keys, mouse and commands' }),

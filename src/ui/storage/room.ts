@@ -42,7 +42,7 @@ const VIEW_ONLY = 'This is a view link: you can look and move the camera, not ed
  * browser's copy, or else from the server), or rejects with the reason the
  * server gave. `onStatus` hears every change of the connection's state.
  */
-export async function joinRoom(store: Store, link: RoomLink, onStatus: (s: RoomStatus) => void): Promise<RoomSession> {
+export async function joinRoom(store: Store, link: RoomLink, onStatus: (s: RoomStatus) => void, name = 'Shared scene'): Promise<RoomSession> {
   const [Y, { HocuspocusProvider }, { IndexeddbPersistence }, { SceneBinding }] = await Promise.all([
     import('yjs'), import('@hocuspocus/provider'), import('y-indexeddb'), import('../../sync/binding.ts'),
   ]);
@@ -60,7 +60,7 @@ export async function joinRoom(store: Store, link: RoomLink, onStatus: (s: RoomS
     const doc = binding.doc;
     if (!doc) return;
     opened = true;
-    store.load(doc, 'Shared scene', 'room', `room:${link.room}`);
+    store.load(doc, name, 'room', `room:${link.room}`);
     store.share(binding);
     if (status.readOnly) store.setReadOnly(VIEW_ONLY);
     binding.onRemote = (change) => {
