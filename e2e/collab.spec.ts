@@ -6,7 +6,7 @@
  * is killed the editors keep working and merge once it is back.
  */
 import { expect, test, type Browser, type Page } from '@playwright/test';
-import { addFromPalette, canvasShot, idle, pixelDifference, selectInOutliner } from './helpers.ts';
+import { addFromPalette, canvasShot, clickVisible, idle, pixelDifference, selectInOutliner } from './helpers.ts';
 import { invite, startServer, type ServerProcess } from '../tests/helpers/syncServer.ts';
 import { roomLink, type RoomLink } from '../src/sync/links.ts';
 
@@ -120,4 +120,36 @@ test('the server killed mid-session: editors keep working offline, say so, and m
   // What the server keeps has both: a new editor gets it.
   const c = await join(browser, links.edit);
   expect(await content(c)).toBe(await content(a));
+});
+
+test('Share → Invite makes a room from the open scene; its view link, revoked there, opens nothing', async ({ browser }) => {
+  test.setTimeout(120_000);
+  const context = await browser.newContext();
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const page = await context.newPage();
+  await page.setViewportSize({ width: 1200, height: 520 });
+  await page.goto('/');
+  await idle(page);
+  await clickVisible(page, page.getByRole('button', { name: 'Invite', exact: true }));
+  const dialog = page.getByRole('dialog', { name: 'Invite' });
+  await dialog.getByLabel('Sync server').fill(`ws://127.0.0.1:${server.port}`);
+  await clickVisible(page, dialog.getByRole('button', { name: 'Create room' }));
+  const view = await dialog.getByLabel('Can view link').inputValue();
+  const edit = await dialog.getByLabel('Can edit link').inputValue();
+  expect(edit).toMatch(/^http:\/\/localhost:4173\/#room=/);
+  await clickVisible(page, dialog.getByRole('button', { name: 'Copy' }).first());
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(edit);
+  // Open the room here: this tab edits the room's scene, the one it had.
+  const before = await content(page);
+  await clickVisible(page, dialog.getByRole('button', { name: 'Open the room here' }));
+  await expect(page.getByRole('status', { name: 'Room' })).toHaveText('Connected', { timeout: 20_000 });
+  expect(await content(page)).toBe(before);
+  // Revoke the view link: a new tab with it is refused, and says so.
+  await clickVisible(page, page.getByRole('button', { name: 'Invite', exact: true }));
+  await clickVisible(page, dialog.getByRole('button', { name: 'Revoke' }).nth(1));
+  await expect(dialog.getByRole('status')).toContainText('link is revoked');
+  const late = await (await browser.newContext()).newPage();
+  await late.goto(view);
+  await expect(late.locator('.diagnostics')).toContainText('The sync server refused this link: this link was revoked', { timeout: 30_000 });
+  await expect(late.getByRole('status', { name: 'Room' })).toHaveText(/^Refused/);
 });
