@@ -83,6 +83,17 @@ test('three editors in one room: edits made at once converge, each picture is a 
   const want = await canvasShot(fresh);
   for (const p of [a, b, c]) expect(pixelDifference(await canvasShot(p), want)).toBeLessThan(0.02);
 
+  // Presence: A sees the two others; B's selection is outlined in A's outliner; A follows B's view.
+  await expect(a.getByRole('group', { name: 'People in the room' }).getByRole('button')).toHaveCount(2);
+  await selectInOutliner(b, 'Torus');
+  await expect(a.getByRole('treeitem', { name: /^Torus/ }).locator('> .tree-row')).toHaveClass(/peer-selected/);
+  const bName = await b.evaluate(() => localStorage.getItem('isoform:name'));
+  await clickVisible(a, a.getByRole('button', { name: `Follow ${bName}` }));
+  const view = { position: [5, 4, 6], target: [0, 0.5, 0], fov: 45, projection: 'perspective' };
+  await b.evaluate((v) => (window as unknown as { __isoform: { app: { camera: { setState(c: unknown): void } } } }).__isoform.app.camera.setState(v), view);
+  await expect.poll(() => a.evaluate(() => (window as unknown as { __isoform: { app: { camera: { state(): { position: number[] } } } } }).__isoform.app.camera.state().position.map((x) => Math.round(x * 100) / 100)), { timeout: 10_000 }).toEqual([5, 4, 6]);
+  await clickVisible(a, a.getByRole('button', { name: `Stop following ${bName}` }));
+
   // A value edit from A is a values edit on C: no pipeline build there.
   const before = await hooks(c, (h) => h.pipelineBuilds);
   expect(before).toBeGreaterThan(buildsC);

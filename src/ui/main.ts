@@ -9,6 +9,7 @@ import { DocumentLibrary } from './storage/library.ts';
 import { fetchExample, ScenesDialog } from './dialogs/scenes.ts';
 import { startOffline } from './storage/offline.ts';
 import { joinRoom, statusText, type RoomSession } from './storage/room.ts';
+import { Presence } from './storage/presence.ts';
 import { parseRoomLink, ROOM_PREFIX } from '../sync/links.ts';
 import { installSplitters } from './splitters.ts';
 import './styles.css';
@@ -149,6 +150,15 @@ async function startLibrary(): Promise<DocumentLibrary | null> {
   return library;
 }
 let room: RoomSession | null = null;
+let presence: Presence | null = null;
+
+function leaveRoom(): void {
+  presence?.destroy();
+  presence = null;
+  room?.leave();
+  room = null;
+  app.toolbar.showRoom(null);
+}
 
 /**
  * A `#room=...` link joins that room: the scene is the room's, edited with
@@ -164,6 +174,10 @@ async function openRoomLink(name?: string): Promise<void> {
   app.toolbar.showRoom('Connecting…', 'connecting');
   try {
     room = await joinRoom(app.store, link, (s) => app.toolbar.showRoom(statusText(s), s.state), name);
+    presence = new Presence(room.awareness, {
+      store: app.store, avatars: app.toolbar.avatars, outliner: q('.outliner'),
+      camera: () => app.camera.state(), setCamera: (c) => app.camera.setState(c),
+    });
     app.store.say({ kind: 'info', text: `Joined the shared scene${room.status.readOnly ? ' (view only)' : ''}: edits here reach everyone in it` });
   } catch (e) {
     app.toolbar.showRoom('Refused', 'refused');
@@ -171,19 +185,17 @@ async function openRoomLink(name?: string): Promise<void> {
   }
 }
 
+// Moving the view here stops following someone's.
+app.camera.controls.addEventListener('start', () => presence?.stopFollowing());
+
 app.onJoinRoom = (link) => {
-  room?.leave();
-  room = null;
+  leaveRoom();
   location.hash = new URL(link).hash;
   void openRoomLink(app.store.name);
 };
 
 app.store.subscribe((e) => {
-  if (e === 'opened' && room && app.store.source !== 'room') {
-    room.leave();
-    room = null;
-    app.toolbar.showRoom(null);
-  }
+  if (e === 'opened' && room && app.store.source !== 'room') leaveRoom();
 });
 
 /** A `#scene=...` link opens its scene as a new entry; the work it replaces stays in the library, and a bad link changes nothing. */
@@ -224,8 +236,9 @@ const hooks = {
   /** Writes any pending autosave now and resolves when it is stored. */
   flushAutosave: async () => { await (await autosaving)?.flush(); },
   get library() { return autosaving; },
-  /** The room this editor is in (a `#room=` link), or null. */
+  /** The room this editor is in (a `#room=` link), or null, and who else is there. */
   get room() { return room; },
+  get presence() { return presence; },
   get scenes() { return scenes; },
   select: (id: string | null) => app.store.select(id),
   /** Pure document edits, for tests that drive the store directly (`app.store.apply(label, (d) => edits.setParam(d, …))`). */

@@ -20,13 +20,16 @@ export class Toolbar {
   private readonly brand: HTMLElement;
   /** The room's connection (connected, offline with n unsynced changes, reconnecting); hidden outside a room. */
   private readonly roomStatus: HTMLElement;
+  /** The others in the room (presence.ts fills it). */
+  readonly avatars: HTMLElement;
   /** The debug-view picker; the app places it over the viewport. */
   readonly viewControl: HTMLElement;
   readonly viewSelect: HTMLSelectElement;
 
-  constructor(root: HTMLElement, private readonly store: Store, private readonly registry: CommandRegistry, actions: ToolbarActions) {
+  constructor(private readonly root: HTMLElement, private readonly store: Store, private readonly registry: CommandRegistry, actions: ToolbarActions) {
     this.brand = h('span', { class: 'brand' }, 'Isoform');
     this.roomStatus = h('span', { class: 'room-status', role: 'status', 'aria-label': 'Room', hidden: '' });
+    this.avatars = h('span', { class: 'room-peers', role: 'group', 'aria-label': 'People in the room' });
     const button = (id: string, text: string, cls = 'button', extra: Record<string, string> = {}) => {
       const el = h('button', { class: cls, ...extra }, text);
       el.addEventListener('click', (e) => {
@@ -54,7 +57,7 @@ export class Toolbar {
 
     this.saveButton = button('file.save', 'Save');
     root.replaceChildren(
-      this.brand, this.roomStatus,
+      this.brand, this.roomStatus, this.avatars,
       button('add.palette', 'Add…', 'button primary', { 'aria-haspopup': 'dialog' }),
       button('edit.delete', 'Delete'), button('edit.undo', 'Undo'), button('edit.redo', 'Redo'),
       button('edit.history', 'History', 'button wide-only', { 'aria-pressed': 'false' }),
@@ -78,7 +81,9 @@ export class Toolbar {
   /** Shows the room's connection state (`state` colours it), or hides it (null: not in a room). */
   showRoom(text: string | null, state = ''): void {
     this.roomStatus.hidden = text === null;
+    this.root.classList.toggle('in-room', text !== null);
     this.roomStatus.textContent = text ?? '';
+    this.roomStatus.title = text ?? '';
     this.roomStatus.dataset.state = state;
   }
 

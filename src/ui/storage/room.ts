@@ -10,6 +10,7 @@
  */
 import type { RoomLink } from '../../sync/links.ts';
 import type { Store } from '../pipeline/store.ts';
+import type { AwarenessLike } from './presence.ts';
 
 /** What the toolbar shows about the room's connection. */
 export interface RoomStatus {
@@ -24,6 +25,8 @@ export interface RoomStatus {
 export interface RoomSession {
   readonly link: RoomLink;
   readonly status: RoomStatus;
+  /** Who is in the room (presence.ts). */
+  readonly awareness: AwarenessLike;
   leave(): void;
 }
 
@@ -116,6 +119,7 @@ export async function joinRoom(store: Store, link: RoomLink, onStatus: (s: RoomS
   return {
     link,
     get status() { return status; },
+    awareness: provider.awareness as unknown as AwarenessLike,
     leave() {
       provider.destroy();
       void local?.destroy();
