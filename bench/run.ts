@@ -20,7 +20,8 @@
  *  - meshfiles: every example at 64 and 128 cells in all five formats, read back: degenerate triangles and simplification (bench/meshFiles.ts).
  *  - text: 10 and 200 characters at the same screen size beside a rectangle, and the layout per keystroke (bench/text.ts).
  *  - curves: a curve of 8, 64 and 255 segments beside the same tube as a union of capsules, a sweep, the layout per drag (bench/curves.ts).
- * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves runs only the parts named.
+ *  - sync: a shared scene's write, read, server check and size per edit at 16 and 1,000 nodes (bench/sync.ts).
+ * BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves,sync runs only the parts named.
  */
 import { spawn } from 'node:child_process';
 import { chromium, type Browser } from 'playwright-core';
@@ -37,6 +38,7 @@ import { benchImport } from './import.ts';
 import { benchMeshFiles } from './meshFiles.ts';
 import { benchText } from './text.ts';
 import { benchCurves } from './curves.ts';
+import { benchSync } from './sync.ts';
 
 const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -396,8 +398,8 @@ async function benchMesh(): Promise<void> {
   console.log(`  fogleman/sdf at 161^3: ${FOGLEMAN_161.seconds} s, ${FOGLEMAN_161.triangles.toLocaleString('en')} triangles, unwelded (not watertight as a mesh)`);
 }
 
-// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text (the default: all) picks parts.
-const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves').split(','));
+// BENCH=codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves,sync (the default: all) picks parts.
+const parts = new Set((process.env.BENCH ?? 'codegen,shaders,brushes,rest,editor,mesh,render,own,import,meshfiles,text,curves,sync').split(','));
 if (parts.has('codegen')) benchCodegen();
 if (parts.has('shaders') || parts.has('brushes') || parts.has('rest') || parts.has('text') || parts.has('curves')) {
   const tp = await openTimingPage();
@@ -426,3 +428,4 @@ if (parts.has('render')) benchRender();
 if (parts.has('own')) await withEditor((browser) => benchOwn(browser, editorPage));
 if (parts.has('import')) benchImport();
 if (parts.has('meshfiles')) await benchMeshFiles();
+if (parts.has('sync')) benchSync();

@@ -7,7 +7,7 @@
  */
 import * as Y from 'yjs';
 import type { SceneDocument } from '../scene/index.ts';
-import { nodesMap, readScene, sceneMap, writeScene, type ReadResult } from './ydoc.ts';
+import { nodesMap, sceneMap, SceneReader, writeScene, type ReadResult } from './ydoc.ts';
 
 export interface RemoteChange {
   readonly doc: SceneDocument;
@@ -30,9 +30,13 @@ export class SceneBinding {
   /** Called when the merged document does not validate (the last good one stays). */
   onInvalid: ((result: ReadResult) => void) | null = null;
 
+  /** Reads only the nodes that changed since the last read. */
+  private readonly reader: SceneReader;
+
   constructor(readonly ydoc: Y.Doc, initial: SceneDocument | null = null) {
     if (initial) writeScene(ydoc, initial, null, this.origin);
-    const read = nodesMap(ydoc).size > 0 ? readScene(ydoc) : null;
+    this.reader = new SceneReader(ydoc);
+    const read = nodesMap(ydoc).size > 0 ? this.reader.read() : null;
     this.synced = read?.ok ? read.doc : initial;
     this.undoManager = new Y.UndoManager([sceneMap(ydoc), nodesMap(ydoc)], {
       trackedOrigins: new Set([this.origin]),
@@ -112,7 +116,7 @@ export class SceneBinding {
   }
 
   private pull(undo: boolean): void {
-    const r = readScene(this.ydoc);
+    const r = this.reader.read();
     if (!r.ok) {
       this.onInvalid?.(r);
       return;
@@ -122,6 +126,7 @@ export class SceneBinding {
   }
 
   destroy(): void {
+    this.reader.destroy();
     this.undoManager.destroy();
     this.onRemote = null;
   }

@@ -25,7 +25,7 @@ import { Server, type Extension } from '@hocuspocus/server';
 import BetterSqlite3 from 'better-sqlite3';
 import * as Y from 'yjs';
 import { formatErrors, parseDocument } from '../scene/index.ts';
-import { readScene, writeScene } from './ydoc.ts';
+import { SceneReader, writeScene } from './ydoc.ts';
 
 export type Role = 'edit' | 'view';
 
@@ -150,6 +150,29 @@ export async function startSyncServer(options: SyncServerOptions): Promise<SyncS
   const rate = options.ratePerSecond ?? 200, burst = options.rateBurst ?? 1000;
   const log = options.log ?? (() => {});
   const buckets = new WeakMap<object, { tokens: number; at: number }>();
+  /**
+   * Per loaded room, a copy that updates are tried on before the room takes them, and its reader (which
+   * reads only the nodes an update touched). A copy that took a refused update is dropped and made again.
+   */
+  const probes = new Map<string, { doc: Y.Doc; reader: SceneReader }>();
+  const dropProbe = (room: string) => {
+    const p = probes.get(room);
+    if (!p) return;
+    p.reader.destroy();
+    p.doc.destroy();
+    probes.delete(room);
+  };
+  const probeFor = (room: string, live: Y.Doc) => {
+    let p = probes.get(room);
+    if (!p) {
+      const doc = new Y.Doc();
+      Y.applyUpdate(doc, Y.encodeStateAsUpdate(live));
+      p = { doc, reader: new SceneReader(doc) };
+      p.reader.read();
+      probes.set(room, p);
+    }
+    return p;
+  };
   /** Journal ids covered by the store that is running, per room. */
   const storing = new Map<string, number>();
 
@@ -180,23 +203,28 @@ export async function startSyncServer(options: SyncServerOptions): Promise<SyncS
     async beforeSync({ type, payload, document, documentName, connection }) {
       // 1: sync step 2 and 2: an update both carry a Yjs update; a view link's are refused by Hocuspocus itself.
       if ((type !== 1 && type !== 2) || connection.readOnly) return;
-      const refuse = (why: string) => {
+      const refuse = (why: string): never => {
         log(`refused an update to ${documentName}: ${why}`);
         connection.sendStateless(JSON.stringify({ type: 'refused', reason: why }));
         throw new Refusal(REFUSED_UPDATE, closeReason(`refused: ${why}`));
       };
       if (payload.byteLength > maxUpdate) refuse(`the update is ${payload.byteLength} bytes, over the ${maxUpdate} this server takes`);
-      const probe = new Y.Doc();
+      const probe = probeFor(documentName, document);
       try {
-        Y.applyUpdate(probe, Y.encodeStateAsUpdate(document));
-        Y.applyUpdate(probe, payload);
+        Y.applyUpdate(probe.doc, payload);
       } catch (e) {
+        dropProbe(documentName);
         refuse(`the update cannot be decoded (${(e as Error).message})`);
       }
-      const r = readScene(probe);
-      probe.destroy();
-      if (!r.ok) refuse(`the scene would not be valid: ${formatErrors(r.errors.slice(0, 3)).replace(/\n/g, '; ')}`);
+      const r = probe.reader.read();
+      if (!r.ok) {
+        dropProbe(documentName);
+        refuse(`the scene would not be valid: ${formatErrors(r.errors.slice(0, 3)).replace(/\n/g, '; ')}`);
+      }
       rooms.append(documentName, payload);
+    },
+    async afterUnloadDocument({ documentName }) {
+      dropProbe(documentName);
     },
     async onStoreDocument({ documentName }) {
       storing.set(documentName, rooms.lastJournalId(documentName));

@@ -224,23 +224,84 @@ export type ReadResult = ValidationResult & {
   readonly rehomed: readonly string[];
 };
 
-/** Reads the Yjs document back into a scene document, through the file validator. */
+interface NodeEntry {
+  readonly parent: string | null;
+  readonly order: string;
+  readonly fields: Json;
+}
+
+function entryOf(m: Y.Map<unknown>): NodeEntry {
+  const fields: Json = {};
+  let parent: string | null = null, order = '';
+  m.forEach((v, k) => {
+    if (k === 'parent') parent = typeof v === 'string' ? v : null;
+    else if (k === 'order') order = typeof v === 'string' ? v : '';
+    else fields[k] = v instanceof Y.Map ? v.toJSON() : v;
+  });
+  return { parent, order, fields };
+}
+
+/**
+ * Reads a Yjs document back into scene documents again and again, each time
+ * turning into JSON only the nodes that changed since the last read (it
+ * watches the node maps): a remote edit of one node in a thousand costs the
+ * tree and the validator, not a thousand nodes' JSON.
+ */
+export class SceneReader {
+  private readonly entries = new Map<string, NodeEntry>();
+  private readonly dirty = new Set<string>();
+  private everything = true;
+  private readonly watch = (events: Y.YEvent<Y.AbstractType<unknown>>[]) => {
+    for (const e of events) {
+      if (e.path.length > 0) this.dirty.add(String(e.path[0]));
+      else for (const k of e.changes.keys.keys()) this.dirty.add(k);
+    }
+  };
+
+  constructor(private readonly ydoc: Y.Doc) {
+    nodesMap(ydoc).observeDeep(this.watch);
+  }
+
+  read(): ReadResult {
+    const nodes = nodesMap(this.ydoc);
+    if (this.everything) {
+      this.entries.clear();
+      nodes.forEach((m, id) => this.entries.set(id, entryOf(m)));
+      this.everything = false;
+    } else {
+      for (const id of this.dirty) {
+        const m = nodes.get(id);
+        if (m) this.entries.set(id, entryOf(m));
+        else this.entries.delete(id);
+      }
+    }
+    this.dirty.clear();
+    return assemble(sceneMap(this.ydoc), this.entries);
+  }
+
+  destroy(): void {
+    nodesMap(this.ydoc).unobserveDeep(this.watch);
+  }
+}
+
+/** Reads the Yjs document back into a scene document, through the file validator (once; `SceneReader` for again and again). */
 export function readScene(ydoc: Y.Doc): ReadResult {
-  const scene = sceneMap(ydoc);
-  const nodes = nodesMap(ydoc);
+  const entries = new Map<string, NodeEntry>();
+  nodesMap(ydoc).forEach((m, id) => entries.set(id, entryOf(m)));
+  return assemble(sceneMap(ydoc), entries);
+}
+
+/** The tree from the nodes' parent links (the rule in this module's comment), then the validator. */
+function assemble(scene: Y.Map<unknown>, entries: ReadonlyMap<string, NodeEntry>): ReadResult {
   const rootId = scene.get('rootId') as string | undefined;
   const fields = new Map<string, Json>();
   const parentOf = new Map<string, string | null>();
   const orderOf = new Map<string, string>();
-  nodes.forEach((m, id) => {
-    const f: Json = {};
-    m.forEach((v, k) => {
-      if (k === 'parent') parentOf.set(id, typeof v === 'string' ? v : null);
-      else if (k === 'order') orderOf.set(id, typeof v === 'string' ? v : '');
-      else f[k] = v instanceof Y.Map ? v.toJSON() : v;
-    });
-    fields.set(id, f);
-  });
+  for (const [id, e] of entries) {
+    fields.set(id, e.fields);
+    parentOf.set(id, e.parent);
+    orderOf.set(id, e.order);
+  }
   // Which nodes reach the root; the others are under a deleted node or in a cycle.
   const reaches = new Map<string, 'root' | 'orphan' | 'cycle'>();
   const rehomed: string[] = [];

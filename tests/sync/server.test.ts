@@ -104,6 +104,11 @@ describe('isoform serve', () => {
     });
     const health = await fetch(`http://127.0.0.1:${server.port}/health`).then((r) => r.json());
     expect(health).toEqual({ ok: true });
+    // The room goes on taking good edits after a refusal.
+    const r = setParam(good.binding.doc!, leaf.id, Object.keys(leaf.params).find((k) => typeof leaf.params[k] === 'number')!, 0.77);
+    if (!r.ok) throw new Error(r.error);
+    good.binding.push(r.doc, 'Edit');
+    await until(() => !good.provider.hasUnsyncedChanges, 'the good edit is acknowledged');
     const after = track(await connectPeer(edit, server.port));
     expect(serializeDocument(after.binding.doc!)).toBe(serializeDocument(good.binding.doc!));
   }, 60_000);

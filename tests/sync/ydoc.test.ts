@@ -224,6 +224,11 @@ describe('concurrent edits', () => {
     }
     for (const a of docs) for (const b of docs) Y.applyUpdate(b, Y.encodeStateAsUpdate(a, Y.encodeStateVector(b)), 'remote');
     const texts = bindings.map((b) => text(b.doc));
+    // Each binding read only what changed, each time: the same as reading everything now.
+    docs.forEach((d, i) => {
+      const whole = readScene(d);
+      expect(whole.ok && serializeDocument(whole.doc)).toBe(texts[i]);
+    });
     expect(texts[1]).toBe(texts[0]);
     expect(texts[2]).toBe(texts[0]);
     expect(validateDocument(JSON.parse(texts[0]!)).ok).toBe(true);
