@@ -96,6 +96,12 @@ describe('isoform serve', () => {
     await new Promise((r) => setTimeout(r, 300));
     expect(findNode(good.binding.doc!.root, leaf.id)!.kind).toBe(leaf.kind);
     expect(server.lines.some((l) => l.startsWith('refused an update'))).toBe(true);
+    // A number that is not one (Yjs carries NaN, JSON cannot): refused with the field's path.
+    const nan = track(await connectPeer(edit, server.port));
+    const numeric = Object.keys(leaf.params).find((k) => typeof leaf.params[k] === 'number')!;
+    (nodesMap(nan.ydoc).get(leaf.id)!.get('params') as Y.Map<unknown>).set(numeric, Number.NaN);
+    await until(() => nan.refusals.length > 0, 'the NaN is refused');
+    expect(nan.refusals[0]).toMatch(new RegExp(`params\\.${numeric}`));
     // Garbage on a raw socket: the server closes that socket and goes on.
     await new Promise<void>((resolve) => {
       const ws = new WebSocket(`ws://127.0.0.1:${server.port}`);
