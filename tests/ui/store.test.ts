@@ -1,6 +1,11 @@
-/** The store: the view kept in the document outside the history, steps by name, jumps, and messages that go stale. */
+/**
+ * The store: the view kept in the document outside the history, steps by name, jumps, messages that go
+ * stale, and a room's shared history.
+ */
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { createDefaultScene, renameNode, setTransform } from '../../src/scene/index.ts';
+import * as Y from 'yjs';
+import { createDefaultScene, deleteNode, findNode, renameNode, setParam, setTransform } from '../../src/scene/index.ts';
+import { SceneBinding } from '../../src/sync/binding.ts';
 import { INFO_MESSAGE_MS, Store } from '../../src/ui/pipeline/store.ts';
 
 const view = { position: [5, 1, 2] as [number, number, number], target: [0, 1, 0] as [number, number, number], fov: 40, projection: 'orthographic' as const };
@@ -57,5 +62,47 @@ describe('the store', () => {
     store.say({ kind: 'error', text: 'bad' });
     vi.advanceTimersByTime(INFO_MESSAGE_MS * 3);
     expect(store.message?.text).toBe('bad');
+  });
+});
+
+describe('a store in a room (its history shared through the sync binding)', () => {
+  it('edits go to the room; undo takes back only this person\'s; a remote delete of the selection leaves it, and says which', () => {
+    const start = createDefaultScene();
+    const a = new Y.Doc(), b = new Y.Doc();
+    const mine = new SceneBinding(a, start);
+    Y.applyUpdate(b, Y.encodeStateAsUpdate(a));
+    const theirs = new SceneBinding(b);
+    a.on('update', (u: Uint8Array, origin: unknown) => { if (origin !== 'remote') Y.applyUpdate(b, u, 'remote'); });
+    b.on('update', (u: Uint8Array, origin: unknown) => { if (origin !== 'remote') Y.applyUpdate(a, u, 'remote'); });
+    const store = new Store(start);
+    store.load(mine.doc!, 'Shared', 'room', 'room:x');
+    store.share(mine);
+    const gone: string[][] = [];
+    mine.onRemote = (c) => gone.push(store.receive(c.doc));
+    const ball = start.root.children[1]!.children[0]!;
+    store.apply('Radius', (d) => setParam(d, ball.id, 'radius', 0.42));
+    expect(findNode(theirs.doc!.root, ball.id)!.params.radius).toBe(0.42);
+    const r = setTransform(theirs.doc!, ball.id, { position: [0.7, 0, 0] });
+    if (!r.ok) throw new Error(r.error);
+    theirs.push(r.doc, 'Move');
+    expect(findNode(store.doc.root, ball.id)!.transform.position).toEqual([0.7, 0, 0]);
+    expect(store.undoLabel).toBe('Radius');
+    expect(store.steps).toEqual({ labels: ['Radius'], done: 1 });
+    store.undo();
+    expect(findNode(store.doc.root, ball.id)!.params.radius).toBe(ball.params.radius);
+    expect(findNode(store.doc.root, ball.id)!.transform.position).toEqual([0.7, 0, 0]);
+    expect(store.redoLabel).toBe('Radius');
+    store.redo();
+    expect(findNode(theirs.doc!.root, ball.id)!.params.radius).toBe(0.42);
+    // The other person deletes the selected node: it leaves the selection, and the store says which went.
+    store.select(ball.id);
+    const d = deleteNode(theirs.doc!, ball.id);
+    if (!d.ok) throw new Error(d.error);
+    theirs.push(d.doc, 'Delete');
+    expect(store.selection).toBeNull();
+    expect(gone.at(-1)).toEqual([ball.name]);
+    // Opening another document leaves the shared history.
+    store.load(createDefaultScene(), 'Mine', 'new');
+    expect(store.isShared).toBe(false);
   });
 });
