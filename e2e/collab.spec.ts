@@ -85,8 +85,13 @@ test('three editors in one room: edits made at once converge, each picture is a 
 
   // Presence: A sees the two others; B's selection is outlined in A's outliner; A follows B's view.
   await expect(a.getByRole('group', { name: 'People in the room' }).getByRole('button')).toHaveCount(2);
+  const unselected = await canvasShot(a);
   await selectInOutliner(b, 'Torus');
   await expect(a.getByRole('treeitem', { name: /^Torus/ }).locator('> .tree-row')).toHaveClass(/peer-selected/);
+  // And in A's viewport, in B's colour: a uniform, no build.
+  const buildsA = await hooks(a, (h) => h.pipelineBuilds);
+  await expect.poll(async () => pixelDifference(unselected, await canvasShot(a)), { timeout: 10_000 }).toBeGreaterThan(0.002);
+  expect(await hooks(a, (h) => h.pipelineBuilds)).toBe(buildsA);
   const bName = await b.evaluate(() => localStorage.getItem('isoform:name'));
   await clickVisible(a, a.getByRole('button', { name: `Follow ${bName}` }));
   const view = { position: [5, 4, 6], target: [0, 0.5, 0], fov: 45, projection: 'perspective' };

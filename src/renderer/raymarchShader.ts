@@ -11,7 +11,7 @@ import { AO_TAPS, SHADOW_STEPS, traceWgsl } from './traceShader.ts';
 export { AO_TAPS, SHADOW_STEPS } from './traceShader.ts';
 
 /** Byte size of the `Frame` uniform block below. */
-export const FRAME_UNIFORM_BYTES = 496;
+export const FRAME_UNIFORM_BYTES = 560;
 /** Float offsets in `Frame`. */
 export const FRAME_HIGHLIGHT_OFFSET = 36;
 export const FRAME_SHADING_OFFSET = 52;
@@ -22,6 +22,9 @@ export const FRAME_ENVIRONMENT_OFFSET = 80;
 export const FRAME_FOOTPRINT_OFFSET = 84;
 export const FRAME_IRRADIANCE_OFFSET = 88;
 export const HIGHLIGHT_RANGES = 8;
+/** Others' selections in a room: four pick-id ranges, each with its person's colour. */
+export const FRAME_PEERS_OFFSET = 124;
+export const PEER_RANGES = 4;
 
 /** The debug views, by the number the shader switches on. */
 export const DEBUG_VIEWS = [
@@ -78,6 +81,8 @@ struct Frame {
   footprint: vec4f,
   // The environment's irradiance over pi, nine SH coefficients (rgb).
   irradiance: array<vec4f, 9>,
+  // Others' selections in a room: x..y a pick-id range (empty: x > y), z its colour as 0xRRGGBB.
+  peers: array<vec4f, 4>,
 }
 `;
 
@@ -140,6 +145,20 @@ fn isHighlighted(id: u32) -> bool {
     }
   }
   return false;
+}
+
+// The colour of someone else's selection that holds this id (w 0: none).
+fn peerHighlight(id: u32) -> vec4f {
+  let x = f32(id);
+  for (var i = 0; i < 4; i++) {
+    let r = frame.peers[i];
+    // Pick ids start at 1: a block of zeros (a harness that sets no peers) holds none.
+    if (r.x >= 1.0 && x >= r.x && x <= r.y) {
+      let c = u32(r.z);
+      return vec4f(f32((c >> 16u) & 255u), f32((c >> 8u) & 255u), f32(c & 255u), 255.0) / 255.0;
+    }
+  }
+  return vec4f(0.0);
 }
 
 struct Ray {
@@ -387,6 +406,13 @@ fn shadePixel(pixel: vec2f, ndc: vec2f, ray: Ray, tr: Trace) -> vec4f {
       let rim = pow(1.0 - clamp(dot(n, -rd), 0.0, 1.0), 2.0);
       let stripe = select(0.0, 1.0, fract((pixel.x + pixel.y) / 10.0) < 0.5);
       color = mix(color, vec3f(1.0, 0.45, 0.08), 0.15 + 0.6 * rim) * (0.82 + 0.36 * stripe);
+    } else if (debugView == 0) {
+      // Someone else's selection: their colour at the silhouette, no stripes.
+      let peer = peerHighlight(sample.id);
+      if (peer.w > 0.0) {
+        let rim = pow(1.0 - clamp(dot(n, -rd), 0.0, 1.0), 2.0);
+        color = mix(color, pow(peer.rgb, vec3f(2.2)), 0.1 + 0.7 * rim);
+      }
     }
     if (frame.shading.w > 0.0) {
       // Fog towards the sky with distance, so the infinite ground has a horizon.

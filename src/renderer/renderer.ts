@@ -10,7 +10,7 @@ import type { CompiledScene, MeshAtlasData } from '../codegen/index.ts';
 import { MeshAtlasBinding } from './meshAtlas.ts';
 import {
   FRAME_ENVIRONMENT_OFFSET, FRAME_FOOTPRINT_OFFSET, FRAME_HIGHLIGHT_OFFSET, FRAME_IRRADIANCE_OFFSET, FRAME_OVERLAY_OFFSET,
-  FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES,
+  FRAME_PEERS_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES, PEER_RANGES,
 } from './raymarchShader.ts';
 import { uploadEnvironment, type EnvironmentMap, type EnvironmentTexture } from './environment.ts';
 import { DEPTH_FORMAT, PipelineCache } from './pipelineCache.ts';
@@ -154,6 +154,7 @@ export class Renderer {
     this.frameData[FRAME_ENVIRONMENT_OFFSET + 1] = 1;
     this.frameData[FRAME_OVERLAY_OFFSET + 3] = 1;
     this.setHighlight([]);
+    this.setPeerHighlight([]);
   }
 
   /** The structure key of the program on screen. */
@@ -347,6 +348,17 @@ export class Renderer {
       data[i * 2 + 1] = r ? r[1] : 0;
     }
     this.frameData.set(data, FRAME_HIGHLIGHT_OFFSET);
+    this.requestRender();
+  }
+
+  /** Outlines others' selections in a room, each range in its person's colour (0xRRGGBB; at most four). A uniform. */
+  setPeerHighlight(ranges: readonly { readonly first: number; readonly last: number; readonly color: number }[]): void {
+    const data = new Float32Array(PEER_RANGES * 4);
+    for (let i = 0; i < PEER_RANGES; i++) {
+      const r = ranges[i];
+      data.set(r ? [r.first, r.last, r.color, 0] : [1, 0, 0, 0], i * 4);
+    }
+    this.frameData.set(data, FRAME_PEERS_OFFSET);
     this.requestRender();
   }
 

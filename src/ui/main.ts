@@ -177,6 +177,7 @@ async function openRoomLink(name?: string): Promise<void> {
     presence = new Presence(room.awareness, {
       store: app.store, avatars: app.toolbar.avatars, outliner: q('.outliner'),
       camera: () => app.camera.state(), setCamera: (c) => app.camera.setState(c),
+      showSelections: (s) => app.pipeline.setPeerSelections(s),
     });
     app.store.say({ kind: 'info', text: `Joined the shared scene${room.status.readOnly ? ' (view only)' : ''}: edits here reach everyone in it` });
   } catch (e) {

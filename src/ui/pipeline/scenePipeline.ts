@@ -99,11 +99,25 @@ export class ScenePipeline {
   pushHighlight(): void {
     const renderer = this.renderer();
     if (!renderer || !this.compiled) return;
+    renderer.setHighlight(this.rangesOf(this.store.selected));
+    renderer.setPeerHighlight(this.peerSelections.flatMap((p) => this.rangesOf(p.ids).map(([first, last]) => ({ first, last, color: p.color }))));
+  }
+
+  /** Others' selections in a room, each with its person's colour (0xRRGGBB), outlined in the viewport. */
+  private peerSelections: readonly { readonly ids: readonly string[]; readonly color: number }[] = [];
+
+  setPeerSelections(selections: readonly { readonly ids: readonly string[]; readonly color: number }[]): void {
+    this.peerSelections = selections;
+    this.pushHighlight();
+  }
+
+  /** The pick-id ranges of these nodes as drawn. */
+  private rangesOf(selected: readonly string[]): [number, number][] {
     const ids = this.pickIds;
     const ranges: [number, number][] = [];
     // Count in the tree as drawn: hidden descendants have no ids.
     const drawn = shownScene(this.rendered).root;
-    for (const id of this.store.selected) {
+    for (const id of selected) {
       // The root is the whole scene: tinting everything would only hide it.
       if (id === drawn.id) continue;
       const at = ids.indexOf(id);
@@ -111,7 +125,7 @@ export class ScenePipeline {
       if (at < 0 || !node) continue;
       ranges.push([at + 1, at + countNodes(node)]);
     }
-    renderer.setHighlight(ranges);
+    return ranges;
   }
 
   /** Puts the scene on a new renderer (after a lost device) as it was. */

@@ -3,7 +3,7 @@
  * each person's name and colour, their selection and their view. Avatars sit
  * in the toolbar; a click on one follows that person's camera until the view
  * is moved here. The nodes others have selected are outlined in their colour
- * in the outliner.
+ * in the outliner and in the viewport.
  */
 import type { CameraState } from '../../scene/index.ts';
 import { h } from '../dom.ts';
@@ -61,6 +61,8 @@ export interface PresenceHost {
   /** This person's view now, and a way to set it (following someone). */
   camera(): CameraState;
   setCamera(c: CameraState): void;
+  /** Outlines others' selections in the viewport, each in its person's colour (0xRRGGBB). */
+  showSelections(selections: readonly { readonly ids: readonly string[]; readonly color: number }[]): void;
 }
 
 export class Presence {
@@ -129,6 +131,7 @@ export class Presence {
     const followed = peers.find((p) => p.id === this.following);
     if (followed?.camera) this.host.setCamera(followed.camera);
     this.outline();
+    this.host.showSelections(peers.filter((p) => p.selection.length > 0).map((p) => ({ ids: p.selection, color: parseInt(p.color.slice(1), 16) })));
   }
 
   /** Outlines in the outliner the nodes others have selected, each in its person's colour. */
@@ -155,5 +158,6 @@ export class Presence {
     this.unsubscribe();
     if (this.cameraTimer) clearTimeout(this.cameraTimer);
     this.host.avatars.replaceChildren();
+    this.host.showSelections([]);
   }
 }
