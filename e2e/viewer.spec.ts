@@ -166,6 +166,8 @@ test("the editor's Embed action gives a snippet with the scene inline or as a fi
 });
 
 test('scripting: a new document swaps the scene; orbiting fires camera-change; debug-view is a uniform', async ({ page }) => {
+  // Still viewers: no rest pipeline (values inlined) builds in the background to add to the count below.
+  await page.addInitScript(() => { (globalThis as { ISOFORM_VIEWER_STILL?: boolean }).ISOFORM_VIEWER_STILL = true; });
   await openDemo(page);
   const r = await page.evaluate(async () => {
     const v = document.getElementById('first') as Viewer & { cameraOrbit: string; debugView: string };
