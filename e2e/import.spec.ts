@@ -80,8 +80,9 @@ test('an STL dropped on the viewport is imported; a sphere subtracted from it sh
   await clickVisible(page, page.getByRole('menuitem', { name: /^Subtract from/ }));
   const tooth = await onScreen(page, [0, 0.86, 0.18]);
   await page.mouse.click(tooth.x, tooth.y);
+  // The click picks on the GPU: under load its answer can come after the next frame.
+  await expect.poll(async () => shape((await doc(page)).root), { timeout: 30_000 }).toBe('union[subtraction[mesh,sphere]]');
   await idle(page);
-  expect(shape((await doc(page)).root)).toBe('union[subtraction[mesh,sphere]]');
   await expect(page.locator('canvas.viewport-canvas')).toHaveScreenshot('import-gear-cut.png', { timeout: 30_000 });
   expect(pixelDifference(before, await plainShot(page))).toBeGreaterThan(0.01);
 
