@@ -10,8 +10,8 @@ import type { CompiledScene, MeshAtlasData } from '../codegen/index.ts';
 import { MeshAtlasBinding } from './meshAtlas.ts';
 import {
   FRAME_ENVIRONMENT_OFFSET, FRAME_FOOTPRINT_OFFSET, FRAME_HIGHLIGHT_OFFSET, FRAME_IRRADIANCE_OFFSET, FRAME_OVERLAY_OFFSET,
-  FRAME_PEERS_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, HIGHLIGHT_RANGES, PEER_RANGES,
-} from './raymarchShader.ts';
+  FRAME_PEERS_OFFSET, FRAME_SHADING_OFFSET, FRAME_SLICE_OFFSET, FRAME_UNIFORM_BYTES, FRAME_VIEW_PROJ_OFFSET, highlightData, peerData,
+} from './frameLayout.ts';
 import { uploadEnvironment, type EnvironmentMap, type EnvironmentTexture } from './environment.ts';
 import { DEPTH_FORMAT, PipelineCache } from './pipelineCache.ts';
 import { PresentationError } from './gpu.ts';
@@ -341,24 +341,13 @@ export class Renderer {
    * eight, the rest are not shown). A uniform: no rebuild.
    */
   setHighlight(ranges: readonly (readonly [number, number])[]): void {
-    const data = new Float32Array(HIGHLIGHT_RANGES * 2).fill(0);
-    for (let i = 0; i < HIGHLIGHT_RANGES; i++) {
-      const r = ranges[i];
-      data[i * 2] = r ? r[0] : 1;
-      data[i * 2 + 1] = r ? r[1] : 0;
-    }
-    this.frameData.set(data, FRAME_HIGHLIGHT_OFFSET);
+    this.frameData.set(highlightData(ranges), FRAME_HIGHLIGHT_OFFSET);
     this.requestRender();
   }
 
   /** Outlines others' selections in a room, each range in its person's colour (0xRRGGBB; at most four). A uniform. */
   setPeerHighlight(ranges: readonly { readonly first: number; readonly last: number; readonly color: number }[]): void {
-    const data = new Float32Array(PEER_RANGES * 4);
-    for (let i = 0; i < PEER_RANGES; i++) {
-      const r = ranges[i];
-      data.set(r ? [r.first, r.last, r.color, 0] : [1, 0, 0, 0], i * 4);
-    }
-    this.frameData.set(data, FRAME_PEERS_OFFSET);
+    this.frameData.set(peerData(ranges), FRAME_PEERS_OFFSET);
     this.requestRender();
   }
 
