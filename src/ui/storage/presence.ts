@@ -111,9 +111,35 @@ export class Presence {
     }, 100);
   }
 
+  /** What the avatars and the selections were last drawn from: a peer's camera moving alone redraws neither. */
+  private avatarsKey = '';
+  private followedView = '';
+  private selectionsKey = '';
+
   private render(): void {
     const peers = this.peers();
     if (this.following !== null && !peers.some((p) => p.id === this.following)) this.following = null;
+    const followed = peers.find((p) => p.id === this.following);
+    const view = followed?.camera ? JSON.stringify(followed.camera) : '';
+    // Their view, once each time it changes (anyone else's change leaves this one's view alone).
+    if (followed?.camera && view !== this.followedView) this.host.setCamera(followed.camera);
+    this.followedView = view;
+    const avatarsKey = JSON.stringify([this.following, peers.map((p) => [p.id, p.name, p.color])]);
+    if (avatarsKey !== this.avatarsKey) {
+      this.avatarsKey = avatarsKey;
+      this.drawAvatars(peers);
+    }
+    const selections = peers.filter((p) => p.selection.length > 0).map((p) => ({ ids: p.selection, color: parseInt(p.color.slice(1), 16) }));
+    const selectionsKey = JSON.stringify(selections);
+    if (selectionsKey !== this.selectionsKey) {
+      this.selectionsKey = selectionsKey;
+      this.outline();
+      // A uniform write and a frame: only when a selection changed, not at each step of someone's orbit.
+      this.host.showSelections(selections);
+    }
+  }
+
+  private drawAvatars(peers: readonly PeerState[]): void {
     this.host.avatars.replaceChildren(...peers.map((p) => {
       const following = p.id === this.following;
       const b = h('button', {
@@ -128,10 +154,6 @@ export class Presence {
       });
       return b;
     }));
-    const followed = peers.find((p) => p.id === this.following);
-    if (followed?.camera) this.host.setCamera(followed.camera);
-    this.outline();
-    this.host.showSelections(peers.filter((p) => p.selection.length > 0).map((p) => ({ ids: p.selection, color: parseInt(p.color.slice(1), 16) })));
   }
 
   /** Outlines in the outliner the nodes others have selected, each in its person's colour. */
